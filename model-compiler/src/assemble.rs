@@ -1,0 +1,210 @@
+//! Symbolic assembly of M, C, K, Ku, Cu and the output matrix, and their printed form.
+
+use std::fmt::Write;
+
+use crate::ir::{DofKind, ParamValue, Vehicle};
+use crate::poly::{Env, Poly};
+
+/// A dense matrix of expressions, row-major.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SymMatrix {
+    /// Rows.
+    pub rows: usize,
+    /// Columns.
+    pub cols: usize,
+    /// Entries, row-major.
+    pub data: Vec<Poly>,
+}
+
+impl SymMatrix {
+    fn zeros(rows: usize, cols: usize) -> Self {
+        SymMatrix {
+            rows,
+            cols,
+            data: vec![Poly::zero(); rows * cols],
+        }
+    }
+
+    /// Entry `(i, j)`.
+    pub fn get(&self, i: usize, j: usize) -> &Poly {
+        &self.data[i * self.cols + j]
+    }
+
+    fn add_to(&mut self, i: usize, j: usize, p: &Poly) {
+        let e = &mut self.data[i * self.cols + j];
+        *e = e.add(p);
+    }
+
+    /// Numeric values, row-major.
+    pub fn eval(&self, env: &dyn Env) -> Vec<f64> {
+        self.data.iter().map(|p| p.eval(env)).collect()
+    }
+}
+
+/// The symbolic equations of motion `M q'' + C q' + K q = -(Cu u' + Ku u)`, `y = O q`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SymbolicSystem {
+    /// Mass matrix.
+    pub m: SymMatrix,
+    /// Damping matrix.
+    pub c: SymMatrix,
+    /// Stiffness matrix.
+    pub k: SymMatrix,
+    /// Stiffness coupling to the inputs.
+    pub ku: SymMatrix,
+    /// Damping coupling to the inputs.
+    pub cu: SymMatrix,
+    /// Output rows: vertical displacement of each output point.
+    pub out: SymMatrix,
+    /// Longitudinal positions of the inputs.
+    pub input_positions: Vec<Poly>,
+}
+
+impl SymbolicSystem {
+    /// The matrices in order with their names.
+    pub fn named(&self) -> [(&'static str, &SymMatrix); 6] {
+        [
+            ("M", &self.m),
+            ("C", &self.c),
+            ("K", &self.k),
+            ("Ku", &self.ku),
+            ("Cu", &self.cu),
+            ("O", &self.out),
+        ]
+    }
+}
+
+/// Assembles the symbolic matrices: each element adds `k a a^T` to K, `c a a^T` to C,
+/// `k a b^T` to Ku and `c a b^T` to Cu (MODEL.md section 3).
+pub fn assemble(v: &Vehicle) -> SymbolicSystem {
+    let n = v.dofs.len();
+    let ni = v.inputs.len();
+    let mut m = SymMatrix::zeros(n, n);
+    let mut c = SymMatrix::zeros(n, n);
+    let mut k = SymMatrix::zeros(n, n);
+    let mut ku = SymMatrix::zeros(n, ni);
+    let mut cu = SymMatrix::zeros(n, ni);
+    for (i, dof) in v.dofs.iter().enumerate() {
+        let body = &v.bodies[dof.body];
+        let mass = match dof.kind {
+            DofKind::Bounce => body.mass.clone(),
+            DofKind::Pitch => body.inertia.clone().unwrap_or_default(),
+            DofKind::Mode(mi) => {
+                let mode = &v.modes[mi];
+                k.add_to(i, i, &Poly::param(&mode.modal_stiffness));
+                c.add_to(i, i, &mode.damping);
+                Poly::param(&mode.modal_mass)
+            }
+        };
+        m.add_to(i, i, &mass);
+    }
+    for e in &v.elements {
+        for i in 0..n {
+            if e.a[i].is_zero() {
+                continue;
+            }
+            for j in 0..n {
+                let aa = e.a[i].mul(&e.a[j]);
+                k.add_to(i, j, &e.stiffness.mul(&aa));
+                c.add_to(i, j, &e.damping.mul(&aa));
+            }
+            for j in 0..ni {
+                let ab = e.a[i].mul(&e.b[j]);
+                ku.add_to(i, j, &e.stiffness.mul(&ab));
+                cu.add_to(i, j, &e.damping.mul(&ab));
+            }
+        }
+    }
+    let mut out = SymMatrix::zeros(v.outputs.len(), n);
+    for (r, o) in v.outputs.iter().enumerate() {
+        for (j, p) in o.row.iter().enumerate() {
+            out.add_to(r, j, p);
+        }
+    }
+    SymbolicSystem {
+        m,
+        c,
+        k,
+        ku,
+        cu,
+        out,
+        input_positions: v.inputs.iter().map(|i| i.at.clone()).collect(),
+    }
+}
+
+/// The symbolic form as text: coordinates, derived parameters, shape functions, then the
+/// non-zero entries of each matrix (upper triangle for the symmetric M, C, K).
+pub fn symbolic_text(v: &Vehicle, s: &SymbolicSystem) -> String {
+    let mut t = String::new();
+    let dofs: Vec<&str> = v.dofs.iter().map(|d| d.name.as_str()).collect();
+    let inputs: Vec<&str> = v.inputs.iter().map(|d| d.name.as_str()).collect();
+    let outputs: Vec<&str> = v.outputs.iter().map(|d| d.name.as_str()).collect();
+    let _ = writeln!(t, "vehicle {}: M q'' + C q' + K q = -(Cu u' + Ku u), y = O q", v.name);
+    let _ = writeln!(t, "q = [{}]", dofs.join(", "));
+    let _ = writeln!(t, "u = [{}]", inputs.join(", "));
+    let _ = writeln!(t, "y = [{}]", outputs.join(", "));
+    for (inp, p) in v.inputs.iter().zip(&s.input_positions) {
+        let _ = writeln!(t, "position of {} = {p}", inp.name);
+    }
+    for p in &v.params {
+        if let ParamValue::Derived(e) = &p.value {
+            let _ = writeln!(t, "{} = {e}", p.name);
+        }
+    }
+    for mode in &v.modes {
+        let body = &v.bodies[mode.body];
+        let sh = &mode.shape;
+        let _ = writeln!(
+            t,
+            "X_{}(xi) = sin u + sinh u - g (cos u + cosh u), u = {} (xi/L + 1/2), L = {}, g = {} (mode {} of free-free beam `{}`)",
+            mode.dof,
+            sh.lambda,
+            mode.length,
+            sh.g,
+            sh.order,
+            body.name
+        );
+    }
+    for (name, mat) in s.named() {
+        let symmetric = matches!(name, "M" | "C" | "K");
+        let (rows, cols): (&[&str], &[&str]) = match name {
+            "Ku" | "Cu" => (&dofs, &inputs),
+            "O" => (&outputs, &dofs),
+            _ => (&dofs, &dofs),
+        };
+        let _ = writeln!(t, "\n{name}{}:", if symmetric { " (symmetric, upper triangle)" } else { "" });
+        let mut any = false;
+        for i in 0..mat.rows {
+            for j in 0..mat.cols {
+                if symmetric && j < i {
+                    continue;
+                }
+                let e = mat.get(i, j);
+                if !e.is_zero() {
+                    any = true;
+                    let _ = writeln!(t, "  {name}[{}, {}] = {e}", rows[i], cols[j]);
+                }
+            }
+        }
+        if !any {
+            let _ = writeln!(t, "  (all zero)");
+        }
+    }
+    t
+}
+
+/// Numeric matrices as text, `{:.6e}` per entry, for snapshots and the CLI.
+pub fn numeric_text(s: &SymbolicSystem, env: &dyn Env) -> String {
+    let mut t = String::new();
+    for (name, mat) in s.named() {
+        let _ = writeln!(t, "{name} ({}x{}):", mat.rows, mat.cols);
+        let values = mat.eval(env);
+        for i in 0..mat.rows {
+            let row: Vec<String> = (0..mat.cols).map(|j| format!("{:>13.6e}", values[i * mat.cols + j])).collect();
+            let _ = writeln!(t, "  {}", row.join(" "));
+        }
+    }
+    let pos: Vec<String> = s.input_positions.iter().map(|p| format!("{:.6e}", p.eval(env))).collect();
+    let _ = writeln!(t, "input positions: {}", pos.join(" "));
+    t
+}

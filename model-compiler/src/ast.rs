@@ -1,0 +1,213 @@
+//! Syntax tree of a vehicle file, as written (names unresolved).
+
+use crate::diagnostic::Span;
+
+/// A name and where it was written.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Name {
+    /// The text.
+    pub text: String,
+    /// Where.
+    pub span: Span,
+}
+
+/// An arithmetic expression.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Expr {
+    /// What it is.
+    pub kind: ExprKind,
+    /// Where.
+    pub span: Span,
+}
+
+/// Binary operators.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BinOp {
+    /// `+`
+    Add,
+    /// `-`
+    Sub,
+    /// `*`
+    Mul,
+    /// `/`
+    Div,
+    /// `^`
+    Pow,
+}
+
+/// Expression forms.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExprKind {
+    /// A literal.
+    Num(f64),
+    /// A parameter or the constant `pi`.
+    Name(String),
+    /// Unary minus.
+    Neg(Box<Expr>),
+    /// `a op b`.
+    Bin(BinOp, Box<Expr>, Box<Expr>),
+    /// `f(args)`.
+    Call(Name, Vec<Expr>),
+}
+
+/// A whole file.
+#[derive(Debug, Clone, Default)]
+pub struct File {
+    /// `vehicle NAME "doc"`.
+    pub vehicle: Option<(Name, Option<String>)>,
+    /// Everything else, in order.
+    pub items: Vec<Item>,
+}
+
+/// Top-level declarations.
+#[derive(Debug, Clone)]
+pub enum Item {
+    /// `param` or `let`.
+    Param(ParamDecl),
+    /// `body NAME: rigid|beam { .. }`.
+    Body(BodyDecl),
+    /// `input NAME at EXPR`.
+    Input(InputDecl),
+    /// `output NAME on BODY at EXPR`.
+    Output(OutputDecl),
+    /// `vertical|longitudinal|rotational NAME { .. }`.
+    Element(ElementDecl),
+}
+
+/// `param NAME = EXPR [unit] "doc"` (primary) or `let ...` (derived).
+#[derive(Debug, Clone)]
+pub struct ParamDecl {
+    /// Its name.
+    pub name: Name,
+    /// Default value (primary) or defining expression (derived).
+    pub value: Expr,
+    /// `let` rather than `param`.
+    pub derived: bool,
+    /// Unit text.
+    pub unit: Option<String>,
+    /// One-line doc.
+    pub doc: Option<String>,
+}
+
+/// Kind of body.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BodyKind {
+    /// Rigid: bounce and pitch.
+    Rigid,
+    /// Free-free Euler-Bernoulli beam: bounce, pitch and bending modes.
+    Beam,
+}
+
+/// A key of a block and its value, with the key's span.
+#[derive(Debug, Clone)]
+pub struct Keyed<T> {
+    /// The key's span.
+    pub key: Span,
+    /// The value.
+    pub value: T,
+}
+
+/// A body block.
+#[derive(Debug, Clone)]
+pub struct BodyDecl {
+    /// Its name.
+    pub name: Name,
+    /// Rigid or beam.
+    pub kind: BodyKind,
+    /// `mass = EXPR`.
+    pub mass: Option<Keyed<Expr>>,
+    /// `inertia = EXPR` (pitch).
+    pub inertia: Option<Keyed<Expr>>,
+    /// `at = EXPR` (longitudinal position of its centre).
+    pub at: Option<Keyed<Expr>>,
+    /// `length = EXPR` (beams).
+    pub length: Option<Keyed<Expr>>,
+    /// `bounce NAME`.
+    pub bounce: Option<Name>,
+    /// `pitch NAME`.
+    pub pitch: Option<Name>,
+    /// `mode NAME { .. }` (beams).
+    pub modes: Vec<ModeDecl>,
+}
+
+/// A bending mode of a beam.
+#[derive(Debug, Clone)]
+pub struct ModeDecl {
+    /// The modal coordinate's name.
+    pub dof: Name,
+    /// `order = N`: 1 is the first bending mode.
+    pub order: Option<Keyed<(u32, Span)>>,
+    /// `frequency = EXPR` in Hz.
+    pub frequency: Option<Keyed<Expr>>,
+    /// `ei = EXPR` in N m^2.
+    pub ei: Option<Keyed<Expr>>,
+    /// `damping = EXPR` modal damping in N s/m.
+    pub damping: Option<Keyed<Expr>>,
+    /// `zeta = EXPR` modal damping ratio.
+    pub zeta: Option<Keyed<Expr>>,
+    /// `modal_mass as NAME`.
+    pub modal_mass: Option<Name>,
+    /// `modal_stiffness as NAME`.
+    pub modal_stiffness: Option<Name>,
+}
+
+/// `input NAME at EXPR "doc"`.
+#[derive(Debug, Clone)]
+pub struct InputDecl {
+    /// Its name.
+    pub name: Name,
+    /// Longitudinal position.
+    pub at: Expr,
+    /// Doc.
+    pub doc: Option<String>,
+}
+
+/// `output NAME on BODY at EXPR "doc"`.
+#[derive(Debug, Clone)]
+pub struct OutputDecl {
+    /// Its name.
+    pub name: Name,
+    /// The body whose vertical motion is observed.
+    pub body: Name,
+    /// Longitudinal position.
+    pub at: Expr,
+    /// Doc.
+    pub doc: Option<String>,
+}
+
+/// Kind of Kelvin-Voigt element.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ElementKind {
+    /// Relative vertical displacement.
+    Vertical,
+    /// Relative longitudinal displacement of two points at given elevations.
+    Longitudinal,
+    /// Relative rotation (slope).
+    Rotational,
+}
+
+/// One end of an element: a body or input, with an elevation for longitudinal links.
+#[derive(Debug, Clone)]
+pub struct End {
+    /// Body or input name.
+    pub name: Name,
+    /// `height EXPR`: elevation above the body's reference line.
+    pub height: Option<Expr>,
+}
+
+/// An element block.
+#[derive(Debug, Clone)]
+pub struct ElementDecl {
+    /// Kind.
+    pub kind: ElementKind,
+    /// Its name.
+    pub name: Name,
+    /// `between A and B`: deflection is the motion of A minus that of B.
+    pub between: Option<Keyed<(End, End)>>,
+    /// `at = EXPR`: longitudinal position.
+    pub at: Option<Keyed<Expr>>,
+    /// `stiffness = EXPR`.
+    pub stiffness: Option<Keyed<Expr>>,
+    /// `damping = EXPR`.
+    pub damping: Option<Keyed<Expr>>,
+}

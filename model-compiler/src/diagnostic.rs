@@ -1,0 +1,167 @@
+//! Diagnostics: source spans, error messages with help, and their caret rendering.
+
+use std::fmt;
+
+/// A byte range in a source file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Span {
+    /// First byte.
+    pub start: usize,
+    /// One past the last byte.
+    pub end: usize,
+}
+
+impl Span {
+    /// The span `start..end`.
+    pub fn new(start: usize, end: usize) -> Self {
+        Span { start, end }
+    }
+
+    /// The smallest span covering both.
+    pub fn to(self, other: Span) -> Span {
+        Span::new(self.start.min(other.start), self.end.max(other.end))
+    }
+}
+
+/// One error found in a DSL file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Diagnostic {
+    /// What is wrong.
+    pub message: String,
+    /// Where.
+    pub span: Span,
+    /// What would be valid instead.
+    pub help: Option<String>,
+}
+
+impl Diagnostic {
+    /// An error at `span`.
+    pub fn error(span: Span, message: impl Into<String>) -> Self {
+        Diagnostic {
+            message: message.into(),
+            span,
+            help: None,
+        }
+    }
+
+    /// Adds a help line saying what would be valid.
+    pub fn with_help(mut self, help: impl Into<String>) -> Self {
+        self.help = Some(help.into());
+        self
+    }
+}
+
+/// A source file: its name (as the user gave it) and text.
+#[derive(Debug, Clone)]
+pub struct Source<'a> {
+    /// File name used in messages.
+    pub name: &'a str,
+    /// File contents.
+    pub text: &'a str,
+}
+
+/// 1-based line and column (in characters) of a byte offset.
+pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
+    let offset = floor_char_boundary(text, offset.min(text.len()));
+    let before = &text[..offset];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    let col = text[line_start..offset].chars().count() + 1;
+    (line, col)
+}
+
+fn floor_char_boundary(text: &str, mut offset: usize) -> usize {
+    while !text.is_char_boundary(offset) {
+        offset -= 1;
+    }
+    offset
+}
+
+/// All errors of one file, rendered together.
+#[derive(Debug, Clone)]
+pub struct Diagnostics {
+    /// File name used in messages.
+    pub file: String,
+    /// File contents, to quote the offending lines.
+    pub text: String,
+    /// The errors, in source order.
+    pub errors: Vec<Diagnostic>,
+}
+
+impl Diagnostics {
+    /// Renders one diagnostic: message, `file:line:col`, the line with a caret, help.
+    pub fn render(&self, d: &Diagnostic) -> String {
+        let (line, col) = line_col(&self.text, d.span.start);
+        let line_text = self.text.lines().nth(line - 1).unwrap_or("");
+        let gutter = line.to_string().len();
+        let pad = " ".repeat(gutter);
+        let span_chars = self
+            .text
+            .get(d.span.start..d.span.end.min(self.text.len()))
+            .map_or(1, |s| s.lines().next().unwrap_or("").chars().count())
+            .max(1);
+        let mut out = format!(
+            "error: {}\n{pad}--> {}:{line}:{col}\n{pad} |\n{line} | {line_text}\n{pad} | {}{}\n",
+            d.message,
+            self.file,
+            " ".repeat(col - 1),
+            "^".repeat(span_chars),
+        );
+        if let Some(help) = &d.help {
+            out.push_str(&format!("{pad} = help: {help}\n"));
+        }
+        out
+    }
+
+    /// `file:line:col` of a diagnostic.
+    pub fn location(&self, d: &Diagnostic) -> String {
+        let (line, col) = line_col(&self.text, d.span.start);
+        format!("{}:{line}:{col}", self.file)
+    }
+}
+
+impl fmt::Display for Diagnostics {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        for (i, d) in self.errors.iter().enumerate() {
+            if i > 0 {
+                writeln!(f)?;
+            }
+            write!(f, "{}", self.render(d))?;
+        }
+        let n = self.errors.len();
+        write!(
+            f,
+            "\n{n} error{} in {}",
+            if n == 1 { "" } else { "s" },
+            self.file
+        )
+    }
+}
+
+impl std::error::Error for Diagnostics {}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn line_col_counts_from_one() {
+        let t = "ab\ncd\n";
+        assert_eq!(line_col(t, 0), (1, 1));
+        assert_eq!(line_col(t, 4), (2, 2));
+    }
+
+    #[test]
+    fn render_shows_caret_under_span() {
+        let d = Diagnostics {
+            file: "x.rv".into(),
+            text: "param a = 1\nlet b = zz\n".into(),
+            errors: vec![Diagnostic::error(Span::new(20, 22), "unknown parameter `zz`")
+                .with_help("known parameters: a")],
+        };
+        let r = d.render(&d.errors[0]);
+        assert!(r.contains("--> x.rv:2:9"), "{r}");
+        assert!(r.contains("2 | let b = zz\n  |         ^^\n"), "{r}");
+        assert!(r.contains("= help: known parameters: a"), "{r}");
+    }
+}

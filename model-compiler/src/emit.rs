@@ -1,0 +1,432 @@
+//! Code emission: a checked vehicle becomes a Rust type implementing `model_runtime::Model`,
+//! with fixed-size matrices assembled in straight-line code.
+
+use std::collections::{BTreeMap, HashMap};
+
+use proc_macro2::{Ident, Literal, Span as PmSpan, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::ir::{ParamValue, Vehicle};
+use crate::poly::{Atom, Monomial, Poly};
+use crate::values::Values;
+use crate::CompiledModel;
+
+/// What the generated items are called and where the model file is.
+pub struct EmitOptions {
+    /// Visibility of the generated items, e.g. `pub`.
+    pub vis: TokenStream,
+    /// Name of the model type; the parameter struct is this name plus `Params`.
+    pub type_name: Ident,
+    /// An expression for the model file's text, normally `include_str!("/abs/path")` so that
+    /// cargo rebuilds when the file changes.
+    pub source: TokenStream,
+}
+
+/// Emits the model type, its parameter struct and their trait implementations.
+pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
+    let v = &model.vehicle;
+    let s = &model.symbolic;
+    let vis = &opts.vis;
+    let ty = &opts.type_name;
+    let params_ty = format_ident!("{}Params", ty);
+    let (n, ni, no) = (v.dofs.len(), v.inputs.len(), v.outputs.len());
+    let (n_lit, ni_lit, no_lit) = (usize_lit(n), usize_lit(ni), usize_lit(no));
+    let defaults = Values::defaults(v);
+
+    let primary: Vec<_> = v.params.iter().filter(|p| !p.is_derived()).collect();
+    let fields = primary.iter().map(|p| {
+        let id = ident(&p.name);
+        let doc = field_doc(&p.doc, &p.unit);
+        quote! { #[doc = #doc] pub #id: f64, }
+    });
+    let field_defaults = primary.iter().map(|p| {
+        let id = ident(&p.name);
+        let ParamValue::Primary(x) = p.value else { unreachable!("primary") };
+        let lit = literal(x);
+        quote! { #id: #lit, }
+    });
+
+    let specs = v.params.iter().map(|p| {
+        let name = &p.name;
+        let unit = &p.unit;
+        let doc = &p.doc;
+        let default = literal_signed(defaults.get(name).unwrap_or(f64::NAN));
+        let definition = match &p.value {
+            ParamValue::Primary(_) => quote! { None },
+            ParamValue::Derived(e) => {
+                let text = e.to_string();
+                quote! { Some(#text) }
+            }
+        };
+        quote! {
+            ::model_runtime::ParamSpec { name: #name, unit: #unit, doc: #doc, default: #default, definition: #definition },
+        }
+    });
+
+    let unpack = primary.iter().map(|p| {
+        let id = ident(&p.name);
+        quote! { let #id = params.#id; }
+    });
+    let unpack: Vec<_> = unpack.collect();
+    let shapes = ShapeNames::new(v, s);
+    let derive = v.params.iter().filter_map(|p| match &p.value {
+        ParamValue::Derived(e) => {
+            let id = ident(&p.name);
+            let code = poly_tokens(e, &shapes.locals);
+            Some(quote! { let #id = #code; })
+        }
+        ParamValue::Primary(_) => None,
+    });
+    let derive: Vec<_> = derive.collect();
+    let shape_lets = shapes.lets.iter();
+
+    let mut assigns = Vec::new();
+    for (field, mat) in [("m", &s.m), ("c", &s.c), ("k", &s.k), ("ku", &s.ku), ("cu", &s.cu), ("out", &s.out)] {
+        let f = format_ident!("{field}");
+        for i in 0..mat.rows {
+            for j in 0..mat.cols {
+                let e = mat.get(i, j);
+                if !e.is_zero() {
+                    let code = poly_tokens(e, &shapes.locals);
+                    let (i, j) = (usize_lit(i), usize_lit(j));
+                    assigns.push(quote! { sys.#f[(#i, #j)] = #code; });
+                }
+            }
+        }
+    }
+    for (i, p) in s.input_positions.iter().enumerate() {
+        if !p.is_zero() {
+            let code = poly_tokens(p, &shapes.locals);
+            let i = usize_lit(i);
+            assigns.push(quote! { sys.input_positions[#i] = #code; });
+        }
+    }
+
+    let primary_names: Vec<String> = primary.iter().map(|p| p.name.clone()).collect();
+    let get_arms = v.params.iter().enumerate().map(|(i, p)| {
+        let name = &p.name;
+        if p.is_derived() {
+            let i = usize_lit(i);
+            quote! { #name => Ok(self.all_values()[#i]), }
+        } else {
+            let id = ident(&p.name);
+            quote! { #name => Ok(self.#id), }
+        }
+    });
+    let set_arms = v.params.iter().map(|p| {
+        let name = &p.name;
+        match &p.value {
+            ParamValue::Primary(_) => {
+                let id = ident(&p.name);
+                quote! { #name => &mut self.#id, }
+            }
+            ParamValue::Derived(e) => {
+                let from = e.params();
+                quote! {
+                    #name => return Err(::model_runtime::ParamError::Derived {
+                        name: name.to_string(),
+                        from: [#(#from),*].iter().map(|s| s.to_string()).collect(),
+                    }),
+                }
+            }
+        }
+    });
+    let all_idents = v.params.iter().map(|p| ident(&p.name));
+    let np = usize_lit(v.params.len());
+
+    let dof_names = v.dofs.iter().map(|d| &d.name);
+    let input_names = v.inputs.iter().map(|d| &d.name);
+    let output_names = v.outputs.iter().map(|d| &d.name);
+    let vname = &v.name;
+    let vdoc = &v.doc;
+    let symbolic = model.symbolic_text();
+    let source = &opts.source;
+    let type_doc = format!("{vdoc}\n\nCompiled from the vehicle file `{vname}`: {n} coordinates, {ni} inputs, {no} outputs.");
+    let params_doc = format!("Primary parameters of [`{ty}`]; `Default` gives the model file's values.");
+    let shape_fns = shapes.functions();
+
+    quote! {
+        #[doc = #type_doc]
+        #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+        #vis struct #ty;
+
+        #[doc = #params_doc]
+        #[derive(Debug, Clone, PartialEq)]
+        #[allow(non_snake_case)]
+        #vis struct #params_ty {
+            #(#fields)*
+        }
+
+        impl ::core::default::Default for #params_ty {
+            fn default() -> Self {
+                Self { #(#field_defaults)* }
+            }
+        }
+
+        impl #params_ty {
+            /// Every parameter's value, primary and derived, in the order of `Model::info().params`.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn all_values(&self) -> [f64; #np] {
+                let params = self;
+                #(#unpack)*
+                #(#derive)*
+                [#(#all_idents),*]
+            }
+        }
+
+        impl ::model_runtime::ParamSet for #params_ty {
+            fn get(&self, name: &str) -> ::core::result::Result<f64, ::model_runtime::ParamError> {
+                match name {
+                    #(#get_arms)*
+                    _ => Err(::model_runtime::ParamError::Unknown {
+                        name: name.to_string(),
+                        valid: [#(#primary_names),*].iter().map(|s| s.to_string()).collect(),
+                    }),
+                }
+            }
+
+            fn set(&mut self, name: &str, value: f64) -> ::core::result::Result<(), ::model_runtime::ParamError> {
+                let slot = match name {
+                    #(#set_arms)*
+                    _ => return Err(::model_runtime::ParamError::Unknown {
+                        name: name.to_string(),
+                        valid: [#(#primary_names),*].iter().map(|s| s.to_string()).collect(),
+                    }),
+                };
+                if !value.is_finite() {
+                    return Err(::model_runtime::ParamError::NotFinite { name: name.to_string(), value });
+                }
+                *slot = value;
+                Ok(())
+            }
+        }
+
+        impl #ty {
+            #(#shape_fns)*
+        }
+
+        impl ::model_runtime::Model for #ty {
+            type Params = #params_ty;
+            type System = ::model_runtime::FixedSystem<#n_lit, #ni_lit, #no_lit>;
+
+            fn info() -> &'static ::model_runtime::ModelInfo {
+                static INFO: ::model_runtime::ModelInfo = ::model_runtime::ModelInfo {
+                    name: #vname,
+                    doc: #vdoc,
+                    dofs: &[#(#dof_names),*],
+                    inputs: &[#(#input_names),*],
+                    outputs: &[#(#output_names),*],
+                    params: &[#(#specs)*],
+                    symbolic: #symbolic,
+                    source: #source,
+                };
+                &INFO
+            }
+
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            fn assemble(params: &#params_ty) -> Self::System {
+                #(#unpack)*
+                #(#derive)*
+                #(#shape_lets)*
+                let mut sys = ::model_runtime::FixedSystem::<#n_lit, #ni_lit, #no_lit>::zeros();
+                #(#assigns)*
+                sys
+            }
+        }
+    }
+}
+
+/// The mode-shape values used by the matrices, bound once to local variables.
+struct ShapeNames<'v> {
+    vehicle: &'v Vehicle,
+    locals: BTreeMap<Atom, Ident>,
+    lets: Vec<TokenStream>,
+}
+
+impl<'v> ShapeNames<'v> {
+    fn new(v: &'v Vehicle, s: &crate::SymbolicSystem) -> Self {
+        let mut atoms = Vec::new();
+        for (_, mat) in s.named() {
+            for p in &mat.data {
+                p.atoms(&mut atoms);
+            }
+        }
+        let mut me = ShapeNames {
+            vehicle: v,
+            locals: BTreeMap::new(),
+            lets: Vec::new(),
+        };
+        let mut count: HashMap<(String, u8), usize> = HashMap::new();
+        for a in atoms {
+            if let Atom::Shape { mode, deriv, xi } = &a {
+                let k = count.entry((mode.clone(), *deriv)).or_insert(0);
+                let prefix = if *deriv == 0 { "x" } else { "dx" };
+                let local = format_ident!("{}_{}_{}", prefix, mode.to_lowercase(), *k);
+                *k += 1;
+                let f = shape_fn(mode, *deriv);
+                let length = v.mode(mode).map_or_else(Poly::zero, |m| m.length.clone());
+                let xi_code = poly_tokens(xi, &me.locals);
+                let l_code = poly_tokens(&length, &me.locals);
+                me.lets.push(quote! { let #local = Self::#f(#xi_code, #l_code); });
+                me.locals.insert(a.clone(), local);
+            }
+        }
+        me
+    }
+
+    /// `shape_<dof>` and `slope_<dof>` for each mode: the eigenfunction with its constants.
+    fn functions(&self) -> Vec<TokenStream> {
+        let mut out = Vec::new();
+        for m in &self.vehicle.modes {
+            let sh = &m.shape;
+            let lambda = literal(sh.lambda);
+            let g = literal_signed(sh.g);
+            let omg = literal_signed(sh.one_minus_g);
+            let opg = literal_signed(sh.one_plus_g);
+            let x = shape_fn(&m.dof, 0);
+            let dx = shape_fn(&m.dof, 1);
+            let doc_x = format!(
+                "Mode shape X of `{}` (free-free beam mode {}) at `xi` from the beam centre: \
+                 sin u + sinh u - g (cos u + cosh u), u = bL (xi/L + 1/2), written without the \
+                 cancellation of sinh u - g cosh u.",
+                m.dof, sh.order
+            );
+            let doc_dx = format!("Slope dX/dxi (1/m) of the mode shape of `{}`.", m.dof);
+            out.push(quote! {
+                #[doc = #doc_x]
+                #[allow(dead_code)]
+                fn #x(xi: f64, length: f64) -> f64 {
+                    let u = #lambda * (xi / length + 0.5);
+                    u.sin() - #g * u.cos() + 0.5 * (#omg * u.exp() - #opg * (-u).exp())
+                }
+                #[doc = #doc_dx]
+                #[allow(dead_code)]
+                fn #dx(xi: f64, length: f64) -> f64 {
+                    let u = #lambda * (xi / length + 0.5);
+                    #lambda / length * (u.cos() + #g * u.sin() + 0.5 * (#omg * u.exp() + #opg * (-u).exp()))
+                }
+            });
+        }
+        out
+    }
+}
+
+fn shape_fn(mode: &str, deriv: u8) -> Ident {
+    let m = mode.to_lowercase();
+    if deriv == 0 {
+        format_ident!("shape_{}", m)
+    } else {
+        format_ident!("slope_{}", m)
+    }
+}
+
+fn field_doc(doc: &str, unit: &str) -> String {
+    if unit.is_empty() {
+        doc.to_string()
+    } else {
+        format!("{doc} [{unit}]")
+    }
+}
+
+fn ident(name: &str) -> Ident {
+    Ident::new(name, PmSpan::call_site())
+}
+
+fn usize_lit(x: usize) -> Literal {
+    Literal::usize_unsuffixed(x)
+}
+
+fn literal(x: f64) -> Literal {
+    Literal::f64_unsuffixed(x)
+}
+
+fn literal_signed(x: f64) -> TokenStream {
+    if x.is_nan() {
+        quote! { f64::NAN }
+    } else if x < 0.0 {
+        let l = literal(-x);
+        quote! { -#l }
+    } else {
+        let l = literal(x);
+        quote! { #l }
+    }
+}
+
+/// Rust code computing a polynomial from local variables named after the parameters.
+fn poly_tokens(p: &Poly, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
+    let mut out = TokenStream::new();
+    let terms: Vec<(&Monomial, f64)> = p.terms().collect();
+    if terms.is_empty() {
+        return quote! { 0.0 };
+    }
+    for (i, (m, c)) in terms.into_iter().enumerate() {
+        let mag = term_tokens(m, c.abs(), locals);
+        out.extend(match (i, c < 0.0) {
+            (0, true) => quote! { -#mag },
+            (0, false) => mag,
+            (_, true) => quote! { - #mag },
+            (_, false) => quote! { + #mag },
+        });
+    }
+    out
+}
+
+fn term_tokens(m: &Monomial, c: f64, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
+    let num: Vec<TokenStream> = m.0.iter().filter(|(_, e)| *e > 0).map(|(a, e)| factor_tokens(a, *e, locals)).collect();
+    let den: Vec<TokenStream> = m.0.iter().filter(|(_, e)| *e < 0).map(|(a, e)| factor_tokens(a, -e, locals)).collect();
+    let mut t = if num.is_empty() || c != 1.0 {
+        let l = literal(c);
+        quote! { #l }
+    } else {
+        TokenStream::new()
+    };
+    for (k, f) in num.iter().enumerate() {
+        if k == 0 && t.is_empty() {
+            t = f.clone();
+        } else {
+            t.extend(quote! { * #f });
+        }
+    }
+    for f in den {
+        t.extend(quote! { / #f });
+    }
+    t
+}
+
+fn factor_tokens(a: &Atom, e: i32, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
+    let base = atom_tokens(a, locals);
+    if e == 1 {
+        base
+    } else {
+        let e = Literal::i32_unsuffixed(e);
+        quote! { #base.powi(#e) }
+    }
+}
+
+fn atom_tokens(a: &Atom, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
+    if let Some(local) = locals.get(a) {
+        return quote! { #local };
+    }
+    match a {
+        Atom::Param(n) => {
+            let id = ident(n);
+            quote! { #id }
+        }
+        Atom::Func(f, arg) => {
+            let inner = poly_tokens(arg, locals);
+            let method = format_ident!("{}", f.name());
+            quote! { (#inner).#method() }
+        }
+        Atom::Shape { mode, deriv, xi } => {
+            // Shapes outside the matrices (none today) are computed in place.
+            let f = shape_fn(mode, *deriv);
+            let inner = poly_tokens(xi, locals);
+            quote! { Self::#f(#inner, f64::NAN) }
+        }
+        Atom::Pow(b, e) => {
+            let b = poly_tokens(b, locals);
+            let e = poly_tokens(e, locals);
+            quote! { (#b).powf(#e) }
+        }
+    }
+}

@@ -1,0 +1,182 @@
+//! The checked vehicle: parameters, bodies, coordinates, elements, inputs and outputs, with
+//! every quantity a symbolic expression of the parameters.
+
+use crate::ast::{BodyKind, ElementKind};
+use crate::beam::FreeFreeMode;
+use crate::diagnostic::Span;
+use crate::poly::Poly;
+
+/// A checked vehicle model.
+#[derive(Debug, Clone)]
+pub struct Vehicle {
+    /// Name from the `vehicle` line.
+    pub name: String,
+    /// Description from the `vehicle` line.
+    pub doc: String,
+    /// Parameters, ordered so that each comes after everything it depends on.
+    pub params: Vec<Param>,
+    /// Bodies in file order.
+    pub bodies: Vec<Body>,
+    /// Generalised coordinates, in body order (bounce, pitch, modes).
+    pub dofs: Vec<Dof>,
+    /// Bending modes of beams.
+    pub modes: Vec<Mode>,
+    /// Track inputs, in file order.
+    pub inputs: Vec<Input>,
+    /// Output points, in file order.
+    pub outputs: Vec<Output>,
+    /// Kelvin-Voigt elements with their deflection vectors.
+    pub elements: Vec<Element>,
+}
+
+/// A parameter.
+#[derive(Debug, Clone)]
+pub struct Param {
+    /// Name.
+    pub name: String,
+    /// Unit text (may be empty for dimensionless).
+    pub unit: String,
+    /// One-line doc.
+    pub doc: String,
+    /// Default (primary) or definition (derived).
+    pub value: ParamValue,
+    /// Where it was declared.
+    pub span: Span,
+}
+
+/// How a parameter gets its value.
+#[derive(Debug, Clone)]
+pub enum ParamValue {
+    /// Set by the user; this is the default.
+    Primary(f64),
+    /// Computed from other parameters.
+    Derived(Poly),
+}
+
+impl Param {
+    /// True when computed from other parameters.
+    pub fn is_derived(&self) -> bool {
+        matches!(self.value, ParamValue::Derived(_))
+    }
+}
+
+/// A body.
+#[derive(Debug, Clone)]
+pub struct Body {
+    /// Name.
+    pub name: String,
+    /// Rigid or beam.
+    pub kind: BodyKind,
+    /// Mass (kg).
+    pub mass: Poly,
+    /// Pitch inertia about the centre (kg m^2), when it has a pitch coordinate.
+    pub inertia: Option<Poly>,
+    /// Longitudinal position of its centre.
+    pub at: Poly,
+    /// Length (beams).
+    pub length: Option<Poly>,
+    /// Index of its bounce coordinate.
+    pub bounce: Option<usize>,
+    /// Index of its pitch coordinate.
+    pub pitch: Option<usize>,
+    /// Indices into [`Vehicle::modes`].
+    pub modes: Vec<usize>,
+}
+
+/// What a coordinate measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DofKind {
+    /// Vertical displacement of the centre (m).
+    Bounce,
+    /// Pitch angle, front up (rad).
+    Pitch,
+    /// Modal coordinate of a bending mode (index into [`Vehicle::modes`]).
+    Mode(usize),
+}
+
+/// A generalised coordinate.
+#[derive(Debug, Clone)]
+pub struct Dof {
+    /// Name.
+    pub name: String,
+    /// Owning body.
+    pub body: usize,
+    /// What it measures.
+    pub kind: DofKind,
+}
+
+/// A bending mode of a beam body.
+#[derive(Debug, Clone)]
+pub struct Mode {
+    /// Its coordinate's name.
+    pub dof: String,
+    /// Index of its coordinate in [`Vehicle::dofs`].
+    pub coordinate: usize,
+    /// Owning body.
+    pub body: usize,
+    /// Eigenvalue data and eigenfunction.
+    pub shape: FreeFreeMode,
+    /// The beam's length.
+    pub length: Poly,
+    /// Name of the derived modal-mass parameter.
+    pub modal_mass: String,
+    /// Name of the derived modal-stiffness parameter.
+    pub modal_stiffness: String,
+    /// Modal damping (N s/m).
+    pub damping: Poly,
+}
+
+/// A track input.
+#[derive(Debug, Clone)]
+pub struct Input {
+    /// Name.
+    pub name: String,
+    /// Longitudinal position.
+    pub at: Poly,
+    /// Doc.
+    pub doc: String,
+}
+
+/// An output point.
+#[derive(Debug, Clone)]
+pub struct Output {
+    /// Name.
+    pub name: String,
+    /// Observed body.
+    pub body: usize,
+    /// Longitudinal position.
+    pub at: Poly,
+    /// Vertical displacement as a row over the coordinates.
+    pub row: Vec<Poly>,
+    /// Doc.
+    pub doc: String,
+}
+
+/// A Kelvin-Voigt element with deflection `d = a.q + b.u`.
+#[derive(Debug, Clone)]
+pub struct Element {
+    /// Name.
+    pub name: String,
+    /// Kind.
+    pub kind: ElementKind,
+    /// Deflection per coordinate.
+    pub a: Vec<Poly>,
+    /// Deflection per input.
+    pub b: Vec<Poly>,
+    /// Stiffness.
+    pub stiffness: Poly,
+    /// Damping.
+    pub damping: Poly,
+}
+
+impl Vehicle {
+    /// The parameter called `name`.
+    pub fn param(&self, name: &str) -> Option<&Param> {
+        self.params.iter().find(|p| p.name == name)
+    }
+
+    /// The mode whose coordinate is called `dof`.
+    pub fn mode(&self, dof: &str) -> Option<&Mode> {
+        self.modes.iter().find(|m| m.dof == dof)
+    }
+}

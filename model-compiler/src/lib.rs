@@ -1,0 +1,87 @@
+//! railvib's vehicle-model compiler: the DSL's parser, checks, symbolic assembly, diagnostics
+//! and Rust code emission, shared by the `vehicle!` macro and the run-time interpreter.
+//!
+//! ```
+//! let src = r#"
+//!     vehicle quarter "a single mass on a spring"
+//!     param m = 1000 [kg] "mass"
+//!     param k = 4e4 [N/m] "stiffness"
+//!     body car: rigid { mass = m bounce z }
+//!     input w at 0
+//!     vertical spring { between car and w at = 0 stiffness = k }
+//!     output top on car at 0
+//! "#;
+//! let model = model_compiler::compile("quarter.rv", src).unwrap();
+//! assert_eq!(model.symbolic.k.get(0, 0).to_string(), "k");
+//! ```
+
+pub mod assemble;
+pub mod ast;
+pub mod beam;
+pub mod diagnostic;
+pub mod emit;
+pub mod ir;
+pub mod lexer;
+pub mod parser;
+pub mod poly;
+pub mod resolve;
+pub mod values;
+
+pub use assemble::{SymMatrix, SymbolicSystem};
+pub use diagnostic::{Diagnostic, Diagnostics, Span};
+pub use ir::Vehicle;
+pub use values::{ValueError, Values};
+
+/// A checked vehicle and its symbolic equations of motion.
+#[derive(Debug, Clone)]
+pub struct CompiledModel {
+    /// The checked model.
+    pub vehicle: Vehicle,
+    /// Its symbolic matrices.
+    pub symbolic: SymbolicSystem,
+}
+
+impl CompiledModel {
+    /// The symbolic matrices as readable text.
+    pub fn symbolic_text(&self) -> String {
+        assemble::symbolic_text(&self.vehicle, &self.symbolic)
+    }
+
+    /// The numeric matrices at `values`, `{:.6e}`.
+    pub fn numeric_text(&self, values: &Values) -> String {
+        assemble::numeric_text(&self.symbolic, values)
+    }
+
+    /// The parameter values at the file's defaults.
+    pub fn defaults(&self) -> Values<'_> {
+        Values::defaults(&self.vehicle)
+    }
+}
+
+/// Parses and checks a vehicle file; `file_name` is used in messages. All errors of the file
+/// are returned together.
+pub fn compile(file_name: &str, text: &str) -> Result<CompiledModel, Diagnostics> {
+    let mut errors = Vec::new();
+    let file = parser::parse(text, &mut errors);
+    // Names are resolved only in a syntactically valid file, so that a declaration that failed
+    // to parse does not cascade into "unknown name" errors.
+    let vehicle = if errors.is_empty() {
+        resolve::resolve(text, &file, &mut errors)
+    } else {
+        None
+    };
+    match vehicle {
+        Some(vehicle) if errors.is_empty() => {
+            let symbolic = assemble::assemble(&vehicle);
+            Ok(CompiledModel { vehicle, symbolic })
+        }
+        _ => {
+            errors.sort_by_key(|d| d.span.start);
+            Err(Diagnostics {
+                file: file_name.to_string(),
+                text: text.to_string(),
+                errors,
+            })
+        }
+    }
+}

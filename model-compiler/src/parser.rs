@@ -1,0 +1,634 @@
+//! Parser: tokens to the syntax tree, recovering after errors so that all are reported.
+
+use crate::ast::*;
+use crate::diagnostic::{Diagnostic, Span};
+use crate::lexer::{lex, Tok, Token};
+
+const ITEMS: &[&str] = &[
+    "vehicle", "param", "let", "body", "input", "output", "vertical", "longitudinal", "rotational",
+];
+const BODY_KEYS: &[&str] = &["mass", "inertia", "at", "length", "bounce", "pitch", "mode"];
+const MODE_KEYS: &[&str] = &[
+    "order", "frequency", "ei", "damping", "zeta", "modal_mass", "modal_stiffness",
+];
+const ELEMENT_KEYS: &[&str] = &["between", "at", "stiffness", "damping"];
+
+/// Parses a vehicle file; syntax errors are appended to `errors`.
+pub fn parse(text: &str, errors: &mut Vec<Diagnostic>) -> File {
+    let toks = lex(text, errors);
+    let mut p = Parser {
+        toks,
+        pos: 0,
+        errors,
+    };
+    p.file()
+}
+
+struct Parser<'e> {
+    toks: Vec<Token>,
+    pos: usize,
+    errors: &'e mut Vec<Diagnostic>,
+}
+
+/// Marker: an error was recorded and the caller should recover.
+struct Failed;
+type PResult<T> = Result<T, Failed>;
+
+impl Parser<'_> {
+    fn peek(&self) -> &Token {
+        &self.toks[self.pos]
+    }
+
+    fn bump(&mut self) -> Token {
+        let t = self.toks[self.pos].clone();
+        if t.tok != Tok::Eof {
+            self.pos += 1;
+        }
+        t
+    }
+
+    fn peek_ident(&self) -> Option<&str> {
+        match &self.peek().tok {
+            Tok::Ident(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    fn is_punct(&self, c: char) -> bool {
+        self.peek().tok == Tok::Punct(c)
+    }
+
+    fn eat_punct(&mut self, c: char) -> bool {
+        let yes = self.is_punct(c);
+        if yes {
+            self.bump();
+        }
+        yes
+    }
+
+    fn fail<T>(&mut self, expected: &str) -> PResult<T> {
+        let t = self.peek().clone();
+        self.errors.push(
+            Diagnostic::error(t.span, format!("expected {expected}, found {}", describe(&t.tok)))
+                .with_help(format!("write {expected} here")),
+        );
+        Err(Failed)
+    }
+
+    fn expect_punct(&mut self, c: char) -> PResult<Span> {
+        if self.is_punct(c) {
+            Ok(self.bump().span)
+        } else {
+            self.fail(&format!("`{c}`"))
+        }
+    }
+
+    fn expect_keyword(&mut self, kw: &str) -> PResult<Span> {
+        if self.peek_ident() == Some(kw) {
+            Ok(self.bump().span)
+        } else {
+            self.fail(&format!("`{kw}`"))
+        }
+    }
+
+    fn name(&mut self, what: &str) -> PResult<Name> {
+        match self.peek().tok.clone() {
+            Tok::Ident(text) => {
+                let span = self.bump().span;
+                Ok(Name { text, span })
+            }
+            _ => self.fail(what),
+        }
+    }
+
+    fn opt_str(&mut self) -> Option<String> {
+        match self.peek().tok.clone() {
+            Tok::Str(s) => {
+                self.bump();
+                Some(s)
+            }
+            _ => None,
+        }
+    }
+
+    fn opt_unit(&mut self) -> Option<String> {
+        match self.peek().tok.clone() {
+            Tok::Unit(s) => {
+                self.bump();
+                Some(s)
+            }
+            _ => None,
+        }
+    }
+
+    fn file(&mut self) -> File {
+        let mut file = File::default();
+        while self.peek().tok != Tok::Eof {
+            let start = self.pos;
+            if self.item(&mut file).is_err() {
+                self.recover_top_level(start);
+            }
+        }
+        file
+    }
+
+    /// Skips to the next top-level keyword outside braces.
+    fn recover_top_level(&mut self, start: usize) {
+        if self.pos == start {
+            self.bump();
+        }
+        let mut depth = 0usize;
+        loop {
+            match &self.peek().tok {
+                Tok::Eof => return,
+                Tok::Punct('{') => depth += 1,
+                Tok::Punct('}') => {
+                    if depth == 0 {
+                        self.bump();
+                        continue;
+                    }
+                    depth -= 1;
+                    if depth == 0 {
+                        self.bump();
+                        return;
+                    }
+                }
+                Tok::Ident(s) if depth == 0 && ITEMS.contains(&s.as_str()) => return,
+                _ => {}
+            }
+            self.bump();
+        }
+    }
+
+    fn item(&mut self, file: &mut File) -> PResult<()> {
+        let Some(kw) = self.peek_ident().map(str::to_string) else {
+            return self.fail_item();
+        };
+        match kw.as_str() {
+            "vehicle" => {
+                let kw_span = self.bump().span;
+                let name = self.name("the vehicle's name")?;
+                let doc = self.opt_str();
+                if file.vehicle.is_some() {
+                    self.errors.push(
+                        Diagnostic::error(kw_span, "a second `vehicle` line")
+                            .with_help("one file declares one vehicle"),
+                    );
+                } else {
+                    file.vehicle = Some((name, doc));
+                }
+            }
+            "param" | "let" => {
+                self.bump();
+                let name = self.name("a parameter name")?;
+                self.expect_punct('=')?;
+                let value = self.expr()?;
+                let unit = self.opt_unit();
+                let doc = self.opt_str();
+                file.items.push(Item::Param(ParamDecl {
+                    name,
+                    value,
+                    derived: kw == "let",
+                    unit,
+                    doc,
+                }));
+            }
+            "body" => {
+                self.bump();
+                let body = self.body()?;
+                file.items.push(Item::Body(body));
+            }
+            "input" => {
+                self.bump();
+                let name = self.name("an input name")?;
+                self.expect_keyword("at")?;
+                let at = self.expr()?;
+                let doc = self.opt_str();
+                file.items.push(Item::Input(InputDecl { name, at, doc }));
+            }
+            "output" => {
+                self.bump();
+                let name = self.name("an output name")?;
+                self.expect_keyword("on")?;
+                let body = self.name("a body name")?;
+                self.expect_keyword("at")?;
+                let at = self.expr()?;
+                let doc = self.opt_str();
+                file.items.push(Item::Output(OutputDecl { name, body, at, doc }));
+            }
+            "vertical" | "longitudinal" | "rotational" => {
+                self.bump();
+                let kind = match kw.as_str() {
+                    "vertical" => ElementKind::Vertical,
+                    "longitudinal" => ElementKind::Longitudinal,
+                    _ => ElementKind::Rotational,
+                };
+                let el = self.element(kind)?;
+                file.items.push(Item::Element(el));
+            }
+            _ => return self.fail_item(),
+        }
+        Ok(())
+    }
+
+    fn fail_item<T>(&mut self) -> PResult<T> {
+        let t = self.peek().clone();
+        self.errors.push(
+            Diagnostic::error(t.span, format!("expected a declaration, found {}", describe(&t.tok)))
+                .with_help(format!("a line starts with one of: {}", ITEMS.join(", "))),
+        );
+        Err(Failed)
+    }
+
+    /// Runs `f` for each key of a `{ .. }` block, recovering at the next key after an error.
+    fn block(
+        &mut self,
+        keys: &[&str],
+        what: &str,
+        mut f: impl FnMut(&mut Self, &str, Span) -> PResult<()>,
+    ) -> PResult<()> {
+        self.expect_punct('{')?;
+        loop {
+            while self.eat_punct(',') || self.eat_punct(';') {}
+            if self.eat_punct('}') {
+                return Ok(());
+            }
+            let t = self.peek().clone();
+            let ok = match &t.tok {
+                Tok::Ident(k) if keys.contains(&k.as_str()) => {
+                    self.bump();
+                    f(self, k, t.span)
+                }
+                Tok::Eof => {
+                    return self.fail(&format!("`}}` closing the {what}"));
+                }
+                _ => {
+                    self.errors.push(
+                        Diagnostic::error(t.span, format!("unexpected {} in {what}", describe(&t.tok)))
+                            .with_help(format!("valid here: {}", keys.join(", "))),
+                    );
+                    self.bump();
+                    Err(Failed)
+                }
+            };
+            if ok.is_err() {
+                self.recover_in_block(keys);
+            }
+        }
+    }
+
+    fn recover_in_block(&mut self, keys: &[&str]) {
+        let mut depth = 0usize;
+        loop {
+            match &self.peek().tok {
+                Tok::Eof => return,
+                Tok::Punct('{') => depth += 1,
+                Tok::Punct('}') if depth == 0 => return,
+                Tok::Punct('}') => depth -= 1,
+                Tok::Ident(s) if depth == 0 && keys.contains(&s.as_str()) => return,
+                _ => {}
+            }
+            self.bump();
+        }
+    }
+
+    fn keyed_expr(&mut self, slot: &mut Option<Keyed<Expr>>, key: &str, span: Span) -> PResult<()> {
+        self.expect_punct('=')?;
+        let value = self.expr()?;
+        self.set_once(slot, key, span, value);
+        Ok(())
+    }
+
+    fn set_once<T>(&mut self, slot: &mut Option<Keyed<T>>, key: &str, span: Span, value: T) {
+        if slot.is_some() {
+            self.errors.push(
+                Diagnostic::error(span, format!("`{key}` given twice"))
+                    .with_help(format!("give `{key}` once per block")),
+            );
+        } else {
+            *slot = Some(Keyed { key: span, value });
+        }
+    }
+
+    fn set_name_once(&mut self, slot: &mut Option<Name>, key: &str, span: Span, name: Name) {
+        if slot.is_some() {
+            self.errors.push(
+                Diagnostic::error(span, format!("`{key}` given twice"))
+                    .with_help(format!("give `{key}` once per block")),
+            );
+        } else {
+            *slot = Some(name);
+        }
+    }
+
+    fn body(&mut self) -> PResult<BodyDecl> {
+        let name = self.name("a body name")?;
+        self.expect_punct(':')?;
+        let kind = match self.peek_ident() {
+            Some("rigid") => BodyKind::Rigid,
+            Some("beam") => BodyKind::Beam,
+            _ => return self.fail("a body kind (`rigid` or `beam`)"),
+        };
+        self.bump();
+        let mut b = BodyDecl {
+            name,
+            kind,
+            mass: None,
+            inertia: None,
+            at: None,
+            length: None,
+            bounce: None,
+            pitch: None,
+            modes: Vec::new(),
+        };
+        self.block(BODY_KEYS, "body", |p, key, span| match key {
+            "mass" => p.keyed_expr(&mut b.mass, key, span),
+            "inertia" => p.keyed_expr(&mut b.inertia, key, span),
+            "at" => p.keyed_expr(&mut b.at, key, span),
+            "length" => p.keyed_expr(&mut b.length, key, span),
+            "bounce" => {
+                let n = p.name("the bounce coordinate's name")?;
+                p.set_name_once(&mut b.bounce, key, span, n);
+                Ok(())
+            }
+            "pitch" => {
+                let n = p.name("the pitch coordinate's name")?;
+                p.set_name_once(&mut b.pitch, key, span, n);
+                Ok(())
+            }
+            _ => {
+                let m = p.mode()?;
+                b.modes.push(m);
+                Ok(())
+            }
+        })?;
+        Ok(b)
+    }
+
+    fn mode(&mut self) -> PResult<ModeDecl> {
+        let dof = self.name("the modal coordinate's name")?;
+        let mut m = ModeDecl {
+            dof,
+            order: None,
+            frequency: None,
+            ei: None,
+            damping: None,
+            zeta: None,
+            modal_mass: None,
+            modal_stiffness: None,
+        };
+        self.block(MODE_KEYS, "mode", |p, key, span| match key {
+            "order" => {
+                p.expect_punct('=')?;
+                let t = p.peek().clone();
+                match t.tok {
+                    Tok::Number(v) if v >= 1.0 && v.fract() == 0.0 && v < 100.0 => {
+                        p.bump();
+                        p.set_once(&mut m.order, key, span, (v as u32, t.span));
+                        Ok(())
+                    }
+                    _ => p.fail("a mode order (1 for the first bending mode, 2, 3, ..)"),
+                }
+            }
+            "frequency" => p.keyed_expr(&mut m.frequency, key, span),
+            "ei" => p.keyed_expr(&mut m.ei, key, span),
+            "damping" => p.keyed_expr(&mut m.damping, key, span),
+            "zeta" => p.keyed_expr(&mut m.zeta, key, span),
+            _ => {
+                p.expect_keyword("as")?;
+                let n = p.name("a name for the derived parameter")?;
+                if key == "modal_mass" {
+                    p.set_name_once(&mut m.modal_mass, key, span, n);
+                } else {
+                    p.set_name_once(&mut m.modal_stiffness, key, span, n);
+                }
+                Ok(())
+            }
+        })?;
+        Ok(m)
+    }
+
+    fn element(&mut self, kind: ElementKind) -> PResult<ElementDecl> {
+        let name = self.name("an element name")?;
+        let mut e = ElementDecl {
+            kind,
+            name,
+            between: None,
+            at: None,
+            stiffness: None,
+            damping: None,
+        };
+        self.block(ELEMENT_KEYS, "element", |p, key, span| match key {
+            "between" => {
+                let a = p.end()?;
+                p.expect_keyword("and")?;
+                let b = p.end()?;
+                p.set_once(&mut e.between, key, span, (a, b));
+                Ok(())
+            }
+            "at" => p.keyed_expr(&mut e.at, key, span),
+            "stiffness" => p.keyed_expr(&mut e.stiffness, key, span),
+            _ => p.keyed_expr(&mut e.damping, key, span),
+        })?;
+        Ok(e)
+    }
+
+    fn end(&mut self) -> PResult<End> {
+        let name = self.name("a body or input name")?;
+        let height = if self.peek_ident() == Some("height") {
+            self.bump();
+            Some(self.expr()?)
+        } else {
+            None
+        };
+        Ok(End { name, height })
+    }
+
+    fn expr(&mut self) -> PResult<Expr> {
+        let mut lhs = self.term()?;
+        loop {
+            let op = if self.is_punct('+') {
+                BinOp::Add
+            } else if self.is_punct('-') {
+                BinOp::Sub
+            } else {
+                return Ok(lhs);
+            };
+            self.bump();
+            let rhs = self.term()?;
+            lhs = bin(op, lhs, rhs);
+        }
+    }
+
+    fn term(&mut self) -> PResult<Expr> {
+        let mut lhs = self.unary()?;
+        loop {
+            let op = if self.is_punct('*') {
+                BinOp::Mul
+            } else if self.is_punct('/') {
+                BinOp::Div
+            } else {
+                return Ok(lhs);
+            };
+            self.bump();
+            let rhs = self.unary()?;
+            lhs = bin(op, lhs, rhs);
+        }
+    }
+
+    fn unary(&mut self) -> PResult<Expr> {
+        if self.is_punct('-') {
+            let start = self.bump().span;
+            let inner = self.unary()?;
+            let span = start.to(inner.span);
+            return Ok(Expr {
+                kind: ExprKind::Neg(Box::new(inner)),
+                span,
+            });
+        }
+        let base = self.primary()?;
+        if self.eat_punct('^') {
+            let exp = self.unary()?;
+            return Ok(bin(BinOp::Pow, base, exp));
+        }
+        Ok(base)
+    }
+
+    fn primary(&mut self) -> PResult<Expr> {
+        let t = self.peek().clone();
+        match t.tok {
+            Tok::Number(v) => {
+                self.bump();
+                Ok(Expr {
+                    kind: ExprKind::Num(v),
+                    span: t.span,
+                })
+            }
+            Tok::Ident(name) => {
+                self.bump();
+                if self.eat_punct('(') {
+                    let mut args = Vec::new();
+                    if !self.is_punct(')') {
+                        args.push(self.expr()?);
+                        while self.eat_punct(',') {
+                            args.push(self.expr()?);
+                        }
+                    }
+                    let close = self.expect_punct(')')?;
+                    let callee = Name {
+                        text: name,
+                        span: t.span,
+                    };
+                    Ok(Expr {
+                        kind: ExprKind::Call(callee, args),
+                        span: t.span.to(close),
+                    })
+                } else {
+                    Ok(Expr {
+                        kind: ExprKind::Name(name),
+                        span: t.span,
+                    })
+                }
+            }
+            Tok::Punct('(') => {
+                self.bump();
+                let inner = self.expr()?;
+                let close = self.expect_punct(')')?;
+                Ok(Expr {
+                    kind: inner.kind,
+                    span: t.span.to(close),
+                })
+            }
+            _ => self.fail("an expression (number, parameter, function call or `(`)"),
+        }
+    }
+}
+
+fn bin(op: BinOp, a: Expr, b: Expr) -> Expr {
+    let span = a.span.to(b.span);
+    Expr {
+        kind: ExprKind::Bin(op, Box::new(a), Box::new(b)),
+        span,
+    }
+}
+
+fn describe(t: &Tok) -> String {
+    match t {
+        Tok::Ident(s) => format!("`{s}`"),
+        Tok::Number(v) => format!("number `{v}`"),
+        Tok::Str(_) => "a doc string".into(),
+        Tok::Unit(u) => format!("unit `[{u}]`"),
+        Tok::Punct(c) => format!("`{c}`"),
+        Tok::Eof => "end of file".into(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ok(text: &str) -> File {
+        let mut e = Vec::new();
+        let f = parse(text, &mut e);
+        assert!(e.is_empty(), "{e:?}");
+        f
+    }
+
+    fn errs(text: &str) -> Vec<Diagnostic> {
+        let mut e = Vec::new();
+        parse(text, &mut e);
+        e
+    }
+
+    #[test]
+    fn parses_precedence_and_power_right_assoc() {
+        let f = ok("let x = -a + b*c^2^d / 2");
+        let Item::Param(p) = &f.items[0] else { panic!() };
+        let ExprKind::Bin(BinOp::Add, l, r) = &p.value.kind else { panic!("{:?}", p.value) };
+        assert!(matches!(l.kind, ExprKind::Neg(_)));
+        let ExprKind::Bin(BinOp::Div, m, _) = &r.kind else { panic!() };
+        let ExprKind::Bin(BinOp::Mul, _, pw) = &m.kind else { panic!() };
+        let ExprKind::Bin(BinOp::Pow, _, e) = &pw.kind else { panic!() };
+        assert!(matches!(e.kind, ExprKind::Bin(BinOp::Pow, _, _)));
+    }
+
+    #[test]
+    fn parses_bodies_elements_inputs_outputs() {
+        let f = ok(r#"
+            vehicle v "doc"
+            param m = 1 [kg] "mass"
+            body car: beam { mass = m inertia = 2*m length = 20 at = 0 bounce z pitch th
+                mode T { order = 1 frequency = 8 damping = 10 modal_mass as mm } }
+            input w1 at 5
+            output c on car at 0 "centre"
+            longitudinal l1 { between car height -1.3 and w1 at = 5 stiffness = 1 damping = 2 }
+        "#);
+        assert_eq!(f.vehicle.as_ref().unwrap().0.text, "v");
+        assert_eq!(f.items.len(), 5);
+        let Item::Body(b) = &f.items[1] else { panic!() };
+        assert_eq!(b.modes[0].modal_mass.as_ref().unwrap().text, "mm");
+        let Item::Element(e) = &f.items[4] else { panic!() };
+        assert!(e.between.as_ref().unwrap().value.0.height.is_some());
+    }
+
+    #[test]
+    fn reports_every_syntax_error_and_recovers() {
+        let e = errs(
+            "param a = \nparam b = 2\nbogus line\nbody x: rigid { mass = 1 colour = red at = 0 }\nbody y: squishy {}\n",
+        );
+        let msgs: Vec<_> = e.iter().map(|d| d.message.as_str()).collect();
+        assert_eq!(e.len(), 4, "{msgs:?}");
+        assert!(msgs[0].starts_with("expected an expression"));
+        assert!(msgs[1].contains("expected a declaration, found `bogus`"));
+        assert!(msgs[2].contains("unexpected `colour` in body"));
+        assert!(e[2].help.as_ref().unwrap().contains("mass, inertia"));
+        assert!(msgs[3].contains("body kind"));
+    }
+
+    #[test]
+    fn duplicate_keys_are_errors() {
+        let e = errs("body x: rigid { mass = 1 mass = 2 }");
+        assert_eq!(e.len(), 1);
+        assert!(e[0].message.contains("`mass` given twice"));
+    }
+}

@@ -1,0 +1,159 @@
+//! Numeric parameter values of a vehicle: defaults, overrides, and derived values recomputed.
+
+use std::collections::HashMap;
+use std::fmt;
+
+use crate::ir::{ParamValue, Vehicle};
+use crate::poly::Env;
+
+/// Values of every parameter (primary and derived) of one vehicle.
+#[derive(Debug, Clone)]
+pub struct Values<'v> {
+    vehicle: &'v Vehicle,
+    index: HashMap<&'v str, usize>,
+    values: Vec<f64>,
+}
+
+/// A parameter could not be set.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ValueError {
+    /// No parameter of that name.
+    Unknown {
+        /// The name asked for.
+        name: String,
+        /// Names of the primary parameters.
+        valid: Vec<String>,
+    },
+    /// The parameter is derived from others.
+    Derived {
+        /// Its name.
+        name: String,
+        /// The parameters it is computed from.
+        from: Vec<String>,
+    },
+    /// The value (given or derived) is not a finite number.
+    NotFinite {
+        /// The parameter.
+        name: String,
+        /// Its value.
+        value: f64,
+    },
+}
+
+impl fmt::Display for ValueError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ValueError::Unknown { name, valid } => {
+                write!(f, "unknown parameter `{name}`; valid parameters: {}", valid.join(", "))
+            }
+            ValueError::Derived { name, from } => write!(
+                f,
+                "parameter `{name}` is derived and cannot be set; set {} instead",
+                from.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
+            ),
+            ValueError::NotFinite { name, value } => {
+                write!(f, "parameter `{name}` is {value}; parameters must be finite")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ValueError {}
+
+impl<'v> Values<'v> {
+    /// The defaults of the file.
+    pub fn defaults(vehicle: &'v Vehicle) -> Values<'v> {
+        let index = vehicle.params.iter().enumerate().map(|(i, p)| (p.name.as_str(), i)).collect();
+        let mut v = Values {
+            vehicle,
+            index,
+            values: vec![0.0; vehicle.params.len()],
+        };
+        for (i, p) in vehicle.params.iter().enumerate() {
+            if let ParamValue::Primary(x) = p.value {
+                v.values[i] = x;
+            }
+        }
+        v.recompute();
+        v
+    }
+
+    /// Sets a primary parameter and recomputes the derived ones.
+    pub fn set(&mut self, name: &str, value: f64) -> Result<(), ValueError> {
+        let Some(&i) = self.index.get(name) else {
+            return Err(ValueError::Unknown {
+                name: name.to_string(),
+                valid: self.vehicle.params.iter().filter(|p| !p.is_derived()).map(|p| p.name.clone()).collect(),
+            });
+        };
+        if let ParamValue::Derived(expr) = &self.vehicle.params[i].value {
+            return Err(ValueError::Derived {
+                name: name.to_string(),
+                from: expr.params(),
+            });
+        }
+        if !value.is_finite() {
+            return Err(ValueError::NotFinite {
+                name: name.to_string(),
+                value,
+            });
+        }
+        self.values[i] = value;
+        self.recompute();
+        Ok(())
+    }
+
+    /// Checks every value (derived included) is finite.
+    pub fn check_finite(&self) -> Result<(), ValueError> {
+        for (p, &v) in self.vehicle.params.iter().zip(&self.values) {
+            if !v.is_finite() {
+                return Err(ValueError::NotFinite {
+                    name: p.name.clone(),
+                    value: v,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    fn recompute(&mut self) {
+        for i in 0..self.values.len() {
+            if let ParamValue::Derived(expr) = &self.vehicle.params[i].value {
+                self.values[i] = expr.eval(self);
+            }
+        }
+    }
+
+    /// The value of a parameter.
+    pub fn get(&self, name: &str) -> Option<f64> {
+        self.index.get(name).map(|&i| self.values[i])
+    }
+
+    /// All values, in [`Vehicle::params`] order.
+    pub fn as_slice(&self) -> &[f64] {
+        &self.values
+    }
+
+    /// The vehicle these values belong to.
+    pub fn vehicle(&self) -> &'v Vehicle {
+        self.vehicle
+    }
+}
+
+impl Env for Values<'_> {
+    fn param(&self, name: &str) -> f64 {
+        self.get(name).unwrap_or(f64::NAN)
+    }
+
+    fn shape(&self, mode: &str, deriv: u8, xi: f64) -> f64 {
+        let Some(m) = self.vehicle.mode(mode) else {
+            return f64::NAN;
+        };
+        let length = m.length.eval(self);
+        if deriv == 0 {
+            m.shape.shape(xi, length)
+        } else {
+            m.shape.slope(xi, length)
+        }
+    }
+}

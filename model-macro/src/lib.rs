@@ -1,0 +1,84 @@
+//! The `vehicle!` macro: compiles a vehicle DSL file into a fixed-size `model_runtime::Model`.
+//! A thin shell: reading the file and reporting errors here, everything else in
+//! `model-compiler`.
+
+use std::path::{Path, PathBuf};
+
+use proc_macro::TokenStream;
+use quote::{quote, quote_spanned};
+use syn::parse::{Parse, ParseStream};
+use syn::{Ident, LitStr, Token, Visibility};
+
+/// `vehicle!(pub Rigid = "models/rigid.rv");`
+///
+/// Reads the file (relative to the crate's `CARGO_MANIFEST_DIR`; absolute paths are refused),
+/// checks it and generates `Rigid` (implementing `model_runtime::Model`) and `RigidParams`.
+/// Every error of the file becomes a `compile_error!` quoting `file:line:col`.
+#[proc_macro]
+pub fn vehicle(input: TokenStream) -> TokenStream {
+    let call = syn::parse_macro_input!(input as Call);
+    expand(&call).into()
+}
+
+struct Call {
+    vis: Visibility,
+    name: Ident,
+    path: LitStr,
+}
+
+impl Parse for Call {
+    fn parse(input: ParseStream) -> syn::Result<Self> {
+        let vis = input.parse()?;
+        let name = input.parse()?;
+        input.parse::<Token![=]>()?;
+        let path = input.parse()?;
+        let _ = input.parse::<Option<Token![;]>>()?;
+        Ok(Call { vis, name, path })
+    }
+}
+
+/// Where the file is looked up: `RAILVIB_MANIFEST_DIR` (set by the trybuild tests, whose
+/// crates live under `target/`) or else `CARGO_MANIFEST_DIR`.
+fn manifest_dir() -> PathBuf {
+    std::env::var_os("RAILVIB_MANIFEST_DIR")
+        .or_else(|| std::env::var_os("CARGO_MANIFEST_DIR"))
+        .map_or_else(|| PathBuf::from("."), PathBuf::from)
+}
+
+fn expand(call: &Call) -> proc_macro2::TokenStream {
+    let rel = call.path.value();
+    let span = call.path.span();
+    let vis = &call.vis;
+    let name = &call.name;
+    // Emitted beside any error so that uses of the type do not cascade into more errors.
+    let fallback = quote! { #vis struct #name; };
+    let fail = |msg: String| quote_spanned! {span=> ::core::compile_error!(#msg); #fallback };
+    if Path::new(&rel).is_absolute() {
+        return fail(format!(
+            "absolute model path `{rel}` refused: give a path relative to the crate's Cargo.toml"
+        ));
+    }
+    let full = manifest_dir().join(&rel);
+    let text = match std::fs::read_to_string(&full) {
+        Ok(t) => t,
+        Err(e) => return fail(format!("cannot read model file `{}`: {e}", full.display())),
+    };
+    match model_compiler::compile(&rel, &text) {
+        Ok(model) => {
+            let abs = full.to_string_lossy().into_owned();
+            let opts = model_compiler::emit::EmitOptions {
+                vis: quote! { #vis },
+                type_name: name.clone(),
+                source: quote! { ::core::include_str!(#abs) },
+            };
+            model_compiler::emit::emit(&model, &opts)
+        }
+        Err(diags) => {
+            let errors = diags.errors.iter().map(|d| {
+                let msg = format!("{}\n{}", diags.location(d), diags.render(d));
+                quote_spanned! {span=> ::core::compile_error!(#msg); }
+            });
+            quote! { #(#errors)* #fallback }
+        }
+    }
+}

@@ -1,0 +1,34 @@
+//! railvib: the reference vehicles of Dumitriu & Dihoru (2021), compiled from `models/`, and
+//! a registry of compiled vehicles by name.
+
+pub use model_runtime;
+
+/// The compiled vehicle models of `models/`.
+pub mod models {
+    use model_macro::vehicle;
+    use model_runtime::{Compiled, DynModel};
+
+    vehicle!(pub Rigid = "models/rigid.rv");
+    vehicle!(pub Flexible = "models/flexible.rv");
+
+    static RIGID: Compiled<Rigid> = Compiled::new();
+    static FLEXIBLE: Compiled<Flexible> = Compiled::new();
+    static REGISTRY: [&'static dyn DynModel; 2] = [&RIGID, &FLEXIBLE];
+
+    /// Every compiled vehicle.
+    pub fn registry() -> &'static [&'static dyn DynModel] {
+        &REGISTRY
+    }
+
+    /// A compiled vehicle by its file's `vehicle` name (`rigid`, `flexible`).
+    pub fn find(name: &str) -> Option<&'static dyn DynModel> {
+        REGISTRY.iter().copied().find(|m| m.info().name == name)
+    }
+
+    /// Names of the compiled vehicles.
+    pub fn names() -> Vec<&'static str> {
+        REGISTRY.iter().map(|m| m.info().name).collect()
+    }
+}
+
+pub use models::{Flexible, FlexibleParams, Rigid, RigidParams};
