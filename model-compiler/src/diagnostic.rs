@@ -89,6 +89,14 @@ pub struct Diagnostics {
 }
 
 impl Diagnostics {
+    /// `file:line:col: message`, then the offending line with a caret and the help: the form
+    /// used inside `compile_error!`, where the compiler adds its own `error:` prefix.
+    pub fn render_short(&self, d: &Diagnostic) -> String {
+        let full = self.render(d);
+        let snippet: Vec<&str> = full.lines().skip(2).collect();
+        format!("{}: {}\n{}", self.location(d), d.message, snippet.join("\n"))
+    }
+
     /// Renders one diagnostic: message, `file:line:col`, the line with a caret, help.
     pub fn render(&self, d: &Diagnostic) -> String {
         let (line, col) = line_col(&self.text, d.span.start);

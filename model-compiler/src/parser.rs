@@ -4,7 +4,8 @@ use crate::ast::*;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::lexer::{lex, Tok, Token};
 
-const ITEMS: &[&str] = &[
+/// Words that start a declaration; they cannot appear in expressions.
+pub const ITEMS: &[&str] = &[
     "vehicle", "param", "let", "body", "input", "output", "vertical", "longitudinal", "rotational",
 ];
 const BODY_KEYS: &[&str] = &["mass", "inertia", "at", "length", "bounce", "pitch", "mode"];
@@ -504,7 +505,7 @@ impl Parser<'_> {
                     span: t.span,
                 })
             }
-            Tok::Ident(name) => {
+            Tok::Ident(name) if !ITEMS.contains(&name.as_str()) => {
                 self.bump();
                 if self.eat_punct('(') {
                     let mut args = Vec::new();

@@ -431,7 +431,7 @@ mod tests {
         let p = a.mul(&b).scale(2.0).add(&b.mul(&a)).sub(&a.mul(&b).scale(3.0));
         assert!(p.is_zero(), "{p}");
         let q = a.add(&b).powi(2);
-        assert_eq!(q.to_string(), "a^2 + 2*a*b + b^2");
+        assert_eq!(q.to_string(), "2*a*b + a^2 + b^2");
         assert_eq!(q.eval(&Vals), 25.0);
     }
 

@@ -288,7 +288,8 @@ impl Resolver<'_> {
     }
 
     fn declare_param(&mut self, names: &mut HashMap<String, Span>, name: &Name) {
-        if RESERVED.contains(&name.text.as_str()) || name.text.starts_with("__") {
+        let keyword = crate::parser::ITEMS.contains(&name.text.as_str());
+        if keyword || RESERVED.contains(&name.text.as_str()) || name.text.starts_with("__") {
             self.err(
                 name.span,
                 format!("`{}` is reserved and cannot name a parameter", name.text),
@@ -577,6 +578,13 @@ impl Resolver<'_> {
             let names: Vec<&String> = bodies.iter().map(|b| &b.name).chain(inputs.iter().map(|i| &i.name)).collect();
             format!("bodies and inputs are: {}", list(names))
         };
+        for end in [ea, eb] {
+            // A body named by an element is not reported as unattached, even if the element
+            // is rejected: the element's own error is the one to fix.
+            if let Some(Node::Body(i)) = nodes.get(&end.name.text) {
+                attached[*i] = true;
+            }
+        }
         let mut ends = Vec::new();
         for end in [ea, eb] {
             match nodes.get(&end.name.text) {
@@ -616,7 +624,6 @@ impl Resolver<'_> {
             let sign = if side == 0 { 1.0 } else { -1.0 };
             match node {
                 Some(Node::Body(bi)) => {
-                    attached[*bi] = true;
                     let body = &bodies[*bi];
                     let local = at.sub(&body.at);
                     if body.kind == BodyKind::Beam {

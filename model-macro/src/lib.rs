@@ -75,7 +75,7 @@ fn expand(call: &Call) -> proc_macro2::TokenStream {
         }
         Err(diags) => {
             let errors = diags.errors.iter().map(|d| {
-                let msg = format!("{}\n{}", diags.location(d), diags.render(d));
+                let msg = diags.render_short(d);
                 quote_spanned! {span=> ::core::compile_error!(#msg); }
             });
             quote! { #(#errors)* #fallback }

@@ -1,0 +1,3 @@
+model_macro::vehicle!(Quarter = "/etc/quarter.rv");
+
+fn main() {}
