@@ -23,11 +23,17 @@ fn numeric(sys: &DynSystem) -> String {
     for (name, m) in sys.named() {
         t.push_str(&format!("{name} ({}x{}):\n", m.nrows(), m.ncols()));
         for i in 0..m.nrows() {
-            let row: Vec<String> = (0..m.ncols()).map(|j| format!("{:>13.6e}", m[(i, j)])).collect();
+            let row: Vec<String> = (0..m.ncols())
+                .map(|j| format!("{:>13.6e}", m[(i, j)]))
+                .collect();
             t.push_str(&format!("  {}\n", row.join(" ")));
         }
     }
-    let pos: Vec<String> = sys.input_positions.iter().map(|p| format!("{p:.6e}")).collect();
+    let pos: Vec<String> = sys
+        .input_positions
+        .iter()
+        .map(|p| format!("{p:.6e}"))
+        .collect();
     t.push_str(&format!("input positions: {}\n", pos.join(" ")));
     t
 }
@@ -42,9 +48,18 @@ fn symbolic_matrices() {
 #[test]
 fn numeric_matrices_at_defaults() {
     let systems: [(&str, DynSystem); 3] = [
-        ("rigid", railvib::Rigid::assemble(&Default::default()).into()),
-        ("flexible", railvib::Flexible::assemble(&Default::default()).into()),
-        ("two_bending_modes", TwoModes::assemble(&Default::default()).into()),
+        (
+            "rigid",
+            railvib::Rigid::assemble(&Default::default()).into(),
+        ),
+        (
+            "flexible",
+            railvib::Flexible::assemble(&Default::default()).into(),
+        ),
+        (
+            "two_bending_modes",
+            TwoModes::assemble(&Default::default()).into(),
+        ),
     ];
     for (name, sys) in &systems {
         insta::assert_snapshot!(format!("{name}_numeric"), numeric(sys));
@@ -67,5 +82,7 @@ fn emitted_code() {
 }
 
 fn heck(name: &str) -> String {
-    name.split('_').map(|w| w[..1].to_uppercase() + &w[1..]).collect()
+    name.split('_')
+        .map(|w| w[..1].to_uppercase() + &w[1..])
+        .collect()
 }

@@ -139,7 +139,11 @@ pub fn symbolic_text(v: &Vehicle, s: &SymbolicSystem) -> String {
     let dofs: Vec<&str> = v.dofs.iter().map(|d| d.name.as_str()).collect();
     let inputs: Vec<&str> = v.inputs.iter().map(|d| d.name.as_str()).collect();
     let outputs: Vec<&str> = v.outputs.iter().map(|d| d.name.as_str()).collect();
-    let _ = writeln!(t, "vehicle {}: M q'' + C q' + K q = -(Cu u' + Ku u), y = O q", v.name);
+    let _ = writeln!(
+        t,
+        "vehicle {}: M q'' + C q' + K q = -(Cu u' + Ku u), y = O q",
+        v.name
+    );
     let _ = writeln!(t, "q = [{}]", dofs.join(", "));
     let _ = writeln!(t, "u = [{}]", inputs.join(", "));
     let _ = writeln!(t, "y = [{}]", outputs.join(", "));
@@ -172,17 +176,25 @@ pub fn symbolic_text(v: &Vehicle, s: &SymbolicSystem) -> String {
             "O" => (&outputs, &dofs),
             _ => (&dofs, &dofs),
         };
-        let _ = writeln!(t, "\n{name}{}:", if symmetric { " (symmetric, upper triangle)" } else { "" });
+        let _ = writeln!(
+            t,
+            "\n{name}{}:",
+            if symmetric {
+                " (symmetric, upper triangle)"
+            } else {
+                ""
+            }
+        );
         let mut any = false;
-        for i in 0..mat.rows {
-            for j in 0..mat.cols {
+        for (i, row) in rows.iter().enumerate() {
+            for (j, col) in cols.iter().enumerate() {
                 if symmetric && j < i {
                     continue;
                 }
                 let e = mat.get(i, j);
                 if !e.is_zero() {
                     any = true;
-                    let _ = writeln!(t, "  {name}[{}, {}] = {e}", rows[i], cols[j]);
+                    let _ = writeln!(t, "  {name}[{row}, {col}] = {e}");
                 }
             }
         }
@@ -200,11 +212,17 @@ pub fn numeric_text(s: &SymbolicSystem, env: &dyn Env) -> String {
         let _ = writeln!(t, "{name} ({}x{}):", mat.rows, mat.cols);
         let values = mat.eval(env);
         for i in 0..mat.rows {
-            let row: Vec<String> = (0..mat.cols).map(|j| format!("{:>13.6e}", values[i * mat.cols + j])).collect();
+            let row: Vec<String> = (0..mat.cols)
+                .map(|j| format!("{:>13.6e}", values[i * mat.cols + j]))
+                .collect();
             let _ = writeln!(t, "  {}", row.join(" "));
         }
     }
-    let pos: Vec<String> = s.input_positions.iter().map(|p| format!("{:.6e}", p.eval(env))).collect();
+    let pos: Vec<String> = s
+        .input_positions
+        .iter()
+        .map(|p| format!("{:.6e}", p.eval(env)))
+        .collect();
     let _ = writeln!(t, "input positions: {}", pos.join(" "));
     t
 }

@@ -94,7 +94,12 @@ impl Diagnostics {
     pub fn render_short(&self, d: &Diagnostic) -> String {
         let full = self.render(d);
         let snippet: Vec<&str> = full.lines().skip(2).collect();
-        format!("{}: {}\n{}", self.location(d), d.message, snippet.join("\n"))
+        format!(
+            "{}: {}\n{}",
+            self.location(d),
+            d.message,
+            snippet.join("\n")
+        )
     }
 
     /// Renders one diagnostic: message, `file:line:col`, the line with a caret, help.
@@ -164,8 +169,10 @@ mod tests {
         let d = Diagnostics {
             file: "x.rv".into(),
             text: "param a = 1\nlet b = zz\n".into(),
-            errors: vec![Diagnostic::error(Span::new(20, 22), "unknown parameter `zz`")
-                .with_help("known parameters: a")],
+            errors: vec![
+                Diagnostic::error(Span::new(20, 22), "unknown parameter `zz`")
+                    .with_help("known parameters: a"),
+            ],
         };
         let r = d.render(&d.errors[0]);
         assert!(r.contains("--> x.rv:2:9"), "{r}");

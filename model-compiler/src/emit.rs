@@ -41,7 +41,9 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
     });
     let field_defaults = primary.iter().map(|p| {
         let id = ident(&p.name);
-        let ParamValue::Primary(x) = p.value else { unreachable!("primary") };
+        let ParamValue::Primary(x) = p.value else {
+            unreachable!("primary")
+        };
         let lit = literal(x);
         quote! { #id: #lit, }
     });
@@ -81,7 +83,14 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
     let shape_lets = shapes.lets.iter();
 
     let mut assigns = Vec::new();
-    for (field, mat) in [("m", &s.m), ("c", &s.c), ("k", &s.k), ("ku", &s.ku), ("cu", &s.cu), ("out", &s.out)] {
+    for (field, mat) in [
+        ("m", &s.m),
+        ("c", &s.c),
+        ("k", &s.k),
+        ("ku", &s.ku),
+        ("cu", &s.cu),
+        ("out", &s.out),
+    ] {
         let f = format_ident!("{field}");
         for i in 0..mat.rows {
             for j in 0..mat.cols {
@@ -142,7 +151,8 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
     let symbolic = model.symbolic_text();
     let source = &opts.source;
     let type_doc = format!("{vdoc}\n\nCompiled from the vehicle file `{vname}`: {n} coordinates, {ni} inputs, {no} outputs.");
-    let params_doc = format!("Primary parameters of [`{ty}`]; `Default` gives the model file's values.");
+    let params_doc =
+        format!("Primary parameters of [`{ty}`]; `Default` gives the model file's values.");
     let shape_fns = shapes.functions();
 
     quote! {
@@ -267,7 +277,8 @@ impl<'v> ShapeNames<'v> {
                 let length = v.mode(mode).map_or_else(Poly::zero, |m| m.length.clone());
                 let xi_code = poly_tokens(xi, &me.locals);
                 let l_code = poly_tokens(&length, &me.locals);
-                me.lets.push(quote! { let #local = Self::#f(#xi_code, #l_code); });
+                me.lets
+                    .push(quote! { let #local = Self::#f(#xi_code, #l_code); });
                 me.locals.insert(a.clone(), local);
             }
         }
@@ -372,8 +383,16 @@ fn poly_tokens(p: &Poly, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
 }
 
 fn term_tokens(m: &Monomial, c: f64, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
-    let num: Vec<TokenStream> = m.0.iter().filter(|(_, e)| *e > 0).map(|(a, e)| factor_tokens(a, *e, locals)).collect();
-    let den: Vec<TokenStream> = m.0.iter().filter(|(_, e)| *e < 0).map(|(a, e)| factor_tokens(a, -e, locals)).collect();
+    let num: Vec<TokenStream> =
+        m.0.iter()
+            .filter(|(_, e)| *e > 0)
+            .map(|(a, e)| factor_tokens(a, *e, locals))
+            .collect();
+    let den: Vec<TokenStream> =
+        m.0.iter()
+            .filter(|(_, e)| *e < 0)
+            .map(|(a, e)| factor_tokens(a, -e, locals))
+            .collect();
     let mut t = if num.is_empty() || c != 1.0 {
         let l = literal(c);
         quote! { #l }

@@ -50,8 +50,11 @@ pub fn lex(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
             match text[start..i].parse::<f64>() {
                 Ok(v) => out.push(tok(Tok::Number(v), start, i)),
                 Err(_) => errors.push(
-                    Diagnostic::error(Span::new(start, i), format!("malformed number `{}`", &text[start..i]))
-                        .with_help("numbers look like 34000, 0.6e6 or 1.28"),
+                    Diagnostic::error(
+                        Span::new(start, i),
+                        format!("malformed number `{}`", &text[start..i]),
+                    )
+                    .with_help("numbers look like 34000, 0.6e6 or 1.28"),
                 ),
             }
         } else if c == '"' {

@@ -6,11 +6,25 @@ use crate::lexer::{lex, Tok, Token};
 
 /// Words that start a declaration; they cannot appear in expressions.
 pub const ITEMS: &[&str] = &[
-    "vehicle", "param", "let", "body", "input", "output", "vertical", "longitudinal", "rotational",
+    "vehicle",
+    "param",
+    "let",
+    "body",
+    "input",
+    "output",
+    "vertical",
+    "longitudinal",
+    "rotational",
 ];
 const BODY_KEYS: &[&str] = &["mass", "inertia", "at", "length", "bounce", "pitch", "mode"];
 const MODE_KEYS: &[&str] = &[
-    "order", "frequency", "ei", "damping", "zeta", "modal_mass", "modal_stiffness",
+    "order",
+    "frequency",
+    "ei",
+    "damping",
+    "zeta",
+    "modal_mass",
+    "modal_stiffness",
 ];
 const ELEMENT_KEYS: &[&str] = &["between", "at", "stiffness", "damping"];
 
@@ -70,8 +84,11 @@ impl Parser<'_> {
     fn fail<T>(&mut self, expected: &str) -> PResult<T> {
         let t = self.peek().clone();
         self.errors.push(
-            Diagnostic::error(t.span, format!("expected {expected}, found {}", describe(&t.tok)))
-                .with_help(format!("write {expected} here")),
+            Diagnostic::error(
+                t.span,
+                format!("expected {expected}, found {}", describe(&t.tok)),
+            )
+            .with_help(format!("write {expected} here")),
         );
         Err(Failed)
     }
@@ -215,7 +232,12 @@ impl Parser<'_> {
                 self.expect_keyword("at")?;
                 let at = self.expr()?;
                 let doc = self.opt_str();
-                file.items.push(Item::Output(OutputDecl { name, body, at, doc }));
+                file.items.push(Item::Output(OutputDecl {
+                    name,
+                    body,
+                    at,
+                    doc,
+                }));
             }
             "vertical" | "longitudinal" | "rotational" => {
                 self.bump();
@@ -235,8 +257,11 @@ impl Parser<'_> {
     fn fail_item<T>(&mut self) -> PResult<T> {
         let t = self.peek().clone();
         self.errors.push(
-            Diagnostic::error(t.span, format!("expected a declaration, found {}", describe(&t.tok)))
-                .with_help(format!("a line starts with one of: {}", ITEMS.join(", "))),
+            Diagnostic::error(
+                t.span,
+                format!("expected a declaration, found {}", describe(&t.tok)),
+            )
+            .with_help(format!("a line starts with one of: {}", ITEMS.join(", "))),
         );
         Err(Failed)
     }
@@ -265,8 +290,11 @@ impl Parser<'_> {
                 }
                 _ => {
                     self.errors.push(
-                        Diagnostic::error(t.span, format!("unexpected {} in {what}", describe(&t.tok)))
-                            .with_help(format!("valid here: {}", keys.join(", "))),
+                        Diagnostic::error(
+                            t.span,
+                            format!("unexpected {} in {what}", describe(&t.tok)),
+                        )
+                        .with_help(format!("valid here: {}", keys.join(", "))),
                     );
                     self.bump();
                     Err(Failed)
@@ -584,12 +612,22 @@ mod tests {
     #[test]
     fn parses_precedence_and_power_right_assoc() {
         let f = ok("let x = -a + b*c^2^d / 2");
-        let Item::Param(p) = &f.items[0] else { panic!() };
-        let ExprKind::Bin(BinOp::Add, l, r) = &p.value.kind else { panic!("{:?}", p.value) };
+        let Item::Param(p) = &f.items[0] else {
+            panic!()
+        };
+        let ExprKind::Bin(BinOp::Add, l, r) = &p.value.kind else {
+            panic!("{:?}", p.value)
+        };
         assert!(matches!(l.kind, ExprKind::Neg(_)));
-        let ExprKind::Bin(BinOp::Div, m, _) = &r.kind else { panic!() };
-        let ExprKind::Bin(BinOp::Mul, _, pw) = &m.kind else { panic!() };
-        let ExprKind::Bin(BinOp::Pow, _, e) = &pw.kind else { panic!() };
+        let ExprKind::Bin(BinOp::Div, m, _) = &r.kind else {
+            panic!()
+        };
+        let ExprKind::Bin(BinOp::Mul, _, pw) = &m.kind else {
+            panic!()
+        };
+        let ExprKind::Bin(BinOp::Pow, _, e) = &pw.kind else {
+            panic!()
+        };
         assert!(matches!(e.kind, ExprKind::Bin(BinOp::Pow, _, _)));
     }
 
@@ -608,7 +646,9 @@ mod tests {
         assert_eq!(f.items.len(), 5);
         let Item::Body(b) = &f.items[1] else { panic!() };
         assert_eq!(b.modes[0].modal_mass.as_ref().unwrap().text, "mm");
-        let Item::Element(e) = &f.items[4] else { panic!() };
+        let Item::Element(e) = &f.items[4] else {
+            panic!()
+        };
         assert!(e.between.as_ref().unwrap().value.0.height.is_some());
     }
 

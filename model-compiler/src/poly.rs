@@ -242,7 +242,13 @@ impl Poly {
             return out;
         }
         let mut p = Poly::zero();
-        p.add_term(Monomial(vec![(Atom::Pow(Box::new(self.clone()), Box::new(Poly::constant(-1.0))), -n)]), 1.0);
+        p.add_term(
+            Monomial(vec![(
+                Atom::Pow(Box::new(self.clone()), Box::new(Poly::constant(-1.0))),
+                -n,
+            )]),
+            1.0,
+        );
         p
     }
 
@@ -255,9 +261,14 @@ impl Poly {
     pub fn pow(&self, exponent: &Poly) -> Poly {
         match exponent.as_constant() {
             Some(e) if e.fract() == 0.0 && e.abs() <= 64.0 => self.powi(e as i32),
-            Some(e) if e == 0.5 => Poly::func(Func::Sqrt, self),
-            Some(e) if self.as_constant().is_some() => Poly::constant(self.as_constant().unwrap_or(0.0).powf(e)),
-            _ => Poly::atom(Atom::Pow(Box::new(self.clone()), Box::new(exponent.clone()))),
+            Some(0.5) => Poly::func(Func::Sqrt, self),
+            Some(e) if self.as_constant().is_some() => {
+                Poly::constant(self.as_constant().unwrap_or(0.0).powf(e))
+            }
+            _ => Poly::atom(Atom::Pow(
+                Box::new(self.clone()),
+                Box::new(exponent.clone()),
+            )),
         }
     }
 
@@ -372,8 +383,16 @@ fn fmt_factor(a: &Atom, e: i32) -> String {
 }
 
 fn fmt_term(m: &Monomial, c: f64) -> String {
-    let num: Vec<String> = m.0.iter().filter(|(_, e)| *e > 0).map(|(a, e)| fmt_factor(a, *e)).collect();
-    let den: Vec<String> = m.0.iter().filter(|(_, e)| *e < 0).map(|(a, e)| fmt_factor(a, -e)).collect();
+    let num: Vec<String> =
+        m.0.iter()
+            .filter(|(_, e)| *e > 0)
+            .map(|(a, e)| fmt_factor(a, *e))
+            .collect();
+    let den: Vec<String> =
+        m.0.iter()
+            .filter(|(_, e)| *e < 0)
+            .map(|(a, e)| fmt_factor(a, -e))
+            .collect();
     let mut s = if num.is_empty() {
         fmt_number(c)
     } else if c == 1.0 {
@@ -428,7 +447,11 @@ mod tests {
     fn like_terms_collect_and_cancel() {
         let a = Poly::param("a");
         let b = Poly::param("b");
-        let p = a.mul(&b).scale(2.0).add(&b.mul(&a)).sub(&a.mul(&b).scale(3.0));
+        let p = a
+            .mul(&b)
+            .scale(2.0)
+            .add(&b.mul(&a))
+            .sub(&a.mul(&b).scale(3.0));
         assert!(p.is_zero(), "{p}");
         let q = a.add(&b).powi(2);
         assert_eq!(q.to_string(), "2*a*b + a^2 + b^2");
@@ -437,7 +460,8 @@ mod tests {
 
     #[test]
     fn constants_fold_through_functions_and_powers() {
-        let p = Poly::func(Func::Sqrt, &Poly::constant(16.0)).mul(&Poly::constant(2.0).pow(&Poly::constant(3.0)));
+        let p = Poly::func(Func::Sqrt, &Poly::constant(16.0))
+            .mul(&Poly::constant(2.0).pow(&Poly::constant(3.0)));
         assert_eq!(p.as_constant(), Some(32.0));
         let h = Poly::param("a").pow(&Poly::constant(0.5));
         assert_eq!(h.to_string(), "sqrt(a)");

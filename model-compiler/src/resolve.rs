@@ -54,7 +54,8 @@ enum Node {
 
 impl Resolver<'_> {
     fn err(&mut self, span: Span, msg: impl Into<String>, help: impl Into<String>) {
-        self.errors.push(Diagnostic::error(span, msg).with_help(help));
+        self.errors
+            .push(Diagnostic::error(span, msg).with_help(help));
     }
 
     fn line_of(&self, span: Span) -> usize {
@@ -68,7 +69,10 @@ impl Resolver<'_> {
             self.err(
                 name.span,
                 format!("duplicate {what} `{}`", name.text),
-                format!("`{}` is already declared on line {line}; choose another name", name.text),
+                format!(
+                    "`{}` is already declared on line {line}; choose another name",
+                    name.text
+                ),
             );
             false
         } else {
@@ -167,7 +171,9 @@ impl Resolver<'_> {
         // Parameters.
         let mut params = Vec::new();
         for p in &params_ast {
-            let Some(poly) = self.poly(&p.value) else { continue };
+            let Some(poly) = self.poly(&p.value) else {
+                continue;
+            };
             let value = if p.derived {
                 ParamValue::Derived(poly)
             } else {
@@ -177,7 +183,10 @@ impl Resolver<'_> {
                         self.err(
                             p.value.span,
                             format!("the default of `param {}` must be a number", p.name.text),
-                            format!("write `let {} = ...` for a value derived from other parameters", p.name.text),
+                            format!(
+                                "write `let {} = ...` for a value derived from other parameters",
+                                p.name.text
+                            ),
                         );
                         continue;
                     }
@@ -212,10 +221,18 @@ impl Resolver<'_> {
             });
         }
         if inputs_ast.is_empty() {
-            self.err(Span::new(0, 0), "the vehicle has no `input`", "declare the wheelset inputs, e.g. `input axle1 at ac + ab`");
+            self.err(
+                Span::new(0, 0),
+                "the vehicle has no `input`",
+                "declare the wheelset inputs, e.g. `input axle1 at ac + ab`",
+            );
         }
         if outputs_ast.is_empty() {
-            self.err(Span::new(0, 0), "the vehicle has no `output`", "declare an output point, e.g. `output centre on carbody at 0`");
+            self.err(
+                Span::new(0, 0),
+                "the vehicle has no `output`",
+                "declare an output point, e.g. `output centre on carbody at 0`",
+            );
         }
         if bodies_ast.is_empty() {
             self.err(Span::new(0, 0), "the vehicle has no `body`", "declare a body, e.g. `body carbody: rigid { mass = mc inertia = Jc bounce zc pitch thc }`");
@@ -227,11 +244,25 @@ impl Resolver<'_> {
             let body = match nodes.get(&o.body.text) {
                 Some(Node::Body(i)) => *i,
                 Some(Node::Input(_)) => {
-                    self.err(o.body.span, format!("output `{}` is on input `{}`", o.name.text, o.body.text), format!("outputs observe bodies: {}", list(bodies_ast.iter().map(|b| &b.name.text))));
+                    self.err(
+                        o.body.span,
+                        format!("output `{}` is on input `{}`", o.name.text, o.body.text),
+                        format!(
+                            "outputs observe bodies: {}",
+                            list(bodies_ast.iter().map(|b| &b.name.text))
+                        ),
+                    );
                     continue;
                 }
                 None => {
-                    self.err(o.body.span, format!("unknown body `{}`", o.body.text), format!("bodies are: {}", list(bodies_ast.iter().map(|b| &b.name.text))));
+                    self.err(
+                        o.body.span,
+                        format!("unknown body `{}`", o.body.text),
+                        format!(
+                            "bodies are: {}",
+                            list(bodies_ast.iter().map(|b| &b.name.text))
+                        ),
+                    );
                     continue;
                 }
             };
@@ -293,12 +324,19 @@ impl Resolver<'_> {
             self.err(
                 name.span,
                 format!("`{}` is reserved and cannot name a parameter", name.text),
-                format!("choose another name; reserved: {}", RESERVED[..4].join(", ")),
+                format!(
+                    "choose another name; reserved: {}",
+                    RESERVED[..4].join(", ")
+                ),
             );
             return;
         }
         if Func::from_name(&name.text).is_some() {
-            self.err(name.span, format!("`{}` is a function and cannot name a parameter", name.text), "choose another name");
+            self.err(
+                name.span,
+                format!("`{}` is a function and cannot name a parameter", name.text),
+                "choose another name",
+            );
             return;
         }
         self.declare(names, name, "parameter");
@@ -339,11 +377,19 @@ impl Resolver<'_> {
             }
             ExprKind::Call(f, args) => {
                 let Some(func) = Func::from_name(&f.text) else {
-                    self.err(f.span, format!("unknown function `{}`", f.text), "functions are: sqrt, sin, cos, exp");
+                    self.err(
+                        f.span,
+                        format!("unknown function `{}`", f.text),
+                        "functions are: sqrt, sin, cos, exp",
+                    );
                     return None;
                 };
                 if args.len() != 1 {
-                    self.err(e.span, format!("`{}` takes one argument, found {}", f.text, args.len()), format!("write `{}(x)`", f.text));
+                    self.err(
+                        e.span,
+                        format!("`{}` takes one argument, found {}", f.text, args.len()),
+                        format!("write `{}(x)`", f.text),
+                    );
                     return None;
                 }
                 let arg = self.poly(&args[0])?;
@@ -352,11 +398,21 @@ impl Resolver<'_> {
         }
     }
 
-    fn required(&mut self, e: &Option<ast::Keyed<Expr>>, owner: &Name, key: &str, help: &str) -> Option<Poly> {
+    fn required(
+        &mut self,
+        e: &Option<ast::Keyed<Expr>>,
+        owner: &Name,
+        key: &str,
+        help: &str,
+    ) -> Option<Poly> {
         match e {
             Some(k) => self.poly(&k.value),
             None => {
-                self.err(owner.span, format!("`{}` has no `{key}`", owner.text), help.to_string());
+                self.err(
+                    owner.span,
+                    format!("`{}` has no `{key}`", owner.text),
+                    help.to_string(),
+                );
                 None
             }
         }
@@ -372,9 +428,18 @@ impl Resolver<'_> {
         });
     }
 
-    fn body(&mut self, bi: usize, b: &ast::BodyDecl, dofs: &mut Vec<Dof>, modes: &mut Vec<Mode>, params: &mut Vec<Param>) -> Body {
+    fn body(
+        &mut self,
+        bi: usize,
+        b: &ast::BodyDecl,
+        dofs: &mut Vec<Dof>,
+        modes: &mut Vec<Mode>,
+        params: &mut Vec<Param>,
+    ) -> Body {
         let name = &b.name.text;
-        let mass = self.required(&b.mass, &b.name, "mass", "write `mass = EXPR` (kg)").unwrap_or_default();
+        let mass = self
+            .required(&b.mass, &b.name, "mass", "write `mass = EXPR` (kg)")
+            .unwrap_or_default();
         if let Some(k) = &b.mass {
             self.positive(&mass, k.value.span, format!("mass of `{name}`"), "kg");
         }
@@ -385,29 +450,51 @@ impl Resolver<'_> {
         let inertia = match (&b.inertia, &b.pitch) {
             (Some(k), Some(_)) => {
                 let p = self.poly(&k.value).unwrap_or_default();
-                self.positive(&p, k.value.span, format!("pitch inertia of `{name}`"), "kg m^2");
+                self.positive(
+                    &p,
+                    k.value.span,
+                    format!("pitch inertia of `{name}`"),
+                    "kg m^2",
+                );
                 Some(p)
             }
             (None, Some(pitch)) => {
-                self.err(pitch.span, format!("`{name}` has a pitch coordinate but no `inertia`"), "write `inertia = EXPR` (kg m^2)");
+                self.err(
+                    pitch.span,
+                    format!("`{name}` has a pitch coordinate but no `inertia`"),
+                    "write `inertia = EXPR` (kg m^2)",
+                );
                 None
             }
             (Some(k), None) => {
-                self.err(k.key, format!("`{name}` has an `inertia` but no pitch coordinate"), "add `pitch NAME`, or remove the inertia");
+                self.err(
+                    k.key,
+                    format!("`{name}` has an `inertia` but no pitch coordinate"),
+                    "add `pitch NAME`, or remove the inertia",
+                );
                 None
             }
             (None, None) => None,
         };
         let length = match (b.kind, &b.length) {
             (BodyKind::Beam, _) => {
-                let l = self.required(&b.length, &b.name, "length", "a beam needs `length = EXPR` (m)");
+                let l = self.required(
+                    &b.length,
+                    &b.name,
+                    "length",
+                    "a beam needs `length = EXPR` (m)",
+                );
                 if let (Some(l), Some(k)) = (&l, &b.length) {
                     self.positive(l, k.value.span, format!("length of `{name}`"), "m");
                 }
                 l
             }
             (BodyKind::Rigid, Some(k)) => {
-                self.err(k.key, format!("rigid body `{name}` has a `length`"), format!("only beams have a length: write `body {name}: beam {{ .. }}`"));
+                self.err(
+                    k.key,
+                    format!("rigid body `{name}` has a `length`"),
+                    format!("only beams have a length: write `body {name}: beam {{ .. }}`"),
+                );
                 None
             }
             (BodyKind::Rigid, None) => None,
@@ -425,59 +512,113 @@ impl Resolver<'_> {
         };
         if let Some(n) = &b.bounce {
             body.bounce = Some(dofs.len());
-            dofs.push(Dof { name: n.text.clone(), body: bi, kind: DofKind::Bounce });
+            dofs.push(Dof {
+                name: n.text.clone(),
+                body: bi,
+                kind: DofKind::Bounce,
+            });
         }
         if let Some(n) = &b.pitch {
             body.pitch = Some(dofs.len());
-            dofs.push(Dof { name: n.text.clone(), body: bi, kind: DofKind::Pitch });
+            dofs.push(Dof {
+                name: n.text.clone(),
+                body: bi,
+                kind: DofKind::Pitch,
+            });
         }
         if b.kind == BodyKind::Rigid && !b.modes.is_empty() {
             let m = &b.modes[0];
-            self.err(m.dof.span, format!("rigid body `{name}` has a bending mode"), format!("only beams bend: write `body {name}: beam {{ .. }}`"));
+            self.err(
+                m.dof.span,
+                format!("rigid body `{name}` has a bending mode"),
+                format!("only beams bend: write `body {name}: beam {{ .. }}`"),
+            );
         }
         if b.kind == BodyKind::Beam && b.modes.is_empty() {
-            self.err(b.name.span, format!("beam `{name}` has no bending mode"), "add `mode NAME { order = 1 frequency = EXPR damping = EXPR }`, or make it `rigid`");
+            self.err(
+                b.name.span,
+                format!("beam `{name}` has no bending mode"),
+                "add `mode NAME { order = 1 frequency = EXPR damping = EXPR }`, or make it `rigid`",
+            );
         }
         let mut orders_seen: HashMap<u32, Span> = HashMap::new();
         for (k, m) in b.modes.iter().enumerate() {
             if b.kind != BodyKind::Beam {
                 break;
             }
-            let (order, order_span) = m.order.as_ref().map_or((k as u32 + 1, m.dof.span), |o| o.value);
+            let (order, order_span) = m
+                .order
+                .as_ref()
+                .map_or((k as u32 + 1, m.dof.span), |o| o.value);
             if let Some(&first) = orders_seen.get(&order) {
                 let line = self.line_of(first);
-                self.err(order_span, format!("mode order {order} of `{name}` given twice"), format!("already used on line {line}; each mode of a beam has its own order"));
+                self.err(
+                    order_span,
+                    format!("mode order {order} of `{name}` given twice"),
+                    format!("already used on line {line}; each mode of a beam has its own order"),
+                );
             }
             orders_seen.insert(order, order_span);
             let Some(shape) = FreeFreeMode::new(order) else {
-                self.err(order_span, format!("mode order {order} is not supported"), "orders 1 to 30 are supported");
+                self.err(
+                    order_span,
+                    format!("mode order {order} is not supported"),
+                    "orders 1 to 30 are supported",
+                );
                 continue;
             };
             let l = length.clone().unwrap_or_default();
-            let mm_name = m.modal_mass.as_ref().map_or(format!("m_{}", m.dof.text), |n| n.text.clone());
-            let km_name = m.modal_stiffness.as_ref().map_or(format!("k_{}", m.dof.text), |n| n.text.clone());
+            let mm_name = m
+                .modal_mass
+                .as_ref()
+                .map_or(format!("m_{}", m.dof.text), |n| n.text.clone());
+            let km_name = m
+                .modal_stiffness
+                .as_ref()
+                .map_or(format!("k_{}", m.dof.text), |n| n.text.clone());
             let mm = mass.scale(shape.mass_ratio);
             let km = match (&m.frequency, &m.ei) {
                 (Some(f), None) => {
                     let f = self.poly(&f.value);
                     if let (Some(fp), Some(k)) = (&f, &m.frequency) {
-                        self.positive(fp, k.value.span, format!("frequency of mode `{}`", m.dof.text), "Hz");
+                        self.positive(
+                            fp,
+                            k.value.span,
+                            format!("frequency of mode `{}`", m.dof.text),
+                            "Hz",
+                        );
                     }
-                    f.map(|f| f.powi(2).mul(&Poly::param(&mm_name)).scale((2.0 * std::f64::consts::PI).powi(2)))
+                    f.map(|f| {
+                        f.powi(2)
+                            .mul(&Poly::param(&mm_name))
+                            .scale((2.0 * std::f64::consts::PI).powi(2))
+                    })
                 }
                 (None, Some(ei)) => {
                     let e = self.poly(&ei.value);
                     if let Some(e) = &e {
-                        self.positive(e, ei.value.span, format!("EI of mode `{}`", m.dof.text), "N m^2");
+                        self.positive(
+                            e,
+                            ei.value.span,
+                            format!("EI of mode `{}`", m.dof.text),
+                            "N m^2",
+                        );
                     }
-                    e.map(|e| e.mul(&l.powi(-3)).scale(shape.lambda.powi(4) * shape.mass_ratio))
+                    e.map(|e| {
+                        e.mul(&l.powi(-3))
+                            .scale(shape.lambda.powi(4) * shape.mass_ratio)
+                    })
                 }
                 (Some(_), Some(ei)) => {
                     self.err(ei.key, format!("mode `{}` has both `frequency` and `ei`", m.dof.text), "give one: the free beam's bending frequency (Hz) or its bending stiffness EI (N m^2)");
                     None
                 }
                 (None, None) => {
-                    self.err(m.dof.span, format!("mode `{}` has no `frequency` or `ei`", m.dof.text), "write `frequency = EXPR` (Hz) or `ei = EXPR` (N m^2)");
+                    self.err(
+                        m.dof.span,
+                        format!("mode `{}` has no `frequency` or `ei`", m.dof.text),
+                        "write `frequency = EXPR` (Hz) or `ei = EXPR` (N m^2)",
+                    );
                     None
                 }
             };
@@ -485,20 +626,37 @@ impl Resolver<'_> {
                 (Some(c), None) => {
                     let c = self.poly(&c.value);
                     if let (Some(cp), Some(k)) = (&c, &m.damping) {
-                        self.checks.push(Check { poly: cp.clone(), span: k.value.span, what: format!("damping of mode `{}`", m.dof.text), unit: "N s/m", allow_zero: true });
+                        self.checks.push(Check {
+                            poly: cp.clone(),
+                            span: k.value.span,
+                            what: format!("damping of mode `{}`", m.dof.text),
+                            unit: "N s/m",
+                            allow_zero: true,
+                        });
                     }
                     c
                 }
                 (None, Some(z)) => self.poly(&z.value).map(|z| {
-                    let root = Poly::func(Func::Sqrt, &Poly::param(&km_name).mul(&Poly::param(&mm_name)));
+                    let root = Poly::func(
+                        Func::Sqrt,
+                        &Poly::param(&km_name).mul(&Poly::param(&mm_name)),
+                    );
                     z.mul(&root).scale(2.0)
                 }),
                 (Some(_), Some(z)) => {
-                    self.err(z.key, format!("mode `{}` has both `damping` and `zeta`", m.dof.text), "give one: the modal damping (N s/m) or the modal damping ratio");
+                    self.err(
+                        z.key,
+                        format!("mode `{}` has both `damping` and `zeta`", m.dof.text),
+                        "give one: the modal damping (N s/m) or the modal damping ratio",
+                    );
                     None
                 }
                 (None, None) => {
-                    self.err(m.dof.span, format!("mode `{}` has no `damping` or `zeta`", m.dof.text), "write `damping = EXPR` (N s/m) or `zeta = EXPR`");
+                    self.err(
+                        m.dof.span,
+                        format!("mode `{}` has no `damping` or `zeta`", m.dof.text),
+                        "write `damping = EXPR` (N s/m) or `zeta = EXPR`",
+                    );
                     None
                 }
             };
@@ -520,7 +678,11 @@ impl Resolver<'_> {
             let mi = modes.len();
             body.modes.push(mi);
             let coordinate = dofs.len();
-            dofs.push(Dof { name: m.dof.text.clone(), body: bi, kind: DofKind::Mode(mi) });
+            dofs.push(Dof {
+                name: m.dof.text.clone(),
+                body: bi,
+                kind: DofKind::Mode(mi),
+            });
             modes.push(Mode {
                 dof: m.dof.text.clone(),
                 coordinate,
@@ -533,7 +695,11 @@ impl Resolver<'_> {
             });
         }
         if body.bounce.is_none() && body.pitch.is_none() && body.modes.is_empty() {
-            self.err(b.name.span, format!("body `{name}` has no coordinate"), "give it `bounce NAME` and/or `pitch NAME`");
+            self.err(
+                b.name.span,
+                format!("body `{name}` has no coordinate"),
+                "give it `bounce NAME` and/or `pitch NAME`",
+            );
         }
         body
     }
@@ -554,28 +720,58 @@ impl Resolver<'_> {
             ElementKind::Longitudinal => "longitudinal",
             ElementKind::Rotational => "rotational",
         };
-        let at = self.required(&e.at, &e.name, "at", "write `at = EXPR`: the element's longitudinal position (m)");
-        let k = self.required(&e.stiffness, &e.name, "stiffness", "write `stiffness = EXPR`");
+        let at = self.required(
+            &e.at,
+            &e.name,
+            "at",
+            "write `at = EXPR`: the element's longitudinal position (m)",
+        );
+        let k = self.required(
+            &e.stiffness,
+            &e.name,
+            "stiffness",
+            "write `stiffness = EXPR`",
+        );
         if let (Some(kp), Some(key)) = (&k, &e.stiffness) {
-            self.checks.push(Check { poly: kp.clone(), span: key.value.span, what: format!("stiffness of `{}`", e.name.text), unit: "", allow_zero: true });
+            self.checks.push(Check {
+                poly: kp.clone(),
+                span: key.value.span,
+                what: format!("stiffness of `{}`", e.name.text),
+                unit: "",
+                allow_zero: true,
+            });
         }
         let c = match &e.damping {
             Some(d) => {
                 let c = self.poly(&d.value);
                 if let Some(cp) = &c {
-                    self.checks.push(Check { poly: cp.clone(), span: d.value.span, what: format!("damping of `{}`", e.name.text), unit: "", allow_zero: true });
+                    self.checks.push(Check {
+                        poly: cp.clone(),
+                        span: d.value.span,
+                        what: format!("damping of `{}`", e.name.text),
+                        unit: "",
+                        allow_zero: true,
+                    });
                 }
                 c
             }
             None => Some(Poly::zero()),
         };
         let Some(between) = &e.between else {
-            self.err(e.name.span, format!("element `{}` has no `between`", e.name.text), "write `between BODY and BODY_OR_INPUT`");
+            self.err(
+                e.name.span,
+                format!("element `{}` has no `between`", e.name.text),
+                "write `between BODY and BODY_OR_INPUT`",
+            );
             return None;
         };
         let (ea, eb) = &between.value;
         let valid = || {
-            let names: Vec<&String> = bodies.iter().map(|b| &b.name).chain(inputs.iter().map(|i| &i.name)).collect();
+            let names: Vec<&String> = bodies
+                .iter()
+                .map(|b| &b.name)
+                .chain(inputs.iter().map(|i| &i.name))
+                .collect();
             format!("bodies and inputs are: {}", list(names))
         };
         for end in [ea, eb] {
@@ -598,25 +794,47 @@ impl Resolver<'_> {
                     }
                 }
                 None => {
-                    self.err(end.name.span, format!("unknown body or input `{}`", end.name.text), valid());
+                    self.err(
+                        end.name.span,
+                        format!("unknown body or input `{}`", end.name.text),
+                        valid(),
+                    );
                     ends.push(None);
                 }
             }
             if let Some(h) = &end.height {
                 if e.kind != ElementKind::Longitudinal {
-                    self.err(h.span, format!("`height` on a {kind_name} element"), "elevations matter only for `longitudinal` elements: remove it");
+                    self.err(
+                        h.span,
+                        format!("`height` on a {kind_name} element"),
+                        "elevations matter only for `longitudinal` elements: remove it",
+                    );
                 }
             }
         }
         if ea.name.text == eb.name.text {
-            self.err(eb.name.span, format!("element `{}` joins `{}` to itself", e.name.text, ea.name.text), "an element connects two different bodies, or a body and an input");
+            self.err(
+                eb.name.span,
+                format!(
+                    "element `{}` joins `{}` to itself",
+                    e.name.text, ea.name.text
+                ),
+                "an element connects two different bodies, or a body and an input",
+            );
             return None;
         }
         if let (Some(Node::Input(_)), Some(Node::Input(_))) = (&ends[0], &ends[1]) {
-            self.err(e.name.span, format!("element `{}` joins two inputs", e.name.text), "one end must be a body");
+            self.err(
+                e.name.span,
+                format!("element `{}` joins two inputs", e.name.text),
+                "one end must be a body",
+            );
             return None;
         }
-        let heights: Vec<Option<Poly>> = [ea, eb].iter().map(|end| end.height.as_ref().and_then(|h| self.poly(h))).collect();
+        let heights: Vec<Option<Poly>> = [ea, eb]
+            .iter()
+            .map(|end| end.height.as_ref().and_then(|h| self.poly(h)))
+            .collect();
         let (at, k, c) = (at?, k?, c?);
         let mut a = vec![Poly::zero(); n];
         let mut b = vec![Poly::zero(); inputs.len()];
@@ -636,35 +854,62 @@ impl Resolver<'_> {
                             let h = heights[side].clone().unwrap_or_default();
                             add_slope(&mut a, body, modes, &local, &h.scale(-sign));
                         }
-                        ElementKind::Rotational => add_slope(&mut a, body, modes, &local, &Poly::constant(sign)),
+                        ElementKind::Rotational => {
+                            add_slope(&mut a, body, modes, &local, &Poly::constant(sign))
+                        }
                     }
                 }
                 Some(Node::Input(ii)) => b[*ii] = b[*ii].add(&Poly::constant(sign)),
                 None => return None,
             }
         }
-        Some(Element { name: e.name.text.clone(), kind: e.kind, a, b, stiffness: k, damping: c })
+        Some(Element {
+            name: e.name.text.clone(),
+            kind: e.kind,
+            a,
+            b,
+            stiffness: k,
+            damping: c,
+        })
     }
 
     /// Orders parameters so that each follows its dependencies; reports cycles.
     fn order_params(&mut self, params: &[Param]) -> Vec<usize> {
-        let index: HashMap<&str, usize> = params.iter().enumerate().map(|(i, p)| (p.name.as_str(), i)).collect();
+        let index: HashMap<&str, usize> = params
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (p.name.as_str(), i))
+            .collect();
         let deps: Vec<Vec<usize>> = params
             .iter()
             .map(|p| match &p.value {
-                ParamValue::Derived(e) => e.params().iter().filter_map(|n| index.get(n.as_str()).copied()).collect(),
+                ParamValue::Derived(e) => e
+                    .params()
+                    .iter()
+                    .filter_map(|n| index.get(n.as_str()).copied())
+                    .collect(),
                 ParamValue::Primary(_) => Vec::new(),
             })
             .collect();
         let mut state = vec![0u8; params.len()]; // 0 new, 1 on stack, 2 done
-        let mut order: Vec<usize> = (0..params.len()).filter(|&i| !params[i].is_derived()).collect();
+        let mut order: Vec<usize> = (0..params.len())
+            .filter(|&i| !params[i].is_derived())
+            .collect();
         for &i in &order {
             state[i] = 2;
         }
         let mut reported: HashSet<Vec<usize>> = HashSet::new();
         for start in 0..params.len() {
             let mut stack = Vec::new();
-            self.visit(start, &deps, &mut state, &mut stack, &mut order, params, &mut reported);
+            self.visit(
+                start,
+                &deps,
+                &mut state,
+                &mut stack,
+                &mut order,
+                params,
+                &mut reported,
+            );
         }
         order
     }
@@ -688,7 +933,8 @@ impl Resolver<'_> {
                 let mut key = cycle.clone();
                 key.sort();
                 if reported.insert(key) {
-                    let mut names: Vec<&str> = cycle.iter().map(|&j| params[j].name.as_str()).collect();
+                    let mut names: Vec<&str> =
+                        cycle.iter().map(|&j| params[j].name.as_str()).collect();
                     names.push(&params[i].name);
                     self.err(
                         params[i].span,
@@ -713,19 +959,36 @@ impl Resolver<'_> {
     fn numeric_checks(&mut self, v: &Vehicle) {
         let values = Values::defaults(v);
         if let Err(e) = values.check_finite() {
-            let span = v.param(match &e {
-                crate::values::ValueError::NotFinite { name, .. } => name,
-                _ => "",
-            }).map_or(Span::new(0, 0), |p| p.span);
-            self.err(span, e.to_string(), "check the expression at the defaults (division by zero, sqrt of a negative)");
+            let span = v
+                .param(match &e {
+                    crate::values::ValueError::NotFinite { name, .. } => name,
+                    _ => "",
+                })
+                .map_or(Span::new(0, 0), |p| p.span);
+            self.err(
+                span,
+                e.to_string(),
+                "check the expression at the defaults (division by zero, sqrt of a negative)",
+            );
             return;
         }
         for c in std::mem::take(&mut self.checks) {
             let x = c.poly.eval(&values);
             let bad = if c.allow_zero { x < 0.0 } else { x <= 0.0 };
             if bad || !x.is_finite() {
-                let need = if c.allow_zero { "must not be negative" } else { "must be positive" };
-                self.err(c.span, format!("{} is {x} {} at the defaults", c.what, c.unit).replace("  ", " "), format!("a {} {need}", c.what.split(" of ").next().unwrap_or("value")));
+                let need = if c.allow_zero {
+                    "must not be negative"
+                } else {
+                    "must be positive"
+                };
+                self.err(
+                    c.span,
+                    format!("{} is {x} {} at the defaults", c.what, c.unit).replace("  ", " "),
+                    format!(
+                        "a {} {need}",
+                        c.what.split(" of ").next().unwrap_or("value")
+                    ),
+                );
             }
         }
         for (bi, local, span) in std::mem::take(&mut self.beam_points) {
@@ -736,8 +999,16 @@ impl Resolver<'_> {
                 let centre = body.at.eval(&values);
                 self.err(
                     span,
-                    format!("point {:.4} m from the centre of beam `{}` lies outside it (length {l} m)", xi, body.name),
-                    format!("points on `{}` must lie within {} +- {} m", body.name, centre, l / 2.0),
+                    format!(
+                        "point {:.4} m from the centre of beam `{}` lies outside it (length {l} m)",
+                        xi, body.name
+                    ),
+                    format!(
+                        "points on `{}` must lie within {} +- {} m",
+                        body.name,
+                        centre,
+                        l / 2.0
+                    ),
                 );
             }
         }
@@ -773,14 +1044,22 @@ fn add_slope(row: &mut [Poly], body: &Body, modes: &[Mode], xi: &Poly, factor: &
 /// by the mode's parity, and folded to a number at the centre where it does not depend on L.
 fn shape(mode: &Mode, deriv: u8, xi: &Poly) -> Poly {
     let parity = mode.shape.parity;
-    let odd = if deriv == 0 { parity < 0.0 } else { parity > 0.0 };
+    let odd = if deriv == 0 {
+        parity < 0.0
+    } else {
+        parity > 0.0
+    };
     if xi.is_zero() {
         return if odd {
             Poly::zero()
         } else if deriv == 0 {
             Poly::constant(mode.shape.shape(0.0, 1.0))
         } else {
-            Poly::atom(Atom::Shape { mode: mode.dof.clone(), deriv, xi: Box::new(Poly::zero()) })
+            Poly::atom(Atom::Shape {
+                mode: mode.dof.clone(),
+                deriv,
+                xi: Box::new(Poly::zero()),
+            })
         };
     }
     let (arg, factor) = if xi.leading_sign() < 0.0 {
@@ -788,7 +1067,12 @@ fn shape(mode: &Mode, deriv: u8, xi: &Poly) -> Poly {
     } else {
         (xi.clone(), 1.0)
     };
-    Poly::atom(Atom::Shape { mode: mode.dof.clone(), deriv, xi: Box::new(arg) }).scale(factor)
+    Poly::atom(Atom::Shape {
+        mode: mode.dof.clone(),
+        deriv,
+        xi: Box::new(arg),
+    })
+    .scale(factor)
 }
 
 fn list<S: AsRef<str>>(items: impl IntoIterator<Item = S>) -> String {

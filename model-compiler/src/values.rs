@@ -44,15 +44,25 @@ impl fmt::Display for ValueError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ValueError::Unknown { name, valid } => {
-                write!(f, "unknown parameter `{name}`; valid parameters: {}", valid.join(", "))
+                write!(
+                    f,
+                    "unknown parameter `{name}`; valid parameters: {}",
+                    valid.join(", ")
+                )
             }
             ValueError::Derived { name, from } => write!(
                 f,
                 "parameter `{name}` is derived and cannot be set; set {} instead",
-                from.iter().map(|n| format!("`{n}`")).collect::<Vec<_>>().join(", ")
+                from.iter()
+                    .map(|n| format!("`{n}`"))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ),
             ValueError::NotFinite { name, value } => {
-                write!(f, "parameter `{name}` is {value}; parameters must be finite")
+                write!(
+                    f,
+                    "parameter `{name}` is {value}; parameters must be finite"
+                )
             }
         }
     }
@@ -63,7 +73,12 @@ impl std::error::Error for ValueError {}
 impl<'v> Values<'v> {
     /// The defaults of the file.
     pub fn defaults(vehicle: &'v Vehicle) -> Values<'v> {
-        let index = vehicle.params.iter().enumerate().map(|(i, p)| (p.name.as_str(), i)).collect();
+        let index = vehicle
+            .params
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (p.name.as_str(), i))
+            .collect();
         let mut v = Values {
             vehicle,
             index,
@@ -83,7 +98,13 @@ impl<'v> Values<'v> {
         let Some(&i) = self.index.get(name) else {
             return Err(ValueError::Unknown {
                 name: name.to_string(),
-                valid: self.vehicle.params.iter().filter(|p| !p.is_derived()).map(|p| p.name.clone()).collect(),
+                valid: self
+                    .vehicle
+                    .params
+                    .iter()
+                    .filter(|p| !p.is_derived())
+                    .map(|p| p.name.clone())
+                    .collect(),
             });
         };
         if let ParamValue::Derived(expr) = &self.vehicle.params[i].value {

@@ -49,33 +49,63 @@ fn base_is_valid() {
 
 #[test]
 fn unknown_parameter_names_location_and_lists_known() {
-    let r = single(&with("stiffness = k damping = c }\nvertical p2", "stiffness = kk damping = c }\nvertical p2"), "unknown parameter `kk`");
+    let r = single(
+        &with(
+            "stiffness = k damping = c }\nvertical p2",
+            "stiffness = kk damping = c }\nvertical p2",
+        ),
+        "unknown parameter `kk`",
+    );
     assert!(r.contains("--> test.rv:12:53"), "{r}");
-    assert!(r.contains("12 | vertical p1 { between bog and w1 at = 4 stiffness = kk damping = c }"), "{r}");
+    assert!(
+        r.contains("12 | vertical p1 { between bog and w1 at = 4 stiffness = kk damping = c }"),
+        "{r}"
+    );
     assert!(r.contains(&format!("   |{}^^\n", " ".repeat(53))), "{r}");
-    assert!(r.contains("help: known parameters: J, L, c, k, k_T, m, m_T, and the constant pi"), "{r}");
+    assert!(
+        r.contains("help: known parameters: J, L, c, k, k_T, m, m_T, and the constant pi"),
+        "{r}"
+    );
 }
 
 #[test]
 fn unknown_body_and_function() {
-    let r = single(&with("between bog and w1", "between bogy and w1"), "unknown body or input `bogy`");
+    let r = single(
+        &with("between bog and w1", "between bogy and w1"),
+        "unknown body or input `bogy`",
+    );
     assert!(r.contains("bodies and inputs are: car, bog, w1, w2"), "{r}");
     single(&with("sqrt(k * m)", "sqr(k * m)"), "unknown function `sqr`");
 }
 
 #[test]
 fn duplicate_names() {
-    let r = single(&with("param L = 10", "param k = 3\nparam L = 10"), "duplicate parameter `k`");
+    let r = single(
+        &with("param L = 10", "param k = 3\nparam L = 10"),
+        "duplicate parameter `k`",
+    );
     assert!(r.contains("--> test.rv:5:7"), "{r}");
     assert!(r.contains("already declared on line 4"), "{r}");
-    single(&with("input w2 at 2", "input w2 at 2\ninput bog at 2"), "duplicate body or input `bog`");
-    single(&with("bounce zb pitch", "bounce z pitch"), "duplicate coordinate `z`");
-    single(&with("vertical p2 {", "vertical p1 {"), "duplicate element `p1`");
+    single(
+        &with("input w2 at 2", "input w2 at 2\ninput bog at 2"),
+        "duplicate body or input `bog`",
+    );
+    single(
+        &with("bounce zb pitch", "bounce z pitch"),
+        "duplicate coordinate `z`",
+    );
+    single(
+        &with("vertical p2 {", "vertical p1 {"),
+        "duplicate element `p1`",
+    );
 }
 
 #[test]
 fn cycles_are_named() {
-    let text = with("let c = 0.1 * sqrt(k * m)", "let c = 0.1 * sqrt(k * m) * e\nlet e = f / 2\nlet f = c + 1");
+    let text = with(
+        "let c = 0.1 * sqrt(k * m)",
+        "let c = 0.1 * sqrt(k * m) * e\nlet e = f / 2\nlet f = c + 1",
+    );
     let r = single(&text, "derived parameters form a cycle: c -> e -> f -> c");
     assert!(r.contains("test.rv:6:5"), "{r}");
     let self_ref = with("let c = 0.1 * sqrt(k * m)", "let c = c");
@@ -84,15 +114,27 @@ fn cycles_are_named() {
 
 #[test]
 fn element_joining_a_body_to_itself() {
-    let r = single(&with("between bog and car", "between bog and bog"), "element `s1` joins `bog` to itself");
-    assert!(r.contains("help: an element connects two different bodies"), "{r}");
+    let r = single(
+        &with("between bog and car", "between bog and bog"),
+        "element `s1` joins `bog` to itself",
+    );
+    assert!(
+        r.contains("help: an element connects two different bodies"),
+        "{r}"
+    );
 }
 
 #[test]
 fn point_outside_beam() {
-    let r = single(&with("output centre on car at 0", "output centre on car at 5.5"), "lies outside it");
+    let r = single(
+        &with("output centre on car at 0", "output centre on car at 5.5"),
+        "lies outside it",
+    );
     assert!(r.contains("within 0 +- 5 m"), "{r}");
-    single(&with("between car and w2 at = -3", "between car and w2 at = -L"), "outside");
+    single(
+        &with("between car and w2 at = -3", "between car and w2 at = -L"),
+        "outside",
+    );
 }
 
 #[test]
@@ -103,15 +145,24 @@ fn body_with_no_element() {
 
 #[test]
 fn non_positive_mass_and_inertia() {
-    let r = single(&with("mass = m / 10", "mass = m / 10 - 100"), "mass of `bog` is 0 kg at the defaults");
+    let r = single(
+        &with("mass = m / 10", "mass = m / 10 - 100"),
+        "mass of `bog` is 0 kg at the defaults",
+    );
     assert!(r.contains("must be positive"), "{r}");
-    single(&with("inertia = J / 100", "inertia = -J"), "pitch inertia of `bog` is -800");
+    single(
+        &with("inertia = J / 100", "inertia = -J"),
+        "pitch inertia of `bog` is -800",
+    );
 }
 
 #[test]
 fn all_errors_are_reported_at_once_in_order() {
     let text = with("between bog and car", "between bog and bog")
-        .replace("stiffness = k damping = c }\nvertical p2", "stiffness = kk damping = c }\nvertical p2")
+        .replace(
+            "stiffness = k damping = c }\nvertical p2",
+            "stiffness = kk damping = c }\nvertical p2",
+        )
         .replace("output centre on car at 0", "output centre on car at 50");
     let d = errors(&text);
     let msgs: Vec<&str> = d.errors.iter().map(|e| e.message.as_str()).collect();
@@ -125,25 +176,85 @@ fn all_errors_are_reported_at_once_in_order() {
 
 #[test]
 fn structural_mistakes() {
-    single(&with("vehicle test", "vehicl test"), "expected a declaration, found `vehicl`");
-    single(&with("param J = 800 [kg m^2]", "param J = m [kg m^2]"), "default of `param J` must be a number");
+    single(
+        &with("vehicle test", "vehicl test"),
+        "expected a declaration, found `vehicl`",
+    );
+    single(
+        &with("param J = 800 [kg m^2]", "param J = m [kg m^2]"),
+        "default of `param J` must be a number",
+    );
     single(&with("length = L at = 0", "at = 0"), "has no `length`");
-    single(&with("mode T { order = 1 frequency = 9 damping = 100 }", "mode T { order = 1 damping = 100 }"), "no `frequency` or `ei`");
-    single(&with("frequency = 9 damping = 100", "frequency = 9 ei = 1e6 damping = 100"), "both `frequency` and `ei`");
-    single(&with("frequency = 9 damping = 100", "frequency = 9"), "no `damping` or `zeta`");
-    single(&with("at = 3 bounce zb pitch thb", "at = 3 bounce zb pitch thb length = 2"), "rigid body `bog` has a `length`");
-    single(&with("inertia = J / 100 at = 3", "at = 3"), "pitch coordinate but no `inertia`");
-    single(&with("vertical s2 { between car and w2", "rotational s2 { between car and w2"), "rotational element cannot attach to input `w2`");
-    single(&with("between bog and w1 at = 4", "between bog height 1 and w1 at = 4"), "`height` on a vertical element");
-    single(&with("vertical s1 { between bog and car at = 3 stiffness = k damping = c }", "vertical s1 { between bog and car stiffness = k damping = c }"), "`s1` has no `at`");
-    single(&with("param L = 10", "param pi = 3\nparam L = 10"), "`pi` is reserved");
-    single(&with("mode T { order = 1", "mode T { order = 0"), "expected a mode order");
-    single(&with("output centre on car at 0", "output centre on w1 at 0"), "output `centre` is on input `w1`");
+    single(
+        &with(
+            "mode T { order = 1 frequency = 9 damping = 100 }",
+            "mode T { order = 1 damping = 100 }",
+        ),
+        "no `frequency` or `ei`",
+    );
+    single(
+        &with(
+            "frequency = 9 damping = 100",
+            "frequency = 9 ei = 1e6 damping = 100",
+        ),
+        "both `frequency` and `ei`",
+    );
+    single(
+        &with("frequency = 9 damping = 100", "frequency = 9"),
+        "no `damping` or `zeta`",
+    );
+    single(
+        &with(
+            "at = 3 bounce zb pitch thb",
+            "at = 3 bounce zb pitch thb length = 2",
+        ),
+        "rigid body `bog` has a `length`",
+    );
+    single(
+        &with("inertia = J / 100 at = 3", "at = 3"),
+        "pitch coordinate but no `inertia`",
+    );
+    single(
+        &with(
+            "vertical s2 { between car and w2",
+            "rotational s2 { between car and w2",
+        ),
+        "rotational element cannot attach to input `w2`",
+    );
+    single(
+        &with(
+            "between bog and w1 at = 4",
+            "between bog height 1 and w1 at = 4",
+        ),
+        "`height` on a vertical element",
+    );
+    single(
+        &with(
+            "vertical s1 { between bog and car at = 3 stiffness = k damping = c }",
+            "vertical s1 { between bog and car stiffness = k damping = c }",
+        ),
+        "`s1` has no `at`",
+    );
+    single(
+        &with("param L = 10", "param pi = 3\nparam L = 10"),
+        "`pi` is reserved",
+    );
+    single(
+        &with("mode T { order = 1", "mode T { order = 0"),
+        "expected a mode order",
+    );
+    single(
+        &with("output centre on car at 0", "output centre on w1 at 0"),
+        "output `centre` is on input `w1`",
+    );
 }
 
 #[test]
 fn lexical_errors_show_the_character() {
-    let r = single(&with("param k = 1e5", "param k = 1e5 $"), "unexpected character `$`");
+    let r = single(
+        &with("param k = 1e5", "param k = 1e5 $"),
+        "unexpected character `$`",
+    );
     assert!(r.contains("test.rv:4:15"), "{r}");
 }
 
@@ -153,7 +264,17 @@ fn never_panics_on_arbitrary_prefixes() {
     for cut in (0..BASE.len()).filter(|&i| BASE.is_char_boundary(i)) {
         let _ = compile("test.rv", &BASE[..cut]);
     }
-    for junk in ["{{{{", "}}}", "body", "param = = =", "vertical x { between }", "\"", "[", "let a = ((((1", "mode"] {
+    for junk in [
+        "{{{{",
+        "}}}",
+        "body",
+        "param = = =",
+        "vertical x { between }",
+        "\"",
+        "[",
+        "let a = ((((1",
+        "mode",
+    ] {
         assert!(compile("j.rv", junk).is_err());
     }
 }

@@ -51,7 +51,11 @@ pub struct ModelInfo {
 impl ModelInfo {
     /// Names of the parameters that can be set.
     pub fn primary_names(&self) -> Vec<&'static str> {
-        self.params.iter().filter(|p| !p.is_derived()).map(|p| p.name).collect()
+        self.params
+            .iter()
+            .filter(|p| !p.is_derived())
+            .map(|p| p.name)
+            .collect()
     }
 }
 

@@ -1,0 +1,85 @@
+//! Structure of the assembled matrices: M symmetric positive definite, C and K symmetric
+//! positive semidefinite, at the defaults and for seeded random parameter sets.
+
+use nalgebra::DMatrix;
+use railvib::model_runtime::{DynModel, DynSystem};
+
+/// SplitMix64: a small seeded generator, so the cases are the same on every run.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn symmetric(name: &str, a: &DMatrix<f64>) {
+    let err = (a - a.transpose()).amax();
+    assert!(err <= 1e-12 * a.amax(), "{name} not symmetric: {err:e}");
+}
+
+/// Smallest eigenvalue relative to the largest.
+fn min_relative_eigenvalue(a: &DMatrix<f64>) -> f64 {
+    let e = a.clone().symmetric_eigenvalues();
+    e.min() / e.amax()
+}
+
+fn check(sys: &DynSystem, label: &str) {
+    for (name, m) in [("M", &sys.m), ("C", &sys.c), ("K", &sys.k)] {
+        symmetric(&format!("{label} {name}"), m);
+    }
+    assert!(
+        sys.m.clone().cholesky().is_some(),
+        "{label}: M not positive definite"
+    );
+    for (name, m) in [("C", &sys.c), ("K", &sys.k)] {
+        let e = min_relative_eigenvalue(m);
+        assert!(
+            e > -1e-12,
+            "{label}: {name} has a negative eigenvalue ({e:e} of the largest)"
+        );
+    }
+    // Grounded by the primary suspension, K is in fact positive definite.
+    assert!(sys.k.clone().cholesky().is_some(), "{label}: K singular");
+}
+
+fn models() -> Vec<&'static dyn DynModel> {
+    railvib::models::registry().to_vec()
+}
+
+#[test]
+fn defaults_have_the_right_structure() {
+    for m in models() {
+        let sys = m.assemble_with(&[]).unwrap();
+        check(&sys, m.info().name);
+    }
+}
+
+#[test]
+fn random_parameter_sets_keep_the_structure() {
+    let mut rng = Rng(0x5eed_2021);
+    for m in models() {
+        let info = m.info();
+        for case in 0..200 {
+            // Each primary parameter scaled by a factor in [0.5, 2); positions kept inside the
+            // carbody (ac + ab < Lc/2 holds for factors in this range only for ac, so ac is
+            // bounded separately).
+            let mut set: Vec<(&str, f64)> = Vec::new();
+            for p in info.params.iter().filter(|p| !p.is_derived()) {
+                let f = 0.5 + 1.5 * rng.next();
+                let v = if p.name == "ac" {
+                    p.default * (0.5 + 0.8 * rng.next())
+                } else {
+                    p.default * f
+                };
+                set.push((p.name, v));
+            }
+            let sys = m.assemble_with(&set).unwrap();
+            check(&sys, &format!("{} case {case}", info.name));
+        }
+    }
+}
