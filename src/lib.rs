@@ -27,7 +27,7 @@ pub mod models {
 
     /// Names of the compiled vehicles.
     pub fn names() -> Vec<&'static str> {
-        REGISTRY.iter().map(|m| m.info().name).collect()
+        REGISTRY.iter().map(|m| m.info().name.as_str()).collect()
     }
 }
 

@@ -2,7 +2,7 @@
 //! positive semidefinite, at the defaults and for seeded random parameter sets.
 
 use nalgebra::DMatrix;
-use railvib::model_runtime::{DynModel, DynSystem};
+use railvib::model_runtime::DynModel;
 
 /// SplitMix64: a small seeded generator, so the cases are the same on every run.
 struct Rng(u64);
@@ -28,7 +28,7 @@ fn min_relative_eigenvalue(a: &DMatrix<f64>) -> f64 {
     e.min() / e.amax()
 }
 
-fn check(sys: &DynSystem, label: &str) {
+fn check(sys: &railvib::model_runtime::DynSystem, label: &str) {
     for (name, m) in [("M", &sys.m), ("C", &sys.c), ("K", &sys.k)] {
         symmetric(&format!("{label} {name}"), m);
     }
@@ -54,8 +54,8 @@ fn models() -> Vec<&'static dyn DynModel> {
 #[test]
 fn defaults_have_the_right_structure() {
     for m in models() {
-        let sys = m.assemble_with(&[]).unwrap();
-        check(&sys, m.info().name);
+        let sys = m.build_dyn(&[]).unwrap().to_dyn();
+        check(&sys, &m.info().name);
     }
 }
 
@@ -76,9 +76,9 @@ fn random_parameter_sets_keep_the_structure() {
                 } else {
                     p.default * f
                 };
-                set.push((p.name, v));
+                set.push((p.name.as_str(), v));
             }
-            let sys = m.assemble_with(&set).unwrap();
+            let sys = m.build_dyn(&set).unwrap().to_dyn();
             check(&sys, &format!("{} case {case}", info.name));
         }
     }

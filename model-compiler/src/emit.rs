@@ -57,11 +57,13 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
             ParamValue::Primary(_) => quote! { None },
             ParamValue::Derived(e) => {
                 let text = e.to_string();
-                quote! { Some(#text) }
+                quote! { Some(#text.into()) }
             }
         };
         quote! {
-            ::model_runtime::ParamSpec { name: #name, unit: #unit, doc: #doc, default: #default, definition: #definition },
+            ::model_runtime::ParamSpec {
+                name: #name.into(), unit: #unit.into(), doc: #doc.into(), default: #default, definition: #definition,
+            },
         }
     });
 
@@ -220,17 +222,17 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
             type System = ::model_runtime::FixedSystem<#n_lit, #ni_lit, #no_lit>;
 
             fn info() -> &'static ::model_runtime::ModelInfo {
-                static INFO: ::model_runtime::ModelInfo = ::model_runtime::ModelInfo {
-                    name: #vname,
-                    doc: #vdoc,
-                    dofs: &[#(#dof_names),*],
-                    inputs: &[#(#input_names),*],
-                    outputs: &[#(#output_names),*],
-                    params: &[#(#specs)*],
-                    symbolic: #symbolic,
-                    source: #source,
-                };
-                &INFO
+                static INFO: ::std::sync::OnceLock<::model_runtime::ModelInfo> = ::std::sync::OnceLock::new();
+                INFO.get_or_init(|| ::model_runtime::ModelInfo {
+                    name: #vname.into(),
+                    doc: #vdoc.into(),
+                    dofs: [#(#dof_names),*].map(String::from).to_vec(),
+                    inputs: [#(#input_names),*].map(String::from).to_vec(),
+                    outputs: [#(#output_names),*].map(String::from).to_vec(),
+                    params: vec![#(#specs)*],
+                    symbolic: #symbolic.into(),
+                    source: #source.into(),
+                })
             }
 
             #[allow(non_snake_case, unused_variables, clippy::all)]

@@ -1,12 +1,34 @@
-//! railvib runtime: the [`Model`] interface that compiled vehicles implement, their system
-//! matrices, and a by-name registry interface for compiled vehicles.
+//! railvib runtime: the [`Model`] interfaces of compiled and interpreted vehicles, their system
+//! matrices, and the analyses: frequency response, PSD, RMS, modes, sweeps and optimisation.
 
+pub mod analysis;
+pub mod error;
+pub mod interpreted;
 pub mod model;
+pub mod modes;
+pub mod optimize;
+pub mod quadrature;
+pub mod response;
+pub mod rms;
+pub mod sweep;
 pub mod system;
+pub mod track;
 
-pub use model::{Compiled, DynModel, Model, ModelInfo, ParamSet, ParamSpec};
+pub use analysis::Prepared;
+pub use error::AnalysisError;
+pub use interpreted::{Interpreted, LoadError};
+pub use model::{Compiled, DynModel, Model, ModelInfo, ParamSet, ParamSpec, Vehicle};
 pub use model_compiler::ValueError as ParamError;
-pub use system::{DynSystem, FixedSystem};
+pub use modes::Mode;
+pub use response::{Quantity, ReceptanceTable, Response};
+pub use rms::{RmsOptions, RmsResult};
+pub use system::{DynSystem, FixedSystem, LinearSystem};
+pub use track::{OreB176, TrackSpectrum};
 
 /// Re-exported so that generated code names one crate.
 pub use nalgebra;
+
+/// km/h to m/s.
+pub fn kmh(v_kmh: f64) -> f64 {
+    v_kmh / 3.6
+}

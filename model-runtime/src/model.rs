@@ -1,23 +1,24 @@
-//! The interface of a vehicle model: parameters, names, and matrix assembly.
+//! The interfaces of a vehicle model: compiled ([`Model`]), by parameter overrides
+//! ([`Vehicle`]), and object-safe by name ([`DynModel`]).
 
 use std::marker::PhantomData;
 
-use crate::system::DynSystem;
+use crate::system::LinearSystem;
 use crate::ParamError;
 
 /// One parameter as declared in the model file.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct ParamSpec {
     /// Name, as in the file.
-    pub name: &'static str,
+    pub name: String,
     /// Unit (empty for dimensionless).
-    pub unit: &'static str,
+    pub unit: String,
     /// One-line doc.
-    pub doc: &'static str,
+    pub doc: String,
     /// Default value (for a derived parameter: its value at the defaults).
     pub default: f64,
     /// For a derived parameter, its definition.
-    pub definition: Option<&'static str>,
+    pub definition: Option<String>,
 }
 
 impl ParamSpec {
@@ -27,35 +28,39 @@ impl ParamSpec {
     }
 }
 
-/// Static description of a compiled vehicle.
-#[derive(Debug, Clone, Copy)]
+/// Description of a vehicle: names, parameters, symbolic form and source.
+#[derive(Debug, Clone, PartialEq)]
 pub struct ModelInfo {
     /// Name from the file's `vehicle` line.
-    pub name: &'static str,
+    pub name: String,
     /// Description from the `vehicle` line.
-    pub doc: &'static str,
+    pub doc: String,
     /// Coordinate names, in matrix order.
-    pub dofs: &'static [&'static str],
+    pub dofs: Vec<String>,
     /// Input names, in column order of Ku and Cu.
-    pub inputs: &'static [&'static str],
+    pub inputs: Vec<String>,
     /// Output names, in row order of O.
-    pub outputs: &'static [&'static str],
+    pub outputs: Vec<String>,
     /// Parameters, ordered so that each follows its dependencies.
-    pub params: &'static [ParamSpec],
+    pub params: Vec<ParamSpec>,
     /// The symbolic matrices as text.
-    pub symbolic: &'static str,
+    pub symbolic: String,
     /// The model file's text.
-    pub source: &'static str,
+    pub source: String,
 }
 
 impl ModelInfo {
     /// Names of the parameters that can be set.
-    pub fn primary_names(&self) -> Vec<&'static str> {
-        self.params
-            .iter()
-            .filter(|p| !p.is_derived())
-            .map(|p| p.name)
-            .collect()
+    pub fn primary_names(&self) -> Vec<&str> {
+        self.params.iter().filter(|p| !p.is_derived()).map(|p| p.name.as_str()).collect()
+    }
+
+    /// Index of an output by name, or an error listing the valid ones.
+    pub fn output_index(&self, name: &str) -> Result<usize, crate::AnalysisError> {
+        self.outputs.iter().position(|o| o == name).ok_or_else(|| crate::AnalysisError::UnknownOutput {
+            name: name.to_string(),
+            valid: self.outputs.clone(),
+        })
     }
 }
 
@@ -72,22 +77,42 @@ pub trait Model: Copy + Default + Send + Sync + 'static {
     /// Its primary parameters.
     type Params: ParamSet;
     /// Its fixed-size matrices (a [`crate::FixedSystem`]).
-    type System: Clone + Into<DynSystem> + Send + Sync;
+    type System: LinearSystem + Clone + 'static;
     /// Names, parameters and symbolic form.
     fn info() -> &'static ModelInfo;
     /// Assembles the matrices at `params`.
     fn assemble(params: &Self::Params) -> Self::System;
 }
 
-/// A model reached by name at run time (compiled or, later, interpreted).
-pub trait DynModel: Send + Sync {
+/// A vehicle whose matrices are built from the defaults with parameter overrides.
+pub trait Vehicle: Send + Sync {
+    /// The matrices it builds.
+    type System: LinearSystem + 'static;
     /// Names, parameters and symbolic form.
-    fn info(&self) -> &'static ModelInfo;
+    fn info(&self) -> &ModelInfo;
     /// Assembles the matrices at the defaults with `overrides` applied in order.
-    fn assemble_with(&self, overrides: &[(&str, f64)]) -> Result<DynSystem, ParamError>;
+    fn build(&self, overrides: &[(&str, f64)]) -> Result<Self::System, ParamError>;
 }
 
-/// Adapts a compiled [`Model`] to [`DynModel`].
+/// A vehicle reached by name at run time: compiled or interpreted, behind one vtable.
+pub trait DynModel: Send + Sync {
+    /// Names, parameters and symbolic form.
+    fn info(&self) -> &ModelInfo;
+    /// Assembles the matrices at the defaults with `overrides` applied in order.
+    fn build_dyn(&self, overrides: &[(&str, f64)]) -> Result<Box<dyn LinearSystem>, ParamError>;
+}
+
+impl<V: Vehicle> DynModel for V {
+    fn info(&self) -> &ModelInfo {
+        Vehicle::info(self)
+    }
+
+    fn build_dyn(&self, overrides: &[(&str, f64)]) -> Result<Box<dyn LinearSystem>, ParamError> {
+        Ok(Box::new(self.build(overrides)?))
+    }
+}
+
+/// Adapts a compiled [`Model`] to [`Vehicle`] (and so to [`DynModel`]).
 pub struct Compiled<M>(PhantomData<M>);
 
 impl<M> Compiled<M> {
@@ -103,16 +128,18 @@ impl<M> Default for Compiled<M> {
     }
 }
 
-impl<M: Model> DynModel for Compiled<M> {
-    fn info(&self) -> &'static ModelInfo {
+impl<M: Model> Vehicle for Compiled<M> {
+    type System = M::System;
+
+    fn info(&self) -> &ModelInfo {
         M::info()
     }
 
-    fn assemble_with(&self, overrides: &[(&str, f64)]) -> Result<DynSystem, ParamError> {
+    fn build(&self, overrides: &[(&str, f64)]) -> Result<M::System, ParamError> {
         let mut p = M::Params::default();
         for (name, value) in overrides {
             p.set(name, *value)?;
         }
-        Ok(M::assemble(&p).into())
+        Ok(M::assemble(&p))
     }
 }

@@ -1,0 +1,87 @@
+//! Errors of the analyses: bad inputs, and models that cannot be analysed.
+
+use std::fmt;
+
+use crate::ParamError;
+
+/// Why an analysis could not run.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AnalysisError {
+    /// A parameter could not be set.
+    Param(ParamError),
+    /// The speed is not a positive finite number (m/s).
+    BadSpeed(f64),
+    /// No output of that name.
+    UnknownOutput {
+        /// The name asked for.
+        name: String,
+        /// The model's outputs.
+        valid: Vec<String>,
+    },
+    /// A matrix entry is NaN or infinite.
+    NotFinite {
+        /// Which matrix.
+        matrix: &'static str,
+        /// Row and column names.
+        at: (String, String),
+    },
+    /// A matrix that must be invertible is singular.
+    Singular {
+        /// Which matrix.
+        matrix: &'static str,
+        /// The coordinate that dominates its null space.
+        dof: String,
+    },
+    /// A mode grows in time.
+    Unstable {
+        /// Its frequency (Hz).
+        frequency_hz: f64,
+        /// Its dominant coordinate.
+        dof: String,
+    },
+    /// An argument outside its valid range.
+    BadArgument(String),
+}
+
+impl fmt::Display for AnalysisError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            AnalysisError::Param(e) => write!(f, "{e}"),
+            AnalysisError::BadSpeed(v) => write!(f, "speed {v} is not allowed: it must be positive and finite"),
+            AnalysisError::UnknownOutput { name, valid } => {
+                write!(f, "unknown output `{name}`; valid outputs: {}", valid.join(", "))
+            }
+            AnalysisError::NotFinite { matrix, at } => write!(
+                f,
+                "{matrix}[{}, {}] is not finite: check the parameters (a derived value may divide by zero or take the root of a negative number)",
+                at.0, at.1
+            ),
+            AnalysisError::Singular { matrix, dof } => write!(
+                f,
+                "{matrix} is singular: coordinate `{dof}` is unrestrained (attach it to an element with stiffness, or give it mass)"
+            ),
+            AnalysisError::Unstable { frequency_hz, dof } => write!(
+                f,
+                "the model is unstable: a mode at {frequency_hz:.4} Hz dominated by `{dof}` grows in time (check for negative stiffness or damping)"
+            ),
+            AnalysisError::BadArgument(s) => write!(f, "{s}"),
+        }
+    }
+}
+
+impl std::error::Error for AnalysisError {}
+
+impl From<ParamError> for AnalysisError {
+    fn from(e: ParamError) -> Self {
+        AnalysisError::Param(e)
+    }
+}
+
+/// Checks a speed in m/s.
+pub fn check_speed(v: f64) -> Result<f64, AnalysisError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(AnalysisError::BadSpeed(v))
+    }
+}

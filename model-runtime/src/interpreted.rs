@@ -1,0 +1,116 @@
+//! The interpreted model: a DSL file loaded at run time, matrices evaluated from the symbolic
+//! form (dynamic sizes), with the same results as the compiled model.
+
+use std::path::Path;
+
+use model_compiler::{CompiledModel, Diagnostics, Values};
+
+use crate::model::{ModelInfo, ParamSpec, Vehicle};
+use crate::system::DynSystem;
+use crate::ParamError;
+
+/// A vehicle file loaded at run time.
+#[derive(Debug, Clone)]
+pub struct Interpreted {
+    model: CompiledModel,
+    info: ModelInfo,
+}
+
+/// Why a file could not be loaded.
+#[derive(Debug)]
+pub enum LoadError {
+    /// The file could not be read.
+    Io(String, std::io::Error),
+    /// The file has errors.
+    Invalid(Diagnostics),
+}
+
+impl std::fmt::Display for LoadError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LoadError::Io(path, e) => write!(f, "cannot read model file `{path}`: {e}"),
+            LoadError::Invalid(d) => write!(f, "{d}"),
+        }
+    }
+}
+
+impl std::error::Error for LoadError {}
+
+impl Interpreted {
+    /// Checks `text` (named `file_name` in messages) and prepares it for evaluation.
+    pub fn from_source(file_name: &str, text: &str) -> Result<Self, Diagnostics> {
+        let model = model_compiler::compile(file_name, text)?;
+        let v = &model.vehicle;
+        let defaults = model.defaults();
+        let params = v
+            .params
+            .iter()
+            .map(|p| ParamSpec {
+                name: p.name.clone(),
+                unit: p.unit.clone(),
+                doc: p.doc.clone(),
+                default: defaults.get(&p.name).unwrap_or(f64::NAN),
+                definition: match &p.value {
+                    model_compiler::ir::ParamValue::Derived(e) => Some(e.to_string()),
+                    model_compiler::ir::ParamValue::Primary(_) => None,
+                },
+            })
+            .collect();
+        let info = ModelInfo {
+            name: v.name.clone(),
+            doc: v.doc.clone(),
+            dofs: v.dofs.iter().map(|d| d.name.clone()).collect(),
+            inputs: v.inputs.iter().map(|d| d.name.clone()).collect(),
+            outputs: v.outputs.iter().map(|d| d.name.clone()).collect(),
+            params,
+            symbolic: model.symbolic_text(),
+            source: text.to_string(),
+        };
+        Ok(Interpreted { model, info })
+    }
+
+    /// Reads and checks a file.
+    pub fn from_file(path: &Path) -> Result<Self, LoadError> {
+        let shown = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|e| LoadError::Io(shown.clone(), e))?;
+        Self::from_source(&shown, &text).map_err(LoadError::Invalid)
+    }
+
+    /// The checked model and its symbolic matrices.
+    pub fn compiled(&self) -> &CompiledModel {
+        &self.model
+    }
+
+    /// Parameter values at the defaults with `overrides` applied.
+    pub fn values(&self, overrides: &[(&str, f64)]) -> Result<Values<'_>, ParamError> {
+        let mut values = self.model.defaults();
+        for (name, value) in overrides {
+            values.set(name, *value)?;
+        }
+        Ok(values)
+    }
+}
+
+impl Vehicle for Interpreted {
+    type System = DynSystem;
+
+    fn info(&self) -> &ModelInfo {
+        &self.info
+    }
+
+    fn build(&self, overrides: &[(&str, f64)]) -> Result<DynSystem, ParamError> {
+        let values = self.values(overrides)?;
+        let s = &self.model.symbolic;
+        let dense = |m: &model_compiler::SymMatrix| nalgebra::DMatrix::from_row_slice(m.rows, m.cols, &m.eval(&values));
+        let positions: Vec<f64> = s.input_positions.iter().map(|p| p.eval(&values)).collect();
+        Ok(DynSystem {
+            m: dense(&s.m),
+            c: dense(&s.c),
+            k: dense(&s.k),
+            ku: dense(&s.ku),
+            cu: dense(&s.cu),
+            out: dense(&s.out),
+            input_positions: nalgebra::DVector::from_vec(positions),
+        })
+    }
+}

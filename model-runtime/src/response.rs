@@ -1,0 +1,161 @@
+//! Frequency response of the outputs to the track: receptances, input delays, and PSD.
+//!
+//! `y(w) = O (K - w^2 M + i w C)^-1 (-(Ku + i w Cu)) e(w)`, `e_j = exp(-i w tau_j)` with
+//! `tau_j = (xi_lead - xi_j) / V`: the leading (front-most) input has zero delay.
+
+use num_complex::Complex64;
+
+use crate::error::{check_speed, AnalysisError};
+use crate::system::LinearSystem;
+use crate::track::TrackSpectrum;
+
+/// What an output measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Quantity {
+    /// Vertical displacement (m).
+    Displacement,
+    /// Vertical acceleration (m/s^2).
+    #[default]
+    Acceleration,
+}
+
+impl Quantity {
+    /// The power of w that turns a displacement PSD into this quantity's PSD.
+    pub fn w_power(self) -> i32 {
+        match self {
+            Quantity::Displacement => 0,
+            Quantity::Acceleration => 4,
+        }
+    }
+}
+
+/// Delays of the inputs at speed `v` (m/s), relative to the front-most input.
+pub fn delays(positions: &[f64], v: f64) -> Vec<f64> {
+    let lead = positions.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    positions.iter().map(|x| (lead - x) / v).collect()
+}
+
+/// Evaluates output transfer functions at one speed; reuses its buffers, so the per-frequency
+/// work allocates nothing beyond what the system's solve needs (nothing for fixed-size ones).
+pub struct Response<'s, S: LinearSystem + ?Sized> {
+    sys: &'s S,
+    tau: Vec<f64>,
+    y: Vec<Complex64>,
+    ni: usize,
+    no: usize,
+}
+
+impl<'s, S: LinearSystem + ?Sized> Response<'s, S> {
+    /// The response at speed `v` (m/s).
+    pub fn new(sys: &'s S, v: f64) -> Result<Self, AnalysisError> {
+        let v = check_speed(v)?;
+        let (_, ni, no) = sys.dims();
+        Ok(Response {
+            sys,
+            tau: delays(sys.input_positions(), v),
+            y: vec![Complex64::new(0.0, 0.0); ni * no],
+            ni,
+            no,
+        })
+    }
+
+    /// Input delays (s).
+    pub fn delays(&self) -> &[f64] {
+        &self.tau
+    }
+
+    /// Output receptances to each input at `w`, row-major (NO x NI), before the delays.
+    pub fn receptances(&mut self, w: f64) -> Option<&[Complex64]> {
+        if self.sys.output_receptance(w, &mut self.y) {
+            Some(&self.y)
+        } else {
+            None
+        }
+    }
+
+    /// `|sum_j Y_oj(w) e^{-i w tau_j}|^2` for each output: the displacement response to a
+    /// unit track amplitude. False when the dynamic stiffness is singular at `w`.
+    pub fn transfer_squared(&mut self, w: f64, out: &mut [f64]) -> bool {
+        if !self.sys.output_receptance(w, &mut self.y) {
+            return false;
+        }
+        for (o, slot) in out.iter_mut().enumerate().take(self.no) {
+            let mut acc = Complex64::new(0.0, 0.0);
+            for j in 0..self.ni {
+                acc += self.y[o * self.ni + j] * Complex64::from_polar(1.0, -w * self.tau[j]);
+            }
+            *slot = acc.norm_sqr();
+        }
+        true
+    }
+}
+
+/// Output receptances on a frequency grid, computed once per parameter set and reused for
+/// the PSD at any speed (they do not depend on V).
+#[derive(Debug, Clone)]
+pub struct ReceptanceTable {
+    /// The grid (Hz).
+    pub freqs_hz: Vec<f64>,
+    positions: Vec<f64>,
+    ni: usize,
+    no: usize,
+    y: Vec<Complex64>,
+}
+
+impl ReceptanceTable {
+    /// Receptances of `sys` at each frequency of `freqs_hz`.
+    pub fn new<S: LinearSystem + ?Sized>(sys: &S, freqs_hz: &[f64]) -> Result<Self, AnalysisError> {
+        let (_, ni, no) = sys.dims();
+        let mut y = vec![Complex64::new(0.0, 0.0); ni * no * freqs_hz.len()];
+        for (k, f) in freqs_hz.iter().enumerate() {
+            if !(f.is_finite() && *f >= 0.0) {
+                return Err(AnalysisError::BadArgument(format!("frequency {f} Hz: frequencies must be finite and >= 0")));
+            }
+            let w = 2.0 * std::f64::consts::PI * f;
+            if !sys.output_receptance(w, &mut y[k * ni * no..(k + 1) * ni * no]) {
+                return Err(AnalysisError::BadArgument(format!("the dynamic stiffness is singular at {f} Hz")));
+            }
+        }
+        Ok(ReceptanceTable {
+            freqs_hz: freqs_hz.to_vec(),
+            positions: sys.input_positions().to_vec(),
+            ni,
+            no,
+            y,
+        })
+    }
+
+    /// One-sided PSD per Hz of each output at speed `v` (m/s): `psd[output][frequency]`, in
+    /// (m/s^2)^2/Hz for acceleration. Its integral over f is the variance:
+    /// `2 G(w) w^4 |y(w)|^2` at `w = 2 pi f` (MODEL.md section 7 with `dw = 2 pi df`).
+    pub fn psd(&self, track: &dyn TrackSpectrum, v: f64, quantity: Quantity) -> Result<Vec<Vec<f64>>, AnalysisError> {
+        let v = check_speed(v)?;
+        let tau = delays(&self.positions, v);
+        let mut out = vec![vec![0.0; self.freqs_hz.len()]; self.no];
+        for (k, f) in self.freqs_hz.iter().enumerate() {
+            let w = 2.0 * std::f64::consts::PI * f;
+            let g = 2.0 * track.angular_psd(w, v) * w.powi(quantity.w_power());
+            let block = &self.y[k * self.ni * self.no..(k + 1) * self.ni * self.no];
+            for (o, row) in out.iter_mut().enumerate() {
+                let mut acc = Complex64::new(0.0, 0.0);
+                for j in 0..self.ni {
+                    acc += block[o * self.ni + j] * Complex64::from_polar(1.0, -w * tau[j]);
+                }
+                row[k] = g * acc.norm_sqr();
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// One-sided PSD per Hz of each output at speed `v` on `freqs_hz` (see [`ReceptanceTable::psd`]).
+pub fn psd<S: LinearSystem + ?Sized>(
+    sys: &S,
+    track: &dyn TrackSpectrum,
+    v: f64,
+    freqs_hz: &[f64],
+    quantity: Quantity,
+) -> Result<Vec<Vec<f64>>, AnalysisError> {
+    check_speed(v)?;
+    ReceptanceTable::new(sys, freqs_hz)?.psd(track, v, quantity)
+}

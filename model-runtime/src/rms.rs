@@ -1,0 +1,241 @@
+//! RMS of the outputs by adaptive quadrature of the PSD over [0, inf), with the tail bounded.
+//!
+//! `a^2 = (1/pi) int_0^inf G(w) w^4 |y(w)|^2 dw` (MODEL.md section 7). The interval
+//! [0, W] is integrated adaptively, starting from breakpoints every 0.5 Hz and at every
+//! damped natural frequency so that lightly damped resonances are seen. Beyond W (chosen
+//! past every resonance) the integrand is `sum_j |Y_j|^2 g(w)` plus cross terms
+//! `2 Re(Y_j conj(Y_k) e^{-i w (tau_j - tau_k)}) g(w)`: the first is integrated exactly
+//! after the substitution `w = W / t`; the oscillating cross terms have decreasing
+//! amplitude `A(w)`, so their tail is bounded by `2 A(W) / |tau_j - tau_k|`, which is added
+//! to the error estimate and drives W up until it is small.
+
+use num_complex::Complex64;
+
+use crate::error::{check_speed, AnalysisError};
+use crate::modes::Mode;
+use crate::quadrature::integrate;
+use crate::response::{delays, Quantity};
+use crate::system::LinearSystem;
+use crate::track::TrackSpectrum;
+
+/// How the RMS is computed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RmsOptions {
+    /// Relative error target of the variance (the RMS is then good to half of it).
+    pub rel_tol: f64,
+    /// Integrate over this band (Hz) only; `None` for the whole axis with the tail bounded.
+    pub band_hz: Option<(f64, f64)>,
+    /// Acceleration (default) or displacement.
+    pub quantity: Quantity,
+    /// Budget of frequency evaluations.
+    pub max_evaluations: usize,
+}
+
+impl Default for RmsOptions {
+    fn default() -> Self {
+        RmsOptions {
+            rel_tol: 1e-6,
+            band_hz: None,
+            quantity: Quantity::Acceleration,
+            max_evaluations: 2_000_000,
+        }
+    }
+}
+
+/// RMS of each output.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RmsResult {
+    /// RMS of each output (m/s^2 for acceleration, m for displacement).
+    pub rms: Vec<f64>,
+    /// Estimated absolute error of each RMS.
+    pub error: Vec<f64>,
+    /// Frequency evaluations used.
+    pub evaluations: usize,
+    /// Upper end of the explicitly integrated band (Hz); beyond it the tail is bounded.
+    pub upper_hz: f64,
+    /// True when the tolerance was met within the budget.
+    pub converged: bool,
+}
+
+const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
+
+/// RMS of every output of `sys` at speed `v` (m/s) on `track`. `modes` (from
+/// [`crate::modes::modes`]) place breakpoints at the resonances.
+pub fn rms<S: LinearSystem + ?Sized>(
+    sys: &S,
+    modes: &[Mode],
+    track: &dyn TrackSpectrum,
+    v: f64,
+    opts: &RmsOptions,
+) -> Result<RmsResult, AnalysisError> {
+    let v = check_speed(v)?;
+    if !(opts.rel_tol > 0.0 && opts.rel_tol < 1.0) {
+        return Err(AnalysisError::BadArgument(format!("relative tolerance {} must lie in (0, 1)", opts.rel_tol)));
+    }
+    let (_, ni, no) = sys.dims();
+    let tau = delays(sys.input_positions(), v);
+    let power = opts.quantity.w_power();
+    let mut y = vec![Complex64::new(0.0, 0.0); ni * no];
+    let singular_at = std::cell::Cell::new(None);
+    let inv_pi = 1.0 / std::f64::consts::PI;
+    let mut integrand = |w: f64, out: &mut [f64]| {
+        if !sys.output_receptance(w, &mut y) {
+            singular_at.set(singular_at.get().or(Some(w)));
+            out.fill(0.0);
+            return;
+        }
+        let g = inv_pi * track.angular_psd(w, v) * w.powi(power);
+        for (o, slot) in out.iter_mut().enumerate() {
+            let mut acc = Complex64::new(0.0, 0.0);
+            for j in 0..ni {
+                acc += y[o * ni + j] * Complex64::from_polar(1.0, -w * tau[j]);
+            }
+            *slot = g * acc.norm_sqr();
+        }
+    };
+    let peaks: Vec<f64> = modes.iter().filter(|m| m.damped_hz > 0.0).map(|m| m.damped_hz).collect();
+
+    if let Some((lo, hi)) = opts.band_hz {
+        if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo) {
+            return Err(AnalysisError::BadArgument(format!("band {lo}..{hi} Hz: need 0 <= low < high, finite")));
+        }
+        let bp = breakpoints(lo, hi, &peaks);
+        let q = integrate(&mut integrand, &bp, no, opts.rel_tol, 0.0, opts.max_evaluations);
+        if let Some(w) = singular_at.get() {
+            return Err(singular(w));
+        }
+        return Ok(finish(&q.values, &q.errors, q.evaluations, hi, q.converged));
+    }
+
+    // Explicit band [0, W], W past every resonance, doubled until the oscillating tail is small.
+    let top_peak = peaks.iter().copied().fold(0.0, f64::max);
+    let mut upper = 50.0;
+    while upper < 3.0 * top_peak {
+        upper *= 2.0;
+    }
+    let bp = breakpoints(0.0, upper, &peaks);
+    let q = integrate(&mut integrand, &bp, no, 0.5 * opts.rel_tol, 0.0, opts.max_evaluations);
+    let mut values = q.values;
+    let mut errors = q.errors;
+    let mut evaluations = q.evaluations;
+    let mut converged = q.converged;
+    loop {
+        let w_up = TWO_PI * upper;
+        let (smooth, smooth_err, evals, bound) = tail(sys, track, v, &tau, power, w_up, opts.rel_tol, &singular_at);
+        evaluations += evals;
+        let ok = (0..no).all(|o| bound[o] <= 0.1 * opts.rel_tol * (values[o] + smooth[o]));
+        if ok || evaluations >= opts.max_evaluations || upper >= 1e5 {
+            converged &= ok;
+            for o in 0..no {
+                values[o] += smooth[o];
+                errors[o] += smooth_err[o] + bound[o];
+            }
+            break;
+        }
+        let bp = breakpoints(upper, 2.0 * upper, &[]);
+        let q = integrate(&mut integrand, &bp, no, 0.5 * opts.rel_tol, 0.0, opts.max_evaluations - evaluations);
+        for o in 0..no {
+            values[o] += q.values[o];
+            errors[o] += q.errors[o];
+        }
+        evaluations += q.evaluations;
+        converged &= q.converged;
+        upper *= 2.0;
+    }
+    if let Some(w) = singular_at.get() {
+        return Err(singular(w));
+    }
+    Ok(finish(&values, &errors, evaluations, upper, converged))
+}
+
+fn singular(w: f64) -> AnalysisError {
+    AnalysisError::BadArgument(format!(
+        "the dynamic stiffness is singular at {:.6} Hz (an undamped resonance?)",
+        w / TWO_PI
+    ))
+}
+
+fn finish(var: &[f64], err: &[f64], evaluations: usize, upper_hz: f64, converged: bool) -> RmsResult {
+    let rms: Vec<f64> = var.iter().map(|v| v.max(0.0).sqrt()).collect();
+    let error = rms.iter().zip(err).map(|(r, e)| if *r > 0.0 { e / (2.0 * r) } else { e.sqrt() }).collect();
+    RmsResult {
+        rms,
+        error,
+        evaluations,
+        upper_hz,
+        converged,
+    }
+}
+
+/// Breakpoints (rad/s) every 0.5 Hz over [lo, hi] Hz, plus each peak inside.
+fn breakpoints(lo: f64, hi: f64, peaks: &[f64]) -> Vec<f64> {
+    let step = 0.5;
+    let mut bp = vec![lo];
+    let mut f = (lo / step).floor() * step + step;
+    while f < hi {
+        bp.push(f);
+        f += step;
+    }
+    bp.push(hi);
+    bp.extend(peaks.iter().copied().filter(|p| *p > lo && *p < hi));
+    bp.sort_by(f64::total_cmp);
+    bp.dedup();
+    bp.into_iter().map(|f| TWO_PI * f).collect()
+}
+
+/// The tail beyond `w_up`: the smooth part's integral and error, evaluations, and the bound
+/// on the oscillating part, per output.
+#[allow(clippy::too_many_arguments)]
+fn tail<S: LinearSystem + ?Sized>(
+    sys: &S,
+    track: &dyn TrackSpectrum,
+    v: f64,
+    tau: &[f64],
+    power: i32,
+    w_up: f64,
+    rel_tol: f64,
+    singular_at: &std::cell::Cell<Option<f64>>,
+) -> (Vec<f64>, Vec<f64>, usize, Vec<f64>) {
+    let (_, ni, no) = sys.dims();
+    let inv_pi = 1.0 / std::f64::consts::PI;
+    let mut y = vec![Complex64::new(0.0, 0.0); ni * no];
+    // Pairs of inputs at the same position do not oscillate: they belong to the smooth part.
+    let same = |j: usize, k: usize| (tau[j] - tau[k]).abs() <= 1e-12 * (1.0 + tau[j].abs());
+    let mut smooth = |t: f64, out: &mut [f64]| {
+        let w = w_up / t;
+        if !sys.output_receptance(w, &mut y) {
+            singular_at.set(singular_at.get().or(Some(w)));
+            out.fill(0.0);
+            return;
+        }
+        let g = inv_pi * track.angular_psd(w, v) * w.powi(power) * w_up / (t * t);
+        for (o, slot) in out.iter_mut().enumerate() {
+            let row = &y[o * ni..(o + 1) * ni];
+            let mut s = 0.0;
+            for j in 0..ni {
+                for k in 0..ni {
+                    if same(j, k) {
+                        s += (row[j] * row[k].conj()).re;
+                    }
+                }
+            }
+            *slot = g * s;
+        }
+    };
+    let q = integrate(&mut smooth, &[0.0, 0.25, 0.5, 1.0], no, 0.1 * rel_tol, 0.0, 200_000);
+    let mut bound = vec![0.0; no];
+    if sys.output_receptance(w_up, &mut y) {
+        let g = inv_pi * track.angular_psd(w_up, v) * w_up.powi(power);
+        for (o, b) in bound.iter_mut().enumerate() {
+            let row = &y[o * ni..(o + 1) * ni];
+            for j in 0..ni {
+                for k in (j + 1)..ni {
+                    if !same(j, k) {
+                        *b += 2.0 * g * row[j].norm() * row[k].norm() * 2.0 / (tau[j] - tau[k]).abs();
+                    }
+                }
+            }
+        }
+    }
+    (q.values, q.errors, q.evaluations + 1, bound)
+}
