@@ -18,13 +18,20 @@ pub struct Prepared<'m> {
 
 impl<'m> Prepared<'m> {
     /// Builds `model` at the defaults with `overrides`, checks it and computes its modes.
-    pub fn new<M: DynModel + ?Sized>(model: &'m M, overrides: &[(&str, f64)]) -> Result<Self, AnalysisError> {
+    pub fn new<M: DynModel + ?Sized>(
+        model: &'m M,
+        overrides: &[(&str, f64)],
+    ) -> Result<Self, AnalysisError> {
         let info = model.info();
         let system = model.build_dyn(overrides)?;
         let dense = system.to_dyn();
         check(&dense, &info.dofs, &info.inputs, &info.outputs)?;
         let modes = modes(&dense, &info.dofs)?;
-        Ok(Prepared { info, system, modes })
+        Ok(Prepared {
+            info,
+            system,
+            modes,
+        })
     }
 
     /// Names and parameters.
@@ -43,12 +50,23 @@ impl<'m> Prepared<'m> {
     }
 
     /// RMS of every output at speed `v` (m/s).
-    pub fn rms(&self, track: &dyn TrackSpectrum, v: f64, opts: &RmsOptions) -> Result<RmsResult, AnalysisError> {
+    pub fn rms(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        opts: &RmsOptions,
+    ) -> Result<RmsResult, AnalysisError> {
         rms(self.system.as_ref(), &self.modes, track, v, opts)
     }
 
     /// One-sided PSD per Hz of every output at speed `v` (m/s) on `freqs_hz`.
-    pub fn psd(&self, track: &dyn TrackSpectrum, v: f64, freqs_hz: &[f64], quantity: Quantity) -> Result<Vec<Vec<f64>>, AnalysisError> {
+    pub fn psd(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        freqs_hz: &[f64],
+        quantity: Quantity,
+    ) -> Result<Vec<Vec<f64>>, AnalysisError> {
         psd(self.system.as_ref(), track, v, freqs_hz, quantity)
     }
 }

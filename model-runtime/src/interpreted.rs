@@ -101,7 +101,9 @@ impl Vehicle for Interpreted {
     fn build(&self, overrides: &[(&str, f64)]) -> Result<DynSystem, ParamError> {
         let values = self.values(overrides)?;
         let s = &self.model.symbolic;
-        let dense = |m: &model_compiler::SymMatrix| nalgebra::DMatrix::from_row_slice(m.rows, m.cols, &m.eval(&values));
+        let dense = |m: &model_compiler::SymMatrix| {
+            nalgebra::DMatrix::from_row_slice(m.rows, m.cols, &m.eval(&values))
+        };
         let positions: Vec<f64> = s.input_positions.iter().map(|p| p.eval(&values)).collect();
         Ok(DynSystem {
             m: dense(&s.m),

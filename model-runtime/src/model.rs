@@ -52,14 +52,20 @@ pub struct ModelInfo {
 impl ModelInfo {
     /// Names of the parameters that can be set.
     pub fn primary_names(&self) -> Vec<&str> {
-        self.params.iter().filter(|p| !p.is_derived()).map(|p| p.name.as_str()).collect()
+        self.params
+            .iter()
+            .filter(|p| !p.is_derived())
+            .map(|p| p.name.as_str())
+            .collect()
     }
 
     /// Index of an output by name, or an error listing the valid ones.
     pub fn output_index(&self, name: &str) -> Result<usize, crate::AnalysisError> {
-        self.outputs.iter().position(|o| o == name).ok_or_else(|| crate::AnalysisError::UnknownOutput {
-            name: name.to_string(),
-            valid: self.outputs.clone(),
+        self.outputs.iter().position(|o| o == name).ok_or_else(|| {
+            crate::AnalysisError::UnknownOutput {
+                name: name.to_string(),
+                valid: self.outputs.clone(),
+            }
         })
     }
 }

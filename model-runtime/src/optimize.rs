@@ -38,7 +38,9 @@ pub fn minimise<M: DynModel + ?Sized>(
 ) -> Result<Optimum, AnalysisError> {
     check_speed(v)?;
     if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-        return Err(AnalysisError::BadArgument(format!("range {lo}:{hi}: need finite low < high")));
+        return Err(AnalysisError::BadArgument(format!(
+            "range {lo}:{hi}: need finite low < high"
+        )));
     }
     let out = model.info().output_index(output)?;
     let eval = |x: f64| -> Result<f64, AnalysisError> {
@@ -48,9 +50,16 @@ pub fn minimise<M: DynModel + ?Sized>(
         Ok(p.rms(track, v, opts)?.rms[out])
     };
     let n = 24;
-    let grid: Vec<f64> = (0..=n).map(|i| lo + (hi - lo) * i as f64 / n as f64).collect();
-    let values: Vec<f64> = grid.par_iter().map(|&x| eval(x)).collect::<Result<_, _>>()?;
-    let best = (0..=n).min_by(|&a, &b| values[a].total_cmp(&values[b])).unwrap_or(0);
+    let grid: Vec<f64> = (0..=n)
+        .map(|i| lo + (hi - lo) * i as f64 / n as f64)
+        .collect();
+    let values: Vec<f64> = grid
+        .par_iter()
+        .map(|&x| eval(x))
+        .collect::<Result<_, _>>()?;
+    let best = (0..=n)
+        .min_by(|&a, &b| values[a].total_cmp(&values[b]))
+        .unwrap_or(0);
     let (mut a, mut b) = (grid[best.saturating_sub(1)], grid[(best + 1).min(n)]);
     let phi = 0.5 * (5f64.sqrt() - 1.0);
     let mut c = b - phi * (b - a);
@@ -79,5 +88,10 @@ pub fn minimise<M: DynModel + ?Sized>(
         rms = values[best];
     }
     let at_bound = (value - lo).abs() <= 1e-6 * (hi - lo) || (hi - value).abs() <= 1e-6 * (hi - lo);
-    Ok(Optimum { value, rms, at_bound, evaluations })
+    Ok(Optimum {
+        value,
+        rms,
+        at_bound,
+        evaluations,
+    })
 }

@@ -108,14 +108,21 @@ pub fn integrate(
     let (mut values, mut errors) = totals(&pieces);
     let mut scale: Vec<f64> = values.iter().map(|v| v.abs().max(abs_floor)).collect();
     let score = |p: &Piece, scale: &[f64]| -> f64 {
-        p.errors.iter().zip(scale).map(|(e, s)| e / s).fold(0.0, f64::max)
+        p.errors
+            .iter()
+            .zip(scale)
+            .map(|(e, s)| e / s)
+            .fold(0.0, f64::max)
     };
     for p in &mut pieces {
         p.score = score(p, &scale);
     }
     let mut heap: BinaryHeap<Piece> = pieces.into_iter().collect();
     let done = |values: &[f64], errors: &[f64]| {
-        values.iter().zip(errors).all(|(v, e)| *e <= rel_tol * v.abs().max(abs_floor))
+        values
+            .iter()
+            .zip(errors)
+            .all(|(v, e)| *e <= rel_tol * v.abs().max(abs_floor))
     };
     let mut splits = 0usize;
     while !done(&values, &errors) {
@@ -165,7 +172,13 @@ pub fn integrate(
     }
 }
 
-fn kronrod(f: &mut dyn FnMut(f64, &mut [f64]), a: f64, b: f64, dim: usize, buf: &mut [f64]) -> Piece {
+fn kronrod(
+    f: &mut dyn FnMut(f64, &mut [f64]),
+    a: f64,
+    b: f64,
+    dim: usize,
+    buf: &mut [f64],
+) -> Piece {
     let c = 0.5 * (a + b);
     let h = 0.5 * (b - a);
     let mut k15 = vec![0.0; dim];
@@ -187,7 +200,11 @@ fn kronrod(f: &mut dyn FnMut(f64, &mut [f64]), a: f64, b: f64, dim: usize, buf: 
         }
     }
     let values: Vec<f64> = k15.iter().map(|v| v * h).collect();
-    let errors: Vec<f64> = k15.iter().zip(&g7).map(|(k, g)| ((k - g) * h).abs()).collect();
+    let errors: Vec<f64> = k15
+        .iter()
+        .zip(&g7)
+        .map(|(k, g)| ((k - g) * h).abs())
+        .collect();
     Piece {
         a,
         b,
@@ -203,7 +220,14 @@ mod tests {
 
     #[test]
     fn integrates_polynomials_exactly() {
-        let q = integrate(&mut |x, o| o[0] = x.powi(10), &[0.0, 1.0], 1, 1e-14, 1e-300, 10_000);
+        let q = integrate(
+            &mut |x, o| o[0] = x.powi(10),
+            &[0.0, 1.0],
+            1,
+            1e-14,
+            1e-300,
+            10_000,
+        );
         assert!((q.values[0] - 1.0 / 11.0).abs() < 1e-15);
         assert_eq!(q.evaluations, 15);
     }
@@ -213,9 +237,20 @@ mod tests {
         // Lorentzian of half-width 1e-3 centred at 0.3: integral over [0, 1] is known.
         let e: f64 = 1e-3;
         let exact = ((1.0 - 0.3) / e).atan() / e - ((0.0 - 0.3) / e).atan() / e;
-        let q = integrate(&mut |x, o| o[0] = 1.0 / ((x - 0.3).powi(2) + e * e), &[0.0, 1.0], 1, 1e-10, 1e-300, 1_000_000);
+        let q = integrate(
+            &mut |x, o| o[0] = 1.0 / ((x - 0.3).powi(2) + e * e),
+            &[0.0, 1.0],
+            1,
+            1e-10,
+            1e-300,
+            1_000_000,
+        );
         assert!(q.converged);
-        assert!((q.values[0] / exact - 1.0).abs() < 1e-10, "{} vs {exact}", q.values[0]);
+        assert!(
+            (q.values[0] / exact - 1.0).abs() < 1e-10,
+            "{} vs {exact}",
+            q.values[0]
+        );
         assert!(q.errors[0] <= 1e-10 * exact);
     }
 
@@ -239,7 +274,14 @@ mod tests {
 
     #[test]
     fn reports_non_convergence_when_the_budget_runs_out() {
-        let q = integrate(&mut |x, o| o[0] = 1.0 / x.sqrt(), &[0.0, 1.0], 1, 1e-15, 1e-300, 300);
+        let q = integrate(
+            &mut |x, o| o[0] = 1.0 / x.sqrt(),
+            &[0.0, 1.0],
+            1,
+            1e-15,
+            1e-300,
+            300,
+        );
         assert!(!q.converged);
     }
 }

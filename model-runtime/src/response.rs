@@ -109,11 +109,15 @@ impl ReceptanceTable {
         let mut y = vec![Complex64::new(0.0, 0.0); ni * no * freqs_hz.len()];
         for (k, f) in freqs_hz.iter().enumerate() {
             if !(f.is_finite() && *f >= 0.0) {
-                return Err(AnalysisError::BadArgument(format!("frequency {f} Hz: frequencies must be finite and >= 0")));
+                return Err(AnalysisError::BadArgument(format!(
+                    "frequency {f} Hz: frequencies must be finite and >= 0"
+                )));
             }
             let w = 2.0 * std::f64::consts::PI * f;
             if !sys.output_receptance(w, &mut y[k * ni * no..(k + 1) * ni * no]) {
-                return Err(AnalysisError::BadArgument(format!("the dynamic stiffness is singular at {f} Hz")));
+                return Err(AnalysisError::BadArgument(format!(
+                    "the dynamic stiffness is singular at {f} Hz"
+                )));
             }
         }
         Ok(ReceptanceTable {
@@ -128,7 +132,12 @@ impl ReceptanceTable {
     /// One-sided PSD per Hz of each output at speed `v` (m/s): `psd[output][frequency]`, in
     /// (m/s^2)^2/Hz for acceleration. Its integral over f is the variance:
     /// `2 G(w) w^4 |y(w)|^2` at `w = 2 pi f` (MODEL.md section 7 with `dw = 2 pi df`).
-    pub fn psd(&self, track: &dyn TrackSpectrum, v: f64, quantity: Quantity) -> Result<Vec<Vec<f64>>, AnalysisError> {
+    pub fn psd(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        quantity: Quantity,
+    ) -> Result<Vec<Vec<f64>>, AnalysisError> {
         let v = check_speed(v)?;
         let tau = delays(&self.positions, v);
         let mut out = vec![vec![0.0; self.freqs_hz.len()]; self.no];

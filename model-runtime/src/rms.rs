@@ -70,7 +70,10 @@ pub fn rms<S: LinearSystem + ?Sized>(
 ) -> Result<RmsResult, AnalysisError> {
     let v = check_speed(v)?;
     if !(opts.rel_tol > 0.0 && opts.rel_tol < 1.0) {
-        return Err(AnalysisError::BadArgument(format!("relative tolerance {} must lie in (0, 1)", opts.rel_tol)));
+        return Err(AnalysisError::BadArgument(format!(
+            "relative tolerance {} must lie in (0, 1)",
+            opts.rel_tol
+        )));
     }
     let (_, ni, no) = sys.dims();
     let tau = delays(sys.input_positions(), v);
@@ -93,14 +96,27 @@ pub fn rms<S: LinearSystem + ?Sized>(
             *slot = g * acc.norm_sqr();
         }
     };
-    let peaks: Vec<f64> = modes.iter().filter(|m| m.damped_hz > 0.0).map(|m| m.damped_hz).collect();
+    let peaks: Vec<f64> = modes
+        .iter()
+        .filter(|m| m.damped_hz > 0.0)
+        .map(|m| m.damped_hz)
+        .collect();
 
     if let Some((lo, hi)) = opts.band_hz {
         if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo) {
-            return Err(AnalysisError::BadArgument(format!("band {lo}..{hi} Hz: need 0 <= low < high, finite")));
+            return Err(AnalysisError::BadArgument(format!(
+                "band {lo}..{hi} Hz: need 0 <= low < high, finite"
+            )));
         }
         let bp = breakpoints(lo, hi, &peaks);
-        let q = integrate(&mut integrand, &bp, no, opts.rel_tol, 0.0, opts.max_evaluations);
+        let q = integrate(
+            &mut integrand,
+            &bp,
+            no,
+            opts.rel_tol,
+            0.0,
+            opts.max_evaluations,
+        );
         if let Some(w) = singular_at.get() {
             return Err(singular(w));
         }
@@ -114,14 +130,22 @@ pub fn rms<S: LinearSystem + ?Sized>(
         upper *= 2.0;
     }
     let bp = breakpoints(0.0, upper, &peaks);
-    let q = integrate(&mut integrand, &bp, no, 0.5 * opts.rel_tol, 0.0, opts.max_evaluations);
+    let q = integrate(
+        &mut integrand,
+        &bp,
+        no,
+        0.5 * opts.rel_tol,
+        0.0,
+        opts.max_evaluations,
+    );
     let mut values = q.values;
     let mut errors = q.errors;
     let mut evaluations = q.evaluations;
     let mut converged = q.converged;
     loop {
         let w_up = TWO_PI * upper;
-        let (smooth, smooth_err, evals, bound) = tail(sys, track, v, &tau, power, w_up, opts.rel_tol, &singular_at);
+        let (smooth, smooth_err, evals, bound) =
+            tail(sys, track, v, &tau, power, w_up, opts.rel_tol, &singular_at);
         evaluations += evals;
         let ok = (0..no).all(|o| bound[o] <= 0.1 * opts.rel_tol * (values[o] + smooth[o]));
         if ok || evaluations >= opts.max_evaluations || upper >= 1e5 {
@@ -133,7 +157,14 @@ pub fn rms<S: LinearSystem + ?Sized>(
             break;
         }
         let bp = breakpoints(upper, 2.0 * upper, &[]);
-        let q = integrate(&mut integrand, &bp, no, 0.5 * opts.rel_tol, 0.0, opts.max_evaluations - evaluations);
+        let q = integrate(
+            &mut integrand,
+            &bp,
+            no,
+            0.5 * opts.rel_tol,
+            0.0,
+            opts.max_evaluations - evaluations,
+        );
         for o in 0..no {
             values[o] += q.values[o];
             errors[o] += q.errors[o];
@@ -155,9 +186,19 @@ fn singular(w: f64) -> AnalysisError {
     ))
 }
 
-fn finish(var: &[f64], err: &[f64], evaluations: usize, upper_hz: f64, converged: bool) -> RmsResult {
+fn finish(
+    var: &[f64],
+    err: &[f64],
+    evaluations: usize,
+    upper_hz: f64,
+    converged: bool,
+) -> RmsResult {
     let rms: Vec<f64> = var.iter().map(|v| v.max(0.0).sqrt()).collect();
-    let error = rms.iter().zip(err).map(|(r, e)| if *r > 0.0 { e / (2.0 * r) } else { e.sqrt() }).collect();
+    let error = rms
+        .iter()
+        .zip(err)
+        .map(|(r, e)| if *r > 0.0 { e / (2.0 * r) } else { e.sqrt() })
+        .collect();
     RmsResult {
         rms,
         error,
@@ -222,7 +263,14 @@ fn tail<S: LinearSystem + ?Sized>(
             *slot = g * s;
         }
     };
-    let q = integrate(&mut smooth, &[0.0, 0.25, 0.5, 1.0], no, 0.1 * rel_tol, 0.0, 200_000);
+    let q = integrate(
+        &mut smooth,
+        &[0.0, 0.25, 0.5, 1.0],
+        no,
+        0.1 * rel_tol,
+        0.0,
+        200_000,
+    );
     let mut bound = vec![0.0; no];
     if sys.output_receptance(w_up, &mut y) {
         let g = inv_pi * track.angular_psd(w_up, v) * w_up.powi(power);
@@ -231,7 +279,8 @@ fn tail<S: LinearSystem + ?Sized>(
             for j in 0..ni {
                 for k in (j + 1)..ni {
                     if !same(j, k) {
-                        *b += 2.0 * g * row[j].norm() * row[k].norm() * 2.0 / (tau[j] - tau[k]).abs();
+                        *b +=
+                            2.0 * g * row[j].norm() * row[k].norm() * 2.0 / (tau[j] - tau[k]).abs();
                     }
                 }
             }

@@ -53,14 +53,18 @@ pub fn sweep<M: DynModel + ?Sized>(
         return Err(AnalysisError::BadArgument("at most one speed axis".into()));
     }
     if speed_axes == 0 && speed.is_none() {
-        return Err(AnalysisError::BadArgument("a parameter sweep needs a speed".into()));
+        return Err(AnalysisError::BadArgument(
+            "a parameter sweep needs a speed".into(),
+        ));
     }
     if let Some(v) = speed {
         check_speed(v)?;
     }
     for a in axes {
         if a.values().is_empty() {
-            return Err(AnalysisError::BadArgument("a sweep axis has no values".into()));
+            return Err(AnalysisError::BadArgument(
+                "a sweep axis has no values".into(),
+            ));
         }
         if let Axis::Speed(vs) = a {
             for v in vs {
@@ -77,7 +81,12 @@ pub fn sweep<M: DynModel + ?Sized>(
             Axis::Speed(_) => None,
         })
         .collect();
-    let combos = cartesian(&param_axes.iter().map(|(_, _, v)| v.len()).collect::<Vec<_>>());
+    let combos = cartesian(
+        &param_axes
+            .iter()
+            .map(|(_, _, v)| v.len())
+            .collect::<Vec<_>>(),
+    );
     let prepared: Vec<Prepared> = combos
         .par_iter()
         .map(|idx| {
@@ -100,7 +109,11 @@ pub fn sweep<M: DynModel + ?Sized>(
     };
     all.par_iter()
         .map(|idx| {
-            let combo: usize = positions.iter().zip(&stride).map(|(&p, &s)| idx[p] * s).sum();
+            let combo: usize = positions
+                .iter()
+                .zip(&stride)
+                .map(|(&p, &s)| idx[p] * s)
+                .sum();
             let v = axes
                 .iter()
                 .zip(idx)
@@ -112,7 +125,11 @@ pub fn sweep<M: DynModel + ?Sized>(
                 .unwrap_or(f64::NAN);
             let coords = axes.iter().zip(idx).map(|(a, &i)| a.values()[i]).collect();
             let result = prepared[combo].rms(track, v, opts)?;
-            Ok(SweepPoint { coords, speed: v, result })
+            Ok(SweepPoint {
+                coords,
+                speed: v,
+                result,
+            })
         })
         .collect()
 }
@@ -125,7 +142,14 @@ pub fn speed_sweep<M: DynModel + ?Sized>(
     track: &dyn TrackSpectrum,
     opts: &RmsOptions,
 ) -> Result<Vec<RmsResult>, AnalysisError> {
-    let pts = sweep(model, base, &[Axis::Speed(speeds.to_vec())], None, track, opts)?;
+    let pts = sweep(
+        model,
+        base,
+        &[Axis::Speed(speeds.to_vec())],
+        None,
+        track,
+        opts,
+    )?;
     Ok(pts.into_iter().map(|p| p.result).collect())
 }
 
@@ -139,13 +163,22 @@ pub fn param_sweep<M: DynModel + ?Sized>(
     track: &dyn TrackSpectrum,
     opts: &RmsOptions,
 ) -> Result<Vec<RmsResult>, AnalysisError> {
-    let pts = sweep(model, base, &[Axis::Param(name.to_string(), values.to_vec())], Some(v), track, opts)?;
+    let pts = sweep(
+        model,
+        base,
+        &[Axis::Param(name.to_string(), values.to_vec())],
+        Some(v),
+        track,
+        opts,
+    )?;
     Ok(pts.into_iter().map(|p| p.result).collect())
 }
 
 /// Index of the output with the largest RMS.
 pub fn critical_point(result: &RmsResult) -> usize {
-    (0..result.rms.len()).max_by(|&a, &b| result.rms[a].total_cmp(&result.rms[b])).unwrap_or(0)
+    (0..result.rms.len())
+        .max_by(|&a, &b| result.rms[a].total_cmp(&result.rms[b]))
+        .unwrap_or(0)
 }
 
 /// All index tuples of a grid with the given lengths, last index fastest.

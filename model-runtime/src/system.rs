@@ -85,7 +85,8 @@ fn solve<const N: usize, const NI: usize>(
     mut rhs: SMatrix<Complex64, N, NI>,
 ) -> Option<SMatrix<Complex64, N, NI>> {
     for col in 0..N {
-        let pivot = (col..N).max_by(|&a, &b| d[(a, col)].norm_sqr().total_cmp(&d[(b, col)].norm_sqr()))?;
+        let pivot =
+            (col..N).max_by(|&a, &b| d[(a, col)].norm_sqr().total_cmp(&d[(b, col)].norm_sqr()))?;
         if d[(pivot, col)].norm_sqr() == 0.0 {
             return None;
         }
@@ -132,7 +133,9 @@ impl<const N: usize, const NI: usize, const NO: usize> LinearSystem for FixedSys
     }
 
     fn dof_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
-        let Some(h) = self.receptance(w) else { return false };
+        let Some(h) = self.receptance(w) else {
+            return false;
+        };
         for i in 0..N {
             for j in 0..NI {
                 out[i * NI + j] = h[(i, j)];
@@ -142,7 +145,9 @@ impl<const N: usize, const NI: usize, const NO: usize> LinearSystem for FixedSys
     }
 
     fn output_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
-        let Some(h) = self.receptance(w) else { return false };
+        let Some(h) = self.receptance(w) else {
+            return false;
+        };
         for o in 0..NO {
             for j in 0..NI {
                 let mut acc = Complex64::new(0.0, 0.0);
@@ -214,8 +219,6 @@ impl DynSystem {
     }
 }
 
-
-
 impl LinearSystem for DynSystem {
     fn dims(&self) -> (usize, usize, usize) {
         (self.m.nrows(), self.ku.ncols(), self.out.nrows())
@@ -226,7 +229,9 @@ impl LinearSystem for DynSystem {
     }
 
     fn dof_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
-        let Some(h) = self.receptance(w) else { return false };
+        let Some(h) = self.receptance(w) else {
+            return false;
+        };
         let ni = h.ncols();
         for i in 0..h.nrows() {
             for j in 0..ni {
@@ -237,7 +242,9 @@ impl LinearSystem for DynSystem {
     }
 
     fn output_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
-        let Some(h) = self.receptance(w) else { return false };
+        let Some(h) = self.receptance(w) else {
+            return false;
+        };
         let o = self.out.map(|x| Complex64::new(x, 0.0)) * h;
         let ni = o.ncols();
         for r in 0..o.nrows() {

@@ -36,7 +36,10 @@ pub const ORE_B176_HIGH: f64 = 1.080e-6;
 pub const ORE_B176_LOW: f64 = 4.032e-7;
 
 /// Named presets accepted by [`OreB176::preset`].
-pub const PRESETS: [(&str, f64); 2] = [("ore-b176-high", ORE_B176_HIGH), ("ore-b176-low", ORE_B176_LOW)];
+pub const PRESETS: [(&str, f64); 2] = [
+    ("ore-b176-high", ORE_B176_HIGH),
+    ("ore-b176-low", ORE_B176_LOW),
+];
 
 impl OreB176 {
     /// The spectrum with roughness `a` (m rad) and the standard Oc = 0.8246, Or = 0.0206 rad/m.
@@ -50,7 +53,10 @@ impl OreB176 {
 
     /// A named preset (`ore-b176-high`, `ore-b176-low`).
     pub fn preset(name: &str) -> Option<Self> {
-        PRESETS.iter().find(|(n, _)| *n == name).map(|(_, a)| OreB176::new(*a))
+        PRESETS
+            .iter()
+            .find(|(n, _)| *n == name)
+            .map(|(_, a)| OreB176::new(*a))
     }
 }
 
@@ -69,12 +75,19 @@ impl TrackSpectrum for OreB176 {
 
     fn angular_psd(&self, w: f64, v: f64) -> f64 {
         // The closed form of MODEL.md section 6, same value as S(w/V)/V.
-        let (w2, vc2, vr2) = (w * w, (v * self.omega_c).powi(2), (v * self.omega_r).powi(2));
+        let (w2, vc2, vr2) = (
+            w * w,
+            (v * self.omega_c).powi(2),
+            (v * self.omega_r).powi(2),
+        );
         self.a * self.omega_c.powi(2) * v.powi(3) / ((w2 + vc2) * (w2 + vr2))
     }
 
     fn describe(&self) -> String {
-        format!("ORE B176 vertical level, A = {:e} m rad, Oc = {} rad/m, Or = {} rad/m", self.a, self.omega_c, self.omega_r)
+        format!(
+            "ORE B176 vertical level, A = {:e} m rad, Oc = {} rad/m, Or = {} rad/m",
+            self.a, self.omega_c, self.omega_r
+        )
     }
 }
 
@@ -97,7 +110,8 @@ mod tests {
         // int_0^inf G(w) dw = int_0^inf S(Omega) dOmega for any V (substitution w = V Omega):
         // the closed form is A Oc^2 pi / (2 Or Oc (Or + Oc)).
         let s = OreB176::default();
-        let exact = s.a * s.omega_c.powi(2) * std::f64::consts::PI / (2.0 * s.omega_r * s.omega_c * (s.omega_r + s.omega_c));
+        let exact = s.a * s.omega_c.powi(2) * std::f64::consts::PI
+            / (2.0 * s.omega_r * s.omega_c * (s.omega_r + s.omega_c));
         for v in [10.0, 50.0] {
             // Trapezoid on a log grid.
             let (mut sum, mut prev_w, mut prev_g) = (0.0, 0.0, s.angular_psd(0.0, v));
