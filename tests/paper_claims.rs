@@ -240,9 +240,8 @@ fn rms_decreases_monotonically_with_zeta_b() {
             }
             let drop = 100.0 * (1.0 - r.last().unwrap().rms[o] / r[0].rms[o]);
             assert!(
-                (drop - drops[o]).abs() < 0.5,
-                "{label} output {o}: drop {drop:.2} vs {}",
-                drops[o]
+                (drop - expected).abs() < 0.5,
+                "{label} output {o}: drop {drop:.2} vs {expected}"
             );
         }
         let drop = |o: usize| 1.0 - r.last().unwrap().rms[o] / r[0].rms[o];
