@@ -1,7 +1,15 @@
-//! railvib: the reference vehicles of Dumitriu & Dihoru (2021), compiled from `models/`, and
-//! a registry of compiled vehicles by name.
+//! railvib: the reference vehicles of Dumitriu & Dihoru (2021), compiled from `models/`, a
+//! registry of compiled vehicles by name, the reference study and the command line.
 
 pub use model_runtime;
+
+pub mod cli;
+pub mod figures;
+pub mod output;
+pub mod plot;
+pub mod report;
+pub mod reproduce;
+pub mod study;
 
 /// The compiled vehicle models of `models/`.
 pub mod models {

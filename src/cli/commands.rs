@@ -1,0 +1,283 @@
+//! The commands: each builds its text (table, JSON or CSV) and writes it out.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use model_runtime::optimize::minimise;
+use model_runtime::sweep::{sweep as run_sweep, Axis};
+use model_runtime::{kmh, DynModel, Prepared, Quantity, RmsOptions, TrackSpectrum};
+use serde_json::json;
+
+use super::error::CliError;
+use super::spec::{self, ModelRef};
+use super::{Format, ModelArgs};
+use crate::output::emit;
+
+/// The model and its overrides, parsed.
+struct Loaded {
+    model: ModelRef,
+    set: Vec<(String, f64)>,
+}
+
+impl Loaded {
+    fn new(args: &ModelArgs) -> Result<Self, CliError> {
+        let model = spec::model(&args.model)?;
+        let set = args.set.iter().map(|s| spec::assignment(s)).collect::<Result<_, _>>()?;
+        let loaded = Loaded { model, set };
+        // Reject unknown or derived names before any work.
+        loaded.model.get().build_dyn(&loaded.overrides()).map_err(|e| CliError::usage(e.to_string()))?;
+        Ok(loaded)
+    }
+
+    fn overrides(&self) -> Vec<(&str, f64)> {
+        self.set.iter().map(|(n, v)| (n.as_str(), *v)).collect()
+    }
+
+    fn get(&self) -> &dyn DynModel {
+        self.model.get()
+    }
+
+    fn prepared(&self) -> Result<Prepared<'_>, CliError> {
+        Ok(Prepared::new(self.get(), &self.overrides())?)
+    }
+}
+
+fn print(content: &str) -> Result<(), CliError> {
+    Ok(emit(None, content)?)
+}
+
+/// `railvib models`.
+pub fn models() -> Result<(), CliError> {
+    let mut t = String::new();
+    for m in crate::models::registry() {
+        let info = m.info();
+        let _ = writeln!(t, "{}: {}", info.name, info.doc);
+        let _ = writeln!(t, "  coordinates: {}", info.dofs.join(", "));
+        let _ = writeln!(t, "  inputs: {}", info.inputs.join(", "));
+        let _ = writeln!(t, "  outputs: {}", info.outputs.join(", "));
+        let _ = writeln!(t, "  parameters:");
+        for p in &info.params {
+            let kind = match &p.definition {
+                Some(d) => format!("derived = {d}"),
+                None => "primary".to_string(),
+            };
+            let _ = writeln!(t, "    {:<8} {:>14} {:<10} {:<8} {}  ({kind})", p.name, format_g(p.default), p.unit, "", p.doc);
+        }
+        t.push('\n');
+    }
+    print(&t)
+}
+
+fn format_g(x: f64) -> String {
+    if x != 0.0 && (x.abs() >= 1e6 || x.abs() < 1e-3) {
+        format!("{x:.6e}")
+    } else {
+        format!("{}", (x * 1e6).round() / 1e6)
+    }
+}
+
+/// `railvib check FILE`.
+pub fn check(file: &Path) -> Result<(), CliError> {
+    let shown = file.display().to_string();
+    let text = std::fs::read_to_string(file).map_err(|e| CliError::usage(format!("cannot read `{shown}`: {e}")))?;
+    match model_compiler::compile(&shown, &text) {
+        Ok(m) => {
+            let v = &m.vehicle;
+            print(&format!(
+                "{shown}: ok: vehicle `{}` with {} coordinates, {} inputs, {} outputs, {} parameters\n",
+                v.name,
+                v.dofs.len(),
+                v.inputs.len(),
+                v.outputs.len(),
+                v.params.len()
+            ))
+        }
+        Err(d) => Err(CliError::failure(d.to_string())),
+    }
+}
+
+/// `railvib matrices`.
+pub fn matrices(args: &ModelArgs, symbolic: bool) -> Result<(), CliError> {
+    let l = Loaded::new(args)?;
+    let info = l.get().info();
+    if symbolic {
+        return print(&info.symbolic);
+    }
+    let sys = l.get().build_dyn(&l.overrides()).map_err(|e| CliError::usage(e.to_string()))?.to_dyn();
+    let mut t = String::new();
+    for (name, m) in sys.named() {
+        let (rows, cols) = match name {
+            "Ku" | "Cu" => (&info.dofs, &info.inputs),
+            "O" => (&info.outputs, &info.dofs),
+            _ => (&info.dofs, &info.dofs),
+        };
+        let _ = writeln!(t, "{name}:");
+        let _ = write!(t, "{:>8}", "");
+        for c in cols {
+            let _ = write!(t, " {c:>13}");
+        }
+        t.push('\n');
+        for (i, r) in rows.iter().enumerate() {
+            let _ = write!(t, "{r:>8}");
+            for j in 0..cols.len() {
+                let _ = write!(t, " {:>13.6e}", m[(i, j)]);
+            }
+            t.push('\n');
+        }
+        t.push('\n');
+    }
+    print(&t)
+}
+
+/// `railvib modes`.
+pub fn modes(args: &ModelArgs, format: Format) -> Result<(), CliError> {
+    let l = Loaded::new(args)?;
+    let p = l.prepared()?;
+    let dofs = &l.get().info().dofs;
+    let text = match format {
+        Format::Json => {
+            let modes: Vec<_> = p
+                .modes()
+                .iter()
+                .map(|m| json!({"frequency_hz": m.frequency_hz, "damped_hz": m.damped_hz, "damping_ratio": m.damping_ratio, "dominant": dofs[m.dominant]}))
+                .collect();
+            format!("{}\n", serde_json::to_string_pretty(&json!({ "modes": modes })).unwrap_or_default())
+        }
+        Format::Csv => {
+            let mut t = "frequency_hz,damped_hz,damping_ratio,dominant\n".to_string();
+            for m in p.modes() {
+                let _ = writeln!(t, "{},{},{},{}", m.frequency_hz, m.damped_hz, m.damping_ratio, dofs[m.dominant]);
+            }
+            t
+        }
+        Format::Table => {
+            let mut t = format!("modes of `{}`\n{:>3}  {:>14}  {:>12}  {:>13}  {}\n", l.get().info().name, "#", "frequency [Hz]", "damped [Hz]", "damping ratio", "dominant (kinetic energy share)");
+            for (i, m) in p.modes().iter().enumerate() {
+                let _ = writeln!(t, "{:>3}  {:>14.4}  {:>12.4}  {:>13.4}  {} ({:.0} %)", i + 1, m.frequency_hz, m.damped_hz, m.damping_ratio, dofs[m.dominant], 100.0 * m.energy[m.dominant]);
+            }
+            t
+        }
+    };
+    print(&text)
+}
+
+/// `railvib rms`.
+pub fn rms(args: &ModelArgs, speed: f64, track: &str, format: Format) -> Result<(), CliError> {
+    let speed = spec::speed_kmh(speed)?;
+    let track = spec::track(track)?;
+    let l = Loaded::new(args)?;
+    let r = l.prepared()?.rms(&track, kmh(speed), &RmsOptions::default())?;
+    let info = l.get().info();
+    let text = match format {
+        Format::Json => {
+            let mut rms = serde_json::Map::new();
+            for (o, name) in info.outputs.iter().enumerate() {
+                rms.insert(name.clone(), json!(r.rms[o]));
+            }
+            format!("{}\n", serde_json::to_string_pretty(&json!({"model": info.name, "speed_kmh": speed, "rms": rms})).unwrap_or_default())
+        }
+        Format::Csv => {
+            let mut t = "output,rms_m_s2,error_m_s2\n".to_string();
+            for (o, name) in info.outputs.iter().enumerate() {
+                let _ = writeln!(t, "{name},{},{}", r.rms[o], r.error[o]);
+            }
+            t
+        }
+        Format::Table => {
+            let mut t = format!("RMS vertical acceleration of `{}` at {speed} km/h on {}\n", info.name, track.describe());
+            let _ = writeln!(t, "{:<12} {:>14} {:>12}", "output", "RMS [m/s^2]", "error est.");
+            for (o, name) in info.outputs.iter().enumerate() {
+                let _ = writeln!(t, "{name:<12} {:>14.6} {:>12.1e}", r.rms[o], r.error[o]);
+            }
+            t
+        }
+    };
+    print(&text)
+}
+
+/// `railvib psd`.
+pub fn psd(args: &ModelArgs, speed: f64, fmax: f64, df: f64, track: &str, out: Option<&Path>) -> Result<(), CliError> {
+    let speed = spec::speed_kmh(speed)?;
+    let track = spec::track(track)?;
+    if !(fmax.is_finite() && fmax > 0.0 && df.is_finite() && df > 0.0 && fmax / df <= 1e6) {
+        return Err(CliError::usage(format!("--fmax {fmax} --df {df}: need positive values with at most 1e6 points")));
+    }
+    let l = Loaded::new(args)?;
+    let p = l.prepared()?;
+    let n = (fmax / df + 1e-9).floor() as usize;
+    let freqs: Vec<f64> = (0..=n).map(|i| i as f64 * df).collect();
+    let q = p.psd(&track, kmh(speed), &freqs, Quantity::Acceleration)?;
+    let info = l.get().info();
+    let mut t = format!("frequency_hz,{}\n", info.outputs.join(","));
+    for (k, f) in freqs.iter().enumerate() {
+        let _ = write!(t, "{f}");
+        for row in &q {
+            let _ = write!(t, ",{:e}", row[k]);
+        }
+        t.push('\n');
+    }
+    Ok(emit(out, &t)?)
+}
+
+/// `railvib sweep`.
+pub fn sweep(args: &ModelArgs, speed: Option<&str>, param: Option<&str>, track: &str, out: Option<&Path>) -> Result<(), CliError> {
+    let track = spec::track(track)?;
+    let (axis, header, fixed_speed) = match (param, speed) {
+        (Some(p), speed) => {
+            let (name, range) = p
+                .split_once('=')
+                .ok_or_else(|| CliError::usage(format!("--param `{p}`: expected NAME=A:B:STEP, e.g. zeta_c=0.05:0.6:0.01")))?;
+            let values = spec::steps(range)?;
+            let v = speed.ok_or_else(|| CliError::usage("--param needs --speed KMH"))?;
+            let v = spec::speed_kmh(spec::number(v, "--speed")?)?;
+            (Axis::Param(name.trim().to_string(), values), name.trim().to_string(), Some(kmh(v)))
+        }
+        (None, Some(s)) => {
+            let speeds = spec::steps(s)?;
+            for v in &speeds {
+                spec::speed_kmh(*v)?;
+            }
+            (Axis::Speed(speeds.iter().map(|v| kmh(*v)).collect()), "speed_kmh".to_string(), None)
+        }
+        (None, None) => return Err(CliError::usage("sweep needs --speed A:B:STEP, or --param NAME=A:B:STEP with --speed KMH")),
+    };
+    let l = Loaded::new(args)?;
+    let points = run_sweep(l.get(), &l.overrides(), &[axis], fixed_speed, &track, &RmsOptions::default())?;
+    let info = l.get().info();
+    let mut t = format!("{header},{}\n", info.outputs.join(","));
+    for p in &points {
+        let x = if header == "speed_kmh" { p.speed * 3.6 } else { p.coords[0] };
+        let _ = write!(t, "{}", (x * 1e9).round() / 1e9);
+        for r in &p.result.rms {
+            let _ = write!(t, ",{r}");
+        }
+        t.push('\n');
+    }
+    Ok(emit(out, &t)?)
+}
+
+/// `railvib optimize`.
+pub fn optimize(args: &ModelArgs, param: &str, range: &str, output: &str, speed: f64, track: &str, format: Format) -> Result<(), CliError> {
+    let speed = spec::speed_kmh(speed)?;
+    let track = spec::track(track)?;
+    let range = spec::range(range)?;
+    let l = Loaded::new(args)?;
+    let info = l.get().info();
+    info.output_index(output)?;
+    if !info.primary_names().contains(&param) {
+        return Err(CliError::usage(format!("--param `{param}`: not a primary parameter of `{}`; valid: {}", info.name, info.primary_names().join(", "))));
+    }
+    let o = minimise(l.get(), &l.overrides(), param, range, output, kmh(speed), &track, &RmsOptions::default())?;
+    let text = match format {
+        Format::Json => format!("{}\n", serde_json::to_string_pretty(&json!({"param": param, "optimum": o.value, "rms": o.rms})).unwrap_or_default()),
+        Format::Csv => format!("param,optimum,rms\n{param},{},{}\n", o.value, o.rms),
+        Format::Table => format!(
+            "{param} = {:.6} minimises the RMS at `{output}` of `{}` at {speed} km/h: {:.6} m/s^2{}\n",
+            o.value,
+            info.name,
+            o.rms,
+            if o.at_bound { " (at the end of the range: the optimum may lie beyond)" } else { "" }
+        ),
+    };
+    print(&text)
+}

@@ -1,0 +1,145 @@
+//! Parsing of the CLI's value syntaxes (`NAME=VALUE`, `A:B:STEP`, `A:B`) and of `--model`.
+
+use std::path::Path;
+
+use model_runtime::{DynModel, Interpreted, LoadError, OreB176};
+
+use super::error::CliError;
+
+/// A model given by compiled name or by file path.
+pub enum ModelRef {
+    /// A compiled model from the registry.
+    Compiled(&'static dyn DynModel),
+    /// A DSL file loaded at run time.
+    Loaded(Box<Interpreted>),
+}
+
+impl ModelRef {
+    /// The model behind one vtable.
+    pub fn get(&self) -> &dyn DynModel {
+        match self {
+            ModelRef::Compiled(m) => *m,
+            ModelRef::Loaded(m) => m.as_ref(),
+        }
+    }
+}
+
+/// `--model`: a compiled name (`rigid`, `flexible`) or a path to a `.rv` file.
+pub fn model(spec: &str) -> Result<ModelRef, CliError> {
+    if let Some(m) = crate::models::find(spec) {
+        return Ok(ModelRef::Compiled(m));
+    }
+    let path = Path::new(spec);
+    if path.exists() {
+        return match Interpreted::from_file(path) {
+            Ok(m) => Ok(ModelRef::Loaded(Box::new(m))),
+            Err(LoadError::Invalid(d)) => Err(CliError::failure(d.to_string())),
+            Err(e) => Err(CliError::failure(e.to_string())),
+        };
+    }
+    Err(CliError::usage(format!(
+        "unknown model `{spec}`: give a compiled model ({}) or the path of a vehicle file",
+        crate::models::names().join(", ")
+    )))
+}
+
+/// A finite number, or a usage error naming `what`.
+pub fn number(text: &str, what: &str) -> Result<f64, CliError> {
+    match text.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        _ => Err(CliError::usage(format!("{what}: `{text}` is not a finite number"))),
+    }
+}
+
+/// `NAME=VALUE`.
+pub fn assignment(text: &str) -> Result<(String, f64), CliError> {
+    let Some((name, value)) = text.split_once('=') else {
+        return Err(CliError::usage(format!("`{text}`: expected NAME=VALUE, e.g. zeta_c=0.2")));
+    };
+    let name = name.trim();
+    if name.is_empty() {
+        return Err(CliError::usage(format!("`{text}`: the parameter name is empty")));
+    }
+    Ok((name.to_string(), number(value, name)?))
+}
+
+/// `A:B`, with A < B.
+pub fn range(text: &str) -> Result<(f64, f64), CliError> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let [a, b] = parts[..] else {
+        return Err(CliError::usage(format!("range `{text}`: expected A:B, e.g. 0.05:0.6")));
+    };
+    let (a, b) = (number(a, "range start")?, number(b, "range end")?);
+    if a >= b {
+        return Err(CliError::usage(format!("range `{text}`: the start must be below the end")));
+    }
+    Ok((a, b))
+}
+
+/// `A:B:STEP`: the values A, A+STEP, .. up to B (included within rounding), at most 100000.
+pub fn steps(text: &str) -> Result<Vec<f64>, CliError> {
+    let parts: Vec<&str> = text.split(':').collect();
+    let [a, b, s] = parts[..] else {
+        return Err(CliError::usage(format!("`{text}`: expected A:B:STEP, e.g. 20:220:1")));
+    };
+    let (a, b, s) = (number(a, "start")?, number(b, "end")?, number(s, "step")?);
+    if s <= 0.0 || a > b {
+        return Err(CliError::usage(format!("`{text}`: need start <= end and a positive step")));
+    }
+    let n = ((b - a) / s + 1e-9).floor() as usize + 1;
+    if n > 100_000 {
+        return Err(CliError::usage(format!("`{text}`: {n} values; at most 100000")));
+    }
+    Ok((0..n).map(|i| a + s * i as f64).collect())
+}
+
+/// A speed in km/h, which must be positive.
+pub fn speed_kmh(v: f64) -> Result<f64, CliError> {
+    if v > 0.0 && v.is_finite() {
+        Ok(v)
+    } else {
+        Err(CliError::usage(format!("speed {v} km/h: the speed must be positive")))
+    }
+}
+
+/// `--track`: a preset name, or `A=<value>` for an explicit ORE B176 roughness (m rad).
+pub fn track(text: &str) -> Result<OreB176, CliError> {
+    if let Some(t) = OreB176::preset(text) {
+        return Ok(t);
+    }
+    if let Some(a) = text.strip_prefix("A=") {
+        let a = number(a, "track roughness A")?;
+        if a > 0.0 {
+            return Ok(OreB176::new(a));
+        }
+    }
+    let presets: Vec<&str> = model_runtime::track::PRESETS.iter().map(|(n, _)| *n).collect();
+    Err(CliError::usage(format!(
+        "unknown track `{text}`: use {} or A=<roughness in m rad> (ORE B176 form)",
+        presets.join(", ")
+    )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn steps_include_the_end() {
+        assert_eq!(steps("20:220:1").unwrap().len(), 201);
+        assert_eq!(steps("0.1:0.5:0.1").unwrap().len(), 5);
+        assert!(steps("1:0:1").is_err());
+        assert!(steps("0:1:0").is_err());
+        assert!(steps("0:1").is_err());
+    }
+
+    #[test]
+    fn assignments_and_ranges() {
+        assert_eq!(assignment("mc=40000").unwrap(), ("mc".to_string(), 40000.0));
+        assert_eq!(assignment("mc=abc").unwrap_err().code, 2);
+        assert_eq!(range("0.5:0.1").unwrap_err().code, 2);
+        assert_eq!(range("0.1:0.5").unwrap(), (0.1, 0.5));
+        assert!(track("A=1e-6").is_ok());
+        assert_eq!(track("bumpy").unwrap_err().code, 2);
+    }
+}

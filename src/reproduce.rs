@@ -1,0 +1,53 @@
+//! `railvib reproduce`: the study, its nine figures (SVG and CSV) and `report.md`.
+
+use std::io::{IsTerminal, Write};
+use std::path::Path;
+use std::time::Instant;
+
+use crate::cli::CliError;
+use crate::output::write_atomic;
+use crate::study::{Study, STEPS};
+
+/// A one-line progress bar on a terminal's standard error; silent otherwise.
+struct Progress {
+    enabled: bool,
+}
+
+impl Progress {
+    fn show(&self, k: usize) {
+        if !self.enabled {
+            return;
+        }
+        let n = STEPS.len() - 1;
+        let filled = 30 * k / n;
+        let mut err = std::io::stderr().lock();
+        let _ = write!(err, "\r[{}{}] {k}/{n} {:<32}", "#".repeat(filled), " ".repeat(30 - filled), STEPS[k]);
+        if k == n {
+            let _ = writeln!(err);
+        }
+        let _ = err.flush();
+    }
+}
+
+/// Runs the study and writes everything into `out`.
+pub fn run(out: &Path) -> Result<(), CliError> {
+    std::fs::create_dir_all(out).map_err(|e| CliError::failure(format!("cannot create `{}`: {e}", out.display())))?;
+    let start = Instant::now();
+    let progress = Progress {
+        enabled: std::io::stderr().is_terminal(),
+    };
+    let study = Study::compute(&mut |k| progress.show(k))?;
+    let mut listed = Vec::new();
+    for fig in crate::figures::figures(&study) {
+        let size = if fig.panels.len() == 1 { (900, 560) } else { (560, 480) };
+        let svg = crate::plot::render(&fig.title, &fig.panels, size).map_err(|e| CliError::failure(format!("figure {}: {e}", fig.name)))?;
+        let svg_name = format!("{}.svg", fig.name);
+        write_atomic(&out.join(&svg_name), svg.as_bytes())?;
+        write_atomic(&out.join(format!("{}.csv", fig.name)), fig.csv.as_bytes())?;
+        listed.push((svg_name, fig.title));
+    }
+    let claims = crate::report::claims(&study);
+    let report = crate::report::markdown(&study, &claims, &listed, start.elapsed().as_secs_f64());
+    write_atomic(&out.join("report.md"), report.as_bytes())?;
+    Ok(())
+}
