@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use crate::plot::{Panel, Series, Style};
+use crate::plot::{key, Panel, Series, Style};
 use crate::study::{Study, POINTS, VARIANTS};
 
 /// One figure: file stem, title, panels and CSV.
@@ -50,11 +50,8 @@ fn slug(label: &str) -> String {
 fn per_point_panels(x: &[f64], data: &[Vec<Vec<f64>>], x_label: &str, y_label: &str, variants: &[usize]) -> (Vec<Panel>, Vec<(String, Vec<f64>)>) {
     let mut columns = Vec::new();
     let panels = (0..3)
-        .map(|p| Panel {
-            title: POINT_TITLES[p].into(),
-            x_label: x_label.into(),
-            y_label: y_label.into(),
-            series: variants
+        .map(|p| {
+            let series = variants
                 .iter()
                 .map(|&v| {
                     let ys: Vec<f64> = data[v].iter().map(|r| r[p]).collect();
@@ -66,8 +63,8 @@ fn per_point_panels(x: &[f64], data: &[Vec<Vec<f64>>], x_label: &str, y_label: &
                         style: Style::Line,
                     }
                 })
-                .collect(),
-            marks: Vec::new(),
+                .collect();
+            Panel::new(POINT_TITLES[p], x_label, y_label, series)
         })
         .collect();
     (panels, columns)
@@ -81,11 +78,8 @@ pub fn figures(s: &Study) -> Vec<Figure> {
     // Figure 2: PSD at the three points for several speeds, flexible 8 Hz.
     let mut columns = Vec::new();
     let panels = (0..3)
-        .map(|p| Panel {
-            title: POINT_TITLES[p].into(),
-            x_label: "frequency [Hz]".into(),
-            y_label: PSD_Y.into(),
-            series: s
+        .map(|p| {
+            let series = s
                 .fig2_speeds
                 .iter()
                 .enumerate()
@@ -98,8 +92,8 @@ pub fn figures(s: &Study) -> Vec<Figure> {
                         style: Style::Line,
                     }
                 })
-                .collect(),
-            marks: Vec::new(),
+                .collect();
+            Panel::new(POINT_TITLES[p], "frequency [Hz]", PSD_Y, series).log_y()
         })
         .collect();
     out.push(Figure {
@@ -112,6 +106,7 @@ pub fn figures(s: &Study) -> Vec<Figure> {
     // Figure 3: PSD at 180 km/h, rigid against the four flexibilities.
     let fig3: Vec<Vec<Vec<f64>>> = s.fig3.iter().map(|v| (0..s.freqs.len()).map(|i| v.iter().map(|p| p[i]).collect()).collect()).collect();
     let (panels, columns) = per_point_panels(&s.freqs, &fig3, "frequency [Hz]", PSD_Y, &all);
+    let panels = panels.into_iter().map(Panel::log_y).collect();
     out.push(Figure {
         name: "fig03_psd_flexibility",
         title: "Figure 3: acceleration PSD at 180 km/h, rigid carbody against four bending frequencies".into(),
@@ -141,13 +136,7 @@ pub fn figures(s: &Study) -> Vec<Figure> {
     out.push(Figure {
         name: "fig05_increase_centre",
         title: "Figure 5: increase of the RMS acceleration at the carbody centre due to bending".into(),
-        panels: vec![Panel {
-            title: "flexible against rigid carbody, centre".into(),
-            x_label: "speed [km/h]".into(),
-            y_label: "increase of RMS acceleration [%]".into(),
-            series,
-            marks: Vec::new(),
-        }],
+        panels: vec![Panel::new("flexible against rigid carbody, centre", "speed [km/h]", "increase of RMS acceleration [%]", series)],
         csv: csv("speed_kmh", &s.speeds, &columns),
     });
 
@@ -157,19 +146,14 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         .into_iter()
         .map(|(v, title)| {
             let (a, b) = s.front_band(v);
-            Panel {
-                title: title.into(),
-                x_label: "speed [km/h]".into(),
-                y_label: RMS_Y.into(),
-                series: (0..3)
-                    .map(|p| {
-                        let ys: Vec<f64> = s.by_speed[v].iter().map(|r| r[p]).collect();
-                        columns.push((format!("{}:{}", slug(VARIANTS[v].label), POINTS[p]), ys.clone()));
-                        Series { label: POINTS[p].into(), points: zip(&s.speeds, ys), color: p + 1, style: Style::Line }
-                    })
-                    .collect(),
-                marks: vec![(a, format!(" front critical from {a} km/h")), (b, format!(" to {b}"))],
-            }
+            let series = (0..3)
+                .map(|p| {
+                    let ys: Vec<f64> = s.by_speed[v].iter().map(|r| r[p]).collect();
+                    columns.push((format!("{}:{}", slug(VARIANTS[v].label), POINTS[p]), ys.clone()));
+                    Series { label: POINTS[p].into(), points: zip(&s.speeds, ys), color: p + 1, style: Style::Line }
+                })
+                .collect();
+            Panel::new(title, "speed [km/h]", RMS_Y, series).marks(vec![(a, format!(" front critical from {a}")), (b, format!(" to {b} km/h"))])
         })
         .collect();
     out.push(Figure {
@@ -198,27 +182,24 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         let ys: Vec<f64> = (1..VARIANTS.len()).map(|v| s.optima[v][p]).collect();
         columns.push((format!("flexible:{}", POINTS[p]), ys.clone()));
         columns.push((format!("rigid:{}", POINTS[p]), vec![s.optima[0][p]; fvbs.len()]));
-        series.push(Series { label: format!("{} (flexible)", POINTS[p]), points: zip(&fvbs, ys), color: p + 1, style: Style::LineMarkers });
+        series.push(Series { label: POINTS[p].into(), points: zip(&fvbs, ys), color: p + 1, style: Style::LineMarkers });
         series.push(Series {
-            label: format!("{} (rigid)", POINTS[p]),
+            label: String::new(),
             points: vec![(6.0, s.optima[0][p]), (12.0, s.optima[0][p])],
             color: p + 1,
             style: Style::Dashed,
         });
         let mut pubs = published[p].to_vec();
         pubs.push((12.5, rigid_published[p]));
-        series.push(Series { label: format!("{} (paper; rigid at 12.5)", POINTS[p]), points: pubs, color: p + 1, style: Style::Markers });
+        series.push(Series { label: String::new(), points: pubs, color: p + 1, style: Style::Markers });
     }
+    series.push(key("flexible carbody", Style::Line));
+    series.push(key("rigid carbody", Style::Dashed));
+    series.push(key("paper's reading (rigid at 12.5)", Style::Markers));
     out.push(Figure {
         name: "fig08_optimal_zeta_c",
         title: "Figure 8: secondary damping ratio minimising the RMS acceleration at 200 km/h".into(),
-        panels: vec![Panel {
-            title: "minimising ζc against the bending frequency".into(),
-            x_label: "bending frequency fvb [Hz]".into(),
-            y_label: "optimal ζc [-]".into(),
-            series,
-            marks: Vec::new(),
-        }],
+        panels: vec![Panel::new("minimising ζc against the bending frequency", "bending frequency fvb [Hz]", "optimal ζc [-]", series).legend_low()],
         csv: csv("fvb_hz", &fvbs, &columns),
     });
 

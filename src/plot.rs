@@ -57,6 +57,53 @@ pub struct Panel {
     pub series: Vec<Series>,
     /// Vertical reference lines: (x, label).
     pub marks: Vec<(f64, String)>,
+    /// Logarithmic y axis (five decades below the largest value).
+    pub log_y: bool,
+    /// Legend in the lower right corner instead of the upper right.
+    pub legend_low: bool,
+}
+
+impl Panel {
+    /// A linear panel with no reference lines.
+    pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>, series: Vec<Series>) -> Self {
+        Panel {
+            title: title.into(),
+            x_label: x_label.into(),
+            y_label: y_label.into(),
+            series,
+            marks: Vec::new(),
+            log_y: false,
+            legend_low: false,
+        }
+    }
+
+    /// With the legend in the lower right corner.
+    pub fn legend_low(mut self) -> Self {
+        self.legend_low = true;
+        self
+    }
+
+    /// With a logarithmic y axis.
+    pub fn log_y(mut self) -> Self {
+        self.log_y = true;
+        self
+    }
+
+    /// With vertical reference lines.
+    pub fn marks(mut self, marks: Vec<(f64, String)>) -> Self {
+        self.marks = marks;
+        self
+    }
+}
+
+/// A legend entry that explains a line style, drawn in black with no data.
+pub fn key(label: &str, style: Style) -> Series {
+    Series {
+        label: label.into(),
+        points: Vec::new(),
+        color: 0,
+        style,
+    }
 }
 
 fn register_font() {
@@ -68,8 +115,25 @@ fn register_font() {
     });
 }
 
+/// The points as plotted: `log10 y` on a logarithmic axis, non-positive values dropped there.
+fn plotted(panel: &Panel, s: &Series) -> Vec<(f64, f64)> {
+    let pts = s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite());
+    if panel.log_y {
+        let floor = log_floor(panel);
+        pts.filter(|(_, y)| *y > 0.0).map(|(x, y)| (x, y.log10().max(floor))).collect()
+    } else {
+        pts.collect()
+    }
+}
+
+fn log_floor(panel: &Panel) -> f64 {
+    let top = panel.series.iter().flat_map(|s| s.points.iter()).map(|p| p.1).filter(|y| y.is_finite() && *y > 0.0).fold(f64::MIN_POSITIVE, f64::max);
+    top.log10().ceil() - 5.0
+}
+
 fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
-    let pts = panel.series.iter().flat_map(|s| s.points.iter()).filter(|(x, y)| x.is_finite() && y.is_finite());
+    let all: Vec<(f64, f64)> = panel.series.iter().flat_map(|s| plotted(panel, s)).collect();
+    let pts = all.iter();
     let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
     for &(x, y) in pts {
         x0 = x0.min(x);
@@ -80,10 +144,18 @@ fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
     if !x0.is_finite() {
         return ((0.0, 1.0), (0.0, 1.0));
     }
-    // Start at zero for non-negative data; pad the top for the legend.
-    let y0 = if y0 >= 0.0 { 0.0 } else { y0 - 0.05 * (y1 - y0) };
+    // Start at zero for non-negative data; pad the top for the legend, the sides for markers.
+    let y0 = if panel.log_y {
+        log_floor(panel)
+    } else if y0 >= 0.0 {
+        0.0
+    } else {
+        y0 - 0.05 * (y1 - y0)
+    };
     let span = (y1 - y0).max(1e-12 * y1.abs().max(1.0));
-    ((x0, x1.max(x0 + 1e-12)), (y0, y1 + 0.28 * span))
+    let markers = panel.series.iter().any(|s| matches!(s.style, Style::Markers | Style::LineMarkers));
+    let pad = if markers { 0.04 * (x1 - x0) } else { 0.0 };
+    ((x0 - pad, x1.max(x0 + 1e-12) + pad), (y0, y1 + if panel.log_y { 1.2 } else if panel.legend_low { 0.05 * span } else { 0.28 * span }))
 }
 
 /// Renders `panels` side by side under `title` into an SVG document.
@@ -125,7 +197,7 @@ where
         .axis_desc_style(("sans-serif", 15))
         .light_line_style(RGBColor(236, 236, 236))
         .bold_line_style(RGBColor(210, 210, 210))
-        .y_label_formatter(&|y| format_tick(*y))
+        .y_label_formatter(&|y| if panel.log_y { format_power(*y) } else { format_tick(*y) })
         .x_label_formatter(&|x| format_tick(*x))
         .draw()
         .map_err(|e| e.to_string())?;
@@ -135,20 +207,21 @@ where
             .draw_series(DashedLineSeries::new(vec![(*x, y0), (*x, y1)], 6, 4, grey.stroke_width(1)))
             .map_err(|e| e.to_string())?;
         chart
-            .draw_series(std::iter::once(Text::new(label.clone(), (*x, y1 - 0.04 * (y1 - y0)), ("sans-serif", 12).into_font().color(&grey))))
+            .draw_series(std::iter::once(Text::new(label.clone(), (*x, y0 + 0.05 * (y1 - y0)), ("sans-serif", 12).into_font().color(&grey))))
             .map_err(|e| e.to_string())?;
     }
     for s in &panel.series {
         let color = PALETTE[s.color % PALETTE.len()];
-        let pts: Vec<(f64, f64)> = s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite()).collect();
+        let pts = plotted(panel, s);
         let legend_style = color.stroke_width(2);
         match s.style {
             Style::Line | Style::LineMarkers => {
-                chart
+                let series = chart
                     .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
-                    .map_err(|e| e.to_string())?
-                    .label(s.label.as_str())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], legend_style));
+                    .map_err(|e| e.to_string())?;
+                if !s.label.is_empty() {
+                    series.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], legend_style));
+                }
                 if s.style == Style::LineMarkers {
                     chart
                         .draw_series(pts.iter().map(|&p| Circle::new(p, 4, color.filled())))
@@ -156,30 +229,43 @@ where
                 }
             }
             Style::Dashed => {
-                chart
+                let series = chart
                     .draw_series(DashedLineSeries::new(pts.clone(), 8, 5, color.stroke_width(2)))
-                    .map_err(|e| e.to_string())?
-                    .label(s.label.as_str())
-                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], legend_style));
+                    .map_err(|e| e.to_string())?;
+                if !s.label.is_empty() {
+                    series.label(s.label.as_str()).legend(move |(x, y)| {
+                        EmptyElement::at((x, y)) + PathElement::new(vec![(0, 0), (8, 0)], legend_style) + PathElement::new(vec![(13, 0), (21, 0)], legend_style)
+                    });
+                }
             }
             Style::Markers => {
-                chart
+                let series = chart
                     .draw_series(pts.iter().map(|&p| Cross::new(p, 6, color.stroke_width(2))))
-                    .map_err(|e| e.to_string())?
-                    .label(s.label.as_str())
-                    .legend(move |(x, y)| Cross::new((x + 11, y), 6, legend_style));
+                    .map_err(|e| e.to_string())?;
+                if !s.label.is_empty() {
+                    series.label(s.label.as_str()).legend(move |(x, y)| Cross::new((x + 11, y), 6, legend_style));
+                }
             }
         }
     }
     chart
         .configure_series_labels()
-        .position(SeriesLabelPosition::UpperRight)
+        .position(if panel.legend_low { SeriesLabelPosition::LowerRight } else { SeriesLabelPosition::UpperRight })
         .background_style(WHITE.mix(0.9))
         .border_style(RGBColor(180, 180, 180))
         .label_font(("sans-serif", 13))
         .draw()
         .map_err(|e| e.to_string())?;
     Ok(())
+}
+
+/// Tick labels of a logarithmic axis: `10^v`.
+fn format_power(v: f64) -> String {
+    if (v - v.round()).abs() < 1e-9 {
+        format!("1e{}", v.round() as i64)
+    } else {
+        format!("{:.1e}", 10f64.powf(v))
+    }
 }
 
 /// Tick labels: plain for ordinary magnitudes, scientific for very small or large ones.
