@@ -17,7 +17,11 @@ pub struct Figure {
     pub csv: String,
 }
 
-const POINT_TITLES: [&str; 3] = ["(a) carbody centre", "(b) above the front bogie", "(c) above the rear bogie"];
+const POINT_TITLES: [&str; 3] = [
+    "(a) carbody centre",
+    "(b) above the front bogie",
+    "(c) above the rear bogie",
+];
 const PSD_Y: &str = "PSD of acceleration [(m/s²)²/Hz]";
 const RMS_Y: &str = "RMS acceleration [m/s²]";
 
@@ -47,7 +51,13 @@ fn slug(label: &str) -> String {
 }
 
 /// Panels of `[variant][x][point]` data, one per point, a curve per variant.
-fn per_point_panels(x: &[f64], data: &[Vec<Vec<f64>>], x_label: &str, y_label: &str, variants: &[usize]) -> (Vec<Panel>, Vec<(String, Vec<f64>)>) {
+fn per_point_panels(
+    x: &[f64],
+    data: &[Vec<Vec<f64>>],
+    x_label: &str,
+    y_label: &str,
+    variants: &[usize],
+) -> (Vec<Panel>, Vec<(String, Vec<f64>)>) {
     let mut columns = Vec::new();
     let panels = (0..3)
         .map(|p| {
@@ -55,7 +65,10 @@ fn per_point_panels(x: &[f64], data: &[Vec<Vec<f64>>], x_label: &str, y_label: &
                 .iter()
                 .map(|&v| {
                     let ys: Vec<f64> = data[v].iter().map(|r| r[p]).collect();
-                    columns.push((format!("{}:{}", slug(VARIANTS[v].label), POINTS[p]), ys.clone()));
+                    columns.push((
+                        format!("{}:{}", slug(VARIANTS[v].label), POINTS[p]),
+                        ys.clone(),
+                    ));
                     Series {
                         label: VARIANTS[v].label.into(),
                         points: zip(x, ys),
@@ -98,18 +111,29 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         .collect();
     out.push(Figure {
         name: "fig02_psd_vs_speed",
-        title: "Figure 2: acceleration PSD of the flexible carbody (fvb = 8 Hz) at several speeds".into(),
+        title: "Figure 2: acceleration PSD of the flexible carbody (fvb = 8 Hz) at several speeds"
+            .into(),
         panels,
         csv: csv("frequency_hz", &s.freqs, &columns),
     });
 
     // Figure 3: PSD at 180 km/h, rigid against the four flexibilities.
-    let fig3: Vec<Vec<Vec<f64>>> = s.fig3.iter().map(|v| (0..s.freqs.len()).map(|i| v.iter().map(|p| p[i]).collect()).collect()).collect();
+    let fig3: Vec<Vec<Vec<f64>>> = s
+        .fig3
+        .iter()
+        .map(|v| {
+            (0..s.freqs.len())
+                .map(|i| v.iter().map(|p| p[i]).collect())
+                .collect()
+        })
+        .collect();
     let (panels, columns) = per_point_panels(&s.freqs, &fig3, "frequency [Hz]", PSD_Y, &all);
     let panels = panels.into_iter().map(Panel::log_y).collect();
     out.push(Figure {
         name: "fig03_psd_flexibility",
-        title: "Figure 3: acceleration PSD at 180 km/h, rigid carbody against four bending frequencies".into(),
+        title:
+            "Figure 3: acceleration PSD at 180 km/h, rigid carbody against four bending frequencies"
+                .into(),
         panels,
         csv: csv("frequency_hz", &s.freqs, &columns),
     });
@@ -130,32 +154,57 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         .map(|v| {
             let ys: Vec<f64> = inc[v - 1].iter().map(|r| r[0]).collect();
             columns.push((slug(VARIANTS[v].label), ys.clone()));
-            Series { label: VARIANTS[v].label.into(), points: zip(&s.speeds, ys), color: v, style: Style::Line }
+            Series {
+                label: VARIANTS[v].label.into(),
+                points: zip(&s.speeds, ys),
+                color: v,
+                style: Style::Line,
+            }
         })
         .collect();
     out.push(Figure {
         name: "fig05_increase_centre",
-        title: "Figure 5: increase of the RMS acceleration at the carbody centre due to bending".into(),
-        panels: vec![Panel::new("flexible against rigid carbody, centre", "speed [km/h]", "increase of RMS acceleration [%]", series)],
+        title: "Figure 5: increase of the RMS acceleration at the carbody centre due to bending"
+            .into(),
+        panels: vec![Panel::new(
+            "flexible against rigid carbody, centre",
+            "speed [km/h]",
+            "increase of RMS acceleration [%]",
+            series,
+        )],
         csv: csv("speed_kmh", &s.speeds, &columns),
     });
 
     // Figure 6: the three points, rigid and 6 Hz: the critical point.
     let mut columns = Vec::new();
-    let panels = [(0usize, "(a) rigid carbody"), (1, "(b) flexible carbody, fvb = 6 Hz")]
-        .into_iter()
-        .map(|(v, title)| {
-            let (a, b) = s.front_band(v);
-            let series = (0..3)
-                .map(|p| {
-                    let ys: Vec<f64> = s.by_speed[v].iter().map(|r| r[p]).collect();
-                    columns.push((format!("{}:{}", slug(VARIANTS[v].label), POINTS[p]), ys.clone()));
-                    Series { label: POINTS[p].into(), points: zip(&s.speeds, ys), color: p + 1, style: Style::Line }
-                })
-                .collect();
-            Panel::new(title, "speed [km/h]", RMS_Y, series).marks(vec![(a, format!(" front critical from {a}")), (b, format!(" to {b} km/h"))])
-        })
-        .collect();
+    let panels = [
+        (0usize, "(a) rigid carbody"),
+        (1, "(b) flexible carbody, fvb = 6 Hz"),
+    ]
+    .into_iter()
+    .map(|(v, title)| {
+        let (a, b) = s.front_band(v);
+        let series = (0..3)
+            .map(|p| {
+                let ys: Vec<f64> = s.by_speed[v].iter().map(|r| r[p]).collect();
+                columns.push((
+                    format!("{}:{}", slug(VARIANTS[v].label), POINTS[p]),
+                    ys.clone(),
+                ));
+                Series {
+                    label: POINTS[p].into(),
+                    points: zip(&s.speeds, ys),
+                    color: p + 1,
+                    style: Style::Line,
+                }
+            })
+            .collect();
+        Panel::new(title, "speed [km/h]", RMS_Y, series).marks(vec![
+            (a, format!(" front critical from {a}")),
+            (b, format!(" to {b} km/h")),
+        ])
+    })
+    .collect();
     out.push(Figure {
         name: "fig06_critical_point",
         title: "Figure 6: RMS acceleration at the three points: the critical point".into(),
@@ -164,25 +213,42 @@ pub fn figures(s: &Study) -> Vec<Figure> {
     });
 
     // Figure 7: RMS vs zeta_c.
-    let (panels, columns) = per_point_panels(&s.zeta_c, &s.by_zeta_c, "secondary damping ratio ζc [-]", RMS_Y, &all);
+    let (panels, columns) = per_point_panels(
+        &s.zeta_c,
+        &s.by_zeta_c,
+        "secondary damping ratio ζc [-]",
+        RMS_Y,
+        &all,
+    );
     out.push(Figure {
         name: "fig07_rms_vs_zeta_c",
-        title: "Figure 7: RMS acceleration at 200 km/h against the secondary suspension damping ratio".into(),
+        title:
+            "Figure 7: RMS acceleration at 200 km/h against the secondary suspension damping ratio"
+                .into(),
         panels,
         csv: csv("zeta_c", &s.zeta_c, &columns),
     });
 
     // Figure 8: optimal zeta_c against the bending frequency; rigid as dashed reference.
     let fvbs: Vec<f64> = VARIANTS[1..].iter().filter_map(|v| v.fvb).collect();
-    let published: [&[(f64, f64)]; 3] = [&[(6.0, 0.10), (12.0, 0.18)], &[(6.0, 0.30)], &[(6.0, 0.40)]];
+    let published: [&[(f64, f64)]; 3] =
+        [&[(6.0, 0.10), (12.0, 0.18)], &[(6.0, 0.30)], &[(6.0, 0.40)]];
     let rigid_published = [0.20, 0.32, 0.43];
     let mut series = Vec::new();
     let mut columns = Vec::new();
     for p in 0..3 {
         let ys: Vec<f64> = (1..VARIANTS.len()).map(|v| s.optima[v][p]).collect();
         columns.push((format!("flexible:{}", POINTS[p]), ys.clone()));
-        columns.push((format!("rigid:{}", POINTS[p]), vec![s.optima[0][p]; fvbs.len()]));
-        series.push(Series { label: POINTS[p].into(), points: zip(&fvbs, ys), color: p + 1, style: Style::LineMarkers });
+        columns.push((
+            format!("rigid:{}", POINTS[p]),
+            vec![s.optima[0][p]; fvbs.len()],
+        ));
+        series.push(Series {
+            label: POINTS[p].into(),
+            points: zip(&fvbs, ys),
+            color: p + 1,
+            style: Style::LineMarkers,
+        });
         series.push(Series {
             label: String::new(),
             points: vec![(6.0, s.optima[0][p]), (12.0, s.optima[0][p])],
@@ -191,23 +257,43 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         });
         let mut pubs = published[p].to_vec();
         pubs.push((12.5, rigid_published[p]));
-        series.push(Series { label: String::new(), points: pubs, color: p + 1, style: Style::Markers });
+        series.push(Series {
+            label: String::new(),
+            points: pubs,
+            color: p + 1,
+            style: Style::Markers,
+        });
     }
     series.push(key("flexible carbody", Style::Line));
     series.push(key("rigid carbody", Style::Dashed));
     series.push(key("paper's reading (rigid at 12.5)", Style::Markers));
     out.push(Figure {
         name: "fig08_optimal_zeta_c",
-        title: "Figure 8: secondary damping ratio minimising the RMS acceleration at 200 km/h".into(),
-        panels: vec![Panel::new("minimising ζc against the bending frequency", "bending frequency fvb [Hz]", "optimal ζc [-]", series).legend_low()],
+        title: "Figure 8: secondary damping ratio minimising the RMS acceleration at 200 km/h"
+            .into(),
+        panels: vec![Panel::new(
+            "minimising ζc against the bending frequency",
+            "bending frequency fvb [Hz]",
+            "optimal ζc [-]",
+            series,
+        )
+        .legend_low()],
         csv: csv("fvb_hz", &fvbs, &columns),
     });
 
     // Figure 9: RMS vs zeta_b.
-    let (panels, columns) = per_point_panels(&s.zeta_b, &s.by_zeta_b, "primary damping ratio ζb [-]", RMS_Y, &all);
+    let (panels, columns) = per_point_panels(
+        &s.zeta_b,
+        &s.by_zeta_b,
+        "primary damping ratio ζb [-]",
+        RMS_Y,
+        &all,
+    );
     out.push(Figure {
         name: "fig09_rms_vs_zeta_b",
-        title: "Figure 9: RMS acceleration at 200 km/h against the primary suspension damping ratio".into(),
+        title:
+            "Figure 9: RMS acceleration at 200 km/h against the primary suspension damping ratio"
+                .into(),
         panels,
         csv: csv("zeta_b", &s.zeta_b, &columns),
     });
@@ -216,9 +302,24 @@ pub fn figures(s: &Study) -> Vec<Figure> {
     let rate: Vec<Vec<Vec<f64>>> = s
         .by_zeta_b
         .iter()
-        .map(|r| r.iter().map(|row| row.iter().zip(&r[0]).map(|(a, b)| 100.0 * (1.0 - a / b)).collect()).collect())
+        .map(|r| {
+            r.iter()
+                .map(|row| {
+                    row.iter()
+                        .zip(&r[0])
+                        .map(|(a, b)| 100.0 * (1.0 - a / b))
+                        .collect()
+                })
+                .collect()
+        })
         .collect();
-    let (panels, columns) = per_point_panels(&s.zeta_b, &rate, "primary damping ratio ζb [-]", "decrease from ζb = 0.1 [%]", &all);
+    let (panels, columns) = per_point_panels(
+        &s.zeta_b,
+        &rate,
+        "primary damping ratio ζb [-]",
+        "decrease from ζb = 0.1 [%]",
+        &all,
+    );
     out.push(Figure {
         name: "fig10_decrease_vs_zeta_b",
         title: "Figure 10: decrease of the RMS acceleration with the primary damping ratio (from ζb = 0.1)".into(),

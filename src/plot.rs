@@ -65,7 +65,12 @@ pub struct Panel {
 
 impl Panel {
     /// A linear panel with no reference lines.
-    pub fn new(title: impl Into<String>, x_label: impl Into<String>, y_label: impl Into<String>, series: Vec<Series>) -> Self {
+    pub fn new(
+        title: impl Into<String>,
+        x_label: impl Into<String>,
+        y_label: impl Into<String>,
+        series: Vec<Series>,
+    ) -> Self {
         Panel {
             title: title.into(),
             x_label: x_label.into(),
@@ -117,24 +122,45 @@ fn register_font() {
 
 /// The points as plotted: `log10 y` on a logarithmic axis, non-positive values dropped there.
 fn plotted(panel: &Panel, s: &Series) -> Vec<(f64, f64)> {
-    let pts = s.points.iter().copied().filter(|(x, y)| x.is_finite() && y.is_finite());
+    let pts = s
+        .points
+        .iter()
+        .copied()
+        .filter(|(x, y)| x.is_finite() && y.is_finite());
     if panel.log_y {
         let floor = log_floor(panel);
-        pts.filter(|(_, y)| *y > 0.0).map(|(x, y)| (x, y.log10().max(floor))).collect()
+        pts.filter(|(_, y)| *y > 0.0)
+            .map(|(x, y)| (x, y.log10().max(floor)))
+            .collect()
     } else {
         pts.collect()
     }
 }
 
 fn log_floor(panel: &Panel) -> f64 {
-    let top = panel.series.iter().flat_map(|s| s.points.iter()).map(|p| p.1).filter(|y| y.is_finite() && *y > 0.0).fold(f64::MIN_POSITIVE, f64::max);
+    let top = panel
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .map(|p| p.1)
+        .filter(|y| y.is_finite() && *y > 0.0)
+        .fold(f64::MIN_POSITIVE, f64::max);
     top.log10().ceil() - 5.0
 }
 
 fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
-    let all: Vec<(f64, f64)> = panel.series.iter().flat_map(|s| plotted(panel, s)).collect();
+    let all: Vec<(f64, f64)> = panel
+        .series
+        .iter()
+        .flat_map(|s| plotted(panel, s))
+        .collect();
     let pts = all.iter();
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
     for &(x, y) in pts {
         x0 = x0.min(x);
         x1 = x1.max(x);
@@ -153,9 +179,24 @@ fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
         y0 - 0.05 * (y1 - y0)
     };
     let span = (y1 - y0).max(1e-12 * y1.abs().max(1.0));
-    let markers = panel.series.iter().any(|s| matches!(s.style, Style::Markers | Style::LineMarkers));
+    let markers = panel
+        .series
+        .iter()
+        .any(|s| matches!(s.style, Style::Markers | Style::LineMarkers));
     let pad = if markers { 0.04 * (x1 - x0) } else { 0.0 };
-    ((x0 - pad, x1.max(x0 + 1e-12) + pad), (y0, y1 + if panel.log_y { 1.2 } else if panel.legend_low { 0.05 * span } else { 0.28 * span }))
+    (
+        (x0 - pad, x1.max(x0 + 1e-12) + pad),
+        (
+            y0,
+            y1 + if panel.log_y {
+                1.2
+            } else if panel.legend_low {
+                0.05 * span
+            } else {
+                0.28 * span
+            },
+        ),
+    )
 }
 
 /// Renders `panels` side by side under `title` into an SVG document.
@@ -164,9 +205,12 @@ pub fn render(title: &str, panels: &[Panel], panel_size: (u32, u32)) -> Result<S
     let mut svg = String::new();
     {
         let width = panel_size.0 * panels.len() as u32;
-        let root = SVGBackend::with_string(&mut svg, (width, panel_size.1 + 40)).into_drawing_area();
+        let root =
+            SVGBackend::with_string(&mut svg, (width, panel_size.1 + 40)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let root = root.titled(title, ("sans-serif", 22)).map_err(|e| e.to_string())?;
+        let root = root
+            .titled(title, ("sans-serif", 22))
+            .map_err(|e| e.to_string())?;
         let areas = root.split_evenly((1, panels.len()));
         for (area, panel) in areas.iter().zip(panels) {
             draw_panel(area, panel)?;
@@ -176,7 +220,10 @@ pub fn render(title: &str, panels: &[Panel], panel_size: (u32, u32)) -> Result<S
     Ok(svg)
 }
 
-fn draw_panel<DB: DrawingBackend>(area: &DrawingArea<DB, plotters::coord::Shift>, panel: &Panel) -> Result<(), String>
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    panel: &Panel,
+) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
@@ -197,17 +244,32 @@ where
         .axis_desc_style(("sans-serif", 15))
         .light_line_style(RGBColor(236, 236, 236))
         .bold_line_style(RGBColor(210, 210, 210))
-        .y_label_formatter(&|y| if panel.log_y { format_power(*y) } else { format_tick(*y) })
+        .y_label_formatter(&|y| {
+            if panel.log_y {
+                format_power(*y)
+            } else {
+                format_tick(*y)
+            }
+        })
         .x_label_formatter(&|x| format_tick(*x))
         .draw()
         .map_err(|e| e.to_string())?;
     for (x, label) in &panel.marks {
         let grey = RGBColor(120, 120, 120);
         chart
-            .draw_series(DashedLineSeries::new(vec![(*x, y0), (*x, y1)], 6, 4, grey.stroke_width(1)))
+            .draw_series(DashedLineSeries::new(
+                vec![(*x, y0), (*x, y1)],
+                6,
+                4,
+                grey.stroke_width(1),
+            ))
             .map_err(|e| e.to_string())?;
         chart
-            .draw_series(std::iter::once(Text::new(label.clone(), (*x, y0 + 0.05 * (y1 - y0)), ("sans-serif", 12).into_font().color(&grey))))
+            .draw_series(std::iter::once(Text::new(
+                label.clone(),
+                (*x, y0 + 0.05 * (y1 - y0)),
+                ("sans-serif", 12).into_font().color(&grey),
+            )))
             .map_err(|e| e.to_string())?;
     }
     for s in &panel.series {
@@ -220,7 +282,9 @@ where
                     .draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))
                     .map_err(|e| e.to_string())?;
                 if !s.label.is_empty() {
-                    series.label(s.label.as_str()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], legend_style));
+                    series.label(s.label.as_str()).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 22, y)], legend_style)
+                    });
                 }
                 if s.style == Style::LineMarkers {
                     chart
@@ -230,11 +294,18 @@ where
             }
             Style::Dashed => {
                 let series = chart
-                    .draw_series(DashedLineSeries::new(pts.clone(), 8, 5, color.stroke_width(2)))
+                    .draw_series(DashedLineSeries::new(
+                        pts.clone(),
+                        8,
+                        5,
+                        color.stroke_width(2),
+                    ))
                     .map_err(|e| e.to_string())?;
                 if !s.label.is_empty() {
                     series.label(s.label.as_str()).legend(move |(x, y)| {
-                        EmptyElement::at((x, y)) + PathElement::new(vec![(0, 0), (8, 0)], legend_style) + PathElement::new(vec![(13, 0), (21, 0)], legend_style)
+                        EmptyElement::at((x, y))
+                            + PathElement::new(vec![(0, 0), (8, 0)], legend_style)
+                            + PathElement::new(vec![(13, 0), (21, 0)], legend_style)
                     });
                 }
             }
@@ -243,14 +314,20 @@ where
                     .draw_series(pts.iter().map(|&p| Cross::new(p, 6, color.stroke_width(2))))
                     .map_err(|e| e.to_string())?;
                 if !s.label.is_empty() {
-                    series.label(s.label.as_str()).legend(move |(x, y)| Cross::new((x + 11, y), 6, legend_style));
+                    series
+                        .label(s.label.as_str())
+                        .legend(move |(x, y)| Cross::new((x + 11, y), 6, legend_style));
                 }
             }
         }
     }
     chart
         .configure_series_labels()
-        .position(if panel.legend_low { SeriesLabelPosition::LowerRight } else { SeriesLabelPosition::UpperRight })
+        .position(if panel.legend_low {
+            SeriesLabelPosition::LowerRight
+        } else {
+            SeriesLabelPosition::UpperRight
+        })
         .background_style(WHITE.mix(0.9))
         .border_style(RGBColor(180, 180, 180))
         .label_font(("sans-serif", 13))

@@ -48,13 +48,18 @@ fn check(agrees: bool, by: impl FnOnce() -> String) -> Status {
 }
 
 fn mode(s: &Study, variant: usize, dof: &str) -> (f64, f64) {
-    s.modes[variant].iter().find(|m| m.2 == dof).map_or((f64::NAN, f64::NAN), |m| (m.0, m.1))
+    s.modes[variant]
+        .iter()
+        .find(|m| m.2 == dof)
+        .map_or((f64::NAN, f64::NAN), |m| (m.0, m.1))
 }
 
 /// Two-decimal reading of the paper against a computed value.
 fn reading(value: f64, published: f64) -> Status {
     let rounded = (value * 100.0).round() / 100.0;
-    check((rounded - published).abs() <= 0.01 + 1e-9, || format!("{:+.2}", rounded - published))
+    check((rounded - published).abs() <= 0.01 + 1e-9, || {
+        format!("{:+.2}", rounded - published)
+    })
 }
 
 /// Every claim of MODEL.md section 8, evaluated on the study.
@@ -65,8 +70,13 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         id: "bounce",
         claim: "carbody bounce frequency".into(),
         published: "1.17 Hz".into(),
-        computed: format!("{fbd:.3} Hz damped, {fb:.3} Hz natural (flexible); rigid {:.3} Hz natural", mode(s, 0, "zc").0),
-        status: check(((fbd * 100.0).round() / 100.0 - 1.17).abs() < 1e-9, || format!("{:+.3} Hz", fbd - 1.17)),
+        computed: format!(
+            "{fbd:.3} Hz damped, {fb:.3} Hz natural (flexible); rigid {:.3} Hz natural",
+            mode(s, 0, "zc").0
+        ),
+        status: check(((fbd * 100.0).round() / 100.0 - 1.17).abs() < 1e-9, || {
+            format!("{:+.3} Hz", fbd - 1.17)
+        }),
         note: String::new(),
     });
     let (fp, fpd) = mode(s, 2, "thc");
@@ -88,7 +98,8 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         published: "8 Hz".into(),
         computed: format!("fvb = 8 Hz by definition; coupled mode {fv:.2} Hz"),
         status: check((fv - 8.0).abs() < 0.15, || format!("{:+.2} Hz", fv - 8.0)),
-        note: "The suspension adds stiffness to the free beam's mode, raising it by about 1 %.".into(),
+        note: "The suspension adds stiffness to the free beam's mode, raising it by about 1 %."
+            .into(),
     });
     let inc = s.increase();
     let at200 = s.speed_index(200.0);
@@ -108,24 +119,41 @@ pub fn claims(s: &Study) -> Vec<Claim> {
             claim: format!("RMS increase at the centre, fvb = {fvb} Hz, 200 km/h"),
             published: "does not exceed 20 %".into(),
             computed: format!("{i:+.1} %"),
-            status: check(i <= 20.0, || format!("{:+.1} percentage points above 20 %", i - 20.0)),
-            note: if i > 20.0 { "Marginally above the stated bound; MODEL.md's independent value is about +20 %.".into() } else { String::new() },
+            status: check(i <= 20.0, || {
+                format!("{:+.1} percentage points above 20 %", i - 20.0)
+            }),
+            note: if i > 20.0 {
+                "Marginally above the stated bound; MODEL.md's independent value is about +20 %."
+                    .into()
+            } else {
+                String::new()
+            },
         });
     }
     let worst_6 = (1..3).map(|p| inc[0][at200][p].abs()).fold(0.0, f64::max);
-    let worst_rest = (1..4).flat_map(|k| (1..3).map(move |p| (k, p))).map(|(k, p)| inc[k][at200][p].abs()).fold(0.0, f64::max);
+    let worst_rest = (1..4)
+        .flat_map(|k| (1..3).map(move |p| (k, p)))
+        .map(|(k, p)| inc[k][at200][p].abs())
+        .fold(0.0, f64::max);
     out.push(Claim {
         id: "bogies-unaffected",
         claim: "bending barely changes the RMS above the bogies (200 km/h)".into(),
         published: "qualitative".into(),
         computed: format!("largest change {worst_6:.1} % at 6 Hz, {worst_rest:.1} % at 8-12 Hz"),
-        status: check(worst_6 < 6.0 && worst_rest < 1.0, || format!("{worst_6:.1} %")),
+        status: check(worst_6 < 6.0 && worst_rest < 1.0, || {
+            format!("{worst_6:.1} %")
+        }),
         note: String::new(),
     });
     for (v, label) in [(0usize, "rigid"), (1, "fvb = 6 Hz")] {
         let crit = s.critical(v);
         let never_centre = crit.iter().all(|c| *c != 0);
-        let below: Vec<usize> = crit.iter().zip(&s.speeds).filter(|(_, sp)| **sp < 92.0).map(|(c, _)| *c).collect();
+        let below: Vec<usize> = crit
+            .iter()
+            .zip(&s.speeds)
+            .filter(|(_, sp)| **sp < 92.0)
+            .map(|(c, _)| *c)
+            .collect();
         let alternates = below.contains(&1) && below.contains(&2);
         let (a, b) = s.front_band(v);
         out.push(Claim {
@@ -144,8 +172,15 @@ pub fn claims(s: &Study) -> Vec<Claim> {
     let published_rigid = [0.20, 0.32, 0.43];
     for p in 0..3 {
         out.push(Claim {
-            id: ["zeta-c-rigid-centre", "zeta-c-rigid-front", "zeta-c-rigid-rear"][p],
-            claim: format!("zeta_c minimising the RMS at 200 km/h, rigid, {}", POINTS[p]),
+            id: [
+                "zeta-c-rigid-centre",
+                "zeta-c-rigid-front",
+                "zeta-c-rigid-rear",
+            ][p],
+            claim: format!(
+                "zeta_c minimising the RMS at 200 km/h, rigid, {}",
+                POINTS[p]
+            ),
             published: format!("{:.2}", published_rigid[p]),
             computed: format!("{:.3}", s.optima[0][p]),
             status: reading(s.optima[0][p], published_rigid[p]),
@@ -156,7 +191,10 @@ pub fn claims(s: &Study) -> Vec<Claim> {
     for p in 0..3 {
         out.push(Claim {
             id: ["zeta-c-6hz-centre", "zeta-c-6hz-front", "zeta-c-6hz-rear"][p],
-            claim: format!("zeta_c minimising the RMS at 200 km/h, fvb = 6 Hz, {}", POINTS[p]),
+            claim: format!(
+                "zeta_c minimising the RMS at 200 km/h, fvb = 6 Hz, {}",
+                POINTS[p]
+            ),
             published: format!("{:.2}", published_6[p]),
             computed: format!("{:.3}", s.optima[1][p]),
             status: reading(s.optima[1][p], published_6[p]),
@@ -169,7 +207,12 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         id: "zeta-c-centre-rising",
         claim: "centre's minimising zeta_c rises with fvb, to 0.18 at 12 Hz".into(),
         published: "0.10 (6 Hz) to 0.18 (12 Hz)".into(),
-        computed: centre.iter().zip([6, 8, 10, 12]).map(|(c, f)| format!("{c:.3} ({f} Hz)")).collect::<Vec<_>>().join(", "),
+        computed: centre
+            .iter()
+            .zip([6, 8, 10, 12])
+            .map(|(c, f)| format!("{c:.3} ({f} Hz)"))
+            .collect::<Vec<_>>()
+            .join(", "),
         status: match reading(centre[3], 0.18) {
             Status::Agrees if rising => Status::Agrees,
             Status::Agrees => Status::Differs("not monotone".into()),
@@ -177,36 +220,70 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         },
         note: String::new(),
     });
-    let as_rigid = (2..5).all(|v| (1..3).all(|p| reading(s.optima[v][p], published_rigid[p]) == Status::Agrees));
+    let as_rigid = (2..5)
+        .all(|v| (1..3).all(|p| reading(s.optima[v][p], published_rigid[p]) == Status::Agrees));
     out.push(Claim {
         id: "zeta-c-bogies-as-rigid",
-        claim: "above the bogies the minimising zeta_c is as for the rigid carbody, fvb = 8-12 Hz".into(),
+        claim: "above the bogies the minimising zeta_c is as for the rigid carbody, fvb = 8-12 Hz"
+            .into(),
         published: "0.32 / 0.43".into(),
-        computed: (2..5).map(|v| format!("{:.3} / {:.3} ({})", s.optima[v][1], s.optima[v][2], VARIANTS[v].label)).collect::<Vec<_>>().join("; "),
+        computed: (2..5)
+            .map(|v| {
+                format!(
+                    "{:.3} / {:.3} ({})",
+                    s.optima[v][1], s.optima[v][2], VARIANTS[v].label
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("; "),
         status: check(as_rigid, || "see values".into()),
         note: String::new(),
     });
-    let monotone = s.by_zeta_b.iter().all(|r| r.windows(2).all(|w| (0..3).all(|p| w[1][p] < w[0][p])));
+    let monotone = s
+        .by_zeta_b
+        .iter()
+        .all(|r| r.windows(2).all(|w| (0..3).all(|p| w[1][p] < w[0][p])));
     out.push(Claim {
         id: "zeta-b-monotone",
-        claim: "RMS decreases monotonically with zeta_b (0.1 to 0.5, 200 km/h), every point and model".into(),
+        claim:
+            "RMS decreases monotonically with zeta_b (0.1 to 0.5, 200 km/h), every point and model"
+                .into(),
         published: "qualitative".into(),
-        computed: if monotone { "decreasing everywhere".into() } else { "not monotone somewhere".into() },
+        computed: if monotone {
+            "decreasing everywhere".into()
+        } else {
+            "not monotone somewhere".into()
+        },
         status: check(monotone, || "not monotone".into()),
         note: String::new(),
     });
     let drop = s.zeta_b_drop();
-    let fmt_drop = |v: usize| format!("{:.1} / {:.1} / {:.1} %", drop[v][0], drop[v][1], drop[v][2]);
+    let fmt_drop = |v: usize| {
+        format!(
+            "{:.1} / {:.1} / {:.1} %",
+            drop[v][0], drop[v][1], drop[v][2]
+        )
+    };
     out.push(Claim {
         id: "zeta-b-rigid-bogies-faster",
         claim: "rigid: RMS falls faster with zeta_b above the bogies than at the centre".into(),
         published: "qualitative".into(),
-        computed: format!("drop from 0.1 to 0.5 (centre / front / rear): {}", fmt_drop(0)),
-        status: check(drop[0][0] < drop[0][1] && drop[0][0] < drop[0][2], || "centre falls faster".into()),
+        computed: format!(
+            "drop from 0.1 to 0.5 (centre / front / rear): {}",
+            fmt_drop(0)
+        ),
+        status: check(drop[0][0] < drop[0][1] && drop[0][0] < drop[0][2], || {
+            "centre falls faster".into()
+        }),
         note: String::new(),
     });
-    let faster: Vec<bool> = (1..5).map(|v| drop[v][0] > drop[v][1] && drop[v][0] > drop[v][2]).collect();
-    let failing: Vec<&str> = (1..5).filter(|v| !faster[v - 1]).map(|v| VARIANTS[v].label).collect();
+    let faster: Vec<bool> = (1..5)
+        .map(|v| drop[v][0] > drop[v][1] && drop[v][0] > drop[v][2])
+        .collect();
+    let failing: Vec<&str> = (1..5)
+        .filter(|v| !faster[v - 1])
+        .map(|v| VARIANTS[v].label)
+        .collect();
     out.push(Claim {
         id: "zeta-b-flexible-centre-faster",
         claim: "flexible: RMS falls faster with zeta_b at the centre, for any of the four flexibilities".into(),
@@ -229,10 +306,25 @@ pub fn markdown(s: &Study, claims: &[Claim], figures: &[(String, String)], secon
         s.rms_evaluations
     );
     let agree = claims.iter().filter(|c| c.status == Status::Agrees).count();
-    let _ = writeln!(t, "{agree} of {} claims agree; the others are listed with the size of the gap.\n", claims.len());
-    let _ = writeln!(t, "| id | claim | published | computed | status |\n|---|---|---|---|---|");
+    let _ = writeln!(
+        t,
+        "{agree} of {} claims agree; the others are listed with the size of the gap.\n",
+        claims.len()
+    );
+    let _ = writeln!(
+        t,
+        "| id | claim | published | computed | status |\n|---|---|---|---|---|"
+    );
     for c in claims {
-        let _ = writeln!(t, "| {} | {} | {} | {} | {} |", c.id, c.claim, c.published, c.computed, c.status.text());
+        let _ = writeln!(
+            t,
+            "| {} | {} | {} | {} | {} |",
+            c.id,
+            c.claim,
+            c.published,
+            c.computed,
+            c.status.text()
+        );
     }
     let _ = writeln!(t, "\n## Notes and known gaps\n");
     for c in claims.iter().filter(|c| !c.note.is_empty()) {
@@ -240,8 +332,15 @@ pub fn markdown(s: &Study, claims: &[Claim], figures: &[(String, String)], secon
     }
     let _ = writeln!(t, "\n## Figures\n");
     for (file, title) in figures {
-        let _ = writeln!(t, "- [{file}]({file}) ({}): {title}", file.replace(".svg", ".csv"));
+        let _ = writeln!(
+            t,
+            "- [{file}]({file}) ({}): {title}",
+            file.replace(".svg", ".csv")
+        );
     }
-    let _ = writeln!(t, "\nPSDs are one-sided per Hz, so that their integral over frequency is the variance.");
+    let _ = writeln!(
+        t,
+        "\nPSDs are one-sided per Hz, so that their integral over frequency is the variance."
+    );
     t
 }

@@ -21,7 +21,13 @@ impl Progress {
         let n = STEPS.len() - 1;
         let filled = 30 * k / n;
         let mut err = std::io::stderr().lock();
-        let _ = write!(err, "\r[{}{}] {k}/{n} {:<32}", "#".repeat(filled), " ".repeat(30 - filled), STEPS[k]);
+        let _ = write!(
+            err,
+            "\r[{}{}] {k}/{n} {:<32}",
+            "#".repeat(filled),
+            " ".repeat(30 - filled),
+            STEPS[k]
+        );
         if k == n {
             let _ = writeln!(err);
         }
@@ -31,7 +37,8 @@ impl Progress {
 
 /// Runs the study and writes everything into `out`.
 pub fn run(out: &Path) -> Result<(), CliError> {
-    std::fs::create_dir_all(out).map_err(|e| CliError::failure(format!("cannot create `{}`: {e}", out.display())))?;
+    std::fs::create_dir_all(out)
+        .map_err(|e| CliError::failure(format!("cannot create `{}`: {e}", out.display())))?;
     let start = Instant::now();
     let progress = Progress {
         enabled: std::io::stderr().is_terminal(),
@@ -39,8 +46,13 @@ pub fn run(out: &Path) -> Result<(), CliError> {
     let study = Study::compute(&mut |k| progress.show(k))?;
     let mut listed = Vec::new();
     for fig in crate::figures::figures(&study) {
-        let size = if fig.panels.len() == 1 { (900, 560) } else { (560, 480) };
-        let svg = crate::plot::render(&fig.title, &fig.panels, size).map_err(|e| CliError::failure(format!("figure {}: {e}", fig.name)))?;
+        let size = if fig.panels.len() == 1 {
+            (900, 560)
+        } else {
+            (560, 480)
+        };
+        let svg = crate::plot::render(&fig.title, &fig.panels, size)
+            .map_err(|e| CliError::failure(format!("figure {}: {e}", fig.name)))?;
         let svg_name = format!("{}.svg", fig.name);
         write_atomic(&out.join(&svg_name), svg.as_bytes())?;
         write_atomic(&out.join(format!("{}.csv", fig.name)), fig.csv.as_bytes())?;

@@ -17,7 +17,11 @@ pub struct Variant {
 impl Variant {
     /// The model.
     pub fn model(&self) -> &'static dyn DynModel {
-        let name = if self.fvb.is_some() { "flexible" } else { "rigid" };
+        let name = if self.fvb.is_some() {
+            "flexible"
+        } else {
+            "rigid"
+        };
         crate::models::find(name).expect("paper models are compiled in")
     }
 
@@ -29,11 +33,26 @@ impl Variant {
 
 /// Rigid, then flexible at 6, 8, 10 and 12 Hz.
 pub const VARIANTS: [Variant; 5] = [
-    Variant { label: "rigid", fvb: None },
-    Variant { label: "fvb = 6 Hz", fvb: Some(6.0) },
-    Variant { label: "fvb = 8 Hz", fvb: Some(8.0) },
-    Variant { label: "fvb = 10 Hz", fvb: Some(10.0) },
-    Variant { label: "fvb = 12 Hz", fvb: Some(12.0) },
+    Variant {
+        label: "rigid",
+        fvb: None,
+    },
+    Variant {
+        label: "fvb = 6 Hz",
+        fvb: Some(6.0),
+    },
+    Variant {
+        label: "fvb = 8 Hz",
+        fvb: Some(8.0),
+    },
+    Variant {
+        label: "fvb = 10 Hz",
+        fvb: Some(10.0),
+    },
+    Variant {
+        label: "fvb = 12 Hz",
+        fvb: Some(12.0),
+    },
 ];
 
 /// The output points, in model order.
@@ -99,22 +118,46 @@ impl Study {
         for v in VARIANTS {
             let p = Prepared::new(v.model(), &v.set())?;
             let dofs = &v.model().info().dofs;
-            modes.push(p.modes().iter().map(|m| (m.frequency_hz, m.damped_hz, dofs[m.dominant].clone())).collect());
+            modes.push(
+                p.modes()
+                    .iter()
+                    .map(|m| (m.frequency_hz, m.damped_hz, dofs[m.dominant].clone()))
+                    .collect(),
+            );
         }
         let flex = crate::models::find("flexible").expect("compiled");
         let nolink = Prepared::new(flex, &[("kxc", 0.0), ("cxc", 0.0)])?;
-        let thc = flex.info().dofs.iter().position(|d| d == "thc").unwrap_or(1);
-        let pitch = nolink.modes().iter().find(|m| m.dominant == thc).map_or((f64::NAN, f64::NAN), |m| (m.frequency_hz, m.damped_hz));
+        let thc = flex
+            .info()
+            .dofs
+            .iter()
+            .position(|d| d == "thc")
+            .unwrap_or(1);
+        let pitch = nolink
+            .modes()
+            .iter()
+            .find(|m| m.dominant == thc)
+            .map_or((f64::NAN, f64::NAN), |m| (m.frequency_hz, m.damped_hz));
 
         progress(1);
         let freqs: Vec<f64> = (0..=1000).map(|i| i as f64 * 0.02).collect();
         let fig2_speeds = vec![80.0, 120.0, 160.0, 200.0];
         let p8 = Prepared::new(flex, &[("fvb", 8.0)])?;
         let table = model_runtime::ReceptanceTable::new(p8.system(), &freqs)?;
-        let fig2 = fig2_speeds.iter().map(|v| table.psd(&track, kmh(*v), Quantity::Acceleration)).collect::<Result<_, _>>()?;
+        let fig2 = fig2_speeds
+            .iter()
+            .map(|v| table.psd(&track, kmh(*v), Quantity::Acceleration))
+            .collect::<Result<_, _>>()?;
         let fig3 = VARIANTS
             .iter()
-            .map(|v| Prepared::new(v.model(), &v.set())?.psd(&track, kmh(180.0), &freqs, Quantity::Acceleration))
+            .map(|v| {
+                Prepared::new(v.model(), &v.set())?.psd(
+                    &track,
+                    kmh(180.0),
+                    &freqs,
+                    Quantity::Acceleration,
+                )
+            })
             .collect::<Result<_, _>>()?;
 
         progress(2);
@@ -122,7 +165,13 @@ impl Study {
         let ms: Vec<f64> = speeds.iter().map(|v| kmh(*v)).collect();
         let mut by_speed = Vec::new();
         for v in VARIANTS {
-            by_speed.push(per_point(speed_sweep(v.model(), &v.set(), &ms, &track, &opts)?));
+            by_speed.push(per_point(speed_sweep(
+                v.model(),
+                &v.set(),
+                &ms,
+                &track,
+                &opts,
+            )?));
             evaluations += ms.len();
         }
 
@@ -130,7 +179,15 @@ impl Study {
         let zeta_c: Vec<f64> = (0..=55).map(|i| 0.05 + 0.01 * i as f64).collect();
         let mut by_zeta_c = Vec::new();
         for v in VARIANTS {
-            by_zeta_c.push(per_point(param_sweep(v.model(), &v.set(), "zeta_c", &zeta_c, kmh(200.0), &track, &opts)?));
+            by_zeta_c.push(per_point(param_sweep(
+                v.model(),
+                &v.set(),
+                "zeta_c",
+                &zeta_c,
+                kmh(200.0),
+                &track,
+                &opts,
+            )?));
             evaluations += zeta_c.len();
         }
 
@@ -139,7 +196,16 @@ impl Study {
         for v in VARIANTS {
             let mut row = Vec::new();
             for point in POINTS {
-                let o = minimise(v.model(), &v.set(), "zeta_c", (0.02, 0.8), point, kmh(200.0), &track, &opts)?;
+                let o = minimise(
+                    v.model(),
+                    &v.set(),
+                    "zeta_c",
+                    (0.02, 0.8),
+                    point,
+                    kmh(200.0),
+                    &track,
+                    &opts,
+                )?;
                 evaluations += o.evaluations;
                 row.push(o.value);
             }
@@ -150,7 +216,15 @@ impl Study {
         let zeta_b: Vec<f64> = (0..=40).map(|i| 0.1 + 0.01 * i as f64).collect();
         let mut by_zeta_b = Vec::new();
         for v in VARIANTS {
-            by_zeta_b.push(per_point(param_sweep(v.model(), &v.set(), "zeta_b", &zeta_b, kmh(200.0), &track, &opts)?));
+            by_zeta_b.push(per_point(param_sweep(
+                v.model(),
+                &v.set(),
+                "zeta_b",
+                &zeta_b,
+                kmh(200.0),
+                &track,
+                &opts,
+            )?));
             evaluations += zeta_b.len();
         }
         progress(6);
@@ -179,7 +253,12 @@ impl Study {
             .map(|flex| {
                 flex.iter()
                     .zip(&self.by_speed[0])
-                    .map(|(f, r)| f.iter().zip(r).map(|(a, b)| 100.0 * (a / b - 1.0)).collect())
+                    .map(|(f, r)| {
+                        f.iter()
+                            .zip(r)
+                            .map(|(a, b)| 100.0 * (a / b - 1.0))
+                            .collect()
+                    })
                     .collect()
             })
             .collect()
@@ -187,14 +266,24 @@ impl Study {
 
     /// Index of the speed closest to `v` km/h.
     pub fn speed_index(&self, v: f64) -> usize {
-        (0..self.speeds.len()).min_by(|&a, &b| (self.speeds[a] - v).abs().total_cmp(&(self.speeds[b] - v).abs())).unwrap_or(0)
+        (0..self.speeds.len())
+            .min_by(|&a, &b| {
+                (self.speeds[a] - v)
+                    .abs()
+                    .total_cmp(&(self.speeds[b] - v).abs())
+            })
+            .unwrap_or(0)
     }
 
     /// The critical point (index into [`POINTS`]) of a variant at every speed.
     pub fn critical(&self, variant: usize) -> Vec<usize> {
         self.by_speed[variant]
             .iter()
-            .map(|r| (0..r.len()).max_by(|&a, &b| r[a].total_cmp(&r[b])).unwrap_or(0))
+            .map(|r| {
+                (0..r.len())
+                    .max_by(|&a, &b| r[a].total_cmp(&r[b]))
+                    .unwrap_or(0)
+            })
             .collect()
     }
 
@@ -203,7 +292,11 @@ impl Study {
     pub fn front_band(&self, variant: usize) -> (f64, f64) {
         let crit = self.critical(variant);
         let (mut best, mut start) = ((0, 0), None);
-        for (i, c) in crit.iter().enumerate().chain(std::iter::once((crit.len(), &usize::MAX))) {
+        for (i, c) in crit
+            .iter()
+            .enumerate()
+            .chain(std::iter::once((crit.len(), &usize::MAX)))
+        {
             match (start, *c == 1) {
                 (None, true) => start = Some(i),
                 (Some(s), false) => {
@@ -224,7 +317,11 @@ impl Study {
             .iter()
             .map(|r| {
                 let (first, last) = (&r[0], &r[r.len() - 1]);
-                first.iter().zip(last).map(|(a, b)| 100.0 * (1.0 - b / a)).collect()
+                first
+                    .iter()
+                    .zip(last)
+                    .map(|(a, b)| 100.0 * (1.0 - b / a))
+                    .collect()
             })
             .collect()
     }

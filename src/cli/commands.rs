@@ -22,10 +22,18 @@ struct Loaded {
 impl Loaded {
     fn new(args: &ModelArgs) -> Result<Self, CliError> {
         let model = spec::model(&args.model)?;
-        let set = args.set.iter().map(|s| spec::assignment(s)).collect::<Result<_, _>>()?;
+        let set = args
+            .set
+            .iter()
+            .map(|s| spec::assignment(s))
+            .collect::<Result<_, _>>()?;
         let loaded = Loaded { model, set };
         // Reject unknown or derived names before any work.
-        loaded.model.get().build_dyn(&loaded.overrides()).map_err(|e| CliError::usage(e.to_string()))?;
+        loaded
+            .model
+            .get()
+            .build_dyn(&loaded.overrides())
+            .map_err(|e| CliError::usage(e.to_string()))?;
         Ok(loaded)
     }
 
@@ -61,7 +69,15 @@ pub fn models() -> Result<(), CliError> {
                 Some(d) => format!("derived = {d}"),
                 None => "primary".to_string(),
             };
-            let _ = writeln!(t, "    {:<8} {:>14} {:<10} {:<8} {}  ({kind})", p.name, format_g(p.default), p.unit, "", p.doc);
+            let _ = writeln!(
+                t,
+                "    {:<8} {:>14} {:<10} {:<8} {}  ({kind})",
+                p.name,
+                format_g(p.default),
+                p.unit,
+                "",
+                p.doc
+            );
         }
         t.push('\n');
     }
@@ -79,7 +95,8 @@ fn format_g(x: f64) -> String {
 /// `railvib check FILE`.
 pub fn check(file: &Path) -> Result<(), CliError> {
     let shown = file.display().to_string();
-    let text = std::fs::read_to_string(file).map_err(|e| CliError::usage(format!("cannot read `{shown}`: {e}")))?;
+    let text = std::fs::read_to_string(file)
+        .map_err(|e| CliError::usage(format!("cannot read `{shown}`: {e}")))?;
     match model_compiler::compile(&shown, &text) {
         Ok(m) => {
             let v = &m.vehicle;
@@ -103,7 +120,11 @@ pub fn matrices(args: &ModelArgs, symbolic: bool) -> Result<(), CliError> {
     if symbolic {
         return print(&info.symbolic);
     }
-    let sys = l.get().build_dyn(&l.overrides()).map_err(|e| CliError::usage(e.to_string()))?.to_dyn();
+    let sys = l
+        .get()
+        .build_dyn(&l.overrides())
+        .map_err(|e| CliError::usage(e.to_string()))?
+        .to_dyn();
     let mut t = String::new();
     for (name, m) in sys.named() {
         let (rows, cols) = match name {
@@ -141,19 +162,43 @@ pub fn modes(args: &ModelArgs, format: Format) -> Result<(), CliError> {
                 .iter()
                 .map(|m| json!({"frequency_hz": m.frequency_hz, "damped_hz": m.damped_hz, "damping_ratio": m.damping_ratio, "dominant": dofs[m.dominant]}))
                 .collect();
-            format!("{}\n", serde_json::to_string_pretty(&json!({ "modes": modes })).unwrap_or_default())
+            format!(
+                "{}\n",
+                serde_json::to_string_pretty(&json!({ "modes": modes })).unwrap_or_default()
+            )
         }
         Format::Csv => {
             let mut t = "frequency_hz,damped_hz,damping_ratio,dominant\n".to_string();
             for m in p.modes() {
-                let _ = writeln!(t, "{},{},{},{}", m.frequency_hz, m.damped_hz, m.damping_ratio, dofs[m.dominant]);
+                let _ = writeln!(
+                    t,
+                    "{},{},{},{}",
+                    m.frequency_hz, m.damped_hz, m.damping_ratio, dofs[m.dominant]
+                );
             }
             t
         }
         Format::Table => {
-            let mut t = format!("modes of `{}`\n{:>3}  {:>14}  {:>12}  {:>13}  {}\n", l.get().info().name, "#", "frequency [Hz]", "damped [Hz]", "damping ratio", "dominant (kinetic energy share)");
+            let mut t = format!(
+                "modes of `{}`\n{:>3}  {:>14}  {:>12}  {:>13}  {}\n",
+                l.get().info().name,
+                "#",
+                "frequency [Hz]",
+                "damped [Hz]",
+                "damping ratio",
+                "dominant (kinetic energy share)"
+            );
             for (i, m) in p.modes().iter().enumerate() {
-                let _ = writeln!(t, "{:>3}  {:>14.4}  {:>12.4}  {:>13.4}  {} ({:.0} %)", i + 1, m.frequency_hz, m.damped_hz, m.damping_ratio, dofs[m.dominant], 100.0 * m.energy[m.dominant]);
+                let _ = writeln!(
+                    t,
+                    "{:>3}  {:>14.4}  {:>12.4}  {:>13.4}  {} ({:.0} %)",
+                    i + 1,
+                    m.frequency_hz,
+                    m.damped_hz,
+                    m.damping_ratio,
+                    dofs[m.dominant],
+                    100.0 * m.energy[m.dominant]
+                );
             }
             t
         }
@@ -166,7 +211,9 @@ pub fn rms(args: &ModelArgs, speed: f64, track: &str, format: Format) -> Result<
     let speed = spec::speed_kmh(speed)?;
     let track = spec::track(track)?;
     let l = Loaded::new(args)?;
-    let r = l.prepared()?.rms(&track, kmh(speed), &RmsOptions::default())?;
+    let r = l
+        .prepared()?
+        .rms(&track, kmh(speed), &RmsOptions::default())?;
     let info = l.get().info();
     let text = match format {
         Format::Json => {
@@ -174,7 +221,13 @@ pub fn rms(args: &ModelArgs, speed: f64, track: &str, format: Format) -> Result<
             for (o, name) in info.outputs.iter().enumerate() {
                 rms.insert(name.clone(), json!(r.rms[o]));
             }
-            format!("{}\n", serde_json::to_string_pretty(&json!({"model": info.name, "speed_kmh": speed, "rms": rms})).unwrap_or_default())
+            format!(
+                "{}\n",
+                serde_json::to_string_pretty(
+                    &json!({"model": info.name, "speed_kmh": speed, "rms": rms})
+                )
+                .unwrap_or_default()
+            )
         }
         Format::Csv => {
             let mut t = "output,rms_m_s2,error_m_s2\n".to_string();
@@ -184,8 +237,16 @@ pub fn rms(args: &ModelArgs, speed: f64, track: &str, format: Format) -> Result<
             t
         }
         Format::Table => {
-            let mut t = format!("RMS vertical acceleration of `{}` at {speed} km/h on {}\n", info.name, track.describe());
-            let _ = writeln!(t, "{:<12} {:>14} {:>12}", "output", "RMS [m/s^2]", "error est.");
+            let mut t = format!(
+                "RMS vertical acceleration of `{}` at {speed} km/h on {}\n",
+                info.name,
+                track.describe()
+            );
+            let _ = writeln!(
+                t,
+                "{:<12} {:>14} {:>12}",
+                "output", "RMS [m/s^2]", "error est."
+            );
             for (o, name) in info.outputs.iter().enumerate() {
                 let _ = writeln!(t, "{name:<12} {:>14.6} {:>12.1e}", r.rms[o], r.error[o]);
             }
@@ -196,11 +257,20 @@ pub fn rms(args: &ModelArgs, speed: f64, track: &str, format: Format) -> Result<
 }
 
 /// `railvib psd`.
-pub fn psd(args: &ModelArgs, speed: f64, fmax: f64, df: f64, track: &str, out: Option<&Path>) -> Result<(), CliError> {
+pub fn psd(
+    args: &ModelArgs,
+    speed: f64,
+    fmax: f64,
+    df: f64,
+    track: &str,
+    out: Option<&Path>,
+) -> Result<(), CliError> {
     let speed = spec::speed_kmh(speed)?;
     let track = spec::track(track)?;
     if !(fmax.is_finite() && fmax > 0.0 && df.is_finite() && df > 0.0 && fmax / df <= 1e6) {
-        return Err(CliError::usage(format!("--fmax {fmax} --df {df}: need positive values with at most 1e6 points")));
+        return Err(CliError::usage(format!(
+            "--fmax {fmax} --df {df}: need positive values with at most 1e6 points"
+        )));
     }
     let l = Loaded::new(args)?;
     let p = l.prepared()?;
@@ -220,33 +290,64 @@ pub fn psd(args: &ModelArgs, speed: f64, fmax: f64, df: f64, track: &str, out: O
 }
 
 /// `railvib sweep`.
-pub fn sweep(args: &ModelArgs, speed: Option<&str>, param: Option<&str>, track: &str, out: Option<&Path>) -> Result<(), CliError> {
+pub fn sweep(
+    args: &ModelArgs,
+    speed: Option<&str>,
+    param: Option<&str>,
+    track: &str,
+    out: Option<&Path>,
+) -> Result<(), CliError> {
     let track = spec::track(track)?;
     let (axis, header, fixed_speed) = match (param, speed) {
         (Some(p), speed) => {
-            let (name, range) = p
-                .split_once('=')
-                .ok_or_else(|| CliError::usage(format!("--param `{p}`: expected NAME=A:B:STEP, e.g. zeta_c=0.05:0.6:0.01")))?;
+            let (name, range) = p.split_once('=').ok_or_else(|| {
+                CliError::usage(format!(
+                    "--param `{p}`: expected NAME=A:B:STEP, e.g. zeta_c=0.05:0.6:0.01"
+                ))
+            })?;
             let values = spec::steps(range)?;
             let v = speed.ok_or_else(|| CliError::usage("--param needs --speed KMH"))?;
             let v = spec::speed_kmh(spec::number(v, "--speed")?)?;
-            (Axis::Param(name.trim().to_string(), values), name.trim().to_string(), Some(kmh(v)))
+            (
+                Axis::Param(name.trim().to_string(), values),
+                name.trim().to_string(),
+                Some(kmh(v)),
+            )
         }
         (None, Some(s)) => {
             let speeds = spec::steps(s)?;
             for v in &speeds {
                 spec::speed_kmh(*v)?;
             }
-            (Axis::Speed(speeds.iter().map(|v| kmh(*v)).collect()), "speed_kmh".to_string(), None)
+            (
+                Axis::Speed(speeds.iter().map(|v| kmh(*v)).collect()),
+                "speed_kmh".to_string(),
+                None,
+            )
         }
-        (None, None) => return Err(CliError::usage("sweep needs --speed A:B:STEP, or --param NAME=A:B:STEP with --speed KMH")),
+        (None, None) => {
+            return Err(CliError::usage(
+                "sweep needs --speed A:B:STEP, or --param NAME=A:B:STEP with --speed KMH",
+            ))
+        }
     };
     let l = Loaded::new(args)?;
-    let points = run_sweep(l.get(), &l.overrides(), &[axis], fixed_speed, &track, &RmsOptions::default())?;
+    let points = run_sweep(
+        l.get(),
+        &l.overrides(),
+        &[axis],
+        fixed_speed,
+        &track,
+        &RmsOptions::default(),
+    )?;
     let info = l.get().info();
     let mut t = format!("{header},{}\n", info.outputs.join(","));
     for p in &points {
-        let x = if header == "speed_kmh" { p.speed * 3.6 } else { p.coords[0] };
+        let x = if header == "speed_kmh" {
+            p.speed * 3.6
+        } else {
+            p.coords[0]
+        };
         let _ = write!(t, "{}", (x * 1e9).round() / 1e9);
         for r in &p.result.rms {
             let _ = write!(t, ",{r}");
@@ -257,7 +358,15 @@ pub fn sweep(args: &ModelArgs, speed: Option<&str>, param: Option<&str>, track: 
 }
 
 /// `railvib optimize`.
-pub fn optimize(args: &ModelArgs, param: &str, range: &str, output: &str, speed: f64, track: &str, format: Format) -> Result<(), CliError> {
+pub fn optimize(
+    args: &ModelArgs,
+    param: &str,
+    range: &str,
+    output: &str,
+    speed: f64,
+    track: &str,
+    format: Format,
+) -> Result<(), CliError> {
     let speed = spec::speed_kmh(speed)?;
     let track = spec::track(track)?;
     let range = spec::range(range)?;
@@ -265,9 +374,22 @@ pub fn optimize(args: &ModelArgs, param: &str, range: &str, output: &str, speed:
     let info = l.get().info();
     info.output_index(output)?;
     if !info.primary_names().contains(&param) {
-        return Err(CliError::usage(format!("--param `{param}`: not a primary parameter of `{}`; valid: {}", info.name, info.primary_names().join(", "))));
+        return Err(CliError::usage(format!(
+            "--param `{param}`: not a primary parameter of `{}`; valid: {}",
+            info.name,
+            info.primary_names().join(", ")
+        )));
     }
-    let o = minimise(l.get(), &l.overrides(), param, range, output, kmh(speed), &track, &RmsOptions::default())?;
+    let o = minimise(
+        l.get(),
+        &l.overrides(),
+        param,
+        range,
+        output,
+        kmh(speed),
+        &track,
+        &RmsOptions::default(),
+    )?;
     let text = match format {
         Format::Json => format!("{}\n", serde_json::to_string_pretty(&json!({"param": param, "optimum": o.value, "rms": o.rms})).unwrap_or_default()),
         Format::Csv => format!("param,optimum,rms\n{param},{},{}\n", o.value, o.rms),

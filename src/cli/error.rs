@@ -42,9 +42,10 @@ impl From<AnalysisError> for CliError {
     /// cannot be analysed is a failure.
     fn from(e: AnalysisError) -> Self {
         match e {
-            AnalysisError::Param(_) | AnalysisError::BadSpeed(_) | AnalysisError::UnknownOutput { .. } | AnalysisError::BadArgument(_) => {
-                CliError::usage(e.to_string())
-            }
+            AnalysisError::Param(_)
+            | AnalysisError::BadSpeed(_)
+            | AnalysisError::UnknownOutput { .. }
+            | AnalysisError::BadArgument(_) => CliError::usage(e.to_string()),
             _ => CliError::failure(e.to_string()),
         }
     }

@@ -161,14 +161,42 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Check { file } => c::check(&file),
         Command::Matrices { model, symbolic } => c::matrices(&model, symbolic),
         Command::Modes { model, format } => c::modes(&model, format),
-        Command::Rms { model, speed, track, format } => c::rms(&model, speed, &track.track, format),
-        Command::Psd { model, speed, fmax, df, track, out } => c::psd(&model, speed, fmax, df, &track.track, out.as_deref()),
-        Command::Sweep { model, speed, param, track, out } => {
-            c::sweep(&model, speed.as_deref(), param.as_deref(), &track.track, out.as_deref())
-        }
-        Command::Optimize { model, param, range, output, speed, track, format } => {
-            c::optimize(&model, &param, &range, &output, speed, &track.track, format)
-        }
+        Command::Rms {
+            model,
+            speed,
+            track,
+            format,
+        } => c::rms(&model, speed, &track.track, format),
+        Command::Psd {
+            model,
+            speed,
+            fmax,
+            df,
+            track,
+            out,
+        } => c::psd(&model, speed, fmax, df, &track.track, out.as_deref()),
+        Command::Sweep {
+            model,
+            speed,
+            param,
+            track,
+            out,
+        } => c::sweep(
+            &model,
+            speed.as_deref(),
+            param.as_deref(),
+            &track.track,
+            out.as_deref(),
+        ),
+        Command::Optimize {
+            model,
+            param,
+            range,
+            output,
+            speed,
+            track,
+            format,
+        } => c::optimize(&model, &param, &range, &output, speed, &track.track, format),
         Command::Reproduce { out } => crate::reproduce::run(&out),
     }
 }

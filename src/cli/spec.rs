@@ -47,18 +47,24 @@ pub fn model(spec: &str) -> Result<ModelRef, CliError> {
 pub fn number(text: &str, what: &str) -> Result<f64, CliError> {
     match text.trim().parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(CliError::usage(format!("{what}: `{text}` is not a finite number"))),
+        _ => Err(CliError::usage(format!(
+            "{what}: `{text}` is not a finite number"
+        ))),
     }
 }
 
 /// `NAME=VALUE`.
 pub fn assignment(text: &str) -> Result<(String, f64), CliError> {
     let Some((name, value)) = text.split_once('=') else {
-        return Err(CliError::usage(format!("`{text}`: expected NAME=VALUE, e.g. zeta_c=0.2")));
+        return Err(CliError::usage(format!(
+            "`{text}`: expected NAME=VALUE, e.g. zeta_c=0.2"
+        )));
     };
     let name = name.trim();
     if name.is_empty() {
-        return Err(CliError::usage(format!("`{text}`: the parameter name is empty")));
+        return Err(CliError::usage(format!(
+            "`{text}`: the parameter name is empty"
+        )));
     }
     Ok((name.to_string(), number(value, name)?))
 }
@@ -67,11 +73,15 @@ pub fn assignment(text: &str) -> Result<(String, f64), CliError> {
 pub fn range(text: &str) -> Result<(f64, f64), CliError> {
     let parts: Vec<&str> = text.split(':').collect();
     let [a, b] = parts[..] else {
-        return Err(CliError::usage(format!("range `{text}`: expected A:B, e.g. 0.05:0.6")));
+        return Err(CliError::usage(format!(
+            "range `{text}`: expected A:B, e.g. 0.05:0.6"
+        )));
     };
     let (a, b) = (number(a, "range start")?, number(b, "range end")?);
     if a >= b {
-        return Err(CliError::usage(format!("range `{text}`: the start must be below the end")));
+        return Err(CliError::usage(format!(
+            "range `{text}`: the start must be below the end"
+        )));
     }
     Ok((a, b))
 }
@@ -80,15 +90,21 @@ pub fn range(text: &str) -> Result<(f64, f64), CliError> {
 pub fn steps(text: &str) -> Result<Vec<f64>, CliError> {
     let parts: Vec<&str> = text.split(':').collect();
     let [a, b, s] = parts[..] else {
-        return Err(CliError::usage(format!("`{text}`: expected A:B:STEP, e.g. 20:220:1")));
+        return Err(CliError::usage(format!(
+            "`{text}`: expected A:B:STEP, e.g. 20:220:1"
+        )));
     };
     let (a, b, s) = (number(a, "start")?, number(b, "end")?, number(s, "step")?);
     if s <= 0.0 || a > b {
-        return Err(CliError::usage(format!("`{text}`: need start <= end and a positive step")));
+        return Err(CliError::usage(format!(
+            "`{text}`: need start <= end and a positive step"
+        )));
     }
     let n = ((b - a) / s + 1e-9).floor() as usize + 1;
     if n > 100_000 {
-        return Err(CliError::usage(format!("`{text}`: {n} values; at most 100000")));
+        return Err(CliError::usage(format!(
+            "`{text}`: {n} values; at most 100000"
+        )));
     }
     Ok((0..n).map(|i| a + s * i as f64).collect())
 }
@@ -98,7 +114,9 @@ pub fn speed_kmh(v: f64) -> Result<f64, CliError> {
     if v > 0.0 && v.is_finite() {
         Ok(v)
     } else {
-        Err(CliError::usage(format!("speed {v} km/h: the speed must be positive")))
+        Err(CliError::usage(format!(
+            "speed {v} km/h: the speed must be positive"
+        )))
     }
 }
 
@@ -113,7 +131,10 @@ pub fn track(text: &str) -> Result<OreB176, CliError> {
             return Ok(OreB176::new(a));
         }
     }
-    let presets: Vec<&str> = model_runtime::track::PRESETS.iter().map(|(n, _)| *n).collect();
+    let presets: Vec<&str> = model_runtime::track::PRESETS
+        .iter()
+        .map(|(n, _)| *n)
+        .collect();
     Err(CliError::usage(format!(
         "unknown track `{text}`: use {} or A=<roughness in m rad> (ORE B176 form)",
         presets.join(", ")

@@ -1,0 +1,413 @@
+//! End-to-end tests of the `railvib` binary: every command, JSON against the library, a DSL
+//! path against the compiled model, usage errors' statuses and messages, atomic outputs.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+use railvib::model_runtime::{kmh, OreB176, Prepared, Quantity, RmsOptions};
+use serde_json::Value;
+
+fn railvib(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_railvib"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("binary runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let out = railvib(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{args:?} failed: {stderr}");
+    assert!(!stderr.contains("panicked"));
+    String::from_utf8(out.stdout).unwrap()
+}
+
+/// Runs a command that must fail with `code`, returning its standard error.
+fn fails(args: &[&str], code: i32) -> String {
+    let out = railvib(args);
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(code), "{args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    stderr
+}
+
+fn json(args: &[&str]) -> Value {
+    serde_json::from_str(&ok(args)).expect("valid JSON")
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("railvib-cli-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn library_rms(model: &str, set: &[(&str, f64)], v_kmh: f64) -> Vec<f64> {
+    let m = railvib::models::find(model).unwrap();
+    Prepared::new(m, set)
+        .unwrap()
+        .rms(&OreB176::default(), kmh(v_kmh), &RmsOptions::default())
+        .unwrap()
+        .rms
+}
+
+#[test]
+fn models_lists_vehicles_and_parameters() {
+    let t = ok(&["models"]);
+    assert!(t.contains("rigid:") && t.contains("flexible:"));
+    assert!(t.contains("zeta_c") && t.contains("derived = 0.5*zeta_c*sqrt(4*kzc*mc)"));
+    assert!(t.contains("kmc") && t.contains("N/m"));
+}
+
+#[test]
+fn check_reports_ok_and_diagnostics() {
+    let t = ok(&["check", "models/flexible.rv"]);
+    assert!(
+        t.contains("ok: vehicle `flexible` with 7 coordinates"),
+        "{t}"
+    );
+    let dir = temp_dir("check");
+    let bad = dir.join("bad.rv");
+    let text = std::fs::read_to_string("models/rigid.rv")
+        .unwrap()
+        .replace("stiffness = 2 * kzc", "stiffness = 2 * kzcc")
+        .replace(
+            "between bogie2 and carbody  at = -ac  stiffness = 2 * kthc",
+            "between bogie2 and bogie2  at = -ac  stiffness = 2 * kthc",
+        );
+    std::fs::write(&bad, text).unwrap();
+    let e = fails(&["check", bad.to_str().unwrap()], 1);
+    assert!(e.contains("unknown parameter `kzcc`"), "{e}");
+    assert!(e.contains("joins `bogie2` to itself"), "{e}");
+    assert!(e.contains("bad.rv:") && e.contains('^'), "{e}");
+    assert!(e.contains("errors in"), "{e}");
+}
+
+#[test]
+fn matrices_numeric_and_symbolic() {
+    let t = ok(&["matrices", "--model", "flexible"]);
+    assert!(t.contains("K:") && t.contains("Ku:") && t.contains("O:"));
+    assert!(t.contains("2.400000e6"), "{t}");
+    let s = ok(&["matrices", "--model", "rigid", "--symbolic"]);
+    assert!(s.contains("K[zc, zc] = 4*kzc"), "{s}");
+    let changed = ok(&["matrices", "--model", "rigid", "--set", "kzc=1e6"]);
+    assert!(changed.contains("4.000000e6"), "{changed}");
+}
+
+#[test]
+fn modes_json_matches_the_library() {
+    let v = json(&["modes", "--model", "flexible", "--format", "json"]);
+    let modes = v["modes"].as_array().unwrap();
+    let lib = Prepared::new(railvib::models::find("flexible").unwrap(), &[]).unwrap();
+    assert_eq!(modes.len(), lib.modes().len());
+    for (m, l) in modes.iter().zip(lib.modes()) {
+        assert_eq!(m["frequency_hz"].as_f64().unwrap(), l.frequency_hz);
+        assert_eq!(m["damped_hz"].as_f64().unwrap(), l.damped_hz);
+        assert_eq!(m["damping_ratio"].as_f64().unwrap(), l.damping_ratio);
+    }
+    let f: Vec<f64> = modes
+        .iter()
+        .map(|m| m["frequency_hz"].as_f64().unwrap())
+        .collect();
+    assert!(f.windows(2).all(|w| w[0] <= w[1]), "sorted by frequency");
+    assert_eq!(modes[0]["dominant"], "zc");
+    assert!(ok(&["modes", "--model", "rigid"]).contains("thc"));
+    assert!(ok(&["modes", "--model", "rigid", "--format", "csv"])
+        .starts_with("frequency_hz,damped_hz,damping_ratio,dominant\n"));
+}
+
+#[test]
+fn rms_json_matches_the_library_and_the_dsl_file() {
+    let v = json(&[
+        "rms", "--model", "flexible", "--speed", "200", "--format", "json",
+    ]);
+    assert_eq!(v["model"], "flexible");
+    assert_eq!(v["speed_kmh"].as_f64(), Some(200.0));
+    let lib = library_rms("flexible", &[], 200.0);
+    for (k, name) in ["centre", "front", "rear"].iter().enumerate() {
+        assert_eq!(v["rms"][name].as_f64().unwrap(), lib[k], "{name}");
+    }
+    // The same vehicle loaded from its file at run time gives the same numbers.
+    let f = json(&[
+        "rms",
+        "--model",
+        "models/flexible.rv",
+        "--speed",
+        "200",
+        "--format",
+        "json",
+    ]);
+    for name in ["centre", "front", "rear"] {
+        let (a, b) = (
+            v["rms"][name].as_f64().unwrap(),
+            f["rms"][name].as_f64().unwrap(),
+        );
+        assert!((a / b - 1.0).abs() < 1e-12, "{name}: {a} vs {b}");
+    }
+    // --set and --track change the result as the library says.
+    let s = json(&[
+        "rms",
+        "--model",
+        "rigid",
+        "--speed",
+        "120",
+        "--set",
+        "zeta_c=0.3",
+        "--track",
+        "ore-b176-low",
+        "--format",
+        "json",
+    ]);
+    let m = railvib::models::find("rigid").unwrap();
+    let lib = Prepared::new(m, &[("zeta_c", 0.3)])
+        .unwrap()
+        .rms(
+            &OreB176::preset("ore-b176-low").unwrap(),
+            kmh(120.0),
+            &RmsOptions::default(),
+        )
+        .unwrap();
+    assert_eq!(s["rms"]["front"].as_f64().unwrap(), lib.rms[1]);
+    assert!(ok(&["rms", "--model", "rigid", "--speed", "120"]).contains("RMS [m/s^2]"));
+}
+
+#[test]
+fn psd_csv_is_one_sided_per_hz() {
+    let dir = temp_dir("psd");
+    let path = dir.join("psd.csv");
+    ok(&[
+        "psd",
+        "--model",
+        "flexible",
+        "--speed",
+        "160",
+        "--fmax",
+        "30",
+        "--df",
+        "0.005",
+        "--out",
+        path.to_str().unwrap(),
+    ]);
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some("frequency_hz,centre,front,rear"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 6001);
+    // Pointwise equal to the library, and its integral over Hz is the RMS squared (band 0-30 Hz).
+    let m = railvib::models::find("flexible").unwrap();
+    let p = Prepared::new(m, &[]).unwrap();
+    let lib = p
+        .psd(
+            &OreB176::default(),
+            kmh(160.0),
+            &[rows[1000][0]],
+            Quantity::Acceleration,
+        )
+        .unwrap();
+    assert!((rows[1000][1] / lib[0][0] - 1.0).abs() < 1e-12);
+    let band = p
+        .rms(
+            &OreB176::default(),
+            kmh(160.0),
+            &RmsOptions {
+                band_hz: Some((0.0, 30.0)),
+                ..Default::default()
+            },
+        )
+        .unwrap();
+    for o in 0..3 {
+        let integral: f64 = rows
+            .windows(2)
+            .map(|w| 0.5 * (w[0][o + 1] + w[1][o + 1]) * (w[1][0] - w[0][0]))
+            .sum();
+        assert!(
+            (integral.sqrt() / band.rms[o] - 1.0).abs() < 1e-4,
+            "output {o}"
+        );
+    }
+    let leftovers: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
+    assert_eq!(leftovers.len(), 1, "no temporary file left");
+}
+
+#[test]
+fn sweeps_over_speed_and_parameter() {
+    let t = ok(&["sweep", "--model", "rigid", "--speed", "100:140:20"]);
+    let lines: Vec<&str> = t.lines().collect();
+    assert_eq!(lines[0], "speed_kmh,centre,front,rear");
+    assert_eq!(lines.len(), 4);
+    let row: Vec<f64> = lines[2].split(',').map(|x| x.parse().unwrap()).collect();
+    assert_eq!(row[0], 120.0);
+    let lib = library_rms("rigid", &[], 120.0);
+    for o in 0..3 {
+        assert!((row[o + 1] / lib[o] - 1.0).abs() < 1e-12);
+    }
+    let t = ok(&[
+        "sweep",
+        "--model",
+        "flexible",
+        "--param",
+        "zeta_c=0.1:0.3:0.1",
+        "--speed",
+        "200",
+    ]);
+    let lines: Vec<&str> = t.lines().collect();
+    assert_eq!(lines[0], "zeta_c,centre,front,rear");
+    assert_eq!(lines.len(), 4);
+    let row: Vec<f64> = lines[3].split(',').map(|x| x.parse().unwrap()).collect();
+    assert!((row[0] - 0.3).abs() < 1e-12);
+    let lib = library_rms("flexible", &[("zeta_c", 0.3)], 200.0);
+    assert!((row[1] / lib[0] - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn optimize_json() {
+    let v = json(&[
+        "optimize", "--model", "rigid", "--param", "zeta_c", "--range", "0.05:0.6", "--output",
+        "centre", "--speed", "200", "--format", "json",
+    ]);
+    assert_eq!(v["param"], "zeta_c");
+    let opt = v["optimum"].as_f64().unwrap();
+    assert!((opt - 0.197).abs() < 0.005, "{opt}");
+    let rms = v["rms"].as_f64().unwrap();
+    assert!((rms / library_rms("rigid", &[("zeta_c", opt)], 200.0)[0] - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn usage_errors_exit_2_and_say_what_is_allowed() {
+    let e = fails(&["rms", "--model", "rigid", "--speed", "100", "--bogus"], 2);
+    assert!(e.contains("--bogus"), "{e}");
+    let e = fails(&["rms", "--model", "rigid", "--speed", "0"], 2);
+    assert!(e.contains("speed must be positive"), "{e}");
+    let e = fails(&["rms", "--model", "rigid", "--speed", "-5"], 2);
+    assert!(e.contains("speed must be positive"), "{e}");
+    let e = fails(
+        &[
+            "rms", "--model", "rigid", "--speed", "100", "--set", "nosuch=1",
+        ],
+        2,
+    );
+    assert!(
+        e.contains("unknown parameter `nosuch`") && e.contains("zeta_c"),
+        "{e}"
+    );
+    let e = fails(
+        &[
+            "rms", "--model", "rigid", "--speed", "100", "--set", "czc=1",
+        ],
+        2,
+    );
+    assert!(e.contains("derived"), "{e}");
+    let e = fails(
+        &["rms", "--model", "rigid", "--speed", "100", "--set", "mc"],
+        2,
+    );
+    assert!(e.contains("NAME=VALUE"), "{e}");
+    let e = fails(
+        &[
+            "optimize", "--model", "rigid", "--param", "zeta_c", "--range", "0.5:0.1", "--output",
+            "centre", "--speed", "200",
+        ],
+        2,
+    );
+    assert!(e.contains("start must be below the end"), "{e}");
+    let e = fails(
+        &[
+            "optimize", "--model", "rigid", "--param", "zeta_c", "--range", "0.1:0.5", "--output",
+            "roof", "--speed", "200",
+        ],
+        2,
+    );
+    assert!(e.contains("valid outputs: centre, front, rear"), "{e}");
+    let e = fails(&["sweep", "--model", "rigid", "--speed", "100:50:10"], 2);
+    assert!(e.contains("start <= end"), "{e}");
+    let e = fails(&["rms", "--model", "bogie", "--speed", "100"], 2);
+    assert!(e.contains("rigid, flexible"), "{e}");
+    let e = fails(
+        &[
+            "rms", "--model", "rigid", "--speed", "100", "--track", "bumpy",
+        ],
+        2,
+    );
+    assert!(e.contains("ore-b176-high, ore-b176-low"), "{e}");
+    let e = fails(&["modes", "--model", "rigid", "--format", "xml"], 2);
+    assert!(e.contains("table") && e.contains("json"), "{e}");
+    fails(&["nosuchcommand"], 2);
+}
+
+#[test]
+fn reproduce_writes_figures_csvs_and_report() {
+    let dir = temp_dir("reproduce");
+    let out = railvib(&["reproduce", "--out", dir.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    // Not a terminal: no progress output.
+    assert!(out.stderr.is_empty() && out.stdout.is_empty());
+    let mut svgs = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let p = entry.unwrap().path();
+        if p.extension().is_some_and(|e| e == "svg") {
+            svgs += 1;
+            let svg = std::fs::read_to_string(&p).unwrap();
+            assert!(
+                svg.starts_with("<svg") && svg.contains("</svg>") && svg.contains("<text"),
+                "{p:?}"
+            );
+            let csv = std::fs::read_to_string(p.with_extension("csv")).unwrap();
+            assert!(csv.lines().count() >= 5, "{p:?}");
+        }
+    }
+    assert_eq!(svgs, 9);
+    for n in 2..=10 {
+        let prefix = format!("fig{n:02}_");
+        assert!(
+            std::fs::read_dir(&dir).unwrap().any(|e| e
+                .unwrap()
+                .file_name()
+                .to_string_lossy()
+                .starts_with(&prefix)),
+            "{prefix}"
+        );
+    }
+    // The report's statuses are those the runtime tests establish (tests/paper_claims.rs).
+    let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    let expected = [
+        ("bounce", "agrees"),
+        ("pitch", "differs"),
+        ("bending", "agrees"),
+        ("increase-6hz", "differs"),
+        ("increase-8hz", "differs"),
+        ("increase-10hz", "agrees"),
+        ("increase-12hz", "agrees"),
+        ("bogies-unaffected", "agrees"),
+        ("critical-rigid", "agrees"),
+        ("critical-6hz", "agrees"),
+        ("zeta-c-rigid-centre", "agrees"),
+        ("zeta-c-rigid-front", "agrees"),
+        ("zeta-c-rigid-rear", "agrees"),
+        ("zeta-c-6hz-centre", "agrees"),
+        ("zeta-c-6hz-front", "agrees"),
+        ("zeta-c-6hz-rear", "agrees"),
+        ("zeta-c-centre-rising", "agrees"),
+        ("zeta-c-bogies-as-rigid", "agrees"),
+        ("zeta-b-monotone", "agrees"),
+        ("zeta-b-rigid-bogies-faster", "agrees"),
+        ("zeta-b-flexible-centre-faster", "differs"),
+    ];
+    let rows: Vec<&str> = report
+        .lines()
+        .filter(|l| l.starts_with("| ") && !l.starts_with("| id"))
+        .collect();
+    assert_eq!(rows.len(), expected.len(), "{report}");
+    for (row, (id, status)) in rows.iter().zip(expected) {
+        let cells: Vec<&str> = row.split(" | ").collect();
+        assert_eq!(cells[0].trim_start_matches("| "), id);
+        assert!(cells.last().unwrap().starts_with(status), "{row}");
+    }
+    assert!(report.contains("+108.0 %") && report.contains("1.533 Hz"));
+}
