@@ -3,6 +3,10 @@
 
 pub use model_runtime;
 
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeExamples;
+
 pub mod cli;
 pub mod figures;
 pub mod output;

@@ -9,7 +9,11 @@ fn main() {
         Err(e) => e.exit(),
     };
     if let Err(e) = railvib::cli::run(cli) {
-        eprintln!("error: {e}");
+        if e.rendered {
+            eprintln!("{e}");
+        } else {
+            eprintln!("error: {e}");
+        }
         std::process::exit(e.code);
     }
 }

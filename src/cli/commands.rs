@@ -109,7 +109,7 @@ pub fn check(file: &Path) -> Result<(), CliError> {
                 v.params.len()
             ))
         }
-        Err(d) => Err(CliError::failure(d.to_string())),
+        Err(d) => Err(CliError::diagnostics(&d)),
     }
 }
 

@@ -11,6 +11,8 @@ pub struct CliError {
     pub code: i32,
     /// What to print.
     pub message: String,
+    /// Whether the message already carries its own `error:` lines (DSL diagnostics).
+    pub rendered: bool,
 }
 
 impl CliError {
@@ -19,6 +21,7 @@ impl CliError {
         CliError {
             code: 2,
             message: message.into(),
+            rendered: false,
         }
     }
 
@@ -27,6 +30,16 @@ impl CliError {
         CliError {
             code: 1,
             message: message.into(),
+            rendered: false,
+        }
+    }
+
+    /// A file's diagnostics, already rendered with `error:` lines (exit 1).
+    pub fn diagnostics(d: &model_compiler::Diagnostics) -> Self {
+        CliError {
+            code: 1,
+            message: d.to_string(),
+            rendered: true,
         }
     }
 }

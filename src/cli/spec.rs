@@ -33,7 +33,7 @@ pub fn model(spec: &str) -> Result<ModelRef, CliError> {
     if path.exists() {
         return match Interpreted::from_file(path) {
             Ok(m) => Ok(ModelRef::Loaded(Box::new(m))),
-            Err(LoadError::Invalid(d)) => Err(CliError::failure(d.to_string())),
+            Err(LoadError::Invalid(d)) => Err(CliError::diagnostics(&d)),
             Err(e) => Err(CliError::failure(e.to_string())),
         };
     }
