@@ -302,7 +302,8 @@ pub fn markdown(s: &Study, claims: &[Claim], figures: &[(String, String)], secon
     let _ = writeln!(
         t,
         "Models `models/rigid.rv` and `models/flexible.rv` (MODEL.md), ORE B176 vertical level with A = 1.080e-6 m rad, \
-         RMS by adaptive quadrature to 1e-6 relative ({} RMS evaluations, {seconds:.1} s).\n",
+         RMS by the exact residue method (`RmsMethod::Auto`; it agrees with the adaptive quadrature \
+         to better than 1e-8, see `tests/exact_rms.rs`): {} RMS evaluations in {seconds:.2} s.\n",
         s.rms_evaluations
     );
     let agree = claims.iter().filter(|c| c.status == Status::Agrees).count();

@@ -4,7 +4,7 @@
 use num_complex::Complex64;
 use railvib::model_runtime::response::{psd, Quantity};
 use railvib::model_runtime::{
-    kmh, DynModel, Interpreted, OreB176, Prepared, RmsOptions, TrackSpectrum, Vehicle,
+    kmh, DynModel, Interpreted, OreB176, Prepared, RmsMethod, RmsOptions, TrackSpectrum, Vehicle,
 };
 
 fn models() -> Vec<&'static dyn DynModel> {
@@ -43,6 +43,7 @@ fn halving_the_tolerance_changes_rms_by_less_than_the_tolerance() {
                     &track,
                     kmh(v),
                     &RmsOptions {
+                        method: RmsMethod::Quadrature,
                         rel_tol: tol,
                         ..Default::default()
                     },
@@ -53,6 +54,7 @@ fn halving_the_tolerance_changes_rms_by_less_than_the_tolerance() {
                     &track,
                     kmh(v),
                     &RmsOptions {
+                        method: RmsMethod::Quadrature,
                         rel_tol: tol / 2.0,
                         ..Default::default()
                     },
@@ -63,6 +65,7 @@ fn halving_the_tolerance_changes_rms_by_less_than_the_tolerance() {
                     &track,
                     kmh(v),
                     &RmsOptions {
+                        method: RmsMethod::Quadrature,
                         rel_tol: 1e-10,
                         ..Default::default()
                     },

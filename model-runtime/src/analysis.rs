@@ -1,23 +1,26 @@
-//! One vehicle at one parameter set, checked and with its modes: the entry point of the
-//! analyses (RMS, PSD, modes) for compiled and interpreted models alike.
+//! One vehicle at one parameter set, checked, with its modes and pole-residue form: the entry
+//! point of the analyses (RMS, PSD, modes) for compiled and interpreted models alike.
 
 use crate::error::AnalysisError;
+use crate::modal::ModalForm;
 use crate::model::{DynModel, ModelInfo};
-use crate::modes::{check, modes, Mode};
+use crate::modes::{check, eigen, modes, Mode};
 use crate::response::{psd, Quantity};
-use crate::rms::{rms, RmsOptions, RmsResult};
+use crate::rms::{exact_rms, rms, RmsMethod, RmsOptions, RmsResult};
 use crate::system::LinearSystem;
 use crate::track::TrackSpectrum;
 
-/// A checked system with its modes.
+/// A checked system with its modes and its receptances in pole-residue form, computed once
+/// per parameter set and shared by every speed.
 pub struct Prepared<'m> {
     info: &'m ModelInfo,
     system: Box<dyn LinearSystem>,
     modes: Vec<Mode>,
+    modal: ModalForm,
 }
 
 impl<'m> Prepared<'m> {
-    /// Builds `model` at the defaults with `overrides`, checks it and computes its modes.
+    /// Builds `model` at the defaults with `overrides`, checks it and decomposes it.
     pub fn new<M: DynModel + ?Sized>(
         model: &'m M,
         overrides: &[(&str, f64)],
@@ -26,11 +29,14 @@ impl<'m> Prepared<'m> {
         let system = model.build_dyn(overrides)?;
         let dense = system.to_dyn();
         check(&dense, &info.dofs, &info.inputs, &info.outputs)?;
-        let modes = modes(&dense, &info.dofs)?;
+        let eig = eigen(&dense, &info.dofs)?;
+        let modes = modes(&dense, &eig, &info.dofs)?;
+        let modal = ModalForm::new(&dense, &eig);
         Ok(Prepared {
             info,
             system,
             modes,
+            modal,
         })
     }
 
@@ -49,14 +55,35 @@ impl<'m> Prepared<'m> {
         &self.modes
     }
 
-    /// RMS of every output at speed `v` (m/s).
+    /// The receptances in pole-residue form.
+    pub fn modal(&self) -> &ModalForm {
+        &self.modal
+    }
+
+    /// RMS of every output at speed `v` (m/s), by the method of `opts`.
     pub fn rms(
         &self,
         track: &dyn TrackSpectrum,
         v: f64,
         opts: &RmsOptions,
     ) -> Result<RmsResult, AnalysisError> {
-        rms(self.system.as_ref(), &self.modes, track, v, opts)
+        opts.validate()?;
+        let ore = track.as_ore_b176();
+        let whole_axis = opts.band_hz.is_none();
+        match (opts.method, ore) {
+            (RmsMethod::Exact, None) => Err(AnalysisError::BadArgument(
+                "the exact RMS needs an ORE B176 (rational) track spectrum; use the quadrature"
+                    .into(),
+            )),
+            (RmsMethod::Exact, Some(_)) if !whole_axis => Err(AnalysisError::BadArgument(
+                "the exact RMS integrates the whole axis; use the quadrature for a band".into(),
+            )),
+            (RmsMethod::Exact | RmsMethod::Auto, Some(ore)) if whole_axis => {
+                exact_rms(&self.modal, &ore, v, opts.quantity)
+            }
+            (RmsMethod::Modal, _) => rms(&self.modal, &self.modes, track, v, opts),
+            _ => rms(self.system.as_ref(), &self.modes, track, v, opts),
+        }
     }
 
     /// One-sided PSD per Hz of every output at speed `v` (m/s) on `freqs_hz`.

@@ -4,6 +4,7 @@
 pub mod analysis;
 pub mod error;
 pub mod interpreted;
+pub mod modal;
 pub mod model;
 pub mod modes;
 pub mod optimize;
@@ -21,7 +22,7 @@ pub use model::{Compiled, DynModel, Model, ModelInfo, ParamSet, ParamSpec, Vehic
 pub use model_compiler::ValueError as ParamError;
 pub use modes::Mode;
 pub use response::{Quantity, ReceptanceTable, Response};
-pub use rms::{RmsOptions, RmsResult};
+pub use rms::{RmsMethod, RmsOptions, RmsResult};
 pub use system::{DynSystem, FixedSystem, LinearSystem};
 pub use track::{OreB176, TrackSpectrum};
 

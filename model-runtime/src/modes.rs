@@ -92,8 +92,18 @@ fn dominant_of_smallest(values: &nalgebra::DVector<f64>, vectors: &DMatrix<f64>)
         .unwrap_or(0)
 }
 
-/// The modes, sorted by natural frequency; fails for an unstable model.
-pub fn modes(sys: &DynSystem, dofs: &[String]) -> Result<Vec<Mode>, AnalysisError> {
+/// All 2N eigenpairs `(s^2 M + s C + K) phi = 0` of a checked system.
+#[derive(Debug, Clone)]
+pub struct Eigen {
+    /// Eigenvalues `s_r` (rad/s), in conjugate pairs.
+    pub values: Vec<Complex64>,
+    /// Eigenvectors `phi_r`, largest component 1.
+    pub vectors: Vec<Vec<Complex64>>,
+}
+
+/// Eigenvalues of the first-order form `[[0, I], [-M^-1 K, -M^-1 C]]` (real Schur), each
+/// refined by a Newton step on `phi^T P(s) phi`, with null vectors of `P(s) = s^2 M + s C + K`.
+pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     let n = sys.m.nrows();
     let chol = sys.m.clone().cholesky().ok_or(AnalysisError::Singular {
         matrix: "M",
@@ -109,13 +119,61 @@ pub fn modes(sys: &DynSystem, dofs: &[String]) -> Result<Vec<Mode>, AnalysisErro
             a[(n + i, n + j)] = -mc[(i, j)];
         }
     }
-    let eigenvalues = a.complex_eigenvalues();
+    let mut values = Vec::with_capacity(2 * n);
+    let mut vectors = Vec::with_capacity(2 * n);
+    for &s0 in a.complex_eigenvalues().iter() {
+        let mut s = s0;
+        let mut phi = null_vector(sys, s);
+        // One Newton step on phi^T P(s) phi = 0 (P symmetric): ds = -phi^T P phi / phi^T P' phi.
+        let p = quadratic(sys, s);
+        let dp = derivative(sys, s);
+        let num = bilinear(&phi, &p, &phi);
+        let den = bilinear(&phi, &dp, &phi);
+        if den.norm() > 0.0 {
+            let step = num / den;
+            if step.norm() < 1e-6 * s.norm().max(1.0) {
+                s -= step;
+                phi = null_vector(sys, s);
+            }
+        }
+        values.push(s);
+        vectors.push(phi);
+    }
+    Ok(Eigen { values, vectors })
+}
+
+fn quadratic(sys: &DynSystem, s: Complex64) -> DMatrix<Complex64> {
+    let n = sys.m.nrows();
+    DMatrix::from_fn(n, n, |i, j| {
+        s * s * sys.m[(i, j)] + s * sys.c[(i, j)] + sys.k[(i, j)]
+    })
+}
+
+fn derivative(sys: &DynSystem, s: Complex64) -> DMatrix<Complex64> {
+    let n = sys.m.nrows();
+    DMatrix::from_fn(n, n, |i, j| s * 2.0 * sys.m[(i, j)] + sys.c[(i, j)])
+}
+
+fn bilinear(x: &[Complex64], a: &DMatrix<Complex64>, y: &[Complex64]) -> Complex64 {
+    let n = x.len();
+    let mut acc = Complex64::new(0.0, 0.0);
+    for i in 0..n {
+        for j in 0..n {
+            acc += x[i] * a[(i, j)] * y[j];
+        }
+    }
+    acc
+}
+
+/// The modes (upper half plane), sorted by natural frequency; fails for an unstable model.
+pub fn modes(sys: &DynSystem, eig: &Eigen, dofs: &[String]) -> Result<Vec<Mode>, AnalysisError> {
+    let n = sys.m.nrows();
     let mut out = Vec::new();
-    for &s in eigenvalues.iter() {
+    for (&s, shape) in eig.values.iter().zip(&eig.vectors) {
         if s.im < 0.0 {
             continue;
         }
-        let shape = null_vector(sys, s);
+        let shape = shape.clone();
         let mphi: Vec<Complex64> = (0..n)
             .map(|i| (0..n).map(|j| shape[j] * sys.m[(i, j)]).sum())
             .collect();
@@ -158,18 +216,57 @@ pub fn modes(sys: &DynSystem, dofs: &[String]) -> Result<Vec<Mode>, AnalysisErro
     Ok(out)
 }
 
-/// The null vector of `s^2 M + s C + K`, by SVD, scaled so its largest component is 1.
+/// The null vector of `P(s) = s^2 M + s C + K` by Gaussian elimination with complete
+/// pivoting (the last pivot is the near-zero one), scaled so its largest component is 1.
 fn null_vector(sys: &DynSystem, s: Complex64) -> Vec<Complex64> {
     let n = sys.m.nrows();
-    let p = DMatrix::<Complex64>::from_fn(n, n, |i, j| {
-        s * s * sys.m[(i, j)] + s * sys.c[(i, j)] + sys.k[(i, j)]
-    });
-    let svd = p.svd(false, true);
-    let vt = svd.v_t.expect("requested");
-    let k = (0..n)
-        .min_by(|&a, &b| svd.singular_values[a].total_cmp(&svd.singular_values[b]))
-        .unwrap_or(0);
-    let v: Vec<Complex64> = (0..n).map(|j| vt[(k, j)].conj()).collect();
+    let mut p = quadratic(sys, s);
+    let mut cols: Vec<usize> = (0..n).collect();
+    for k in 0..n.saturating_sub(1) {
+        let (mut bi, mut bj, mut best) = (k, k, -1.0);
+        for i in k..n {
+            for j in k..n {
+                let v = p[(i, j)].norm();
+                if v > best {
+                    (bi, bj, best) = (i, j, v);
+                }
+            }
+        }
+        p.swap_rows(k, bi);
+        p.swap_columns(k, bj);
+        cols.swap(k, bj);
+        if best == 0.0 {
+            continue;
+        }
+        let inv = p[(k, k)].inv();
+        for i in k + 1..n {
+            let f = p[(i, k)] * inv;
+            for j in k..n {
+                let v = p[(k, j)];
+                p[(i, j)] -= f * v;
+            }
+        }
+    }
+    // Back substitution with the last (permuted) unknown set to 1.
+    let mut x = vec![Complex64::new(0.0, 0.0); n];
+    if n > 0 {
+        x[n - 1] = Complex64::new(1.0, 0.0);
+    }
+    for k in (0..n.saturating_sub(1)).rev() {
+        let mut acc = Complex64::new(0.0, 0.0);
+        for j in k + 1..n {
+            acc += p[(k, j)] * x[j];
+        }
+        x[k] = if p[(k, k)].norm() > 0.0 {
+            -acc / p[(k, k)]
+        } else {
+            Complex64::new(0.0, 0.0)
+        };
+    }
+    let mut v = vec![Complex64::new(0.0, 0.0); n];
+    for (k, &c) in cols.iter().enumerate() {
+        v[c] = x[k];
+    }
     let big = v
         .iter()
         .copied()

@@ -12,15 +12,33 @@
 use num_complex::Complex64;
 
 use crate::error::{check_speed, AnalysisError};
+use crate::modal::ModalForm;
 use crate::modes::Mode;
 use crate::quadrature::integrate;
 use crate::response::{delays, Quantity};
 use crate::system::LinearSystem;
-use crate::track::TrackSpectrum;
+use crate::track::{OreB176, TrackSpectrum};
+
+/// Which RMS method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum RmsMethod {
+    /// Exact (residues) where the spectrum is rational and the band is the whole axis,
+    /// adaptive quadrature otherwise.
+    #[default]
+    Auto,
+    /// Adaptive quadrature of the full matrices' receptances: the reference.
+    Quadrature,
+    /// Adaptive quadrature of the pole-residue receptances.
+    Modal,
+    /// Sum of residues (ORE B176 spectra, whole axis).
+    Exact,
+}
 
 /// How the RMS is computed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RmsOptions {
+    /// The method.
+    pub method: RmsMethod,
     /// Relative error target of the variance (the RMS is then good to half of it).
     pub rel_tol: f64,
     /// Integrate over this band (Hz) only; `None` for the whole axis with the tail bounded.
@@ -31,9 +49,30 @@ pub struct RmsOptions {
     pub max_evaluations: usize,
 }
 
+impl RmsOptions {
+    /// Checks the tolerance and the band.
+    pub fn validate(&self) -> Result<(), AnalysisError> {
+        if !(self.rel_tol > 0.0 && self.rel_tol < 1.0) {
+            return Err(AnalysisError::BadArgument(format!(
+                "relative tolerance {} must lie in (0, 1)",
+                self.rel_tol
+            )));
+        }
+        if let Some((lo, hi)) = self.band_hz {
+            if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo) {
+                return Err(AnalysisError::BadArgument(format!(
+                    "band {lo}..{hi} Hz: need 0 <= low < high, finite"
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
 impl Default for RmsOptions {
     fn default() -> Self {
         RmsOptions {
+            method: RmsMethod::Auto,
             rel_tol: 1e-6,
             band_hz: None,
             quantity: Quantity::Acceleration,
@@ -69,12 +108,7 @@ pub fn rms<S: LinearSystem + ?Sized>(
     opts: &RmsOptions,
 ) -> Result<RmsResult, AnalysisError> {
     let v = check_speed(v)?;
-    if !(opts.rel_tol > 0.0 && opts.rel_tol < 1.0) {
-        return Err(AnalysisError::BadArgument(format!(
-            "relative tolerance {} must lie in (0, 1)",
-            opts.rel_tol
-        )));
-    }
+    opts.validate()?;
     let (_, ni, no) = sys.dims();
     let tau = delays(sys.input_positions(), v);
     let power = opts.quantity.w_power();
@@ -103,11 +137,6 @@ pub fn rms<S: LinearSystem + ?Sized>(
         .collect();
 
     if let Some((lo, hi)) = opts.band_hz {
-        if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo) {
-            return Err(AnalysisError::BadArgument(format!(
-                "band {lo}..{hi} Hz: need 0 <= low < high, finite"
-            )));
-        }
         let bp = breakpoints(lo, hi, &peaks);
         let q = integrate(
             &mut integrand,
@@ -177,6 +206,18 @@ pub fn rms<S: LinearSystem + ?Sized>(
         return Err(singular(w));
     }
     Ok(finish(&values, &errors, evaluations, upper, converged))
+}
+
+/// The exact RMS by residues (see [`crate::modal`]); `error` bounds the rounding.
+pub fn exact_rms(
+    modal: &ModalForm,
+    track: &OreB176,
+    v: f64,
+    quantity: Quantity,
+) -> Result<RmsResult, AnalysisError> {
+    let v = check_speed(v)?;
+    let (var, err) = modal.exact_variance(track, v, quantity.w_power());
+    Ok(finish(&var, &err, 1, f64::INFINITY, true))
 }
 
 fn singular(w: f64) -> AnalysisError {

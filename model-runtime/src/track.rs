@@ -17,6 +17,11 @@ pub trait TrackSpectrum: Send + Sync {
 
     /// A short description for reports.
     fn describe(&self) -> String;
+
+    /// This spectrum in ORE B176 form, if it is one (the exact RMS needs its poles).
+    fn as_ore_b176(&self) -> Option<OreB176> {
+        None
+    }
 }
 
 /// ORE B176 vertical level: `S(Omega) = A Oc^2 / ((Omega^2 + Or^2)(Omega^2 + Oc^2))`.
@@ -81,6 +86,10 @@ impl TrackSpectrum for OreB176 {
             (v * self.omega_r).powi(2),
         );
         self.a * self.omega_c.powi(2) * v.powi(3) / ((w2 + vc2) * (w2 + vr2))
+    }
+
+    fn as_ore_b176(&self) -> Option<OreB176> {
+        Some(*self)
     }
 
     fn describe(&self) -> String {

@@ -1,0 +1,207 @@
+//! Pole-residue form of the receptances, `Y(w) = sum_r R_r / (i w - s_r)`, and the exact RMS
+//! by residues: no frequency discretisation.
+//!
+//! For symmetric M, C, K with eigenpairs `(s_r^2 M + s_r C + K) phi_r = 0` (all 2N roots),
+//! `(s^2 M + s C + K)^-1 = sum_r phi_r phi_r^T / (a_r (s - s_r))`, `a_r = phi_r^T (2 s_r M + C) phi_r`,
+//! so `Y_oj = -O (..)^-1 (Ku + s Cu)` has residues
+//! `R_r,oj = -(O phi_r)_o (phi_r^T Ku_j + s_r phi_r^T Cu_j) / a_r` (the direct term vanishes
+//! because `sum_r phi_r phi_r^T / a_r = 0`).
+//!
+//! The variance `(1/pi) int_0^inf G w^p |sum_j Y_j e^{-i w tau_j}|^2 dw` is
+//! `(1/2pi) sum_jk int_R F_jk(w) e^{-i w (tau_j - tau_k)} dw` with the rational
+//! `F_jk = G(w) w^p Y_j(w) Y_k(-w)`. Taking the orientation with `tau_j >= tau_k` (the pair's
+//! transpose is the complex conjugate) and closing the contour in the lower half plane, the
+//! poles are `w = i s_r` (from `Y_k(-w)`) and `w = -i V Oc`, `-i V Or` (from the ORE B176
+//! spectrum); the integral is `-2 pi i` times their residues.
+
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+
+use crate::modes::Eigen;
+use crate::system::{DynSystem, LinearSystem};
+use crate::track::OreB176;
+
+const I: Complex64 = Complex64 { re: 0.0, im: 1.0 };
+
+/// Receptances in pole-residue form, built once per parameter set.
+#[derive(Debug, Clone)]
+pub struct ModalForm {
+    n: usize,
+    ni: usize,
+    no: usize,
+    poles: Vec<Complex64>,
+    /// `[r][o][j]`: output residues.
+    out_residues: Vec<Complex64>,
+    /// `[r][i][j]`: coordinate residues.
+    dof_residues: Vec<Complex64>,
+    /// `[r][o][j]`: `Y_oj(i s_r)`, independent of the speed.
+    at_poles: Vec<Complex64>,
+    positions: Vec<f64>,
+    full: DynSystem,
+}
+
+impl ModalForm {
+    /// The pole-residue form of `sys` from its eigenpairs.
+    pub fn new(sys: &DynSystem, eig: &Eigen) -> Self {
+        let n = sys.m.nrows();
+        let ni = sys.ku.ncols();
+        let no = sys.out.nrows();
+        let nr = eig.values.len();
+        let c = |m: &DMatrix<f64>| m.map(|x| Complex64::new(x, 0.0));
+        let (m, cm, ku, cu, o) = (c(&sys.m), c(&sys.c), c(&sys.ku), c(&sys.cu), c(&sys.out));
+        let mut out_residues = vec![Complex64::new(0.0, 0.0); nr * no * ni];
+        let mut dof_residues = vec![Complex64::new(0.0, 0.0); nr * n * ni];
+        for (r, (&s, phi)) in eig.values.iter().zip(&eig.vectors).enumerate() {
+            let phi = nalgebra::DVector::from_column_slice(phi);
+            let a = (phi.transpose() * (&m * (s * Complex64::new(2.0, 0.0)) + &cm) * &phi)[(0, 0)];
+            let force = (phi.transpose() * (&ku + &cu * s)) / a; // 1 x NI
+            let ophi = &o * &phi;
+            for j in 0..ni {
+                for k in 0..no {
+                    out_residues[(r * no + k) * ni + j] = -ophi[k] * force[j];
+                }
+                for i in 0..n {
+                    dof_residues[(r * n + i) * ni + j] = -phi[i] * force[j];
+                }
+            }
+        }
+        let mut at_poles = vec![Complex64::new(0.0, 0.0); nr * no * ni];
+        for r in 0..nr {
+            for q in 0..nr {
+                let d = -eig.values[r] - eig.values[q];
+                for x in 0..no * ni {
+                    at_poles[r * no * ni + x] += out_residues[q * no * ni + x] / d;
+                }
+            }
+        }
+        ModalForm {
+            n,
+            ni,
+            no,
+            poles: eig.values.clone(),
+            out_residues,
+            dof_residues,
+            at_poles,
+            positions: sys.input_positions.as_slice().to_vec(),
+            full: sys.clone(),
+        }
+    }
+
+    /// The poles `s_r` (rad/s), all 2N.
+    pub fn poles(&self) -> &[Complex64] {
+        &self.poles
+    }
+
+    /// `sum_r R_r / (z - s_r)` for each output and input at the complex point `z`.
+    fn eval(&self, residues: &[Complex64], rows: usize, z: Complex64, out: &mut [Complex64]) {
+        out.fill(Complex64::new(0.0, 0.0));
+        let block = rows * self.ni;
+        for (r, &s) in self.poles.iter().enumerate() {
+            let f = (z - s).inv();
+            for (slot, res) in out.iter_mut().zip(&residues[r * block..(r + 1) * block]) {
+                *slot += res * f;
+            }
+        }
+    }
+
+    /// Exact variance of every output at speed `v` (m/s) on an ORE B176 track, for the
+    /// quantity whose PSD is `w^power` times the displacement PSD (`power` 0 or 4), with a
+    /// bound on the rounding error of each.
+    pub fn exact_variance(&self, track: &OreB176, v: f64, power: i32) -> (Vec<f64>, Vec<f64>) {
+        let (no, ni) = (self.no, self.ni);
+        let block = no * ni;
+        let a = v * track.omega_c;
+        let b = v * track.omega_r;
+        let k0 = track.a * track.omega_c.powi(2) * v.powi(3);
+        let wp = |w: Complex64| {
+            if power == 0 {
+                Complex64::new(1.0, 0.0)
+            } else {
+                w.powi(power)
+            }
+        };
+        // Spectrum times w^p at the poles w = i s_r of Y(-w).
+        let g_at: Vec<Complex64> = self
+            .poles
+            .iter()
+            .map(|&s| {
+                let s2 = s * s;
+                Complex64::new(k0, 0.0) / ((a * a - s2) * (b * b - s2)) * wp(I * s)
+            })
+            .collect();
+        // The spectrum's lower poles w = -i c, c in {a, b}: residue of G, w^p, Y(-ic), Y(ic).
+        let mut ym = vec![vec![Complex64::new(0.0, 0.0); block]; 2];
+        let mut yp = vec![vec![Complex64::new(0.0, 0.0); block]; 2];
+        let mut g_res = [Complex64::new(0.0, 0.0); 2];
+        for (ci, (c, other)) in [(a, b), (b, a)].into_iter().enumerate() {
+            // Y(w) at w = -ic is sum_r R / (i(-ic) - s) = sum_r R / (c - s).
+            self.eval(&self.out_residues, no, Complex64::new(c, 0.0), &mut ym[ci]);
+            // Y(w) at w = +ic: sum_r R / (-c - s), evaluated as -sum R / (c + s).
+            self.eval(&self.out_residues, no, Complex64::new(-c, 0.0), &mut yp[ci]);
+            g_res[ci] = Complex64::new(k0, 0.0)
+                / (Complex64::new(0.0, -2.0 * c) * (other * other - c * c))
+                * wp(Complex64::new(0.0, -c));
+        }
+        let tau = crate::response::delays(&self.positions, v);
+        let mut var = vec![0.0; no];
+        let mut err = vec![0.0; no];
+        for o in 0..no {
+            let mut magnitude = 0.0;
+            for j in 0..ni {
+                for k in j..ni {
+                    // Orientation with a non-negative delay difference.
+                    let (p, q) = if tau[j] >= tau[k] { (j, k) } else { (k, j) };
+                    let delta = tau[p] - tau[q];
+                    let weight = if j == k { 1.0 } else { 2.0 };
+                    let mut sum = Complex64::new(0.0, 0.0);
+                    for (r, (&s, &g)) in self.poles.iter().zip(&g_at).enumerate() {
+                        let term = I
+                            * self.out_residues[r * block + o * ni + q]
+                            * g
+                            * self.at_poles[r * block + o * ni + p]
+                            * (s * delta).exp();
+                        magnitude += weight * term.norm();
+                        sum += term;
+                    }
+                    for ci in 0..2 {
+                        let c = if ci == 0 { a } else { b };
+                        let term = g_res[ci]
+                            * ym[ci][o * ni + p]
+                            * yp[ci][o * ni + q]
+                            * (-c * delta).exp();
+                        magnitude += weight * term.norm();
+                        sum += term;
+                    }
+                    var[o] += weight * sum.im;
+                }
+            }
+            // Each term carries a few roundings of relative size eps.
+            err[o] = 64.0 * f64::EPSILON * magnitude;
+        }
+        (var, err)
+    }
+}
+
+impl LinearSystem for ModalForm {
+    fn dims(&self) -> (usize, usize, usize) {
+        (self.n, self.ni, self.no)
+    }
+
+    fn input_positions(&self) -> &[f64] {
+        &self.positions
+    }
+
+    fn dof_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
+        self.eval(&self.dof_residues, self.n, Complex64::new(0.0, w), out);
+        true
+    }
+
+    fn output_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
+        self.eval(&self.out_residues, self.no, Complex64::new(0.0, w), out);
+        true
+    }
+
+    fn to_dyn(&self) -> DynSystem {
+        self.full.clone()
+    }
+}
