@@ -156,6 +156,7 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
     let params_doc =
         format!("Primary parameters of [`{ty}`]; `Default` gives the model file's values.");
     let shape_fns = shapes.functions();
+    let solver = crate::emit_solver::output_receptance_body(s);
 
     quote! {
         #[doc = #type_doc]
@@ -233,6 +234,16 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
                     symbolic: #symbolic.into(),
                     source: #source.into(),
                 })
+            }
+
+            /// Output receptances by the elimination planned for this vehicle's sparsity.
+            #[allow(unused_mut, unused_variables, clippy::all)]
+            fn output_receptance(
+                sys: &Self::System,
+                w: f64,
+                out: &mut [::model_runtime::num_complex::Complex64],
+            ) -> bool {
+                #solver
             }
 
             #[allow(non_snake_case, unused_variables, clippy::all)]

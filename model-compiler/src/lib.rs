@@ -20,6 +20,7 @@ pub mod ast;
 pub mod beam;
 pub mod diagnostic;
 pub mod emit;
+pub mod emit_solver;
 pub mod ir;
 pub mod lexer;
 pub mod parser;

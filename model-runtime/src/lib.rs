@@ -18,7 +18,9 @@ pub mod track;
 pub use analysis::Prepared;
 pub use error::AnalysisError;
 pub use interpreted::{Interpreted, LoadError};
-pub use model::{Compiled, DynModel, Model, ModelInfo, ParamSet, ParamSpec, Vehicle};
+pub use model::{
+    Compiled, CompiledSystem, DynModel, Model, ModelInfo, ParamSet, ParamSpec, Vehicle,
+};
 pub use model_compiler::ValueError as ParamError;
 pub use modes::Mode;
 pub use response::{Quantity, ReceptanceTable, Response};
@@ -28,6 +30,8 @@ pub use track::{OreB176, TrackSpectrum};
 
 /// Re-exported so that generated code names one crate.
 pub use nalgebra;
+/// Re-exported so that generated code names one crate.
+pub use num_complex;
 
 /// km/h to m/s.
 pub fn kmh(v_kmh: f64) -> f64 {

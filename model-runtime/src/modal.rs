@@ -14,7 +14,6 @@
 //! poles are `w = i s_r` (from `Y_k(-w)`) and `w = -i V Oc`, `-i V Or` (from the ORE B176
 //! spectrum); the integral is `-2 pi i` times their residues.
 
-use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use crate::modes::Eigen;
@@ -47,15 +46,29 @@ impl ModalForm {
         let ni = sys.ku.ncols();
         let no = sys.out.nrows();
         let nr = eig.values.len();
-        let c = |m: &DMatrix<f64>| m.map(|x| Complex64::new(x, 0.0));
-        let (m, cm, ku, cu, o) = (c(&sys.m), c(&sys.c), c(&sys.ku), c(&sys.cu), c(&sys.out));
         let mut out_residues = vec![Complex64::new(0.0, 0.0); nr * no * ni];
         let mut dof_residues = vec![Complex64::new(0.0, 0.0); nr * n * ni];
+        let mut force = vec![Complex64::new(0.0, 0.0); ni];
+        let mut ophi = vec![Complex64::new(0.0, 0.0); no];
         for (r, (&s, phi)) in eig.values.iter().zip(&eig.vectors).enumerate() {
-            let phi = nalgebra::DVector::from_column_slice(phi);
-            let a = (phi.transpose() * (&m * (s * Complex64::new(2.0, 0.0)) + &cm) * &phi)[(0, 0)];
-            let force = (phi.transpose() * (&ku + &cu * s)) / a; // 1 x NI
-            let ophi = &o * &phi;
+            // a_r = phi^T (2 s M + C) phi.
+            let mut a = Complex64::new(0.0, 0.0);
+            for (i, pi) in phi.iter().enumerate() {
+                for (j, pj) in phi.iter().enumerate() {
+                    a += pi * (s * (2.0 * sys.m[(i, j)]) + sys.c[(i, j)]) * pj;
+                }
+            }
+            for (j, f) in force.iter_mut().enumerate() {
+                let acc: Complex64 = phi
+                    .iter()
+                    .enumerate()
+                    .map(|(i, pi)| pi * (s * sys.cu[(i, j)] + sys.ku[(i, j)]))
+                    .sum();
+                *f = acc / a;
+            }
+            for (k, op) in ophi.iter_mut().enumerate() {
+                *op = (0..n).map(|i| phi[i] * sys.out[(k, i)]).sum();
+            }
             for j in 0..ni {
                 for k in 0..no {
                     out_residues[(r * no + k) * ni + j] = -ophi[k] * force[j];
@@ -143,37 +156,46 @@ impl ModalForm {
                 * wp(Complex64::new(0.0, -c));
         }
         let tau = crate::response::delays(&self.positions, v);
+        // Each input pair, oriented so that its delay difference is non-negative, with the
+        // exponentials of the poles at that difference (shared by every output).
+        let mut pairs = Vec::with_capacity(ni * (ni + 1) / 2);
+        for j in 0..ni {
+            for k in j..ni {
+                let (p, q) = if tau[j] >= tau[k] { (j, k) } else { (k, j) };
+                let delta = tau[p] - tau[q];
+                let weight = if j == k { 1.0 } else { 2.0 };
+                let decay: Vec<Complex64> = self
+                    .poles
+                    .iter()
+                    .zip(&g_at)
+                    .map(|(&s, &g)| I * g * (s * delta).exp())
+                    .collect();
+                let spectrum = [g_res[0] * (-a * delta).exp(), g_res[1] * (-b * delta).exp()];
+                pairs.push((p, q, weight, decay, spectrum));
+            }
+        }
         let mut var = vec![0.0; no];
         let mut err = vec![0.0; no];
         for o in 0..no {
             let mut magnitude = 0.0;
-            for j in 0..ni {
-                for k in j..ni {
-                    // Orientation with a non-negative delay difference.
-                    let (p, q) = if tau[j] >= tau[k] { (j, k) } else { (k, j) };
-                    let delta = tau[p] - tau[q];
-                    let weight = if j == k { 1.0 } else { 2.0 };
-                    let mut sum = Complex64::new(0.0, 0.0);
-                    for (r, (&s, &g)) in self.poles.iter().zip(&g_at).enumerate() {
-                        let term = I
-                            * self.out_residues[r * block + o * ni + q]
-                            * g
-                            * self.at_poles[r * block + o * ni + p]
-                            * (s * delta).exp();
-                        magnitude += weight * term.norm();
-                        sum += term;
-                    }
-                    for ci in 0..2 {
-                        let c = if ci == 0 { a } else { b };
-                        let term = g_res[ci]
-                            * ym[ci][o * ni + p]
-                            * yp[ci][o * ni + q]
-                            * (-c * delta).exp();
-                        magnitude += weight * term.norm();
-                        sum += term;
-                    }
-                    var[o] += weight * sum.im;
+            for (p, q, weight, decay, spectrum) in &pairs {
+                let (p, q) = (*p, *q);
+                let mut sum = Complex64::new(0.0, 0.0);
+                let mut size = 0.0;
+                for (r, d) in decay.iter().enumerate() {
+                    let term = self.out_residues[r * block + o * ni + q]
+                        * self.at_poles[r * block + o * ni + p]
+                        * d;
+                    size += term.l1_norm();
+                    sum += term;
                 }
+                for (ci, g) in spectrum.iter().enumerate() {
+                    let term = g * ym[ci][o * ni + p] * yp[ci][o * ni + q];
+                    size += term.l1_norm();
+                    sum += term;
+                }
+                var[o] += weight * sum.im;
+                magnitude += weight * size;
             }
             // Each term carries a few roundings of relative size eps.
             err[o] = 64.0 * f64::EPSILON * magnitude;

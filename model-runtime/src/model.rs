@@ -88,6 +88,37 @@ pub trait Model: Copy + Default + Send + Sync + 'static {
     fn info() -> &'static ModelInfo;
     /// Assembles the matrices at `params`.
     fn assemble(params: &Self::Params) -> Self::System;
+
+    /// Output receptances of `sys` (from [`Model::assemble`]) at `w`, row-major (NO x NI).
+    /// Generated models solve on their compile-time sparsity; this default is the dense solve.
+    fn output_receptance(sys: &Self::System, w: f64, out: &mut [num_complex::Complex64]) -> bool {
+        sys.output_receptance(w, out)
+    }
+}
+
+/// The matrices of a compiled model, solved by the model's own [`Model::output_receptance`].
+pub struct CompiledSystem<M: Model>(pub M::System);
+
+impl<M: Model> LinearSystem for CompiledSystem<M> {
+    fn dims(&self) -> (usize, usize, usize) {
+        self.0.dims()
+    }
+
+    fn input_positions(&self) -> &[f64] {
+        self.0.input_positions()
+    }
+
+    fn dof_receptance(&self, w: f64, out: &mut [num_complex::Complex64]) -> bool {
+        self.0.dof_receptance(w, out)
+    }
+
+    fn output_receptance(&self, w: f64, out: &mut [num_complex::Complex64]) -> bool {
+        M::output_receptance(&self.0, w, out)
+    }
+
+    fn to_dyn(&self) -> crate::system::DynSystem {
+        self.0.to_dyn()
+    }
 }
 
 /// A vehicle whose matrices are built from the defaults with parameter overrides.
@@ -135,17 +166,17 @@ impl<M> Default for Compiled<M> {
 }
 
 impl<M: Model> Vehicle for Compiled<M> {
-    type System = M::System;
+    type System = CompiledSystem<M>;
 
     fn info(&self) -> &ModelInfo {
         M::info()
     }
 
-    fn build(&self, overrides: &[(&str, f64)]) -> Result<M::System, ParamError> {
+    fn build(&self, overrides: &[(&str, f64)]) -> Result<CompiledSystem<M>, ParamError> {
         let mut p = M::Params::default();
         for (name, value) in overrides {
             p.set(name, *value)?;
         }
-        Ok(M::assemble(&p))
+        Ok(CompiledSystem(M::assemble(&p)))
     }
 }

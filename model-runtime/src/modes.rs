@@ -122,24 +122,36 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     let mut values = Vec::with_capacity(2 * n);
     let mut vectors = Vec::with_capacity(2 * n);
     for &s0 in a.complex_eigenvalues().iter() {
-        let mut s = s0;
-        let mut phi = null_vector(sys, s);
-        // One Newton step on phi^T P(s) phi = 0 (P symmetric): ds = -phi^T P phi / phi^T P' phi.
-        let p = quadratic(sys, s);
-        let dp = derivative(sys, s);
-        let num = bilinear(&phi, &p, &phi);
-        let den = bilinear(&phi, &dp, &phi);
-        if den.norm() > 0.0 {
-            let step = num / den;
-            if step.norm() < 1e-6 * s.norm().max(1.0) {
-                s -= step;
-                phi = null_vector(sys, s);
-            }
+        // Complex roots come in conjugate pairs (real Schur form): refine the upper one and
+        // conjugate it for its partner.
+        if s0.im < 0.0 {
+            continue;
+        }
+        let (s, phi) = refine(sys, s0);
+        if s0.im > 0.0 {
+            values.push(s.conj());
+            vectors.push(phi.iter().map(|x| x.conj()).collect());
         }
         values.push(s);
         vectors.push(phi);
     }
     Ok(Eigen { values, vectors })
+}
+
+/// One Newton step on `phi^T P(s) phi = 0` (P symmetric), `ds = -phi^T P phi / phi^T P' phi`,
+/// and the null vector at the refined root.
+fn refine(sys: &DynSystem, s0: Complex64) -> (Complex64, Vec<Complex64>) {
+    let phi = null_vector(sys, s0);
+    let num = bilinear(&phi, &quadratic(sys, s0), &phi);
+    let den = bilinear(&phi, &derivative(sys, s0), &phi);
+    if den.norm_sqr() > 0.0 {
+        let step = num / den;
+        if step.norm() < 1e-6 * s0.norm().max(1.0) {
+            let s = s0 - step;
+            return (s, null_vector(sys, s));
+        }
+    }
+    (s0, phi)
 }
 
 fn quadratic(sys: &DynSystem, s: Complex64) -> DMatrix<Complex64> {
@@ -226,7 +238,7 @@ fn null_vector(sys: &DynSystem, s: Complex64) -> Vec<Complex64> {
         let (mut bi, mut bj, mut best) = (k, k, -1.0);
         for i in k..n {
             for j in k..n {
-                let v = p[(i, j)].norm();
+                let v = p[(i, j)].norm_sqr();
                 if v > best {
                     (bi, bj, best) = (i, j, v);
                 }
@@ -257,7 +269,7 @@ fn null_vector(sys: &DynSystem, s: Complex64) -> Vec<Complex64> {
         for j in k + 1..n {
             acc += p[(k, j)] * x[j];
         }
-        x[k] = if p[(k, k)].norm() > 0.0 {
+        x[k] = if p[(k, k)].norm_sqr() > 0.0 {
             -acc / p[(k, k)]
         } else {
             Complex64::new(0.0, 0.0)
@@ -270,7 +282,7 @@ fn null_vector(sys: &DynSystem, s: Complex64) -> Vec<Complex64> {
     let big = v
         .iter()
         .copied()
-        .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+        .max_by(|a, b| a.norm_sqr().total_cmp(&b.norm_sqr()))
         .unwrap_or(Complex64::new(1.0, 0.0));
     v.into_iter().map(|x| x / big).collect()
 }

@@ -69,58 +69,106 @@ impl<const N: usize, const NI: usize, const NO: usize> FixedSystem<N, NI, NO> {
 impl<const N: usize, const NI: usize, const NO: usize> FixedSystem<N, NI, NO> {
     /// Coordinate receptances at `w` as a fixed-size matrix; no heap allocation.
     pub fn receptance(&self, w: f64) -> Option<SMatrix<Complex64, N, NI>> {
-        let d = SMatrix::<Complex64, N, N>::from_fn(|i, j| {
-            Complex64::new(self.k[(i, j)] - w * w * self.m[(i, j)], w * self.c[(i, j)])
-        });
-        let rhs = SMatrix::<Complex64, N, NI>::from_fn(|i, j| {
-            Complex64::new(-self.ku[(i, j)], -w * self.cu[(i, j)])
-        });
-        solve(d, rhs)
+        let rows = self.solve_rows(w)?;
+        Some(SMatrix::from_fn(|i, j| rows[i][j]))
+    }
+
+    /// `D = K - w^2 M + i w C` as row-major stack arrays, transposed when `transpose`.
+    fn dynamic_stiffness(&self, w: f64, transpose: bool) -> [[Complex64; N]; N] {
+        let mut d = [[Complex64::new(0.0, 0.0); N]; N];
+        let w2 = w * w;
+        let (k, m, c) = (self.k.as_slice(), self.m.as_slice(), self.c.as_slice());
+        // Column-major storage: column j is contiguous.
+        #[allow(clippy::needless_range_loop)]
+        for j in 0..N {
+            let col = j * N..(j + 1) * N;
+            for (i, ((&kk, &mm), &cc)) in k[col.clone()]
+                .iter()
+                .zip(&m[col.clone()])
+                .zip(&c[col])
+                .enumerate()
+            {
+                let v = Complex64::new(kk - w2 * mm, w * cc);
+                if transpose {
+                    d[j][i] = v;
+                } else {
+                    d[i][j] = v;
+                }
+            }
+        }
+        d
+    }
+
+    /// Solves `D X = -(Ku + i w Cu)`.
+    fn solve_rows(&self, w: f64) -> Option<[[Complex64; NI]; N]> {
+        let mut d = self.dynamic_stiffness(w, false);
+        let mut x = [[Complex64::new(0.0, 0.0); NI]; N];
+        for (i, row) in x.iter_mut().enumerate() {
+            for (j, slot) in row.iter_mut().enumerate() {
+                *slot = Complex64::new(-self.ku[(i, j)], -w * self.cu[(i, j)]);
+            }
+        }
+        eliminate(&mut d, &mut x).then_some(x)
     }
 }
 
-/// Solves `d x = rhs` by Gaussian elimination with partial pivoting, in place on the stack.
-fn solve<const N: usize, const NI: usize>(
-    mut d: SMatrix<Complex64, N, N>,
-    mut rhs: SMatrix<Complex64, N, NI>,
-) -> Option<SMatrix<Complex64, N, NI>> {
+/// Solves `d x = rhs` in place (the solution replaces `x`) by Gaussian elimination with
+/// partial pivoting on row-major stack arrays; zero multipliers (the matrices are sparse)
+/// skip their row update. False when `d` is singular.
+fn eliminate<const N: usize, const R: usize>(
+    d: &mut [[Complex64; N]; N],
+    x: &mut [[Complex64; R]; N],
+) -> bool {
+    let zero = Complex64::new(0.0, 0.0);
     for col in 0..N {
-        let pivot =
-            (col..N).max_by(|&a, &b| d[(a, col)].norm_sqr().total_cmp(&d[(b, col)].norm_sqr()))?;
-        if d[(pivot, col)].norm_sqr() == 0.0 {
-            return None;
+        let mut pivot = col;
+        let mut best = d[col][col].norm_sqr();
+        for (r, row) in d.iter().enumerate().skip(col + 1) {
+            let v = row[col].norm_sqr();
+            if v > best {
+                best = v;
+                pivot = r;
+            }
         }
-        if pivot != col {
-            d.swap_rows(pivot, col);
-            rhs.swap_rows(pivot, col);
+        if best == 0.0 || !best.is_finite() {
+            return false;
         }
-        let inv = d[(col, col)].inv();
-        for row in col + 1..N {
-            let factor = d[(row, col)] * inv;
-            if factor == Complex64::new(0.0, 0.0) {
+        d.swap(col, pivot);
+        x.swap(col, pivot);
+        let inv = d[col][col].inv();
+        let (head, tail) = d.split_at_mut(col + 1);
+        let (xhead, xtail) = x.split_at_mut(col + 1);
+        let (prow, xrow) = (&head[col], &xhead[col]);
+        for (row, xr) in tail.iter_mut().zip(xtail.iter_mut()) {
+            if row[col] == zero {
                 continue;
             }
-            for k in col + 1..N {
-                let v = d[(col, k)];
-                d[(row, k)] -= factor * v;
+            let f = row[col] * inv;
+            for (a, b) in row[col + 1..].iter_mut().zip(&prow[col + 1..]) {
+                *a -= f * b;
             }
-            for k in 0..NI {
-                let v = rhs[(col, k)];
-                rhs[(row, k)] -= factor * v;
+            for (a, b) in xr.iter_mut().zip(xrow) {
+                *a -= f * b;
             }
         }
     }
     for col in (0..N).rev() {
-        let inv = d[(col, col)].inv();
-        for k in 0..NI {
-            let mut acc = rhs[(col, k)];
-            for j in col + 1..N {
-                acc -= d[(col, j)] * rhs[(j, k)];
+        let inv = d[col][col].inv();
+        let mut acc = x[col];
+        for j in col + 1..N {
+            let djc = d[col][j];
+            if djc != zero {
+                for (a, b) in acc.iter_mut().zip(&x[j]) {
+                    *a -= djc * b;
+                }
             }
-            rhs[(col, k)] = acc * inv;
         }
+        for a in acc.iter_mut() {
+            *a *= inv;
+        }
+        x[col] = acc;
     }
-    Some(rhs)
+    true
 }
 
 impl<const N: usize, const NI: usize, const NO: usize> LinearSystem for FixedSystem<N, NI, NO> {
@@ -133,28 +181,40 @@ impl<const N: usize, const NI: usize, const NO: usize> LinearSystem for FixedSys
     }
 
     fn dof_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
-        let Some(h) = self.receptance(w) else {
+        let Some(h) = self.solve_rows(w) else {
             return false;
         };
-        for i in 0..N {
-            for j in 0..NI {
-                out[i * NI + j] = h[(i, j)];
-            }
+        for (chunk, row) in out.chunks_exact_mut(NI).zip(&h) {
+            chunk.copy_from_slice(row);
         }
         true
     }
 
     fn output_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
-        let Some(h) = self.receptance(w) else {
+        // Y = O D^-1 B = (D^-T O^T)^T B: NO right-hand sides instead of NI.
+        let mut dt = self.dynamic_stiffness(w, true);
+        let mut z = [[Complex64::new(0.0, 0.0); NO]; N];
+        let o = self.out.as_slice();
+        for (i, row) in z.iter_mut().enumerate() {
+            for (slot, &v) in row.iter_mut().zip(&o[i * NO..(i + 1) * NO]) {
+                *slot = Complex64::new(v, 0.0);
+            }
+        }
+        if !eliminate(&mut dt, &mut z) {
             return false;
-        };
-        for o in 0..NO {
-            for j in 0..NI {
-                let mut acc = Complex64::new(0.0, 0.0);
-                for i in 0..N {
-                    acc += h[(i, j)] * self.out[(o, i)];
+        }
+        out[..NO * NI].fill(Complex64::new(0.0, 0.0));
+        let (ku, cu) = (self.ku.as_slice(), self.cu.as_slice());
+        for j in 0..NI {
+            for i in 0..N {
+                let (kk, cc) = (ku[j * N + i], cu[j * N + i]);
+                if kk == 0.0 && cc == 0.0 {
+                    continue;
                 }
-                out[o * NI + j] = acc;
+                let b = Complex64::new(-kk, -w * cc);
+                for (o, zz) in z[i].iter().enumerate() {
+                    out[o * NI + j] += zz * b;
+                }
             }
         }
         true

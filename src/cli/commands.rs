@@ -5,12 +5,12 @@ use std::path::Path;
 
 use model_runtime::optimize::minimise;
 use model_runtime::sweep::{sweep as run_sweep, Axis};
-use model_runtime::{kmh, DynModel, Prepared, Quantity, RmsOptions, TrackSpectrum};
+use model_runtime::{kmh, DynModel, Prepared, Quantity, TrackSpectrum};
 use serde_json::json;
 
 use super::error::CliError;
 use super::spec::{self, ModelRef};
-use super::{Format, ModelArgs};
+use super::{Format, Method, ModelArgs};
 use crate::output::emit;
 
 /// The model and its overrides, parsed.
@@ -207,13 +207,17 @@ pub fn modes(args: &ModelArgs, format: Format) -> Result<(), CliError> {
 }
 
 /// `railvib rms`.
-pub fn rms(args: &ModelArgs, speed: f64, track: &str, format: Format) -> Result<(), CliError> {
+pub fn rms(
+    args: &ModelArgs,
+    speed: f64,
+    track: &str,
+    method: Method,
+    format: Format,
+) -> Result<(), CliError> {
     let speed = spec::speed_kmh(speed)?;
     let track = spec::track(track)?;
     let l = Loaded::new(args)?;
-    let r = l
-        .prepared()?
-        .rms(&track, kmh(speed), &RmsOptions::default())?;
+    let r = l.prepared()?.rms(&track, kmh(speed), &method.options())?;
     let info = l.get().info();
     let text = match format {
         Format::Json => {
@@ -295,6 +299,7 @@ pub fn sweep(
     speed: Option<&str>,
     param: Option<&str>,
     track: &str,
+    method: Method,
     out: Option<&Path>,
 ) -> Result<(), CliError> {
     let track = spec::track(track)?;
@@ -338,7 +343,7 @@ pub fn sweep(
         &[axis],
         fixed_speed,
         &track,
-        &RmsOptions::default(),
+        &method.options(),
     )?;
     let info = l.get().info();
     let mut t = format!("{header},{}\n", info.outputs.join(","));
@@ -358,6 +363,7 @@ pub fn sweep(
 }
 
 /// `railvib optimize`.
+#[allow(clippy::too_many_arguments)]
 pub fn optimize(
     args: &ModelArgs,
     param: &str,
@@ -365,6 +371,7 @@ pub fn optimize(
     output: &str,
     speed: f64,
     track: &str,
+    method: Method,
     format: Format,
 ) -> Result<(), CliError> {
     let speed = spec::speed_kmh(speed)?;
@@ -388,7 +395,7 @@ pub fn optimize(
         output,
         kmh(speed),
         &track,
-        &RmsOptions::default(),
+        &method.options(),
     )?;
     let text = match format {
         Format::Json => format!("{}\n", serde_json::to_string_pretty(&json!({"param": param, "optimum": o.value, "rms": o.rms})).unwrap_or_default()),

@@ -49,6 +49,33 @@ pub struct TrackArgs {
     pub track: String,
 }
 
+/// How the RMS is computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Method {
+    /// Exact residues on ORE B176 tracks (the default).
+    Auto,
+    /// Exact residues.
+    Exact,
+    /// Adaptive quadrature to 1e-6 relative (the reference).
+    Quadrature,
+}
+
+impl Method {
+    /// The runtime's RMS options for this method.
+    pub fn options(self) -> model_runtime::RmsOptions {
+        use model_runtime::RmsMethod;
+        let method = match self {
+            Method::Auto => RmsMethod::Auto,
+            Method::Exact => RmsMethod::Exact,
+            Method::Quadrature => RmsMethod::Quadrature,
+        };
+        model_runtime::RmsOptions {
+            method,
+            ..Default::default()
+        }
+    }
+}
+
 /// The commands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
@@ -84,6 +111,9 @@ pub enum Command {
         speed: f64,
         #[command(flatten)]
         track: TrackArgs,
+        /// RMS method.
+        #[arg(long, value_enum, default_value_t = Method::Auto)]
+        method: Method,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -119,6 +149,9 @@ pub enum Command {
         param: Option<String>,
         #[command(flatten)]
         track: TrackArgs,
+        /// RMS method.
+        #[arg(long, value_enum, default_value_t = Method::Auto)]
+        method: Method,
         /// Write to this file (atomically) instead of standard output.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -141,6 +174,9 @@ pub enum Command {
         speed: f64,
         #[command(flatten)]
         track: TrackArgs,
+        /// RMS method.
+        #[arg(long, value_enum, default_value_t = Method::Auto)]
+        method: Method,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -165,8 +201,9 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             model,
             speed,
             track,
+            method,
             format,
-        } => c::rms(&model, speed, &track.track, format),
+        } => c::rms(&model, speed, &track.track, method, format),
         Command::Psd {
             model,
             speed,
@@ -180,12 +217,14 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             speed,
             param,
             track,
+            method,
             out,
         } => c::sweep(
             &model,
             speed.as_deref(),
             param.as_deref(),
             &track.track,
+            method,
             out.as_deref(),
         ),
         Command::Optimize {
@@ -195,8 +234,18 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             output,
             speed,
             track,
+            method,
             format,
-        } => c::optimize(&model, &param, &range, &output, speed, &track.track, format),
+        } => c::optimize(
+            &model,
+            &param,
+            &range,
+            &output,
+            speed,
+            &track.track,
+            method,
+            format,
+        ),
         Command::Reproduce { out } => crate::reproduce::run(&out),
     }
 }

@@ -1,0 +1,156 @@
+//! Benchmarks (divan): one frequency point (generated, interpreted, pole-residue), the RMS of
+//! one configuration (quadrature at 1e-6 against exact), and the 201-speed sweep of the
+//! flexible model. `cargo bench --bench speed`; see benches/README.md for the whole-process
+//! timings against the numpy baseline.
+
+use std::hint::black_box;
+
+use num_complex::Complex64;
+use railvib::model_runtime::sweep::speed_sweep;
+use railvib::model_runtime::{
+    kmh, Interpreted, LinearSystem, Model, OreB176, Prepared, RmsMethod, RmsOptions, Vehicle,
+};
+
+fn main() {
+    divan::main();
+}
+
+fn flexible() -> &'static dyn railvib::model_runtime::DynModel {
+    railvib::models::find("flexible").unwrap()
+}
+
+fn options(method: RmsMethod) -> RmsOptions {
+    RmsOptions {
+        method,
+        ..Default::default()
+    }
+}
+
+mod frequency_point {
+    use super::*;
+
+    const W: f64 = 2.0 * std::f64::consts::PI * 8.0;
+
+    /// The generated solver, planned on the model's sparsity at compile time.
+    #[divan::bench]
+    fn generated(b: divan::Bencher) {
+        let sys = railvib::Flexible::assemble(&Default::default());
+        let mut y = [Complex64::new(0.0, 0.0); 12];
+        b.bench_local(|| railvib::Flexible::output_receptance(&sys, black_box(W), &mut y));
+    }
+
+    /// The same fixed-size matrices solved densely (partial pivoting on the stack).
+    #[divan::bench]
+    fn fixed_dense(b: divan::Bencher) {
+        let sys = railvib::Flexible::assemble(&Default::default());
+        let mut y = [Complex64::new(0.0, 0.0); 12];
+        b.bench_local(|| sys.output_receptance(black_box(W), &mut y));
+    }
+
+    #[divan::bench]
+    fn interpreted(b: divan::Bencher) {
+        let model = Interpreted::from_file(std::path::Path::new("models/flexible.rv")).unwrap();
+        let sys = model.build(&[]).unwrap();
+        let mut y = [Complex64::new(0.0, 0.0); 12];
+        b.bench_local(|| sys.output_receptance(black_box(W), &mut y));
+    }
+
+    #[divan::bench]
+    fn pole_residue(b: divan::Bencher) {
+        let p = Prepared::new(flexible(), &[]).unwrap();
+        let mut y = [Complex64::new(0.0, 0.0); 12];
+        b.bench_local(|| p.modal().output_receptance(black_box(W), &mut y));
+    }
+}
+
+mod rms_one_configuration {
+    use super::*;
+
+    #[divan::bench]
+    fn quadrature_1e6(b: divan::Bencher) {
+        let p = Prepared::new(flexible(), &[]).unwrap();
+        b.bench_local(|| {
+            p.rms(
+                &OreB176::default(),
+                black_box(kmh(200.0)),
+                &options(RmsMethod::Quadrature),
+            )
+            .unwrap()
+        });
+    }
+
+    #[divan::bench]
+    fn exact(b: divan::Bencher) {
+        let p = Prepared::new(flexible(), &[]).unwrap();
+        b.bench_local(|| {
+            p.rms(
+                &OreB176::default(),
+                black_box(kmh(200.0)),
+                &options(RmsMethod::Exact),
+            )
+            .unwrap()
+        });
+    }
+
+    /// Parameters to RMS: build, check, eigen-decompose, then the exact RMS.
+    #[divan::bench]
+    fn exact_from_parameters(b: divan::Bencher) {
+        b.bench_local(|| {
+            let p = Prepared::new(flexible(), &[("zeta_c", black_box(0.15))]).unwrap();
+            p.rms(&OreB176::default(), kmh(200.0), &options(RmsMethod::Exact))
+                .unwrap()
+        });
+    }
+
+    /// Parameters to RMS by quadrature.
+    #[divan::bench]
+    fn quadrature_from_parameters(b: divan::Bencher) {
+        b.bench_local(|| {
+            let p = Prepared::new(flexible(), &[("zeta_c", black_box(0.15))]).unwrap();
+            p.rms(
+                &OreB176::default(),
+                kmh(200.0),
+                &options(RmsMethod::Quadrature),
+            )
+            .unwrap()
+        });
+    }
+}
+
+mod sweep_201_speeds {
+    use super::*;
+
+    fn speeds() -> Vec<f64> {
+        (20..=220).map(|v| kmh(v as f64)).collect()
+    }
+
+    #[divan::bench(sample_count = 10)]
+    fn quadrature(b: divan::Bencher) {
+        let v = speeds();
+        b.bench_local(|| {
+            speed_sweep(
+                flexible(),
+                &[],
+                &v,
+                &OreB176::default(),
+                &options(RmsMethod::Quadrature),
+            )
+            .unwrap()
+        });
+    }
+
+    #[divan::bench]
+    fn exact(b: divan::Bencher) {
+        let v = speeds();
+        b.bench_local(|| {
+            speed_sweep(
+                flexible(),
+                &[],
+                &v,
+                &OreB176::default(),
+                &options(RmsMethod::Exact),
+            )
+            .unwrap()
+        });
+    }
+}

@@ -1,0 +1,74 @@
+//! The per-frequency work of the generated (fixed-size) path and of the pole-residue form
+//! allocates nothing: counted by a global allocator, per thread.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use railvib::model_runtime::{kmh, CompiledSystem, LinearSystem, Model, Prepared, Response};
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static COUNTING: Counting = Counting;
+
+fn allocations_during(f: impl FnOnce()) -> usize {
+    let before = ALLOCATIONS.with(Cell::get);
+    f();
+    ALLOCATIONS.with(Cell::get) - before
+}
+
+fn sweep_frequencies<S: LinearSystem + ?Sized>(sys: &S) -> f64 {
+    let mut response = Response::new(sys, kmh(200.0)).unwrap();
+    let mut out = [0.0; 3];
+    let mut acc = 0.0;
+    let n = allocations_during(|| {
+        for k in 0..20_000 {
+            let w = 0.01 * k as f64;
+            assert!(response.transfer_squared(w, &mut out));
+            acc += out.iter().sum::<f64>();
+        }
+    });
+    assert_eq!(n, 0, "the per-frequency loop allocated {n} times");
+    acc
+}
+
+#[test]
+fn generated_and_modal_hot_loops_do_not_allocate() {
+    let fixed = railvib::Flexible::assemble(&Default::default());
+    let a = sweep_frequencies(&fixed);
+    // The generated sparse solver, as the registry's compiled models use it.
+    let generated = CompiledSystem::<railvib::Flexible>(fixed.clone());
+    let g = sweep_frequencies(&generated);
+    assert!((a / g - 1.0).abs() < 1e-9, "{a} vs {g}");
+    let model = railvib::models::find("flexible").unwrap();
+    let prepared = Prepared::new(model, &[]).unwrap();
+    let b = sweep_frequencies(prepared.modal());
+    assert!((a / b - 1.0).abs() < 1e-9, "{a} vs {b}");
+    // The counter works: the dynamic path allocates in each solve.
+    let dynamic = fixed.to_dyn();
+    let mut y = vec![num_complex::Complex64::new(0.0, 0.0); 12];
+    let n = allocations_during(|| {
+        dynamic.output_receptance(1.0, &mut y);
+    });
+    assert!(n > 0);
+}
