@@ -174,13 +174,33 @@ fn rms_json_matches_the_library_and_the_dsl_file() {
 
 #[test]
 fn rms_methods_agree() {
-    let exact = json(&["rms", "--model", "flexible", "--speed", "150", "--method", "exact", "--format", "json"]);
-    let quad = json(&["rms", "--model", "flexible", "--speed", "150", "--method", "quadrature", "--format", "json"]);
+    let exact = json(&[
+        "rms", "--model", "flexible", "--speed", "150", "--method", "exact", "--format", "json",
+    ]);
+    let quad = json(&[
+        "rms",
+        "--model",
+        "flexible",
+        "--speed",
+        "150",
+        "--method",
+        "quadrature",
+        "--format",
+        "json",
+    ]);
     for name in ["centre", "front", "rear"] {
-        let (a, b) = (exact["rms"][name].as_f64().unwrap(), quad["rms"][name].as_f64().unwrap());
+        let (a, b) = (
+            exact["rms"][name].as_f64().unwrap(),
+            quad["rms"][name].as_f64().unwrap(),
+        );
         assert!((a / b - 1.0).abs() < 1e-6, "{name}: {a} vs {b}");
     }
-    let e = fails(&["rms", "--model", "flexible", "--speed", "150", "--method", "guess"], 2);
+    let e = fails(
+        &[
+            "rms", "--model", "flexible", "--speed", "150", "--method", "guess",
+        ],
+        2,
+    );
     assert!(e.contains("auto") && e.contains("quadrature"), "{e}");
 }
 

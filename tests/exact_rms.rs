@@ -6,18 +6,8 @@ use railvib::model_runtime::{
     kmh, DynModel, LinearSystem, OreB176, Prepared, Quantity, RmsMethod, RmsOptions,
 };
 
-/// SplitMix64, for reproducible cases.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+mod common;
+use common::Rng;
 
 /// A random parameter set: every primary parameter scaled by a factor in [0.6, 1.6), the
 /// bending frequency in 5-13 Hz, the half wheelbase inside the carbody.

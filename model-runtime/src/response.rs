@@ -41,8 +41,24 @@ pub struct Response<'s, S: LinearSystem + ?Sized> {
     sys: &'s S,
     tau: Vec<f64>,
     y: Vec<Complex64>,
+    phases: Vec<Complex64>,
     ni: usize,
     no: usize,
+}
+
+/// `|sum_j Y_oj e_j|^2` for each output row of `y` (row-major, `phases.len()` columns).
+fn delayed_squared(y: &[Complex64], phases: &[Complex64], out: &mut [f64]) {
+    for (slot, row) in out.iter_mut().zip(y.chunks_exact(phases.len())) {
+        let acc: Complex64 = row.iter().zip(phases).map(|(a, e)| a * e).sum();
+        *slot = acc.norm_sqr();
+    }
+}
+
+/// The delay phases `e^{-i w tau_j}`.
+fn phases(w: f64, tau: &[f64], out: &mut [Complex64]) {
+    for (e, t) in out.iter_mut().zip(tau) {
+        *e = Complex64::from_polar(1.0, -w * t);
+    }
 }
 
 impl<'s, S: LinearSystem + ?Sized> Response<'s, S> {
@@ -54,6 +70,7 @@ impl<'s, S: LinearSystem + ?Sized> Response<'s, S> {
             sys,
             tau: delays(sys.input_positions(), v),
             y: vec![Complex64::new(0.0, 0.0); ni * no],
+            phases: vec![Complex64::new(0.0, 0.0); ni],
             ni,
             no,
         })
@@ -79,13 +96,8 @@ impl<'s, S: LinearSystem + ?Sized> Response<'s, S> {
         if !self.sys.output_receptance(w, &mut self.y) {
             return false;
         }
-        for (o, slot) in out.iter_mut().enumerate().take(self.no) {
-            let mut acc = Complex64::new(0.0, 0.0);
-            for j in 0..self.ni {
-                acc += self.y[o * self.ni + j] * Complex64::from_polar(1.0, -w * self.tau[j]);
-            }
-            *slot = acc.norm_sqr();
-        }
+        phases(w, &self.tau, &mut self.phases);
+        delayed_squared(&self.y[..self.no * self.ni], &self.phases, out);
         true
     }
 }
@@ -141,16 +153,19 @@ impl ReceptanceTable {
         let v = check_speed(v)?;
         let tau = delays(&self.positions, v);
         let mut out = vec![vec![0.0; self.freqs_hz.len()]; self.no];
+        let mut e = vec![Complex64::new(0.0, 0.0); self.ni];
+        let mut squared = vec![0.0; self.no];
         for (k, f) in self.freqs_hz.iter().enumerate() {
             let w = 2.0 * std::f64::consts::PI * f;
             let g = 2.0 * track.angular_psd(w, v) * w.powi(quantity.w_power());
-            let block = &self.y[k * self.ni * self.no..(k + 1) * self.ni * self.no];
-            for (o, row) in out.iter_mut().enumerate() {
-                let mut acc = Complex64::new(0.0, 0.0);
-                for j in 0..self.ni {
-                    acc += block[o * self.ni + j] * Complex64::from_polar(1.0, -w * tau[j]);
-                }
-                row[k] = g * acc.norm_sqr();
+            phases(w, &tau, &mut e);
+            delayed_squared(
+                &self.y[k * self.ni * self.no..(k + 1) * self.ni * self.no],
+                &e,
+                &mut squared,
+            );
+            for (row, s2) in out.iter_mut().zip(&squared) {
+                row[k] = g * s2;
             }
         }
         Ok(out)

@@ -15,7 +15,7 @@ use crate::error::{check_speed, AnalysisError};
 use crate::modal::ModalForm;
 use crate::modes::Mode;
 use crate::quadrature::integrate;
-use crate::response::{delays, Quantity};
+use crate::response::{delays, Quantity, Response};
 use crate::system::LinearSystem;
 use crate::track::{OreB176, TrackSpectrum};
 
@@ -109,25 +109,21 @@ pub fn rms<S: LinearSystem + ?Sized>(
 ) -> Result<RmsResult, AnalysisError> {
     let v = check_speed(v)?;
     opts.validate()?;
-    let (_, ni, no) = sys.dims();
+    let (_, _, no) = sys.dims();
     let tau = delays(sys.input_positions(), v);
     let power = opts.quantity.w_power();
-    let mut y = vec![Complex64::new(0.0, 0.0); ni * no];
+    let mut response = Response::new(sys, v)?;
     let singular_at = std::cell::Cell::new(None);
     let inv_pi = 1.0 / std::f64::consts::PI;
     let mut integrand = |w: f64, out: &mut [f64]| {
-        if !sys.output_receptance(w, &mut y) {
+        if !response.transfer_squared(w, out) {
             singular_at.set(singular_at.get().or(Some(w)));
             out.fill(0.0);
             return;
         }
         let g = inv_pi * track.angular_psd(w, v) * w.powi(power);
-        for (o, slot) in out.iter_mut().enumerate() {
-            let mut acc = Complex64::new(0.0, 0.0);
-            for j in 0..ni {
-                acc += y[o * ni + j] * Complex64::from_polar(1.0, -w * tau[j]);
-            }
-            *slot = g * acc.norm_sqr();
+        for slot in out.iter_mut() {
+            *slot *= g;
         }
     };
     let peaks: Vec<f64> = modes
