@@ -170,36 +170,38 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         });
     }
     let published_rigid = [0.20, 0.32, 0.43];
-    for p in 0..3 {
-        out.push(Claim {
-            id: [
+    let optima_claims: [(usize, &str, [&'static str; 3], [f64; 3]); 2] = [
+        (
+            0,
+            "rigid",
+            [
                 "zeta-c-rigid-centre",
                 "zeta-c-rigid-front",
                 "zeta-c-rigid-rear",
-            ][p],
-            claim: format!(
-                "zeta_c minimising the RMS at 200 km/h, rigid, {}",
-                POINTS[p]
-            ),
-            published: format!("{:.2}", published_rigid[p]),
-            computed: format!("{:.3}", s.optima[0][p]),
-            status: reading(s.optima[0][p], published_rigid[p]),
-            note: String::new(),
-        });
-    }
-    let published_6 = [0.10, 0.30, 0.40];
-    for p in 0..3 {
-        out.push(Claim {
-            id: ["zeta-c-6hz-centre", "zeta-c-6hz-front", "zeta-c-6hz-rear"][p],
-            claim: format!(
-                "zeta_c minimising the RMS at 200 km/h, fvb = 6 Hz, {}",
-                POINTS[p]
-            ),
-            published: format!("{:.2}", published_6[p]),
-            computed: format!("{:.3}", s.optima[1][p]),
-            status: reading(s.optima[1][p], published_6[p]),
-            note: String::new(),
-        });
+            ],
+            published_rigid,
+        ),
+        (
+            1,
+            "fvb = 6 Hz",
+            ["zeta-c-6hz-centre", "zeta-c-6hz-front", "zeta-c-6hz-rear"],
+            [0.10, 0.30, 0.40],
+        ),
+    ];
+    for (v, label, ids, published) in optima_claims {
+        for p in 0..3 {
+            out.push(Claim {
+                id: ids[p],
+                claim: format!(
+                    "zeta_c minimising the RMS at 200 km/h, {label}, {}",
+                    POINTS[p]
+                ),
+                published: format!("{:.2}", published[p]),
+                computed: format!("{:.3}", s.optima[v][p]),
+                status: reading(s.optima[v][p], published[p]),
+                note: String::new(),
+            });
+        }
     }
     let centre: Vec<f64> = (1..5).map(|v| s.optima[v][0]).collect();
     let rising = centre.windows(2).all(|w| w[1] > w[0]);
