@@ -76,7 +76,7 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
     let derive = v.params.iter().filter_map(|p| match &p.value {
         ParamValue::Derived(e) => {
             let id = ident(&p.name);
-            let code = poly_tokens(e, &shapes.locals);
+            let code = poly_tokens(e, &shapes);
             Some(quote! { let #id = #code; })
         }
         ParamValue::Primary(_) => None,
@@ -98,7 +98,7 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
             for j in 0..mat.cols {
                 let e = mat.get(i, j);
                 if !e.is_zero() {
-                    let code = poly_tokens(e, &shapes.locals);
+                    let code = poly_tokens(e, &shapes);
                     let (i, j) = (usize_lit(i), usize_lit(j));
                     assigns.push(quote! { sys.#f[(#i, #j)] = #code; });
                 }
@@ -107,7 +107,7 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
     }
     for (i, p) in s.input_positions.iter().enumerate() {
         if !p.is_zero() {
-            let code = poly_tokens(p, &shapes.locals);
+            let code = poly_tokens(p, &shapes);
             let i = usize_lit(i);
             assigns.push(quote! { sys.input_positions[#i] = #code; });
         }
@@ -288,8 +288,8 @@ impl<'v> ShapeNames<'v> {
                 *k += 1;
                 let f = shape_fn(mode, *deriv);
                 let length = v.mode(mode).map_or_else(Poly::zero, |m| m.length.clone());
-                let xi_code = poly_tokens(xi, &me.locals);
-                let l_code = poly_tokens(&length, &me.locals);
+                let xi_code = poly_tokens(xi, &me);
+                let l_code = poly_tokens(&length, &me);
                 me.lets
                     .push(quote! { let #local = Self::#f(#xi_code, #l_code); });
                 me.locals.insert(a.clone(), local);
@@ -377,7 +377,7 @@ fn literal_signed(x: f64) -> TokenStream {
 }
 
 /// Rust code computing a polynomial from local variables named after the parameters.
-fn poly_tokens(p: &Poly, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
+fn poly_tokens(p: &Poly, locals: &ShapeNames) -> TokenStream {
     let mut out = TokenStream::new();
     let terms: Vec<(&Monomial, f64)> = p.terms().collect();
     if terms.is_empty() {
@@ -395,7 +395,7 @@ fn poly_tokens(p: &Poly, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
     out
 }
 
-fn term_tokens(m: &Monomial, c: f64, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
+fn term_tokens(m: &Monomial, c: f64, locals: &ShapeNames) -> TokenStream {
     let num: Vec<TokenStream> =
         m.0.iter()
             .filter(|(_, e)| *e > 0)
@@ -425,7 +425,7 @@ fn term_tokens(m: &Monomial, c: f64, locals: &BTreeMap<Atom, Ident>) -> TokenStr
     t
 }
 
-fn factor_tokens(a: &Atom, e: i32, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
+fn factor_tokens(a: &Atom, e: i32, locals: &ShapeNames) -> TokenStream {
     let base = atom_tokens(a, locals);
     if e == 1 {
         base
@@ -435,8 +435,8 @@ fn factor_tokens(a: &Atom, e: i32, locals: &BTreeMap<Atom, Ident>) -> TokenStrea
     }
 }
 
-fn atom_tokens(a: &Atom, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
-    if let Some(local) = locals.get(a) {
+fn atom_tokens(a: &Atom, locals: &ShapeNames) -> TokenStream {
+    if let Some(local) = locals.locals.get(a) {
         return quote! { #local };
     }
     match a {
@@ -450,10 +450,15 @@ fn atom_tokens(a: &Atom, locals: &BTreeMap<Atom, Ident>) -> TokenStream {
             quote! { (#inner).#method() }
         }
         Atom::Shape { mode, deriv, xi } => {
-            // Shapes outside the matrices (none today) are computed in place.
+            // A shape not bound to a local is computed in place.
             let f = shape_fn(mode, *deriv);
             let inner = poly_tokens(xi, locals);
-            quote! { Self::#f(#inner, f64::NAN) }
+            let length = locals
+                .vehicle
+                .mode(mode)
+                .map_or_else(Poly::zero, |m| m.length.clone());
+            let l = poly_tokens(&length, locals);
+            quote! { Self::#f(#inner, #l) }
         }
         Atom::Pow(b, e) => {
             let b = poly_tokens(b, locals);
