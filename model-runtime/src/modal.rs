@@ -81,9 +81,10 @@ impl ModalForm {
         let mut at_poles = vec![Complex64::new(0.0, 0.0); nr * no * ni];
         for r in 0..nr {
             for q in 0..nr {
-                let d = -eig.values[r] - eig.values[q];
+                let inv = (-eig.values[r] - eig.values[q]).inv();
+                let (dst, src) = (r * no * ni, q * no * ni);
                 for x in 0..no * ni {
-                    at_poles[r * no * ni + x] += out_residues[q * no * ni + x] / d;
+                    at_poles[dst + x] += out_residues[src + x] * inv;
                 }
             }
         }

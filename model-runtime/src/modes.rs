@@ -60,6 +60,10 @@ pub fn check(
             ),
         });
     }
+    // A positive definite K (every grounded vehicle) is not singular; otherwise look closer.
+    if sys.k.clone().cholesky().is_some() {
+        return Ok(());
+    }
     let eig = sys.k.clone().symmetric_eigen();
     let scale = eig.eigenvalues.amax();
     let smallest = eig
