@@ -115,11 +115,18 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     })?;
     let mk = chol.solve(&sys.k);
     let mc = chol.solve(&sys.c);
+    // State [q; q'/w0] with w0 the root of the largest diagonal of M^-1 K: the similar
+    // matrix [[0, w0 I], [-M^-1 K / w0, -M^-1 C]] is better balanced for the QR iteration.
+    let w0 = (0..n)
+        .map(|i| mk[(i, i)].abs())
+        .fold(0.0, f64::max)
+        .sqrt()
+        .max(1.0);
     let mut a = DMatrix::<f64>::zeros(2 * n, 2 * n);
     for i in 0..n {
-        a[(i, n + i)] = 1.0;
+        a[(i, n + i)] = w0;
         for j in 0..n {
-            a[(n + i, j)] = -mk[(i, j)];
+            a[(n + i, j)] = -mk[(i, j)] / w0;
             a[(n + i, n + j)] = -mc[(i, j)];
         }
     }
