@@ -58,3 +58,22 @@ fn modal_damping_ratio_gives_modal_damping() {
         sys.c[(2, 2)]
     );
 }
+
+#[test]
+fn generated_solver_equals_dense_solve() {
+    use num_complex::Complex64;
+    use railvib::model_runtime::LinearSystem;
+    let sys = TwoModes::assemble(&TwoModesParams::default());
+    let (_, ni, no) = sys.dims();
+    for k in 0..300 {
+        let w = 0.05 * 1.025f64.powi(k);
+        let mut a = vec![Complex64::new(0.0, 0.0); ni * no];
+        let mut b = a.clone();
+        assert!(TwoModes::output_receptance(&sys, w, &mut a));
+        assert!(sys.output_receptance(w, &mut b));
+        let scale = b.iter().map(|x| x.norm()).fold(0.0, f64::max);
+        for (x, y) in a.iter().zip(&b) {
+            assert!((x - y).norm() <= 1e-12 * scale, "at {w} rad/s: {x} vs {y}");
+        }
+    }
+}
