@@ -193,7 +193,7 @@ fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
             } else if panel.legend_low {
                 0.05 * span
             } else {
-                0.28 * span
+                0.38 * span
             },
         ),
     )
