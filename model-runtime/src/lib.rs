@@ -3,6 +3,7 @@
 
 pub mod analysis;
 pub mod error;
+pub mod hqr;
 pub mod interpreted;
 pub mod modal;
 pub mod model;

@@ -50,24 +50,38 @@ impl ModalForm {
         let mut dof_residues = vec![Complex64::new(0.0, 0.0); nr * n * ni];
         let mut force = vec![Complex64::new(0.0, 0.0); ni];
         let mut ophi = vec![Complex64::new(0.0, 0.0); no];
+        // The non-zeros of 2M, C, Ku, Cu and O, gathered once: the matrices are sparse.
+        let nonzero = |rows: usize,
+                       cols: usize,
+                       f: &dyn Fn(usize, usize) -> (f64, f64)|
+         -> Vec<(usize, usize, f64, f64)> {
+            (0..rows)
+                .flat_map(|i| (0..cols).map(move |j| (i, j)))
+                .filter_map(|(i, j)| {
+                    let (a, b) = f(i, j);
+                    (a != 0.0 || b != 0.0).then_some((i, j, a, b))
+                })
+                .collect()
+        };
+        let mc = nonzero(n, n, &|i, j| (2.0 * sys.m[(i, j)], sys.c[(i, j)]));
+        let kc = nonzero(n, ni, &|i, j| (sys.ku[(i, j)], sys.cu[(i, j)]));
+        let ob = nonzero(no, n, &|k, i| (sys.out[(k, i)], 0.0));
         for (r, (&s, phi)) in eig.values.iter().zip(&eig.vectors).enumerate() {
             // a_r = phi^T (2 s M + C) phi.
-            let mut a = Complex64::new(0.0, 0.0);
-            for (i, pi) in phi.iter().enumerate() {
-                for (j, pj) in phi.iter().enumerate() {
-                    a += pi * (s * (2.0 * sys.m[(i, j)]) + sys.c[(i, j)]) * pj;
-                }
+            let a: Complex64 = mc
+                .iter()
+                .map(|&(i, j, m2, c)| phi[i] * (s * m2 + c) * phi[j])
+                .sum();
+            force.fill(Complex64::new(0.0, 0.0));
+            for &(i, j, k, c) in &kc {
+                force[j] += phi[i] * (s * c + k);
             }
-            for (j, f) in force.iter_mut().enumerate() {
-                let acc: Complex64 = phi
-                    .iter()
-                    .enumerate()
-                    .map(|(i, pi)| pi * (s * sys.cu[(i, j)] + sys.ku[(i, j)]))
-                    .sum();
-                *f = acc / a;
+            for f in force.iter_mut() {
+                *f /= a;
             }
-            for (k, op) in ophi.iter_mut().enumerate() {
-                *op = (0..n).map(|i| phi[i] * sys.out[(k, i)]).sum();
+            ophi.fill(Complex64::new(0.0, 0.0));
+            for &(k, i, o, _) in &ob {
+                ophi[k] += phi[i] * o;
             }
             for j in 0..ni {
                 for k in 0..no {

@@ -105,7 +105,8 @@ pub struct Eigen {
     pub vectors: Vec<Vec<Complex64>>,
 }
 
-/// Eigenvalues of the first-order form `[[0, I], [-M^-1 K, -M^-1 C]]` (real Schur), each
+/// Eigenvalues of the first-order form `[[0, I], [-M^-1 K, -M^-1 C]]` (double-shift QR,
+/// [`crate::hqr`]; nalgebra's real Schur if that does not converge), each
 /// refined by a Newton step on `phi^T P(s) phi`, with null vectors of `P(s) = s^2 M + s C + K`.
 pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     let n = sys.m.nrows();
@@ -132,7 +133,13 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     }
     let mut values = Vec::with_capacity(2 * n);
     let mut vectors = Vec::with_capacity(2 * n);
-    for &s0 in a.complex_eigenvalues().iter() {
+    let rows: Vec<f64> = (0..2 * n)
+        .flat_map(|i| (0..2 * n).map(move |j| (i, j)))
+        .map(|(i, j)| a[(i, j)])
+        .collect();
+    let roots = crate::hqr::eigenvalues(2 * n, &rows)
+        .unwrap_or_else(|| a.complex_eigenvalues().iter().copied().collect());
+    for &s0 in &roots {
         // Complex roots come in conjugate pairs (real Schur form): refine the upper one and
         // conjugate it for its partner.
         if s0.im < 0.0 {

@@ -1,0 +1,368 @@
+//! Eigenvalues of a small real matrix: balancing, reduction to Hessenberg form by stabilised
+//! elimination, and the Francis double-shift QR iteration (the EISPACK `balanc`, `elmhes`,
+//! `hqr` sequence). Written for the 2N x 2N first-order matrices of vehicle models, where it
+//! is several times faster than a general decomposition; `None` if it does not converge.
+
+use num_complex::Complex64;
+
+/// A square matrix stored 1-based, as the classic algorithm is written (row and column 0 unused).
+struct Mat {
+    n: usize,
+    a: Vec<f64>,
+}
+
+impl Mat {
+    #[inline]
+    fn at(&self, i: usize, j: usize) -> f64 {
+        self.a[i * (self.n + 1) + j]
+    }
+
+    #[inline]
+    fn set(&mut self, i: usize, j: usize, v: f64) {
+        self.a[i * (self.n + 1) + j] = v;
+    }
+}
+
+/// Eigenvalues of the `n x n` row-major matrix `rows`, or `None` when the iteration fails.
+pub fn eigenvalues(n: usize, rows: &[f64]) -> Option<Vec<Complex64>> {
+    let mut m = Mat {
+        n,
+        a: vec![0.0; (n + 1) * (n + 1)],
+    };
+    for i in 0..n {
+        for j in 0..n {
+            m.set(i + 1, j + 1, rows[i * n + j]);
+        }
+    }
+    balance(&mut m);
+    hessenberg(&mut m);
+    hqr(&mut m)
+}
+
+/// Scales rows and columns by powers of two so that their norms are comparable.
+fn balance(m: &mut Mat) {
+    const RADIX: f64 = 2.0;
+    let n = m.n;
+    let mut done = false;
+    while !done {
+        done = true;
+        for i in 1..=n {
+            let (mut r, mut c) = (0.0, 0.0);
+            for j in 1..=n {
+                if j != i {
+                    c += m.at(j, i).abs();
+                    r += m.at(i, j).abs();
+                }
+            }
+            if c != 0.0 && r != 0.0 {
+                let mut g = r / RADIX;
+                let mut f = 1.0;
+                let s = c + r;
+                while c < g {
+                    f *= RADIX;
+                    c *= RADIX * RADIX;
+                }
+                g = r * RADIX;
+                while c > g {
+                    f /= RADIX;
+                    c /= RADIX * RADIX;
+                }
+                if (c + r) / f < 0.95 * s {
+                    done = false;
+                    let g = 1.0 / f;
+                    for j in 1..=n {
+                        m.set(i, j, m.at(i, j) * g);
+                        m.set(j, i, m.at(j, i) * f);
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// Reduces to upper Hessenberg form by elimination with pivoting (similarity transforms).
+fn hessenberg(m: &mut Mat) {
+    let n = m.n;
+    for r in 2..n {
+        let (mut x, mut i) = (0.0f64, r);
+        for j in r..=n {
+            if m.at(j, r - 1).abs() > x.abs() {
+                x = m.at(j, r - 1);
+                i = j;
+            }
+        }
+        if i != r {
+            for j in (r - 1)..=n {
+                let (a, b) = (m.at(i, j), m.at(r, j));
+                m.set(i, j, b);
+                m.set(r, j, a);
+            }
+            for j in 1..=n {
+                let (a, b) = (m.at(j, i), m.at(j, r));
+                m.set(j, i, b);
+                m.set(j, r, a);
+            }
+        }
+        if x != 0.0 {
+            for i in (r + 1)..=n {
+                let mut y = m.at(i, r - 1);
+                if y != 0.0 {
+                    y /= x;
+                    m.set(i, r - 1, y);
+                    for j in r..=n {
+                        m.set(i, j, m.at(i, j) - y * m.at(r, j));
+                    }
+                    for j in 1..=n {
+                        m.set(j, r, m.at(j, r) + y * m.at(j, i));
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn sign(a: f64, b: f64) -> f64 {
+    if b >= 0.0 {
+        a.abs()
+    } else {
+        -a.abs()
+    }
+}
+
+/// Francis double-shift QR on an upper Hessenberg matrix (entries below the subdiagonal
+/// are ignored); complex roots come out in exactly conjugate pairs.
+#[allow(clippy::many_single_char_names, unused_assignments)]
+fn hqr(m: &mut Mat) -> Option<Vec<Complex64>> {
+    let n = m.n;
+    let mut wr = vec![0.0; n + 1];
+    let mut wi = vec![0.0; n + 1];
+    let mut anorm = 0.0;
+    for i in 1..=n {
+        for j in (i.max(2) - 1)..=n {
+            anorm += m.at(i, j).abs();
+        }
+    }
+    let mut nn = n;
+    let mut t = 0.0;
+    let (mut p, mut q, mut r, mut s, mut w, mut x, mut y, mut z) = (
+        0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64,
+    );
+    while nn >= 1 {
+        let mut its = 0;
+        loop {
+            // Look for a single small subdiagonal element.
+            let mut l = nn;
+            while l >= 2 {
+                s = m.at(l - 1, l - 1).abs() + m.at(l, l).abs();
+                if s == 0.0 {
+                    s = anorm;
+                }
+                if m.at(l, l - 1).abs() + s == s {
+                    m.set(l, l - 1, 0.0);
+                    break;
+                }
+                l -= 1;
+            }
+            x = m.at(nn, nn);
+            if l == nn {
+                // One root found.
+                wr[nn] = x + t;
+                wi[nn] = 0.0;
+                nn -= 1;
+                break;
+            }
+            y = m.at(nn - 1, nn - 1);
+            w = m.at(nn, nn - 1) * m.at(nn - 1, nn);
+            if l == nn - 1 {
+                // Two roots found.
+                p = 0.5 * (y - x);
+                q = p * p + w;
+                z = q.abs().sqrt();
+                x += t;
+                if q >= 0.0 {
+                    z = p + sign(z, p);
+                    wr[nn - 1] = x + z;
+                    wr[nn] = x + z;
+                    if z != 0.0 {
+                        wr[nn] = x - w / z;
+                    }
+                    wi[nn - 1] = 0.0;
+                    wi[nn] = 0.0;
+                } else {
+                    wr[nn - 1] = x + p;
+                    wr[nn] = x + p;
+                    wi[nn - 1] = -z;
+                    wi[nn] = z;
+                }
+                nn = nn.saturating_sub(2);
+                break;
+            }
+            if its == 60 {
+                return None;
+            }
+            if its == 10 || its == 20 || its == 40 {
+                // Exceptional shift.
+                t += x;
+                for i in 1..=nn {
+                    m.set(i, i, m.at(i, i) - x);
+                }
+                s = m.at(nn, nn - 1).abs() + m.at(nn - 1, nn - 2).abs();
+                x = 0.75 * s;
+                y = x;
+                w = -0.4375 * s * s;
+            }
+            its += 1;
+            // Form the shift and look for two consecutive small subdiagonal elements.
+            let mut mm = nn - 2;
+            loop {
+                z = m.at(mm, mm);
+                r = x - z;
+                s = y - z;
+                p = (r * s - w) / m.at(mm + 1, mm) + m.at(mm, mm + 1);
+                q = m.at(mm + 1, mm + 1) - z - r - s;
+                r = m.at(mm + 2, mm + 1);
+                s = p.abs() + q.abs() + r.abs();
+                p /= s;
+                q /= s;
+                r /= s;
+                if mm == l {
+                    break;
+                }
+                let u = m.at(mm, mm - 1).abs() * (q.abs() + r.abs());
+                let v =
+                    p.abs() * (m.at(mm - 1, mm - 1).abs() + z.abs() + m.at(mm + 1, mm + 1).abs());
+                if u + v == v {
+                    break;
+                }
+                mm -= 1;
+            }
+            for i in (mm + 2)..=nn {
+                m.set(i, i - 2, 0.0);
+                if i != mm + 2 {
+                    m.set(i, i - 3, 0.0);
+                }
+            }
+            // Double QR step on rows l..nn and columns mm..nn.
+            for k in mm..nn {
+                if k != mm {
+                    p = m.at(k, k - 1);
+                    q = m.at(k + 1, k - 1);
+                    r = if k != nn - 1 { m.at(k + 2, k - 1) } else { 0.0 };
+                    x = p.abs() + q.abs() + r.abs();
+                    if x != 0.0 {
+                        p /= x;
+                        q /= x;
+                        r /= x;
+                    }
+                }
+                s = sign((p * p + q * q + r * r).sqrt(), p);
+                if s != 0.0 {
+                    if k == mm {
+                        if l != mm {
+                            m.set(k, k - 1, -m.at(k, k - 1));
+                        }
+                    } else {
+                        m.set(k, k - 1, -s * x);
+                    }
+                    p += s;
+                    x = p / s;
+                    y = q / s;
+                    z = r / s;
+                    q /= p;
+                    r /= p;
+                    for j in k..=nn {
+                        p = m.at(k, j) + q * m.at(k + 1, j);
+                        if k != nn - 1 {
+                            p += r * m.at(k + 2, j);
+                            m.set(k + 2, j, m.at(k + 2, j) - p * z);
+                        }
+                        m.set(k + 1, j, m.at(k + 1, j) - p * y);
+                        m.set(k, j, m.at(k, j) - p * x);
+                    }
+                    let mmin = nn.min(k + 3);
+                    for i in l..=mmin {
+                        p = x * m.at(i, k) + y * m.at(i, k + 1);
+                        if k != nn - 1 {
+                            p += z * m.at(i, k + 2);
+                            m.set(i, k + 2, m.at(i, k + 2) - p * r);
+                        }
+                        m.set(i, k + 1, m.at(i, k + 1) - p * q);
+                        m.set(i, k, m.at(i, k) - p);
+                    }
+                }
+            }
+            if l + 1 >= nn {
+                break;
+            }
+        }
+    }
+    Some((1..=n).map(|i| Complex64::new(wr[i], wi[i])).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DMatrix;
+
+    fn sorted(mut v: Vec<Complex64>) -> Vec<Complex64> {
+        v.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+        v
+    }
+
+    /// A deterministic pseudo-random matrix.
+    fn matrix(n: usize, seed: u64) -> Vec<f64> {
+        let mut s = seed;
+        (0..n * n)
+            .map(|_| {
+                s = s
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5)
+                    * 10f64.powi(((s >> 3) % 5) as i32 - 2)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn matches_nalgebra_on_random_matrices() {
+        for n in 1..=16 {
+            for seed in 0..20 {
+                let a = matrix(n, seed * 31 + n as u64);
+                let ours = sorted(eigenvalues(n, &a).expect("converges"));
+                let theirs = sorted(
+                    DMatrix::from_row_slice(n, n, &a)
+                        .complex_eigenvalues()
+                        .iter()
+                        .copied()
+                        .collect(),
+                );
+                let scale = a.iter().fold(0.0f64, |m, x| m.max(x.abs())) * n as f64;
+                for (x, y) in ours.iter().zip(&theirs) {
+                    assert!(
+                        (x - y).norm() <= 1e-9 * scale,
+                        "n {n} seed {seed}: {x} vs {y}"
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn known_spectra() {
+        // Rotation-like block and a triangular part: 1 +- 2i, 3, -4.
+        let a = [
+            1.0, -2.0, 0.0, 0.0, 2.0, 1.0, 5.0, 0.0, 0.0, 0.0, 3.0, 1.0, 0.0, 0.0, 0.0, -4.0,
+        ];
+        let e = sorted(eigenvalues(4, &a).unwrap());
+        let expect = [
+            Complex64::new(-4.0, 0.0),
+            Complex64::new(1.0, -2.0),
+            Complex64::new(1.0, 2.0),
+            Complex64::new(3.0, 0.0),
+        ];
+        for (x, y) in e.iter().zip(&expect) {
+            assert!((x - y).norm() < 1e-12, "{x} vs {y}");
+        }
+        assert!(eigenvalues(0, &[]).unwrap().is_empty());
+    }
+}
