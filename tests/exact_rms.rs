@@ -108,6 +108,8 @@ fn exact_displacement_rms_equals_quadrature() {
     }
 }
 
+/// Tolerance 1e-10 of the largest entry: at high frequency the residues cancel (the
+/// receptance falls as 1/w while each term is larger), costing a few digits there.
 #[test]
 fn pole_residue_receptances_equal_the_direct_solve() {
     let mut rng = Rng(7);
