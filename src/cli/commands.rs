@@ -71,11 +71,10 @@ pub fn models() -> Result<(), CliError> {
             };
             let _ = writeln!(
                 t,
-                "    {:<8} {:>14} {:<10} {:<8} {}  ({kind})",
+                "    {:<8} {:>14} {:<10} {}  ({kind})",
                 p.name,
                 format_g(p.default),
                 p.unit,
-                "",
                 p.doc
             );
         }
