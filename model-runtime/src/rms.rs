@@ -154,20 +154,18 @@ pub fn rms<S: LinearSystem + ?Sized>(
     while upper < 3.0 * top_peak {
         upper *= 2.0;
     }
-    let bp = breakpoints(0.0, upper, &peaks);
-    let q = integrate(
-        &mut integrand,
-        &bp,
-        no,
-        0.5 * opts.rel_tol,
-        0.0,
-        opts.max_evaluations,
-    );
-    let mut values = q.values;
-    let mut errors = q.errors;
-    let mut evaluations = q.evaluations;
-    let mut converged = q.converged;
+    let (mut values, mut errors) = (vec![0.0; no], vec![0.0; no]);
+    let (mut evaluations, mut converged, mut lo) = (0, true, 0.0);
     loop {
+        let bp = breakpoints(lo, upper, &peaks);
+        let budget = opts.max_evaluations.saturating_sub(evaluations);
+        let q = integrate(&mut integrand, &bp, no, 0.5 * opts.rel_tol, 0.0, budget);
+        for o in 0..no {
+            values[o] += q.values[o];
+            errors[o] += q.errors[o];
+        }
+        evaluations += q.evaluations;
+        converged &= q.converged;
         let w_up = TWO_PI * upper;
         let (smooth, smooth_err, evals, bound) =
             tail(sys, track, v, &tau, power, w_up, opts.rel_tol, &singular_at);
@@ -181,21 +179,7 @@ pub fn rms<S: LinearSystem + ?Sized>(
             }
             break;
         }
-        let bp = breakpoints(upper, 2.0 * upper, &[]);
-        let q = integrate(
-            &mut integrand,
-            &bp,
-            no,
-            0.5 * opts.rel_tol,
-            0.0,
-            opts.max_evaluations - evaluations,
-        );
-        for o in 0..no {
-            values[o] += q.values[o];
-            errors[o] += q.errors[o];
-        }
-        evaluations += q.evaluations;
-        converged &= q.converged;
+        lo = upper;
         upper *= 2.0;
     }
     if let Some(w) = singular_at.get() {
