@@ -24,6 +24,7 @@ pub mod emit_solver;
 pub mod ir;
 pub mod lexer;
 pub mod parser;
+pub mod points;
 pub mod poly;
 pub mod resolve;
 pub mod values;
@@ -31,6 +32,7 @@ pub mod values;
 pub use assemble::{SymMatrix, SymbolicSystem};
 pub use diagnostic::{Diagnostic, Diagnostics, Span};
 pub use ir::Vehicle;
+pub use points::Extent;
 pub use values::{ValueError, Values};
 
 /// A checked vehicle and its symbolic equations of motion.

@@ -4,7 +4,7 @@
 use crate::error::AnalysisError;
 use crate::modal::ModalForm;
 use crate::model::{DynModel, ModelInfo};
-use crate::modes::{check, eigen, modes, Mode};
+use crate::modes::{check, eigen, modes, Eigen, Mode};
 use crate::response::{psd, Quantity};
 use crate::rms::{exact_rms, rms, RmsMethod, RmsOptions, RmsResult};
 use crate::system::LinearSystem;
@@ -13,8 +13,10 @@ use crate::track::TrackSpectrum;
 /// A checked system with its modes and its receptances in pole-residue form, computed once
 /// per parameter set and shared by every speed.
 pub struct Prepared<'m> {
-    info: &'m ModelInfo,
+    info: std::borrow::Cow<'m, ModelInfo>,
     system: Box<dyn LinearSystem>,
+    overrides: Vec<(String, f64)>,
+    eig: Eigen,
     modes: Vec<Mode>,
     modal: ModalForm,
 }
@@ -33,16 +35,59 @@ impl<'m> Prepared<'m> {
         let modes = modes(&dense, &eig, &info.dofs)?;
         let modal = ModalForm::new(&dense, &eig);
         Ok(Prepared {
-            info,
+            info: std::borrow::Cow::Borrowed(info),
             system,
+            overrides: overrides.iter().map(|(n, v)| (n.to_string(), *v)).collect(),
+            eig,
             modes,
             modal,
         })
     }
 
+    /// The same vehicle observed at other outputs: `rows` (one per name, over the coordinates)
+    /// replace the output matrix; the decomposition is reused.
+    pub fn with_outputs(
+        &self,
+        names: Vec<String>,
+        rows: nalgebra::DMatrix<f64>,
+    ) -> Result<Prepared<'m>, AnalysisError> {
+        let mut dense = self.system.to_dyn();
+        if rows.ncols() != dense.m.ncols() || rows.nrows() != names.len() {
+            return Err(AnalysisError::BadArgument(format!(
+                "output rows are {}x{}, need {}x{}",
+                rows.nrows(),
+                rows.ncols(),
+                names.len(),
+                dense.m.ncols()
+            )));
+        }
+        if rows.iter().any(|x| !x.is_finite()) {
+            return Err(AnalysisError::BadArgument(
+                "an output row is not finite".into(),
+            ));
+        }
+        dense.out = rows;
+        let mut info = self.info.clone().into_owned();
+        info.outputs = names;
+        let modal = ModalForm::new(&dense, &self.eig);
+        Ok(Prepared {
+            info: std::borrow::Cow::Owned(info),
+            system: Box::new(dense),
+            overrides: self.overrides.clone(),
+            eig: self.eig.clone(),
+            modes: self.modes.clone(),
+            modal,
+        })
+    }
+
+    /// The parameter overrides it was built with.
+    pub fn overrides(&self) -> &[(String, f64)] {
+        &self.overrides
+    }
+
     /// Names and parameters.
     pub fn info(&self) -> &ModelInfo {
-        self.info
+        &self.info
     }
 
     /// The matrices.
@@ -69,7 +114,13 @@ impl<'m> Prepared<'m> {
     ) -> Result<RmsResult, AnalysisError> {
         opts.validate()?;
         let ore = track.as_ore_b176();
-        let whole_axis = opts.band_hz.is_none();
+        let whole_axis = opts.band().is_none();
+        if opts.weighting.is_some() && opts.method == RmsMethod::Exact {
+            return Err(AnalysisError::BadArgument(
+                "the exact RMS has no frequency weighting; use the quadrature".into(),
+            ));
+        }
+        let ore = if opts.weighting.is_some() { None } else { ore };
         match (opts.method, ore) {
             (RmsMethod::Exact, None) => Err(AnalysisError::BadArgument(
                 "the exact RMS needs an ORE B176 (rational) track spectrum; use the quadrature"

@@ -2,6 +2,7 @@
 //! matrices, and the analyses: frequency response, PSD, RMS, modes, sweeps and optimisation.
 
 pub mod analysis;
+pub mod comfort;
 pub mod error;
 pub mod hqr;
 pub mod interpreted;
@@ -15,6 +16,7 @@ pub mod rms;
 pub mod sweep;
 pub mod system;
 pub mod track;
+pub mod weighting;
 
 pub use analysis::Prepared;
 pub use error::AnalysisError;
@@ -28,6 +30,7 @@ pub use response::{Quantity, ReceptanceTable, Response};
 pub use rms::{RmsMethod, RmsOptions, RmsResult};
 pub use system::{DynSystem, FixedSystem, LinearSystem};
 pub use track::{OreB176, TrackSpectrum};
+pub use weighting::Weighting;
 
 /// Re-exported so that generated code names one crate.
 pub use nalgebra;

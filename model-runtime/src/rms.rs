@@ -18,6 +18,7 @@ use crate::quadrature::integrate;
 use crate::response::{delays, Quantity, Response};
 use crate::system::LinearSystem;
 use crate::track::{OreB176, TrackSpectrum};
+use crate::weighting::Weighting;
 
 /// Which RMS method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -47,9 +48,17 @@ pub struct RmsOptions {
     pub quantity: Quantity,
     /// Budget of frequency evaluations.
     pub max_evaluations: usize,
+    /// Frequency weighting applied to the PSD (`|W|^2 G`); `None` for the plain RMS. A
+    /// weighting with a conventional band (Sperling's) uses it when `band_hz` is `None`.
+    pub weighting: Option<Weighting>,
 }
 
 impl RmsOptions {
+    /// The band integrated over (Hz): `band_hz`, or the weighting's conventional one.
+    pub fn band(&self) -> Option<(f64, f64)> {
+        self.band_hz.or(self.weighting.and_then(Weighting::band_hz))
+    }
+
     /// Checks the tolerance and the band.
     pub fn validate(&self) -> Result<(), AnalysisError> {
         if !(self.rel_tol > 0.0 && self.rel_tol < 1.0) {
@@ -58,7 +67,7 @@ impl RmsOptions {
                 self.rel_tol
             )));
         }
-        if let Some((lo, hi)) = self.band_hz {
+        if let Some((lo, hi)) = self.band() {
             if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo) {
                 return Err(AnalysisError::BadArgument(format!(
                     "band {lo}..{hi} Hz: need 0 <= low < high, finite"
@@ -77,6 +86,7 @@ impl Default for RmsOptions {
             band_hz: None,
             quantity: Quantity::Acceleration,
             max_evaluations: 2_000_000,
+            weighting: None,
         }
     }
 }
@@ -115,24 +125,29 @@ pub fn rms<S: LinearSystem + ?Sized>(
     let mut response = Response::new(sys, v)?;
     let singular_at = std::cell::Cell::new(None);
     let inv_pi = 1.0 / std::f64::consts::PI;
+    let weight = |w: f64| opts.weighting.map_or(1.0, |wt| wt.power(w));
     let mut integrand = |w: f64, out: &mut [f64]| {
         if !response.transfer_squared(w, out) {
             singular_at.set(singular_at.get().or(Some(w)));
             out.fill(0.0);
             return;
         }
-        let g = inv_pi * track.angular_psd(w, v) * w.powi(power);
+        let g = inv_pi * track.angular_psd(w, v) * w.powi(power) * weight(w);
         for slot in out.iter_mut() {
             *slot *= g;
         }
     };
-    let peaks: Vec<f64> = modes
+    // Breakpoints at the resonances and where a band-limited track starts or stops.
+    let mut peaks: Vec<f64> = modes
         .iter()
         .filter(|m| m.damped_hz > 0.0)
         .map(|m| m.damped_hz)
         .collect();
+    if let Some((lo, hi)) = track.band() {
+        peaks.extend([lo * v / TWO_PI, hi * v / TWO_PI]);
+    }
 
-    if let Some((lo, hi)) = opts.band_hz {
+    if let Some((lo, hi)) = opts.band() {
         let bp = breakpoints(lo, hi, &peaks);
         let q = integrate(
             &mut integrand,
@@ -168,7 +183,7 @@ pub fn rms<S: LinearSystem + ?Sized>(
         converged &= q.converged;
         let w_up = TWO_PI * upper;
         let (smooth, smooth_err, evals, bound) =
-            tail(sys, track, v, &tau, power, w_up, opts.rel_tol, &singular_at);
+            tail(sys, track, v, &tau, power, w_up, opts, &singular_at);
         evaluations += evals;
         let ok = (0..no).all(|o| bound[o] <= 0.1 * opts.rel_tol * (values[o] + smooth[o]));
         if ok || evaluations >= opts.max_evaluations || upper >= 1e5 {
@@ -230,7 +245,7 @@ fn finish(
 }
 
 /// Breakpoints (rad/s) every 0.5 Hz over [lo, hi] Hz, plus each peak inside.
-fn breakpoints(lo: f64, hi: f64, peaks: &[f64]) -> Vec<f64> {
+pub(crate) fn breakpoints(lo: f64, hi: f64, peaks: &[f64]) -> Vec<f64> {
     let step = 0.5;
     let mut bp = vec![lo];
     let mut f = (lo / step).floor() * step + step;
@@ -255,9 +270,12 @@ fn tail<S: LinearSystem + ?Sized>(
     tau: &[f64],
     power: i32,
     w_up: f64,
-    rel_tol: f64,
+    opts: &RmsOptions,
     singular_at: &std::cell::Cell<Option<f64>>,
 ) -> (Vec<f64>, Vec<f64>, usize, Vec<f64>) {
+    let rel_tol = opts.rel_tol;
+    // Every weighting decreases beyond its 100 Hz low pass, so the bound at w_up holds.
+    let weight = |w: f64| opts.weighting.map_or(1.0, |wt| wt.power(w));
     let (_, ni, no) = sys.dims();
     let inv_pi = 1.0 / std::f64::consts::PI;
     let mut y = vec![Complex64::new(0.0, 0.0); ni * no];
@@ -270,7 +288,7 @@ fn tail<S: LinearSystem + ?Sized>(
             out.fill(0.0);
             return;
         }
-        let g = inv_pi * track.angular_psd(w, v) * w.powi(power) * w_up / (t * t);
+        let g = inv_pi * track.angular_psd(w, v) * w.powi(power) * weight(w) * w_up / (t * t);
         for (o, slot) in out.iter_mut().enumerate() {
             let row = &y[o * ni..(o + 1) * ni];
             let mut s = 0.0;
@@ -294,7 +312,7 @@ fn tail<S: LinearSystem + ?Sized>(
     );
     let mut bound = vec![0.0; no];
     if sys.output_receptance(w_up, &mut y) {
-        let g = inv_pi * track.angular_psd(w_up, v) * w_up.powi(power);
+        let g = inv_pi * track.angular_psd(w_up, v) * w_up.powi(power) * weight(w_up);
         for (o, b) in bound.iter_mut().enumerate() {
             let row = &y[o * ni..(o + 1) * ni];
             for j in 0..ni {

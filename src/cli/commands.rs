@@ -5,22 +5,22 @@ use std::path::Path;
 
 use model_runtime::optimize::minimise;
 use model_runtime::sweep::{sweep as run_sweep, Axis};
-use model_runtime::{kmh, DynModel, Prepared, Quantity, TrackSpectrum};
+use model_runtime::{kmh, DynModel, Prepared, Quantity};
 use serde_json::json;
 
 use super::error::CliError;
 use super::spec::{self, ModelRef};
-use super::{Format, Method, ModelArgs};
+use super::{Format, Method, ModelArgs, TrackArgs};
 use crate::output::emit;
 
 /// The model and its overrides, parsed.
-struct Loaded {
+pub(crate) struct Loaded {
     model: ModelRef,
     set: Vec<(String, f64)>,
 }
 
 impl Loaded {
-    fn new(args: &ModelArgs) -> Result<Self, CliError> {
+    pub(crate) fn new(args: &ModelArgs) -> Result<Self, CliError> {
         let model = spec::model(&args.model)?;
         let set = args
             .set
@@ -41,16 +41,16 @@ impl Loaded {
         self.set.iter().map(|(n, v)| (n.as_str(), *v)).collect()
     }
 
-    fn get(&self) -> &dyn DynModel {
+    pub(crate) fn get(&self) -> &dyn DynModel {
         self.model.get()
     }
 
-    fn prepared(&self) -> Result<Prepared<'_>, CliError> {
+    pub(crate) fn prepared(&self) -> Result<Prepared<'_>, CliError> {
         Ok(Prepared::new(self.get(), &self.overrides())?)
     }
 }
 
-fn print(content: &str) -> Result<(), CliError> {
+pub(crate) fn print(content: &str) -> Result<(), CliError> {
     Ok(emit(None, content)?)
 }
 
@@ -209,14 +209,16 @@ pub fn modes(args: &ModelArgs, format: Format) -> Result<(), CliError> {
 pub fn rms(
     args: &ModelArgs,
     speed: f64,
-    track: &str,
+    track: &TrackArgs,
     method: Method,
     format: Format,
 ) -> Result<(), CliError> {
     let speed = spec::speed_kmh(speed)?;
-    let track = spec::track(track)?;
+    let track = track.spectrum()?;
     let l = Loaded::new(args)?;
-    let r = l.prepared()?.rms(&track, kmh(speed), &method.options())?;
+    let r = l
+        .prepared()?
+        .rms(track.as_ref(), kmh(speed), &method.options())?;
     let info = l.get().info();
     let text = match format {
         Format::Json => {
@@ -265,11 +267,11 @@ pub fn psd(
     speed: f64,
     fmax: f64,
     df: f64,
-    track: &str,
+    track: &TrackArgs,
     out: Option<&Path>,
 ) -> Result<(), CliError> {
     let speed = spec::speed_kmh(speed)?;
-    let track = spec::track(track)?;
+    let track = track.spectrum()?;
     if !(fmax.is_finite() && fmax > 0.0 && df.is_finite() && df > 0.0 && fmax / df <= 1e6) {
         return Err(CliError::usage(format!(
             "--fmax {fmax} --df {df}: need positive values with at most 1e6 points"
@@ -279,7 +281,7 @@ pub fn psd(
     let p = l.prepared()?;
     let n = (fmax / df + 1e-9).floor() as usize;
     let freqs: Vec<f64> = (0..=n).map(|i| i as f64 * df).collect();
-    let q = p.psd(&track, kmh(speed), &freqs, Quantity::Acceleration)?;
+    let q = p.psd(track.as_ref(), kmh(speed), &freqs, Quantity::Acceleration)?;
     let info = l.get().info();
     let mut t = format!("frequency_hz,{}\n", info.outputs.join(","));
     for (k, f) in freqs.iter().enumerate() {
@@ -297,11 +299,11 @@ pub fn sweep(
     args: &ModelArgs,
     speed: Option<&str>,
     param: Option<&str>,
-    track: &str,
+    track: &TrackArgs,
     method: Method,
     out: Option<&Path>,
 ) -> Result<(), CliError> {
-    let track = spec::track(track)?;
+    let track = track.spectrum()?;
     let (axis, header, fixed_speed) = match (param, speed) {
         (Some(p), speed) => {
             let (name, range) = p.split_once('=').ok_or_else(|| {
@@ -341,7 +343,7 @@ pub fn sweep(
         &l.overrides(),
         &[axis],
         fixed_speed,
-        &track,
+        track.as_ref(),
         &method.options(),
     )?;
     let info = l.get().info();
@@ -369,12 +371,12 @@ pub fn optimize(
     range: &str,
     output: &str,
     speed: f64,
-    track: &str,
+    track: &TrackArgs,
     method: Method,
     format: Format,
 ) -> Result<(), CliError> {
     let speed = spec::speed_kmh(speed)?;
-    let track = spec::track(track)?;
+    let track = track.spectrum()?;
     let range = spec::range(range)?;
     let l = Loaded::new(args)?;
     let info = l.get().info();
@@ -393,7 +395,7 @@ pub fn optimize(
         range,
         output,
         kmh(speed),
-        &track,
+        track.as_ref(),
         &method.options(),
     )?;
     let text = match format {

@@ -1,5 +1,6 @@
 //! The `railvib` command line: argument definitions and dispatch to the commands.
 
+pub mod comfort;
 pub mod commands;
 pub mod error;
 pub mod spec;
@@ -41,12 +42,27 @@ pub struct ModelArgs {
     pub set: Vec<String>,
 }
 
-/// The track and speed.
+/// The track spectrum.
 #[derive(Debug, Args)]
 pub struct TrackArgs {
-    /// Track spectrum: ore-b176-high (default, A = 1.080e-6 m rad), ore-b176-low, or A=<m rad>.
+    /// Track spectrum: ore-b176-high (default, A = 1.080e-6 m rad), ore-b176-low, fra-1 ..
+    /// fra-6 (US FRA classes), china-hsr (TB/T 3352-2014), or A=<m rad> (ORE B176 form).
     #[arg(long, default_value = "ore-b176-high")]
     pub track: String,
+    /// A tabulated spectrum instead: header `wavelength [m]` or `wavenumber [rad/m]` or
+    /// `wavenumber [1/m]`, then `psd [L^2/(rad/m)]` or `psd [L^2/(1/m)]` (L: m, cm, mm).
+    #[arg(long, value_name = "FILE", conflicts_with = "track")]
+    pub track_file: Option<PathBuf>,
+}
+
+impl TrackArgs {
+    /// The spectrum these arguments name.
+    pub fn spectrum(&self) -> Result<Box<dyn model_runtime::TrackSpectrum>, CliError> {
+        match &self.track_file {
+            Some(path) => spec::track_file(path),
+            None => spec::track(&self.track),
+        }
+    }
 }
 
 /// How the RMS is computed.
@@ -72,6 +88,34 @@ impl Method {
         model_runtime::RmsOptions {
             method,
             ..Default::default()
+        }
+    }
+}
+
+/// Comfort weightings on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum WeightingArg {
+    /// Wb of EN 12299 (railway comfort index N_MV).
+    #[value(name = "wb-en12299")]
+    WbEn12299,
+    /// Wb of ISO 2631-4 / ISO 8041 (about 10 % lower at 10-16 Hz).
+    #[value(name = "wb-iso8041")]
+    WbIso8041,
+    /// Wk of ISO 2631-1.
+    Wk,
+    /// Wd of ISO 2631-1.
+    Wd,
+}
+
+impl WeightingArg {
+    /// The runtime's weighting.
+    pub fn weighting(self) -> model_runtime::Weighting {
+        use model_runtime::Weighting as W;
+        match self {
+            WeightingArg::WbEn12299 => W::WbEn12299,
+            WeightingArg::WbIso8041 => W::WbIso8041,
+            WeightingArg::Wk => W::Wk,
+            WeightingArg::Wd => W::Wd,
         }
     }
 }
@@ -181,6 +225,28 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
     },
+    /// Ride comfort at every output and along the carbody: RMS, weighted RMS, N_MV, Sperling Wz.
+    Comfort {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Speed in km/h.
+        #[arg(long, allow_negative_numbers = true)]
+        speed: f64,
+        /// Frequency weighting of the comfort index.
+        #[arg(long, value_enum, default_value_t = WeightingArg::WbEn12299)]
+        weighting: WeightingArg,
+        #[command(flatten)]
+        track: TrackArgs,
+        /// The body scanned for the worst point (default: the body of the first output).
+        #[arg(long)]
+        body: Option<String>,
+        /// Evenly spaced points along the body (the worst is then refined between them).
+        #[arg(long, default_value_t = 53)]
+        points: usize,
+        /// Output format (csv: the profile along the body).
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+    },
     /// Regenerate the paper's Figures 2 to 10 (SVG and CSV) and report.md.
     Reproduce {
         /// Output directory.
@@ -203,7 +269,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             track,
             method,
             format,
-        } => c::rms(&model, speed, &track.track, method, format),
+        } => c::rms(&model, speed, &track, method, format),
         Command::Psd {
             model,
             speed,
@@ -211,7 +277,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             df,
             track,
             out,
-        } => c::psd(&model, speed, fmax, df, &track.track, out.as_deref()),
+        } => c::psd(&model, speed, fmax, df, &track, out.as_deref()),
         Command::Sweep {
             model,
             speed,
@@ -223,7 +289,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             &model,
             speed.as_deref(),
             param.as_deref(),
-            &track.track,
+            &track,
             method,
             out.as_deref(),
         ),
@@ -237,13 +303,23 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             method,
             format,
         } => c::optimize(
-            &model,
-            &param,
-            &range,
-            &output,
+            &model, &param, &range, &output, speed, &track, method, format,
+        ),
+        Command::Comfort {
+            model,
             speed,
-            &track.track,
-            method,
+            weighting,
+            track,
+            body,
+            points,
+            format,
+        } => crate::cli::comfort::run(
+            &model,
+            speed,
+            weighting.weighting(),
+            &track,
+            body.as_deref(),
+            points,
             format,
         ),
         Command::Reproduce { out } => crate::reproduce::run(&out),

@@ -2,7 +2,8 @@
 
 use std::path::Path;
 
-use model_runtime::{DynModel, Interpreted, LoadError, OreB176};
+use model_runtime::track::TableSpectrum;
+use model_runtime::{DynModel, Interpreted, LoadError, OreB176, TrackSpectrum};
 
 use super::error::CliError;
 
@@ -121,24 +122,30 @@ pub fn speed_kmh(v: f64) -> Result<f64, CliError> {
 }
 
 /// `--track`: a preset name, or `A=<value>` for an explicit ORE B176 roughness (m rad).
-pub fn track(text: &str) -> Result<OreB176, CliError> {
-    if let Some(t) = OreB176::preset(text) {
+pub fn track(text: &str) -> Result<Box<dyn TrackSpectrum>, CliError> {
+    if let Some(t) = model_runtime::track::preset(text) {
         return Ok(t);
     }
     if let Some(a) = text.strip_prefix("A=") {
         let a = number(a, "track roughness A")?;
         if a > 0.0 {
-            return Ok(OreB176::new(a));
+            return Ok(Box::new(OreB176::new(a)));
         }
     }
-    let presets: Vec<&str> = model_runtime::track::PRESETS
-        .iter()
-        .map(|(n, _)| *n)
-        .collect();
     Err(CliError::usage(format!(
         "unknown track `{text}`: use {} or A=<roughness in m rad> (ORE B176 form)",
-        presets.join(", ")
+        model_runtime::track::preset_names().join(", ")
     )))
+}
+
+/// `--track-file`: a tabulated spectrum (see [`model_runtime::track::TableSpectrum`]).
+pub fn track_file(path: &Path) -> Result<Box<dyn TrackSpectrum>, CliError> {
+    let shown = path.display().to_string();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| CliError::usage(format!("cannot read track file `{shown}`: {e}")))?;
+    TableSpectrum::parse(&shown, &text)
+        .map(|t| Box::new(t) as Box<dyn TrackSpectrum>)
+        .map_err(|e| CliError::usage(format!("track file `{shown}`: {e}")))
 }
 
 #[cfg(test)]

@@ -1,28 +1,6 @@
-//! Track irregularity spectra: ORE B176 (vertical level) with named presets, behind a trait.
-//!
-//! Conventions (MODEL.md sections 6 and 7): `S(Omega)` in m^2/(rad/m) over the wavenumber
-//! Omega (rad/m); at speed V the angular frequency is `w = V Omega` and `G(w) = S(w/V) / V` in
-//! m^2/(rad/s). Variances follow the paper: `sigma^2 = (1/pi) int_0^inf G(w) |H(w)|^2 dw`.
-//! The one-sided PSD in Hz whose integral over f is the variance is `2 G(2 pi f)`.
+//! ORE B176 (ERRI B176) vertical level, the paper's spectrum, with its named presets.
 
-/// A vertical track irregularity spectrum.
-pub trait TrackSpectrum: Send + Sync {
-    /// `S(Omega)` in m^2/(rad/m) at wavenumber `omega` (rad/m).
-    fn wavenumber_psd(&self, omega: f64) -> f64;
-
-    /// `G(w) = S(w/V)/V` in m^2/(rad/s) at angular frequency `w` for speed `v` (m/s).
-    fn angular_psd(&self, w: f64, v: f64) -> f64 {
-        self.wavenumber_psd(w / v) / v
-    }
-
-    /// A short description for reports.
-    fn describe(&self) -> String;
-
-    /// This spectrum in ORE B176 form, if it is one (the exact RMS needs its poles).
-    fn as_ore_b176(&self) -> Option<OreB176> {
-        None
-    }
-}
+use super::TrackSpectrum;
 
 /// ORE B176 vertical level: `S(Omega) = A Oc^2 / ((Omega^2 + Or^2)(Omega^2 + Oc^2))`.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,0 +1,108 @@
+//! `railvib comfort`: comfort indices at the outputs and the worst point along the carbody.
+
+use std::fmt::Write as _;
+
+use model_runtime::comfort::{comfort, profile};
+use model_runtime::{kmh, Weighting};
+use serde_json::json;
+
+use super::commands::{print, Loaded};
+use super::error::CliError;
+use super::spec;
+use super::{Format, ModelArgs, TrackArgs};
+
+/// Runs `railvib comfort`.
+pub fn run(
+    args: &ModelArgs,
+    speed: f64,
+    weighting: Weighting,
+    track: &TrackArgs,
+    body: Option<&str>,
+    points: usize,
+    format: Format,
+) -> Result<(), CliError> {
+    let speed = spec::speed_kmh(speed)?;
+    if !(3..=10_000).contains(&points) {
+        return Err(CliError::usage(format!(
+            "--points {points}: between 3 and 10000 points along the body"
+        )));
+    }
+    let track = track.spectrum()?;
+    let l = Loaded::new(args)?;
+    let p = l.prepared()?;
+    let v = kmh(speed);
+    let at_outputs = comfort(&p, track.as_ref(), v, weighting)?;
+    let along = profile(&p, body, points, track.as_ref(), v, weighting).map_err(|e| match e {
+        model_runtime::AnalysisError::BadArgument(m) if m.starts_with("unknown body") => {
+            CliError::usage(m)
+        }
+        e => e.into(),
+    })?;
+    let info = p.info();
+    let (worst_x, worst) = along.worst;
+    let text = match format {
+        Format::Json => {
+            let mut pts = serde_json::Map::new();
+            for (name, c) in info.outputs.iter().zip(&at_outputs) {
+                pts.insert(
+                    name.clone(),
+                    json!({"rms": c.rms, "weighted_rms": c.weighted_rms, "n_mv": c.n_mv,
+                           "wz": c.wz, "a_p95": c.a_p95, "bandwidth_hz": c.bandwidth_hz}),
+                );
+            }
+            let doc = json!({
+                "model": info.name,
+                "speed_kmh": speed,
+                "weighting": weighting.name(),
+                "track": track.describe(),
+                "points": pts,
+                "worst": {"body": along.body, "position_m": worst_x,
+                          "weighted_rms": worst.weighted_rms, "rms": worst.rms,
+                          "n_mv": worst.n_mv, "wz": worst.wz},
+            });
+            format!(
+                "{}\n",
+                serde_json::to_string_pretty(&doc).unwrap_or_default()
+            )
+        }
+        Format::Csv => {
+            let mut t = "position_m,rms_m_s2,weighted_rms_m_s2,n_mv,wz\n".to_string();
+            for (x, c) in along.positions_m.iter().zip(&along.indices) {
+                let _ = writeln!(t, "{x},{},{},{},{}", c.rms, c.weighted_rms, c.n_mv, c.wz);
+            }
+            t
+        }
+        Format::Table => {
+            let mut t = format!(
+                "Ride comfort of `{}` at {speed} km/h, weighting {weighting}, on {}\n",
+                info.name,
+                track.describe()
+            );
+            let _ = writeln!(
+                t,
+                "{:<12} {:>12} {:>14} {:>8} {:>8}",
+                "point", "RMS [m/s^2]", "weighted RMS", "N_MV", "Wz"
+            );
+            for (name, c) in info.outputs.iter().zip(&at_outputs) {
+                let _ = writeln!(
+                    t,
+                    "{name:<12} {:>12.5} {:>14.5} {:>8.3} {:>8.3}",
+                    c.rms, c.weighted_rms, c.n_mv, c.wz
+                );
+            }
+            let _ = writeln!(
+                t,
+                "worst point of `{}`: {worst_x:+.3} m from its centre (positive to the front): \
+                 weighted RMS {:.5} m/s^2, N_MV {:.3}, Wz {:.3}",
+                along.body, worst.weighted_rms, worst.n_mv, worst.wz
+            );
+            let _ = writeln!(
+                t,
+                "N_MV = 6 a_P95, a_P95 the 95th percentile of 5-s RMS values of a stationary \
+                 Gaussian process with the weighted RMS and its statistical bandwidth."
+            );
+            t
+        }
+    };
+    print(&text)
+}
