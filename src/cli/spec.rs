@@ -168,6 +168,7 @@ mod tests {
         assert_eq!(range("0.5:0.1").unwrap_err().code, 2);
         assert_eq!(range("0.1:0.5").unwrap(), (0.1, 0.5));
         assert!(track("A=1e-6").is_ok());
-        assert_eq!(track("bumpy").unwrap_err().code, 2);
+        assert!(track("fra-4").is_ok() && track("china-hsr").is_ok());
+        assert!(track("bumpy").is_err_and(|e| e.code == 2 && e.message.contains("fra-6")));
     }
 }
