@@ -10,8 +10,10 @@
 //! grows, `a_P95 -> sigma_w` and `N_MV,z -> 6 sigma_w`.
 //!
 //! Sperling: `Wz = (2e4 int_{0.5}^{30} B(f)^2 Ga(f) df)^(1/6.67)`, Ga one-sided in
-//! (m/s^2)^2/Hz. The 1e4 turns m^2 into cm^2; the factor 2 is that of the cited open
-//! implementations (which double the one-sided Welch PSD), kept so that values compare.
+//! (m/s^2)^2/Hz. The 1e4 turns m^2 into cm^2; the factor 2 turns the variance into the
+//! squared amplitude of Sperling's classic single-tone formula `Wz = 0.896 (b^3 F(f) / f)^0.1`
+//! (b the amplitude in cm/s^2, `b^2 = 2 sigma^2`), which `B(f)` fits: a tone gets the same Wz
+//! from both (tests/comfort.rs, within 2 %).
 
 use crate::analysis::Prepared;
 use crate::error::AnalysisError;
@@ -211,6 +213,24 @@ pub fn profile(
         indices,
         worst: (worst.0 - centre, worst.1),
     })
+}
+
+/// Comfort indices at `positions_m` along `body` (m from its centre, positive to the front;
+/// the body of the first output when `None`).
+pub fn comfort_along(
+    p: &Prepared,
+    body: Option<&str>,
+    positions_m: &[f64],
+    track: &dyn TrackSpectrum,
+    v: f64,
+    weighting: Weighting,
+) -> Result<Vec<ComfortIndices>, AnalysisError> {
+    let geometry = BodyPoints::new(p, body)?;
+    let xs: Vec<f64> = positions_m
+        .iter()
+        .map(|x| x + geometry.extent.centre)
+        .collect();
+    geometry.indices(p, &xs, track, v, weighting)
 }
 
 fn argmax(indices: &[ComfortIndices]) -> usize {

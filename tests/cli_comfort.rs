@@ -1,0 +1,170 @@
+//! End-to-end tests of `railvib comfort` and of the track options: the JSON contract against
+//! the library, tabulated tracks, and usage errors.
+
+use std::process::{Command, Output};
+
+use railvib::model_runtime::comfort::comfort;
+use railvib::model_runtime::track::FraClass;
+use railvib::model_runtime::{kmh, Prepared, Weighting};
+use serde_json::Value;
+
+fn railvib(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_railvib"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("binary runs")
+}
+
+fn json(args: &[&str]) -> Value {
+    let out = railvib(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{args:?} failed: {stderr}");
+    serde_json::from_slice(&out.stdout).expect("valid JSON")
+}
+
+fn fails(args: &[&str]) -> String {
+    let out = railvib(args);
+    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    stderr
+}
+
+#[test]
+fn comfort_json_keeps_the_contract_and_matches_the_library() {
+    let doc = json(&[
+        "comfort",
+        "--model",
+        "flexible",
+        "--speed",
+        "160",
+        "--weighting",
+        "wb-iso8041",
+        "--track",
+        "fra-6",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(doc["weighting"], "wb-iso8041");
+    let p = Prepared::new(railvib::models::find("flexible").unwrap(), &[]).unwrap();
+    let lib = comfort(
+        &p,
+        &FraClass::new(6).unwrap(),
+        kmh(160.0),
+        Weighting::WbIso8041,
+    )
+    .unwrap();
+    for (name, c) in ["centre", "front", "rear"].iter().zip(&lib) {
+        let pt = &doc["points"][name];
+        for (key, value) in [
+            ("rms", c.rms),
+            ("weighted_rms", c.weighted_rms),
+            ("n_mv", c.n_mv),
+            ("wz", c.wz),
+        ] {
+            let got = pt[key].as_f64().unwrap_or(f64::NAN);
+            assert!(
+                (got - value).abs() <= 1e-12 * value,
+                "{name}.{key}: {got} vs {value}"
+            );
+        }
+    }
+    let worst = &doc["worst"];
+    let x = worst["position_m"].as_f64().unwrap();
+    assert!(x.abs() <= 13.2 + 1e-9, "{x}");
+    let w = worst["weighted_rms"].as_f64().unwrap();
+    assert!(lib.iter().all(|c| c.weighted_rms <= w + 1e-12));
+}
+
+#[test]
+fn a_track_file_drives_comfort_and_rms() {
+    let dir = std::env::temp_dir().join(format!("railvib-track-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("track.csv");
+    // FRA class 6 sampled as one-sided cm^2/(rad/m) against rad/m.
+    let fra = FraClass::new(6).unwrap();
+    let mut t = "# FRA class 6\nwavenumber [rad/m], psd [cm^2/(rad/m)]\n".to_string();
+    for i in 0..=300 {
+        let omega = 0.0207 * (4.12f64 / 0.0207).powf(i as f64 / 300.0);
+        t.push_str(&format!("{omega:e},{:e}\n", fra.published_psd(omega)));
+    }
+    std::fs::write(&file, t).unwrap();
+    let path = file.to_str().unwrap();
+    let from_file = json(&[
+        "rms",
+        "--model",
+        "rigid",
+        "--speed",
+        "120",
+        "--track-file",
+        path,
+        "--format",
+        "json",
+        "--method",
+        "quadrature",
+    ]);
+    let preset = json(&[
+        "rms", "--model", "rigid", "--speed", "120", "--track", "fra-6", "--format", "json",
+    ]);
+    for o in ["centre", "front", "rear"] {
+        let (a, b) = (
+            from_file["rms"][o].as_f64().unwrap(),
+            preset["rms"][o].as_f64().unwrap(),
+        );
+        // The table spans nearly the whole FRA band; log-log interpolation of a near power law.
+        assert!((a / b - 1.0).abs() < 2e-3, "{o}: {a} vs {b}");
+    }
+    let c = json(&[
+        "comfort",
+        "--model",
+        "rigid",
+        "--speed",
+        "120",
+        "--track-file",
+        path,
+        "--format",
+        "json",
+    ]);
+    assert!(c["points"]["centre"]["n_mv"].as_f64().unwrap() > 0.0);
+    std::fs::write(&file, "wavelength [ft], psd [m^2/(1/m)]\n1,2\n").unwrap();
+    let e = fails(&[
+        "comfort",
+        "--model",
+        "rigid",
+        "--speed",
+        "120",
+        "--track-file",
+        path,
+    ]);
+    assert!(e.contains("line 1") && e.contains("wavelength [m]"), "{e}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn comfort_usage_errors_exit_2() {
+    let e = fails(&[
+        "comfort",
+        "--model",
+        "rigid",
+        "--speed",
+        "120",
+        "--weighting",
+        "wz",
+    ]);
+    assert!(e.contains("wb-en12299") && e.contains("wk"), "{e}");
+    let e = fails(&[
+        "comfort", "--model", "rigid", "--speed", "120", "--body", "roof",
+    ]);
+    assert!(e.contains("carbody"), "{e}");
+    let e = fails(&[
+        "comfort", "--model", "rigid", "--speed", "120", "--track", "fra-9",
+    ]);
+    assert!(e.contains("china-hsr"), "{e}");
+    let e = fails(&["comfort", "--model", "rigid", "--speed", "-5"]);
+    assert!(e.contains("positive"), "{e}");
+    let e = fails(&[
+        "comfort", "--model", "rigid", "--speed", "120", "--points", "2",
+    ]);
+    assert!(e.contains("between 3"), "{e}");
+}
