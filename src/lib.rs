@@ -8,6 +8,7 @@ pub use model_runtime;
 struct ReadmeExamples;
 
 pub mod cli;
+pub mod comfort_figures;
 pub mod figures;
 pub mod output;
 pub mod plot;

@@ -1,4 +1,5 @@
-//! `railvib reproduce`: the study, its nine figures (SVG and CSV) and `report.md`.
+//! `railvib reproduce`: the study, its nine figures and two comfort figures (SVG and CSV) and
+//! `report.md`.
 
 use std::io::{IsTerminal, Write};
 use std::path::Path;
@@ -44,8 +45,11 @@ pub fn run(out: &Path) -> Result<(), CliError> {
         enabled: std::io::stderr().is_terminal(),
     };
     let study = Study::compute(&mut |k| progress.show(k))?;
+    let comfort = crate::comfort_figures::ComfortStudy::compute()?;
     let mut listed = Vec::new();
-    for fig in crate::figures::figures(&study) {
+    let mut figures = crate::figures::figures(&study);
+    figures.extend(comfort.figures());
+    for fig in figures {
         let size = if fig.panels.len() == 1 {
             (900, 560)
         } else {
@@ -59,7 +63,9 @@ pub fn run(out: &Path) -> Result<(), CliError> {
         listed.push((svg_name, fig.title));
     }
     let claims = crate::report::claims(&study);
-    let report = crate::report::markdown(&study, &claims, &listed, start.elapsed().as_secs_f64());
+    let mut report =
+        crate::report::markdown(&study, &claims, &listed, start.elapsed().as_secs_f64());
+    report.push_str(&comfort.report_section());
     write_atomic(&out.join("report.md"), report.as_bytes())?;
     Ok(())
 }

@@ -394,8 +394,8 @@ fn reproduce_writes_figures_csvs_and_report() {
             assert!(csv.lines().count() >= 5, "{p:?}");
         }
     }
-    assert_eq!(svgs, 9);
-    for n in 2..=10 {
+    assert_eq!(svgs, 11);
+    for n in 2..=12 {
         let prefix = format!("fig{n:02}_");
         assert!(
             std::fs::read_dir(&dir).unwrap().any(|e| e
@@ -431,10 +431,13 @@ fn reproduce_writes_figures_csvs_and_report() {
         ("zeta-b-rigid-bogies-faster", "agrees"),
         ("zeta-b-flexible-centre-faster", "differs"),
     ];
+    // The claims table comes before the first section.
     let rows: Vec<&str> = report
         .lines()
+        .take_while(|l| !l.starts_with("## "))
         .filter(|l| l.starts_with("| ") && !l.starts_with("| id"))
         .collect();
+    assert!(report.contains("## Comfort") && report.contains("| fvb = 6 Hz | "));
     assert_eq!(rows.len(), expected.len(), "{report}");
     for (row, (id, status)) in rows.iter().zip(expected) {
         let cells: Vec<&str> = row.split(" | ").collect();

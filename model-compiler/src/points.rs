@@ -40,9 +40,9 @@ impl Vehicle {
         row
     }
 
-    /// The observable extent of body `body` at `values`: a beam's length, otherwise the span of
-    /// the outputs and elements attached to it (a rigid body has no length in the DSL); `None`
-    /// for a rigid body observed at a single point only.
+    /// The observable extent of body `body` at `values`: its length (a beam's, or a rigid
+    /// body's optional one), otherwise the span of its outputs; `None` for a rigid body without
+    /// a length observed at a single point only.
     pub fn extent(&self, body: usize, values: &Values) -> Option<Extent> {
         let b = &self.bodies[body];
         let centre = b.at.eval(values);

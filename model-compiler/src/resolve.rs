@@ -267,7 +267,7 @@ impl Resolver<'_> {
                 }
             };
             let local = at.sub(&bodies[body].at);
-            if bodies[body].kind == BodyKind::Beam {
+            if bodies[body].length.is_some() {
                 self.beam_points.push((body, local.clone(), o.at.span));
             }
             let mut row = vec![Poly::zero(); n];
@@ -489,13 +489,13 @@ impl Resolver<'_> {
                 }
                 l
             }
+            // Optional for a rigid body: where it can be observed (points must lie on it).
             (BodyKind::Rigid, Some(k)) => {
-                self.err(
-                    k.key,
-                    format!("rigid body `{name}` has a `length`"),
-                    format!("only beams have a length: write `body {name}: beam {{ .. }}`"),
-                );
-                None
+                let l = self.poly(&k.value);
+                if let Some(l) = &l {
+                    self.positive(l, k.value.span, format!("length of `{name}`"), "m");
+                }
+                l
             }
             (BodyKind::Rigid, None) => None,
         };
@@ -844,7 +844,7 @@ impl Resolver<'_> {
                 Some(Node::Body(bi)) => {
                     let body = &bodies[*bi];
                     let local = at.sub(&body.at);
-                    if body.kind == BodyKind::Beam {
+                    if body.length.is_some() {
                         let span = e.at.as_ref().map_or(e.name.span, |k| k.value.span);
                         self.beam_points.push((*bi, local.clone(), span));
                     }
@@ -995,12 +995,13 @@ impl Resolver<'_> {
             let body = &v.bodies[bi];
             let l = body.length.as_ref().map_or(0.0, |l| l.eval(&values));
             let xi = local.eval(&values);
-            if xi.abs() > 0.5 * l * (1.0 + 1e-12) {
+            // A length that is not positive has its own error already.
+            if l > 0.0 && xi.abs() > 0.5 * l * (1.0 + 1e-12) {
                 let centre = body.at.eval(&values);
                 self.err(
                     span,
                     format!(
-                        "point {:.4} m from the centre of beam `{}` lies outside it (length {l} m)",
+                        "point {:.4} m from the centre of `{}` lies outside it (length {l} m)",
                         xi, body.name
                     ),
                     format!(

@@ -206,9 +206,9 @@ fn structural_mistakes() {
     single(
         &with(
             "at = 3 bounce zb pitch thb",
-            "at = 3 bounce zb pitch thb length = 2",
+            "at = 3 bounce zb pitch thb length = -2",
         ),
-        "rigid body `bog` has a `length`",
+        "length of `bog` is -2 m",
     );
     single(
         &with("inertia = J / 100 at = 3", "at = 3"),

@@ -247,7 +247,7 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
     },
-    /// Regenerate the paper's Figures 2 to 10 (SVG and CSV) and report.md.
+    /// Regenerate the paper's Figures 2 to 10, two comfort figures (SVG and CSV) and report.md.
     Reproduce {
         /// Output directory.
         #[arg(long, default_value = "results")]
