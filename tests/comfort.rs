@@ -173,8 +173,8 @@ fn a_pure_tone_is_weighted_by_the_magnitude_at_its_frequency() {
 fn the_p95_ratio_follows_the_chi_square_quantiles() {
     // chi^2 95th percentiles (Abramowitz & Stegun Table 26.8): nu = 10: 18.307, 30: 43.773,
     // 100: 124.342.
-    for (nu, q) in [(10.0, 18.307), (30.0, 43.773), (100.0, 124.342)] {
-        let expected = (q / nu).sqrt();
+    for (nu, q) in [(10.0f64, 18.307f64), (30.0, 43.773), (100.0, 124.342)] {
+        let expected: f64 = (q / nu).sqrt();
         assert!(close(p95_ratio(nu), expected, 1e-3), "nu {nu}");
     }
     assert!(close(p95_ratio(1e9), 1.0, 1e-4));
