@@ -61,10 +61,30 @@ impl CompiledModel {
     }
 }
 
+/// The largest vehicle file accepted (bytes).
+pub const MAX_FILE_BYTES: usize = 1 << 20;
+
 /// Parses and checks a vehicle file; `file_name` is used in messages. All errors of the file
 /// are returned together.
 pub fn compile(file_name: &str, text: &str) -> Result<CompiledModel, Diagnostics> {
     let mut errors = Vec::new();
+    if text.len() > MAX_FILE_BYTES {
+        errors.push(
+            Diagnostic::error(
+                Span { start: 0, end: 0 },
+                format!(
+                    "the file is {} bytes; vehicle files may be at most {MAX_FILE_BYTES}",
+                    text.len()
+                ),
+            )
+            .with_help("a vehicle file is a few kilobytes: is this the right file?"),
+        );
+        return Err(Diagnostics {
+            file: file_name.to_string(),
+            text: String::new(),
+            errors,
+        });
+    }
     let file = parser::parse(text, &mut errors);
     // Names are resolved only in a syntactically valid file, so that a declaration that failed
     // to parse does not cascade into "unknown name" errors.

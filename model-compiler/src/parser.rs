@@ -35,6 +35,8 @@ pub fn parse(text: &str, errors: &mut Vec<Diagnostic>) -> File {
         toks,
         pos: 0,
         errors,
+        depth: 0,
+        nodes: 0,
     };
     p.file()
 }
@@ -43,7 +45,16 @@ struct Parser<'e> {
     toks: Vec<Token>,
     pos: usize,
     errors: &'e mut Vec<Diagnostic>,
+    /// Nesting depth of the expression being parsed.
+    depth: usize,
+    /// Nodes of the top-level expression being parsed.
+    nodes: usize,
 }
+
+/// The deepest an expression may nest (parentheses, unary minus, powers, calls).
+pub const MAX_DEPTH: usize = 64;
+/// The most operands and operators one expression may have.
+pub const MAX_NODES: usize = 1024;
 
 /// Marker: an error was recorded and the caller should recover.
 struct Failed;
@@ -473,7 +484,27 @@ impl Parser<'_> {
         Ok(End { name, height })
     }
 
+    /// Counts a node of the current expression; too many is an error.
+    fn node(&mut self) -> PResult<()> {
+        self.nodes += 1;
+        if self.nodes > MAX_NODES {
+            let span = self.peek().span;
+            self.errors.push(
+                Diagnostic::error(
+                    span,
+                    format!("expression too large: more than {MAX_NODES} operands and operators"),
+                )
+                .with_help("split it into `let` parameters"),
+            );
+            return Err(Failed);
+        }
+        Ok(())
+    }
+
     fn expr(&mut self) -> PResult<Expr> {
+        if self.depth == 0 {
+            self.nodes = 0;
+        }
         let mut lhs = self.term()?;
         loop {
             let op = if self.is_punct('+') {
@@ -484,6 +515,7 @@ impl Parser<'_> {
                 return Ok(lhs);
             };
             self.bump();
+            self.node()?;
             let rhs = self.term()?;
             lhs = bin(op, lhs, rhs);
         }
@@ -500,12 +532,32 @@ impl Parser<'_> {
                 return Ok(lhs);
             };
             self.bump();
+            self.node()?;
             let rhs = self.unary()?;
             lhs = bin(op, lhs, rhs);
         }
     }
 
     fn unary(&mut self) -> PResult<Expr> {
+        self.node()?;
+        if self.depth >= MAX_DEPTH {
+            let span = self.peek().span;
+            self.errors.push(
+                Diagnostic::error(
+                    span,
+                    format!("expression nested deeper than {MAX_DEPTH} levels"),
+                )
+                .with_help("split it into `let` parameters"),
+            );
+            return Err(Failed);
+        }
+        self.depth += 1;
+        let result = self.unary_inner();
+        self.depth -= 1;
+        result
+    }
+
+    fn unary_inner(&mut self) -> PResult<Expr> {
         if self.is_punct('-') {
             let start = self.bump().span;
             let inner = self.unary()?;

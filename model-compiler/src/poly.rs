@@ -87,6 +87,9 @@ impl Monomial {
     }
 }
 
+/// The most terms an expanded product may have; larger products stay unexpanded.
+pub const MAX_TERMS: usize = 4096;
+
 /// A sum of `coefficient * monomial` terms; the empty sum is zero.
 #[derive(Debug, Clone, Default)]
 pub struct Poly {
@@ -213,8 +216,27 @@ impl Poly {
         }
     }
 
-    /// `self * other`.
+    /// `self * other`; a product that would expand to more than [`MAX_TERMS`] terms is kept
+    /// unexpanded, so that no expression can make the algebra hang.
     pub fn mul(&self, other: &Poly) -> Poly {
+        if self.terms.len() * other.terms.len() > MAX_TERMS {
+            return Poly::opaque(self).mul_monomials(&Poly::opaque(other));
+        }
+        self.mul_monomials(other)
+    }
+
+    /// `self` as a single atom (`self^1`), never expanded.
+    fn opaque(p: &Poly) -> Poly {
+        if p.terms.len() <= 1 {
+            return p.clone();
+        }
+        Poly::atom(Atom::Pow(
+            Box::new(p.clone()),
+            Box::new(Poly::constant(1.0)),
+        ))
+    }
+
+    fn mul_monomials(&self, other: &Poly) -> Poly {
         let mut out = Poly::zero();
         for (ma, ca) in &self.terms {
             for (mb, cb) in &other.terms {
@@ -237,6 +259,12 @@ impl Poly {
         if n > 0 {
             let mut out = Poly::constant(1.0);
             for _ in 0..n {
+                if out.terms.len() * self.terms.len() > MAX_TERMS {
+                    return Poly::atom(Atom::Pow(
+                        Box::new(self.clone()),
+                        Box::new(Poly::constant(f64::from(n))),
+                    ));
+                }
                 out = out.mul(self);
             }
             return out;

@@ -15,6 +15,7 @@ pub mod response;
 pub mod rms;
 pub mod sweep;
 pub mod system;
+pub mod timedomain;
 pub mod track;
 pub mod weighting;
 

@@ -1,0 +1,132 @@
+//! Time-domain simulation against the frequency domain: RMS over independent seeds within
+//! their statistical uncertainty, and Welch's PSD against the computed PSD at the peaks.
+
+use railvib::model_runtime::timedomain::{
+    rms, simulate, welch_psd, BandLimited, SimulationOptions,
+};
+use railvib::model_runtime::{kmh, Model, OreB176, Prepared, Quantity, RmsMethod, RmsOptions};
+use railvib::model_runtime::{FixedSystem, TrackSpectrum};
+
+fn frequency_domain(model: &str, track: &dyn TrackSpectrum, v: f64) -> Vec<f64> {
+    let p = Prepared::new(railvib::models::find(model).unwrap(), &[]).unwrap();
+    let opts = RmsOptions {
+        method: RmsMethod::Quadrature,
+        ..Default::default()
+    };
+    p.rms(track, v, &opts).unwrap().rms
+}
+
+/// Mean and standard error of the RMS over `seeds` runs of `length` metres each.
+fn over_seeds<const N: usize, const NI: usize, const NO: usize>(
+    sys: &FixedSystem<N, NI, NO>,
+    v: f64,
+    length: f64,
+    seeds: u64,
+) -> Vec<(f64, f64)> {
+    let runs: Vec<Vec<f64>> = (1..=seeds)
+        .map(|seed| {
+            let mut opts = SimulationOptions::default();
+            opts.profile.seed = seed;
+            let sim = simulate(sys, &OreB176::default(), v, length, &opts).unwrap();
+            sim.acceleration.iter().map(|a| rms(a)).collect()
+        })
+        .collect();
+    (0..NO)
+        .map(|o| {
+            let n = runs.len() as f64;
+            let mean = runs.iter().map(|r| r[o]).sum::<f64>() / n;
+            let var = runs.iter().map(|r| (r[o] - mean).powi(2)).sum::<f64>() / (n - 1.0);
+            (mean, (var / n).sqrt())
+        })
+        .collect()
+}
+
+#[test]
+fn simulated_rms_agrees_with_the_frequency_domain_within_its_uncertainty() {
+    // 8 seeds of 10 km each; the frequency-domain RMS is taken on the realised band
+    // (1-200 m). Agreement within 4.5 standard errors of the mean over seeds (the standard
+    // error is estimated from the spread of the seeds), and within 3 % in any case.
+    let opts = SimulationOptions::default();
+    let band = BandLimited {
+        inner: &OreB176::default(),
+        lambda_min: opts.profile.lambda_min,
+        lambda_max: opts.profile.lambda_max,
+    };
+    for v_kmh in [80.0, 140.0, 200.0] {
+        let v = kmh(v_kmh);
+        let rigid = over_seeds(
+            &railvib::Rigid::assemble(&Default::default()),
+            v,
+            10_000.0,
+            8,
+        );
+        let flexible = over_seeds(
+            &railvib::Flexible::assemble(&Default::default()),
+            v,
+            10_000.0,
+            8,
+        );
+        for (name, td) in [("rigid", rigid), ("flexible", flexible)] {
+            let fd = frequency_domain(name, &band, v);
+            for (o, ((mean, se), f)) in td.iter().zip(&fd).enumerate() {
+                let gap = (mean - f).abs();
+                assert!(
+                    gap <= 4.5 * se && gap <= 0.03 * f,
+                    "{name} {v_kmh} km/h output {o}: {mean} +- {se} vs {f}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn welch_psd_matches_the_computed_psd_around_the_peaks() {
+    // One 50 km run at 200 km/h; Welch with 16.4 s Hann segments (0.061 Hz bins, about 110
+    // segments). Power within +-0.5 Hz of each peak agrees within 15 % (the estimate's
+    // relative standard error there is about 4 %; leakage stays within the band).
+    let v = kmh(200.0);
+    let opts = SimulationOptions::default();
+    let sim = simulate(
+        &railvib::Flexible::assemble(&Default::default()),
+        &OreB176::default(),
+        v,
+        50_000.0,
+        &opts,
+    )
+    .unwrap();
+    let band = BandLimited {
+        inner: &OreB176::default(),
+        lambda_min: opts.profile.lambda_min,
+        lambda_max: opts.profile.lambda_max,
+    };
+    let p = Prepared::new(railvib::models::find("flexible").unwrap(), &[]).unwrap();
+    for (output, peak_hz) in [(0usize, 8.08), (1, 1.17), (2, 1.17)] {
+        let (f, welch) = welch_psd(&sim.acceleration[output], sim.dt, 1 << 14);
+        let df = f[1] - f[0];
+        let bins: Vec<usize> = (0..f.len())
+            .filter(|&k| (f[k] - peak_hz).abs() <= 0.5)
+            .collect();
+        let freqs: Vec<f64> = bins.iter().map(|&k| f[k]).collect();
+        let computed = p.psd(&band, v, &freqs, Quantity::Acceleration).unwrap();
+        let simulated: f64 = bins.iter().map(|&k| welch[k]).sum::<f64>() * df;
+        let expected: f64 = computed[output].iter().sum::<f64>() * df;
+        assert!(
+            (simulated / expected - 1.0).abs() < 0.15,
+            "output {output} near {peak_hz} Hz: {simulated} vs {expected}"
+        );
+    }
+}
+
+#[test]
+fn bad_arguments_are_errors() {
+    let sys = railvib::Rigid::assemble(&Default::default());
+    let track = OreB176::default();
+    let opts = SimulationOptions::default();
+    assert!(simulate(&sys, &track, -1.0, 1000.0, &opts).is_err());
+    assert!(simulate(&sys, &track, 30.0, f64::NAN, &opts).is_err());
+    let bad_step = SimulationOptions {
+        dt: 0.0,
+        ..opts.clone()
+    };
+    assert!(simulate(&sys, &track, 30.0, 1000.0, &bad_step).is_err());
+}
