@@ -130,3 +130,74 @@ fn bad_arguments_are_errors() {
     };
     assert!(simulate(&sys, &track, 30.0, 1000.0, &bad_step).is_err());
 }
+
+/// The 95th percentile of `values` (nearest rank).
+fn percentile_95(values: &[f64]) -> f64 {
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    v[((0.95 * v.len() as f64).ceil() as usize).clamp(1, v.len()) - 1]
+}
+
+#[test]
+fn the_comfort_index_relation_holds_in_the_time_domain() {
+    // Wb-filtered simulated acceleration: its RMS against the frequency-domain weighted RMS,
+    // and the 95th percentile of its 5-s RMS values (EN 12299's a_P95) against the
+    // stationary-Gaussian relation of `comfort` (model-runtime/src/comfort.rs). 100 km at
+    // 200 km/h gives 360 five-second values; their P95 has a sampling error of a few %.
+    use railvib::model_runtime::comfort::comfort;
+    use railvib::model_runtime::timedomain::{running_rms, DigitalWeighting};
+    use railvib::model_runtime::Weighting;
+    let v = kmh(200.0);
+    let opts = SimulationOptions::default();
+    let band = BandLimited {
+        inner: &OreB176::default(),
+        lambda_min: opts.profile.lambda_min,
+        lambda_max: opts.profile.lambda_max,
+    };
+    let filter = DigitalWeighting::new(Weighting::WbEn12299, opts.dt).unwrap();
+    let runs = [
+        (
+            "rigid",
+            simulate(
+                &railvib::Rigid::assemble(&Default::default()),
+                &OreB176::default(),
+                v,
+                100_000.0,
+                &opts,
+            ),
+        ),
+        (
+            "flexible",
+            simulate(
+                &railvib::Flexible::assemble(&Default::default()),
+                &OreB176::default(),
+                v,
+                100_000.0,
+                &opts,
+            ),
+        ),
+    ];
+    for (name, sim) in runs {
+        let sim = sim.unwrap();
+        let p = Prepared::new(railvib::models::find(name).unwrap(), &[]).unwrap();
+        let fd = comfort(&p, &band, v, Weighting::WbEn12299).unwrap();
+        for (o, c) in fd.iter().enumerate() {
+            let weighted = filter.apply(&sim.acceleration[o]);
+            let sigma = rms(&weighted);
+            assert!(
+                (sigma / c.weighted_rms - 1.0).abs() < 0.03,
+                "{name} {o}: {sigma} vs {}",
+                c.weighted_rms
+            );
+            let window = (5.0 / sim.dt).round() as usize;
+            let p95 = percentile_95(&running_rms(&weighted, window));
+            // Measured: within 1.5 %, where a_P95 = sigma_w would be 25-30 % low.
+            assert!(
+                (p95 / c.a_p95 - 1.0).abs() < 0.05,
+                "{name} {o}: P95 {p95} vs {}",
+                c.a_p95
+            );
+            assert!((p95 - c.a_p95).abs() < (p95 - c.weighted_rms).abs());
+        }
+    }
+}

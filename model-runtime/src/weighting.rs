@@ -103,6 +103,38 @@ impl Weighting {
         Some(hh * hl * ht * hs)
     }
 
+    /// The filter as second-order sections in s (rad/s): `[b2, b1, b0, a2, a1, a0]` for
+    /// `(b2 s^2 + b1 s + b0) / (a2 s^2 + a1 s + a0)`; `None` for Sperling's.
+    pub fn sections(self) -> Option<Vec<[f64; 6]>> {
+        let filter = self.filter()?;
+        let (w1, w2) = (TWO_PI * F1, TWO_PI * F2);
+        let (w3, w4) = (TWO_PI * filter.f3, TWO_PI * filter.f4);
+        let mut out = vec![
+            [1.0, 0.0, 0.0, 1.0, w1 / Q12, w1 * w1],
+            [0.0, 0.0, w2 * w2, 1.0, w2 / Q12, w2 * w2],
+            [
+                0.0,
+                1.0 / w3,
+                1.0,
+                1.0 / (w4 * w4),
+                1.0 / (filter.q4 * w4),
+                1.0,
+            ],
+        ];
+        if let Some((f5, q5, f6, q6, k)) = filter.step {
+            let (w5, w6) = (TWO_PI * f5, TWO_PI * f6);
+            out.push([
+                k / (w5 * w5),
+                k / (q5 * w5),
+                k,
+                1.0 / (w6 * w6),
+                1.0 / (q6 * w6),
+                1.0,
+            ]);
+        }
+        Some(out)
+    }
+
     /// `|W(f)|` at `f` Hz.
     pub fn magnitude(self, f: f64) -> f64 {
         match self.response(f) {

@@ -3,6 +3,7 @@
 pub mod comfort;
 pub mod commands;
 pub mod error;
+pub mod simulate;
 pub mod spec;
 
 use std::path::PathBuf;
@@ -247,6 +248,34 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
     },
+    /// Time-domain simulation on a seeded random track: RMS summary and time histories (CSV).
+    Simulate {
+        #[command(flatten)]
+        model: ModelArgs,
+        /// Speed in km/h.
+        #[arg(long, allow_negative_numbers = true)]
+        speed: f64,
+        /// Length of track recorded (m), after a 20 s run-in.
+        #[arg(long, allow_negative_numbers = true)]
+        length: f64,
+        /// Seed of the track realisation.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        #[command(flatten)]
+        track: TrackArgs,
+        /// Time step (s) of the Newmark integration.
+        #[arg(long, default_value_t = 1e-3)]
+        dt: f64,
+        /// Samples per second written to --out (the integration step is kept for the RMS).
+        #[arg(long, default_value_t = 200.0)]
+        sample_rate: f64,
+        /// Write the time histories (t, track under each input, output accelerations) here.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Output format of the summary.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+    },
     /// Regenerate the paper's Figures 2 to 10, two comfort figures (SVG and CSV) and report.md.
     Reproduce {
         /// Output directory.
@@ -322,6 +351,27 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             points,
             format,
         ),
+        Command::Simulate {
+            model,
+            speed,
+            length,
+            seed,
+            track,
+            dt,
+            sample_rate,
+            out,
+            format,
+        } => crate::cli::simulate::run(&crate::cli::simulate::Request {
+            model: &model,
+            speed,
+            length,
+            seed,
+            track: &track,
+            dt,
+            sample_rate,
+            out: out.as_deref(),
+            format,
+        }),
         Command::Reproduce { out } => crate::reproduce::run(&out),
     }
 }

@@ -1,10 +1,12 @@
 //! Time-domain simulation on a random track realisation: an independent, statistical check
 //! of the frequency-domain results, and time histories.
 
+mod filter;
 mod newmark;
 mod realisation;
 mod signal;
 
+pub use filter::DigitalWeighting;
 pub use newmark::{simulate, Simulation, SimulationOptions};
 pub use realisation::{BandLimited, Profile, ProfileOptions};
 pub use signal::{rms, running_rms, welch_psd};

@@ -175,7 +175,8 @@ impl<const N: usize> Lu<N> {
         }
         for k in 0..N {
             let p = (k..N).max_by(|&i, &j| a[(i, k)].abs().total_cmp(&a[(j, k)].abs()))?;
-            if !(a[(p, k)].abs() > 1e-14 * scale) {
+            // Also refuses NaN pivots.
+            if a[(p, k)].abs().partial_cmp(&(1e-14 * scale)) != Some(std::cmp::Ordering::Greater) {
                 return None;
             }
             if p != k {

@@ -1,5 +1,5 @@
-//! End-to-end tests of `railvib comfort` and of the track options: the JSON contract against
-//! the library, tabulated tracks, and usage errors.
+//! End-to-end tests of `railvib comfort`, `railvib simulate` and the track options: the JSON
+//! contracts against the library, tabulated tracks, time histories and usage errors.
 
 use std::process::{Command, Output};
 
@@ -167,4 +167,79 @@ fn comfort_usage_errors_exit_2() {
         "comfort", "--model", "rigid", "--speed", "120", "--points", "2",
     ]);
     assert!(e.contains("between 3"), "{e}");
+}
+
+#[test]
+fn simulate_json_and_time_histories() {
+    let dir = std::env::temp_dir().join(format!("railvib-sim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("run.csv");
+    let doc = json(&[
+        "simulate",
+        "--model",
+        "rigid",
+        "--speed",
+        "160",
+        "--length",
+        "2000",
+        "--seed",
+        "7",
+        "--format",
+        "json",
+        "--out",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(doc["seed"], 7);
+    assert_eq!(doc["length_m"], 2000.0);
+    for o in ["centre", "front", "rear"] {
+        let r = doc["rms"][o].as_f64().unwrap();
+        assert!(r > 0.01 && r < 1.0, "{o}: {r}");
+    }
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "time_s,axle1_m,axle2_m,axle3_m,axle4_m,centre_m_s2,front_m_s2,rear_m_s2"
+    );
+    // 2000 m at 160 km/h is 45 s, written at 200 samples per second.
+    let rows = lines.count();
+    assert!((8990..=9001).contains(&rows), "{rows}");
+    // The same seed gives the same run; another seed another.
+    let again = json(&[
+        "simulate", "--model", "rigid", "--speed", "160", "--length", "2000", "--seed", "7",
+        "--format", "json",
+    ]);
+    assert_eq!(again["rms"], doc["rms"]);
+    let other = json(&[
+        "simulate", "--model", "rigid", "--speed", "160", "--length", "2000", "--seed", "8",
+        "--format", "json",
+    ]);
+    assert_ne!(other["rms"], doc["rms"]);
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn simulate_usage_errors_exit_2() {
+    let e = fails(&[
+        "simulate", "--model", "rigid", "--speed", "100", "--length", "-1",
+    ]);
+    assert!(e.contains("--length"), "{e}");
+    let e = fails(&[
+        "simulate",
+        "--model",
+        "models/rigid.rv",
+        "--speed",
+        "100",
+        "--length",
+        "10",
+    ]);
+    assert!(e.contains("rigid, flexible"), "{e}");
+    let e = fails(&[
+        "simulate", "--model", "rigid", "--speed", "100", "--length", "10", "--dt", "1",
+    ]);
+    assert!(e.contains("--dt"), "{e}");
+    let e = fails(&[
+        "simulate", "--model", "rigid", "--speed", "100", "--length", "10", "--set", "bogus=1",
+    ]);
+    assert!(e.contains("bogus"), "{e}");
 }

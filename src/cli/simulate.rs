@@ -1,0 +1,149 @@
+//! `railvib simulate`: a time-domain run on a seeded track realisation.
+
+use std::fmt::Write as _;
+use std::path::Path;
+
+use model_runtime::kmh;
+use model_runtime::timedomain::{rms, SimulationOptions};
+use serde_json::json;
+
+use super::commands::print;
+use super::error::CliError;
+use super::spec;
+use super::{Format, ModelArgs, TrackArgs};
+use crate::output::emit;
+
+/// The arguments of `railvib simulate`.
+pub struct Request<'a> {
+    /// Model and overrides.
+    pub model: &'a ModelArgs,
+    /// km/h.
+    pub speed: f64,
+    /// Recorded track length (m).
+    pub length: f64,
+    /// Seed of the realisation.
+    pub seed: u64,
+    /// Track spectrum.
+    pub track: &'a TrackArgs,
+    /// Integration step (s).
+    pub dt: f64,
+    /// Samples per second in the CSV.
+    pub sample_rate: f64,
+    /// CSV destination.
+    pub out: Option<&'a Path>,
+    /// Summary format.
+    pub format: Format,
+}
+
+/// Runs `railvib simulate`.
+pub fn run(r: &Request) -> Result<(), CliError> {
+    let speed = spec::speed_kmh(r.speed)?;
+    if !(r.length.is_finite() && r.length > 0.0 && r.length <= 1e7) {
+        return Err(CliError::usage(format!(
+            "--length {}: a positive track length in metres, at most 1e7",
+            r.length
+        )));
+    }
+    if !(r.dt.is_finite() && r.dt > 0.0 && r.dt <= 0.01) {
+        return Err(CliError::usage(format!(
+            "--dt {}: a time step in seconds, 0 < dt <= 0.01",
+            r.dt
+        )));
+    }
+    if !(r.sample_rate.is_finite() && r.sample_rate > 0.0 && r.sample_rate <= 1.0 / r.dt) {
+        return Err(CliError::usage(format!(
+            "--sample-rate {}: between 0 and 1/dt = {} per second",
+            r.sample_rate,
+            1.0 / r.dt
+        )));
+    }
+    let set: Vec<(String, f64)> = r
+        .model
+        .set
+        .iter()
+        .map(|s| spec::assignment(s))
+        .collect::<Result<_, _>>()?;
+    let overrides: Vec<(&str, f64)> = set.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    let track = r.track.spectrum()?;
+    let mut opts = SimulationOptions {
+        dt: r.dt,
+        ..Default::default()
+    };
+    opts.profile.seed = r.seed;
+    let name = r.model.model.as_str();
+    let sim = crate::models::simulate(
+        name,
+        &overrides,
+        track.as_ref(),
+        kmh(speed),
+        r.length,
+        &opts,
+    )
+    .ok_or_else(|| {
+        CliError::usage(format!(
+            "simulate runs the compiled models on their generated fixed-size matrices: \
+                 use one of {} (a vehicle file must be compiled with `vehicle!` first)",
+            crate::models::names().join(", ")
+        ))
+    })?
+    .map_err(|e| match e {
+        model_runtime::AnalysisError::Param(p) => CliError::usage(p.to_string()),
+        e => e.into(),
+    })?;
+    let info = crate::models::find(name)
+        .map(|m| m.info().clone())
+        .ok_or_else(|| CliError::failure("model vanished"))?;
+    if let Some(path) = r.out {
+        let every = ((1.0 / r.sample_rate) / r.dt).round().max(1.0) as usize;
+        let mut t = "time_s".to_string();
+        for i in &info.inputs {
+            let _ = write!(t, ",{i}_m");
+        }
+        for o in &info.outputs {
+            let _ = write!(t, ",{o}_m_s2");
+        }
+        t.push('\n');
+        let steps = sim.acceleration.first().map_or(0, Vec::len);
+        for k in (0..steps).step_by(every) {
+            let _ = write!(t, "{}", (k as f64 * sim.dt * 1e9).round() / 1e9);
+            for series in sim.inputs.iter().chain(&sim.acceleration) {
+                let _ = write!(t, ",{:e}", series[k]);
+            }
+            t.push('\n');
+        }
+        emit(Some(path), &t)?;
+    }
+    let values: Vec<f64> = sim.acceleration.iter().map(|a| rms(a)).collect();
+    let text = match r.format {
+        Format::Json => {
+            let mut m = serde_json::Map::new();
+            for (o, v) in info.outputs.iter().zip(&values) {
+                m.insert(o.clone(), json!(v));
+            }
+            let doc = json!({"model": info.name, "speed_kmh": speed, "rms": m, "seed": r.seed,
+                             "length_m": r.length, "dt_s": r.dt, "track": track.describe()});
+            format!(
+                "{}\n",
+                serde_json::to_string_pretty(&doc).unwrap_or_default()
+            )
+        }
+        Format::Csv => {
+            let mut t = "output,rms_m_s2\n".to_string();
+            for (o, v) in info.outputs.iter().zip(&values) {
+                let _ = writeln!(t, "{o},{v}");
+            }
+            t
+        }
+        Format::Table => {
+            let mut t = format!(
+                "Simulated RMS acceleration of `{}` at {speed} km/h over {} m (seed {}, dt {} s) on {}\n",
+                info.name, r.length, r.seed, r.dt, track.describe()
+            );
+            for (o, v) in info.outputs.iter().zip(&values) {
+                let _ = writeln!(t, "{o:<12} {v:>12.6} m/s^2");
+            }
+            t
+        }
+    };
+    print(&text)
+}
