@@ -8,6 +8,7 @@ fn main() {
         // Usage errors exit 2 (help and version 0), with clap's message naming what is allowed.
         Err(e) => e.exit(),
     };
+    railvib::output::install_interrupt_handler();
     if let Err(e) = railvib::cli::run(cli) {
         if e.rendered {
             eprintln!("{e}");

@@ -1,8 +1,36 @@
 //! Where results go: standard output, or a file written atomically (temporary file, then
-//! rename) so that a failed run never leaves a half-written result.
+//! rename) so that a failed or interrupted run never leaves a half-written result.
 
 use std::io::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// Temporary files being written, removed by the interrupt handler.
+static IN_FLIGHT: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// On SIGINT or SIGTERM: removes the temporary files being written, says so and exits with
+/// status 130. Finished files are complete (they were renamed into place); earlier outputs
+/// that were not yet replaced are untouched.
+pub fn install_interrupt_handler() {
+    let _ = ctrlc::set_handler(|| {
+        let paths = IN_FLIGHT.lock().map(|g| g.clone()).unwrap_or_default();
+        for p in paths {
+            let _ = std::fs::remove_file(p);
+        }
+        eprintln!("interrupted: no partial output left");
+        std::process::exit(130);
+    });
+}
+
+fn track(tmp: &Path, add: bool) {
+    if let Ok(mut g) = IN_FLIGHT.lock() {
+        if add {
+            g.push(tmp.to_path_buf());
+        } else {
+            g.retain(|p| p != tmp);
+        }
+    }
+}
 
 /// Writes `content` to `path` through a temporary file in the same directory, then renames.
 pub fn write_atomic(path: &Path, content: &[u8]) -> std::io::Result<()> {
@@ -15,6 +43,7 @@ pub fn write_atomic(path: &Path, content: &[u8]) -> std::io::Result<()> {
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
     let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
+    track(&tmp, true);
     let result = (|| {
         let mut f = std::fs::File::create(&tmp)?;
         f.write_all(content)?;
@@ -24,6 +53,7 @@ pub fn write_atomic(path: &Path, content: &[u8]) -> std::io::Result<()> {
     if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
     }
+    track(&tmp, false);
     result
 }
 

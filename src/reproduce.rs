@@ -46,6 +46,9 @@ pub fn run(out: &Path) -> Result<(), CliError> {
     };
     let study = Study::compute(&mut |k| progress.show(k))?;
     let comfort = crate::comfort_figures::ComfortStudy::compute()?;
+    // Everything is rendered before the first file is written, so that an interruption
+    // during the computation leaves the previous results as they were.
+    let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     let mut listed = Vec::new();
     let mut figures = crate::figures::figures(&study);
     figures.extend(comfort.figures());
@@ -58,14 +61,17 @@ pub fn run(out: &Path) -> Result<(), CliError> {
         let svg = crate::plot::render(&fig.title, &fig.panels, size)
             .map_err(|e| CliError::failure(format!("figure {}: {e}", fig.name)))?;
         let svg_name = format!("{}.svg", fig.name);
-        write_atomic(&out.join(&svg_name), svg.as_bytes())?;
-        write_atomic(&out.join(format!("{}.csv", fig.name)), fig.csv.as_bytes())?;
+        files.push((svg_name.clone(), svg.into_bytes()));
+        files.push((format!("{}.csv", fig.name), fig.csv.into_bytes()));
         listed.push((svg_name, fig.title));
     }
     let claims = crate::report::claims(&study);
     let mut report =
         crate::report::markdown(&study, &claims, &listed, start.elapsed().as_secs_f64());
     report.push_str(&comfort.report_section());
-    write_atomic(&out.join("report.md"), report.as_bytes())?;
+    files.push(("report.md".into(), report.into_bytes()));
+    for (name, bytes) in &files {
+        write_atomic(&out.join(name), bytes)?;
+    }
     Ok(())
 }

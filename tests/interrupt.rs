@@ -1,0 +1,120 @@
+//! Nothing lost: `sweep --out` and `reproduce` interrupted with SIGINT leave the previous
+//! outputs intact and no partial or temporary files.
+
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::Duration;
+
+fn start(args: &[&str]) -> Child {
+    Command::new(env!("CARGO_BIN_EXE_railvib"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("binary starts")
+}
+
+/// Sends SIGINT after `after`, then waits; true when the process was interrupted (status 130
+/// from the handler, or killed by the signal before the handler was installed).
+fn interrupt(mut child: Child, after: Duration) -> bool {
+    std::thread::sleep(after);
+    let _ = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status();
+    let status = child.wait().unwrap();
+    status.code().is_none_or(|c| c == 130)
+}
+
+fn temp_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("railvib-int-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn no_temporaries(dir: &Path) {
+    for e in std::fs::read_dir(dir).unwrap() {
+        let name = e.unwrap().file_name().to_string_lossy().into_owned();
+        assert!(!name.contains(".tmp-"), "left behind: {name}");
+    }
+}
+
+#[test]
+fn an_interrupted_sweep_keeps_the_previous_file() {
+    let dir = temp_dir("sweep");
+    let out = dir.join("sweep.csv");
+    let path = out.to_str().unwrap();
+    let first = start(&[
+        "sweep",
+        "--model",
+        "rigid",
+        "--speed",
+        "100:120:10",
+        "--out",
+        path,
+    ])
+    .wait()
+    .unwrap();
+    assert!(first.success());
+    let previous = std::fs::read(&out).unwrap();
+    for ms in [100, 400] {
+        // About 2000 quadrature RMS evaluations: seconds, interrupted long before the end.
+        let child = start(&[
+            "sweep",
+            "--model",
+            "flexible",
+            "--speed",
+            "20:220:0.1",
+            "--method",
+            "quadrature",
+            "--out",
+            path,
+        ]);
+        assert!(
+            interrupt(child, Duration::from_millis(ms)),
+            "not interrupted at {ms} ms"
+        );
+        assert_eq!(std::fs::read(&out).unwrap(), previous, "changed at {ms} ms");
+        no_temporaries(&dir);
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn an_interrupted_reproduce_leaves_only_complete_files() {
+    let dir = temp_dir("reproduce");
+    let path = dir.to_str().unwrap();
+    assert!(start(&["reproduce", "--out", path])
+        .wait()
+        .unwrap()
+        .success());
+    let snapshot = |d: &Path| {
+        let mut files: Vec<(String, Vec<u8>)> = std::fs::read_dir(d)
+            .unwrap()
+            .map(|e| {
+                let e = e.unwrap();
+                (
+                    e.file_name().to_string_lossy().into_owned(),
+                    std::fs::read(e.path()).unwrap(),
+                )
+            })
+            .collect();
+        files.sort();
+        files
+    };
+    let previous = snapshot(&dir);
+    // The run is deterministic, so every file is byte-identical whether it is the old one or
+    // a new one; a partial file would differ. Interrupt at several points of the run.
+    for ms in [20, 120, 250, 400] {
+        let child = start(&["reproduce", "--out", path]);
+        let interrupted = interrupt(child, Duration::from_millis(ms));
+        no_temporaries(&dir);
+        assert_eq!(
+            snapshot(&dir),
+            previous,
+            "at {ms} ms (interrupted: {interrupted})"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}
