@@ -158,6 +158,16 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
     let shape_fns = shapes.functions();
     let solver = crate::emit_solver::output_receptance_body(s);
 
+    let all_names: Vec<&str> = v.params.iter().map(|p| p.name.as_str()).collect();
+    let all_values: Vec<Ident> = v.params.iter().map(|p| ident(&p.name)).collect();
+    let n_constraints = usize_lit(v.constraints.len());
+    let constraints = v.constraints.iter().map(|c| {
+        let code = poly_tokens(&c.poly, &shapes);
+        let (what, unit, allow_zero) = (&c.what, &c.unit, c.allow_zero);
+        let roots = defaults.primaries(&c.poly.params());
+        quote! { (#code, #what, #unit, #allow_zero, &[#(#roots),*]), }
+    });
+
     quote! {
         #[doc = #type_doc]
         #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -211,6 +221,18 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
                 }
                 *slot = value;
                 Ok(())
+            }
+
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            fn check(&self) -> ::core::result::Result<(), ::model_runtime::ParamError> {
+                let params = self;
+                #(#unpack)*
+                #(#derive)*
+                let constraints: [::model_runtime::model::Constraint; #n_constraints] = [#(#constraints)*];
+                ::model_runtime::model::check_constraints(
+                    &[#((#all_names, #all_values)),*],
+                    &constraints,
+                )
             }
         }
 

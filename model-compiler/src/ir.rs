@@ -27,6 +27,30 @@ pub struct Vehicle {
     pub outputs: Vec<Output>,
     /// Kelvin-Voigt elements with their deflection vectors.
     pub elements: Vec<Element>,
+    /// Sign conditions on masses, lengths, stiffnesses, dampings and frequencies, checked
+    /// at the defaults by the compiler and for every parameter set by [`crate::Values::check`]
+    /// and the generated `ParamSet::check`.
+    pub constraints: Vec<Constraint>,
+}
+
+/// A quantity that must be positive (or, with `allow_zero`, not negative).
+#[derive(Debug, Clone)]
+pub struct Constraint {
+    /// The quantity in terms of the parameters.
+    pub poly: Poly,
+    /// What it is, e.g. "mass of `carbody`".
+    pub what: String,
+    /// Its unit.
+    pub unit: String,
+    /// Zero allowed.
+    pub allow_zero: bool,
+}
+
+impl Constraint {
+    /// Whether `x` satisfies it (NaN does not).
+    pub fn holds(&self, x: f64) -> bool {
+        x.is_finite() && if self.allow_zero { x >= 0.0 } else { x > 0.0 }
+    }
 }
 
 /// A parameter.

@@ -313,6 +313,16 @@ impl Resolver<'_> {
             inputs,
             outputs,
             elements,
+            constraints: self
+                .checks
+                .iter()
+                .map(|c| Constraint {
+                    poly: c.poly.clone(),
+                    what: c.what.clone(),
+                    unit: c.unit.to_string(),
+                    allow_zero: c.allow_zero,
+                })
+                .collect(),
         };
         self.numeric_checks(&vehicle);
         (self.errors.len() == start_errors).then_some(vehicle)
@@ -720,6 +730,10 @@ impl Resolver<'_> {
             ElementKind::Longitudinal => "longitudinal",
             ElementKind::Rotational => "rotational",
         };
+        let (k_unit, c_unit) = match e.kind {
+            ElementKind::Rotational => ("N m/rad", "N m s/rad"),
+            _ => ("N/m", "N s/m"),
+        };
         let at = self.required(
             &e.at,
             &e.name,
@@ -737,7 +751,7 @@ impl Resolver<'_> {
                 poly: kp.clone(),
                 span: key.value.span,
                 what: format!("stiffness of `{}`", e.name.text),
-                unit: "",
+                unit: k_unit,
                 allow_zero: true,
             });
         }
@@ -749,7 +763,7 @@ impl Resolver<'_> {
                         poly: cp.clone(),
                         span: d.value.span,
                         what: format!("damping of `{}`", e.name.text),
-                        unit: "",
+                        unit: c_unit,
                         allow_zero: true,
                     });
                 }

@@ -38,6 +38,19 @@ pub enum ValueError {
         /// Its value.
         value: f64,
     },
+    /// A mass, length, stiffness, damping or frequency has the wrong sign.
+    Constraint {
+        /// What it is, e.g. "mass of `carbody`".
+        what: String,
+        /// Its value.
+        value: f64,
+        /// Its unit.
+        unit: String,
+        /// Zero allowed.
+        allow_zero: bool,
+        /// The parameters it is computed from.
+        params: Vec<String>,
+    },
 }
 
 impl fmt::Display for ValueError {
@@ -58,6 +71,30 @@ impl fmt::Display for ValueError {
                     .collect::<Vec<_>>()
                     .join(", ")
             ),
+            ValueError::Constraint {
+                what,
+                value,
+                unit,
+                allow_zero,
+                params,
+            } => {
+                let need = if *allow_zero {
+                    "must not be negative"
+                } else {
+                    "must be positive"
+                };
+                let value = format!("{value} {unit}");
+                write!(
+                    f,
+                    "{what} is {}; it {need} (it depends on {})",
+                    value.trim_end(),
+                    params
+                        .iter()
+                        .map(|p| format!("`{p}`"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            }
             ValueError::NotFinite { name, value } => {
                 write!(
                     f,
@@ -135,6 +172,51 @@ impl<'v> Values<'v> {
             }
         }
         Ok(())
+    }
+
+    /// Checks every value is finite and every constraint of the vehicle holds: what the
+    /// analyses need before they build matrices.
+    pub fn check(&self) -> Result<(), ValueError> {
+        // A wrong sign is named before the non-finite values it causes (a negative mass
+        // under a square root), then the rest.
+        let failing = |finite: bool| {
+            self.vehicle.constraints.iter().find_map(|c| {
+                let x = c.poly.eval(self);
+                (x.is_finite() == finite && !c.holds(x)).then_some((c, x))
+            })
+        };
+        let found = match failing(true) {
+            Some(f) => Some(f),
+            None => {
+                self.check_finite()?;
+                failing(false)
+            }
+        };
+        match found {
+            Some((c, x)) => Err(ValueError::Constraint {
+                what: c.what.clone(),
+                value: x,
+                unit: c.unit.clone(),
+                allow_zero: c.allow_zero,
+                params: self.primaries(&c.poly.params()),
+            }),
+            None => Ok(()),
+        }
+    }
+
+    /// The primary parameters that `names` are computed from (themselves when primary).
+    pub fn primaries(&self, names: &[String]) -> Vec<String> {
+        let mut out = Vec::new();
+        let mut stack: Vec<String> = names.to_vec();
+        while let Some(n) = stack.pop() {
+            match self.vehicle.param(&n).map(|p| &p.value) {
+                Some(ParamValue::Derived(e)) => stack.extend(e.params()),
+                Some(ParamValue::Primary(_)) if !out.contains(&n) => out.push(n),
+                _ => {}
+            }
+        }
+        out.sort();
+        out
     }
 
     fn recompute(&mut self) {

@@ -100,6 +100,7 @@ impl Vehicle for Interpreted {
 
     fn build(&self, overrides: &[(&str, f64)]) -> Result<DynSystem, ParamError> {
         let values = self.values(overrides)?;
+        values.check()?;
         let s = &self.model.symbolic;
         let dense = |m: &model_compiler::SymMatrix| {
             nalgebra::DMatrix::from_row_slice(m.rows, m.cols, &m.eval(&values))

@@ -76,6 +76,49 @@ pub trait ParamSet: Clone + Default + Send + Sync + 'static {
     fn get(&self, name: &str) -> Result<f64, ParamError>;
     /// Sets a primary parameter; derived ones and non-finite values are refused.
     fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError>;
+    /// Checks the whole set: every value (derived included) finite, every mass, length,
+    /// stiffness, damping and frequency of the file of the right sign.
+    fn check(&self) -> Result<(), ParamError> {
+        Ok(())
+    }
+}
+
+/// A sign condition as the generated code states it: the quantity's value, what it is, its
+/// unit, whether zero is allowed, and the primary parameters it depends on.
+pub type Constraint = (f64, &'static str, &'static str, bool, &'static [&'static str]);
+
+/// Checks a generated parameter set, in the order of [`model_compiler::Values::check`]: wrong
+/// signs of finite values, then non-finite parameters (`values`, by name), then quantities
+/// made non-finite.
+pub fn check_constraints(values: &[(&str, f64)], constraints: &[Constraint]) -> Result<(), ParamError> {
+    let failing = |finite: bool| {
+        constraints.iter().find(|(x, _, _, allow_zero, _)| {
+            let holds = x.is_finite() && if *allow_zero { *x >= 0.0 } else { *x > 0.0 };
+            x.is_finite() == finite && !holds
+        })
+    };
+    let found = match failing(true) {
+        Some(c) => Some(c),
+        None => {
+            if let Some((name, value)) = values.iter().find(|(_, x)| !x.is_finite()) {
+                return Err(ParamError::NotFinite {
+                    name: name.to_string(),
+                    value: *value,
+                });
+            }
+            failing(false)
+        }
+    };
+    match found {
+        Some(&(value, what, unit, allow_zero, params)) => Err(ParamError::Constraint {
+            what: what.to_string(),
+            value,
+            unit: unit.to_string(),
+            allow_zero,
+            params: params.iter().map(|p| p.to_string()).collect(),
+        }),
+        None => Ok(()),
+    }
 }
 
 /// A vehicle compiled by `vehicle!`: fixed-size matrices assembled in straight-line code.
@@ -177,6 +220,7 @@ impl<M: Model> Vehicle for Compiled<M> {
         for (name, value) in overrides {
             p.set(name, *value)?;
         }
+        p.check()?;
         Ok(CompiledSystem(M::assemble(&p)))
     }
 }
