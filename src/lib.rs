@@ -55,7 +55,7 @@ pub mod models {
     ) -> Option<Result<model_runtime::timedomain::Simulation, model_runtime::AnalysisError>> {
         use model_runtime::timedomain::simulate;
         use model_runtime::{Model, ParamSet};
-        fn run<M: Model<System = S>, S>(
+        fn run<M: Model<System = S>, S: model_runtime::LinearSystem>(
             overrides: &[(&str, f64)],
             go: impl Fn(
                 &S,
@@ -66,7 +66,16 @@ pub mod models {
             for (n, x) in overrides {
                 p.set(n, *x)?;
             }
-            go(&M::assemble(&p))
+            p.check()?;
+            let sys = M::assemble(&p);
+            let info = M::info();
+            model_runtime::modes::check(
+                &model_runtime::LinearSystem::to_dyn(&sys),
+                &info.dofs,
+                &info.inputs,
+                &info.outputs,
+            )?;
+            go(&sys)
         }
         Some(match name {
             "rigid" => run::<Rigid, _>(overrides, |s| simulate(s, track, v, length, opts)),

@@ -1,7 +1,7 @@
 //! One vehicle at one parameter set, checked, with its modes and pole-residue form: the entry
 //! point of the analyses (RMS, PSD, modes) for compiled and interpreted models alike.
 
-use crate::error::AnalysisError;
+use crate::error::{check_result, AnalysisError};
 use crate::modal::ModalForm;
 use crate::model::{DynModel, ModelInfo};
 use crate::modes::{check, eigen, modes, Eigen, Mode};
@@ -121,7 +121,7 @@ impl<'m> Prepared<'m> {
             ));
         }
         let ore = if opts.weighting.is_some() { None } else { ore };
-        match (opts.method, ore) {
+        let result = match (opts.method, ore) {
             (RmsMethod::Exact, None) => Err(AnalysisError::BadArgument(
                 "the exact RMS needs an ORE B176 (rational) track spectrum; use the quadrature"
                     .into(),
@@ -134,7 +134,10 @@ impl<'m> Prepared<'m> {
             }
             (RmsMethod::Modal, _) => rms(&self.modal, &self.modes, track, v, opts),
             _ => rms(self.system.as_ref(), &self.modes, track, v, opts),
-        }
+        }?;
+        check_result("RMS", &result.rms)?;
+        check_result("RMS error estimate", &result.error)?;
+        Ok(result)
     }
 
     /// One-sided PSD per Hz of every output at speed `v` (m/s) on `freqs_hz`.
@@ -145,6 +148,8 @@ impl<'m> Prepared<'m> {
         freqs_hz: &[f64],
         quantity: Quantity,
     ) -> Result<Vec<Vec<f64>>, AnalysisError> {
-        psd(self.system.as_ref(), track, v, freqs_hz, quantity)
+        let q = psd(self.system.as_ref(), track, v, freqs_hz, quantity)?;
+        check_result("PSD", &q.concat())?;
+        Ok(q)
     }
 }

@@ -47,7 +47,10 @@ impl fmt::Display for AnalysisError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             AnalysisError::Param(e) => write!(f, "{e}"),
-            AnalysisError::BadSpeed(v) => write!(f, "speed {v} is not allowed: it must be positive and finite"),
+            AnalysisError::BadSpeed(v) => write!(
+                f,
+                "speed {v} m/s is not allowed: railway speeds lie in {MIN_SPEED}..{MAX_SPEED} m/s"
+            ),
             AnalysisError::UnknownOutput { name, valid } => {
                 write!(f, "unknown output `{name}`; valid outputs: {}", valid.join(", "))
             }
@@ -71,15 +74,34 @@ impl fmt::Display for AnalysisError {
 
 impl std::error::Error for AnalysisError {}
 
+/// Checks that every value of a result is finite: an ill-conditioned system (parameters many
+/// orders of magnitude apart) must fail, never print NaN.
+pub fn check_result(what: &str, values: &[f64]) -> Result<(), AnalysisError> {
+    if values.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(AnalysisError::BadArgument(format!(
+            "the {what} is not finite: the matrices are too ill-conditioned to solve; check \
+             the parameters for extreme values (many orders of magnitude apart)"
+        )))
+    }
+}
+
 impl From<ParamError> for AnalysisError {
     fn from(e: ParamError) -> Self {
         AnalysisError::Param(e)
     }
 }
 
-/// Checks a speed in m/s.
+/// The slowest speed analysed (m/s): below it the track's frequencies leave the double range
+/// of the spectra.
+pub const MIN_SPEED: f64 = 0.01;
+/// The fastest speed analysed (m/s), 1080 km/h.
+pub const MAX_SPEED: f64 = 300.0;
+
+/// Checks a speed in m/s: within [`MIN_SPEED`]..[`MAX_SPEED`].
 pub fn check_speed(v: f64) -> Result<f64, AnalysisError> {
-    if v.is_finite() && v > 0.0 {
+    if (MIN_SPEED..=MAX_SPEED).contains(&v) {
         Ok(v)
     } else {
         Err(AnalysisError::BadSpeed(v))

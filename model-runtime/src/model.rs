@@ -85,12 +85,21 @@ pub trait ParamSet: Clone + Default + Send + Sync + 'static {
 
 /// A sign condition as the generated code states it: the quantity's value, what it is, its
 /// unit, whether zero is allowed, and the primary parameters it depends on.
-pub type Constraint = (f64, &'static str, &'static str, bool, &'static [&'static str]);
+pub type Constraint = (
+    f64,
+    &'static str,
+    &'static str,
+    bool,
+    &'static [&'static str],
+);
 
 /// Checks a generated parameter set, in the order of [`model_compiler::Values::check`]: wrong
 /// signs of finite values, then non-finite parameters (`values`, by name), then quantities
 /// made non-finite.
-pub fn check_constraints(values: &[(&str, f64)], constraints: &[Constraint]) -> Result<(), ParamError> {
+pub fn check_constraints(
+    values: &[(&str, f64)],
+    constraints: &[Constraint],
+) -> Result<(), ParamError> {
     let failing = |finite: bool| {
         constraints.iter().find(|(x, _, _, allow_zero, _)| {
             let holds = x.is_finite() && if *allow_zero { *x >= 0.0 } else { *x > 0.0 };

@@ -60,6 +60,7 @@ pub fn check(
             ),
         });
     }
+    check_rates(sys, dofs)?;
     // A positive definite K (every grounded vehicle) is not singular; otherwise look closer.
     if sys.k.clone().cholesky().is_some() {
         return Ok(());
@@ -78,6 +79,32 @@ pub fn check(
                 dominant_of_smallest(&eig.eigenvalues, &eig.eigenvectors),
             ),
         });
+    }
+    Ok(())
+}
+
+/// The fastest rate (rad/s) a coordinate may have: `sqrt(K_ii/M_ii)` or `C_ii/M_ii` beyond
+/// 2 pi 1e5 (100 kHz) means parameters many orders of magnitude apart, where the solutions
+/// lose every digit.
+pub const MAX_RATE: f64 = 2.0 * std::f64::consts::PI * 1e5;
+
+/// Refuses coordinates whose stiffness or damping per unit mass is beyond [`MAX_RATE`].
+fn check_rates(sys: &DynSystem, dofs: &[String]) -> Result<(), AnalysisError> {
+    for i in 0..sys.m.nrows() {
+        let (m, k, c) = (sys.m[(i, i)], sys.k[(i, i)], sys.c[(i, i)]);
+        let (wk, wc) = ((k / m).abs().sqrt(), (c / m).abs());
+        if wk > MAX_RATE || wc > MAX_RATE {
+            let (what, rate) = if wk > MAX_RATE {
+                ("sqrt(stiffness / mass)", wk)
+            } else {
+                ("damping / mass", wc)
+            };
+            return Err(AnalysisError::BadArgument(format!(
+                "coordinate `{}`: {what} is {rate:.3e} rad/s, beyond {MAX_RATE:.3e} (100 kHz): \
+                 check the parameters for extreme values",
+                label(dofs, i)
+            )));
+        }
     }
     Ok(())
 }

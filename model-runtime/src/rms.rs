@@ -20,6 +20,9 @@ use crate::system::LinearSystem;
 use crate::track::{OreB176, TrackSpectrum};
 use crate::weighting::Weighting;
 
+/// The highest frequency of an explicit band (Hz): far above any vehicle mode.
+pub const MAX_BAND_HZ: f64 = 1e4;
+
 /// Which RMS method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum RmsMethod {
@@ -68,9 +71,9 @@ impl RmsOptions {
             )));
         }
         if let Some((lo, hi)) = self.band() {
-            if !(lo.is_finite() && hi.is_finite() && lo >= 0.0 && hi > lo) {
+            if !(lo >= 0.0 && hi > lo && hi <= MAX_BAND_HZ) {
                 return Err(AnalysisError::BadArgument(format!(
-                    "band {lo}..{hi} Hz: need 0 <= low < high, finite"
+                    "band {lo}..{hi} Hz: need 0 <= low < high <= {MAX_BAND_HZ} Hz"
                 )));
             }
         }

@@ -9,7 +9,7 @@ use model_runtime::{kmh, DynModel, Prepared, Quantity};
 use serde_json::json;
 
 use super::error::CliError;
-use super::spec::{self, ModelRef};
+use super::spec::{self, show, ModelRef};
 use super::{Format, Method, ModelArgs, TrackArgs};
 use crate::output::emit;
 
@@ -272,9 +272,12 @@ pub fn psd(
 ) -> Result<(), CliError> {
     let speed = spec::speed_kmh(speed)?;
     let track = track.spectrum()?;
-    if !(fmax.is_finite() && fmax > 0.0 && df.is_finite() && df > 0.0 && fmax / df <= 1e6) {
+    if !(fmax > 0.0 && fmax <= 1e4 && df >= 1e-6 && df <= fmax && fmax / df <= 1e6) {
         return Err(CliError::usage(format!(
-            "--fmax {fmax} --df {df}: need positive values with at most 1e6 points"
+            "--fmax {} --df {}: need 0 < fmax <= 10000 Hz, 1e-6 Hz <= df <= fmax, \
+             at most 1e6 points",
+            show(fmax),
+            show(df)
         )));
     }
     let l = Loaded::new(args)?;

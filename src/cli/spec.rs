@@ -112,14 +112,29 @@ pub fn steps(text: &str) -> Result<Vec<f64>, CliError> {
 
 /// A speed in km/h, which must be positive.
 pub fn speed_kmh(v: f64) -> Result<f64, CliError> {
-    if v > 0.0 && v.is_finite() {
+    if (MIN_KMH..=MAX_KMH).contains(&v) {
         Ok(v)
     } else {
         Err(CliError::usage(format!(
-            "speed {v} km/h: the speed must be positive"
+            "speed {} km/h: the speed must be positive, from {MIN_KMH} to {MAX_KMH} km/h",
+            show(v)
         )))
     }
 }
+
+/// A number for a message: plain when moderate, scientific when tiny or huge.
+pub fn show(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() || (1e-4..1e9).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
+    }
+}
+
+/// The slowest speed accepted on the command line (km/h).
+pub const MIN_KMH: f64 = 0.1;
+/// The fastest speed accepted on the command line (km/h).
+pub const MAX_KMH: f64 = 1000.0;
 
 /// `--track`: a preset name, or `A=<value>` for an explicit ORE B176 roughness (m rad).
 pub fn track(text: &str) -> Result<Box<dyn TrackSpectrum>, CliError> {

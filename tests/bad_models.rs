@@ -1,0 +1,76 @@
+//! The corpus of bad vehicle files (`tests/bad_models/`): each fails to compile with the
+//! diagnostic its first line expects (`# expect: TEXT`), rendered with file, line, column and
+//! caret; the renderings are snapshots. The corpus covers every diagnostic of the compiler.
+
+use std::path::Path;
+
+fn corpus() -> Vec<(String, String)> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_models");
+    let mut files: Vec<(String, String)> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "rv"))
+        .map(|p| {
+            let name = p.file_stem().unwrap().to_string_lossy().into_owned();
+            (name, std::fs::read_to_string(&p).unwrap())
+        })
+        .collect();
+    files.sort();
+    files
+}
+
+#[test]
+fn every_bad_file_fails_with_its_diagnostic() {
+    let mut problems = Vec::new();
+    for (name, text) in corpus() {
+        let expect = text
+            .lines()
+            .next()
+            .and_then(|l| l.strip_prefix("# expect: "))
+            .unwrap_or_else(|| panic!("{name}: first line must be `# expect: TEXT`"));
+        let file = format!("{name}.rv");
+        let diagnostics = match model_compiler::compile(&file, &text) {
+            Ok(_) => {
+                problems.push(format!("{name} compiled"));
+                continue;
+            }
+            Err(d) => d,
+        };
+        let rendered = diagnostics.to_string();
+        // The expected text, the file, line and column, and a caret under the offending text.
+        if !(rendered.contains(expect)
+            && rendered.contains(&format!("--> {file}:"))
+            && rendered.contains('^'))
+        {
+            problems.push(format!("{name}: expected `{expect}` with a location in\n{rendered}"));
+        }
+        insta::assert_snapshot!(format!("bad_{name}"), rendered);
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn the_corpus_covers_every_diagnostic_of_the_compiler() {
+    // Every place the compiler raises an error has a file here: count the raising sites in
+    // the compiler's source (the file-size limit, tested below, needs no file).
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("model-compiler/src");
+    let mut sites = 0;
+    for f in ["lexer.rs", "parser.rs", "resolve.rs"] {
+        let text = std::fs::read_to_string(src.join(f)).unwrap();
+        sites += text.matches("self.err(").count() + text.matches("Diagnostic::error(").count();
+    }
+    // `fail` is one site for every "expected X, found Y"; `err` and `declare` are helpers.
+    let helpers = 2;
+    let files = corpus().len();
+    assert!(
+        files >= sites - helpers,
+        "{files} corpus files for {sites} diagnostic sites: add a file for the new one"
+    );
+}
+
+#[test]
+fn huge_files_are_refused_before_parsing() {
+    let text = "# padding\n".repeat(200_000);
+    let e = model_compiler::compile("huge.rv", &text).unwrap_err().to_string();
+    assert!(e.contains("at most 1048576"), "{e}");
+}
