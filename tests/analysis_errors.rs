@@ -20,12 +20,16 @@ fn err(r: Result<Prepared, AnalysisError>) -> AnalysisError {
 #[test]
 fn speed_must_be_positive_and_finite() {
     let p = Prepared::new(flexible(), &[]).unwrap();
-    for v in [0.0, -10.0, f64::NAN, f64::INFINITY] {
+    for v in [0.0, -10.0, f64::NAN, f64::INFINITY, 1e-9, 1e9] {
         let e = p
             .rms(&OreB176::default(), v, &RmsOptions::default())
             .unwrap_err();
         assert!(matches!(e, AnalysisError::BadSpeed(_)), "{e}");
-        assert!(e.to_string().contains("must be positive"));
+        assert!(
+            e.to_string()
+                .contains("railway speeds lie in 0.01..300 m/s"),
+            "{e}"
+        );
     }
 }
 
@@ -51,14 +55,76 @@ fn unknown_and_derived_parameters() {
 }
 
 #[test]
-fn non_finite_derived_values_are_named() {
-    // sqrt of a negative stiffness: czc is NaN, so C is not finite.
+fn wrong_signs_are_named_before_what_they_break() {
+    // A negative stiffness would make czc = sqrt(negative): the stiffness is named first.
     let e = err(Prepared::new(flexible(), &[("kzc", -1.0)]));
+    assert!(
+        matches!(e, AnalysisError::Param(ParamError::Constraint { .. })),
+        "{e}"
+    );
+    let text = e.to_string();
+    assert!(
+        text.contains("stiffness of `secondary1` is -2 N/m; it must not be negative")
+            && text.contains("`kzc`"),
+        "{text}"
+    );
+    let e = err(Prepared::new(flexible(), &[("mc", -1.0)]));
+    assert!(
+        e.to_string()
+            .contains("mass of `carbody` is -1 kg; it must be positive"),
+        "{e}"
+    );
+    let e = err(Prepared::new(flexible(), &[("fvb", -8.0)]));
+    assert!(
+        e.to_string().contains("frequency of mode `Tc` is -8 Hz"),
+        "{e}"
+    );
+    let e = err(Prepared::new(flexible(), &[("cmc", -2e5)]));
+    assert!(e.to_string().contains("damping of mode `Tc`"), "{e}");
+    // The interpreted file gives the same messages as the generated code.
+    let file = railvib::model_runtime::Interpreted::from_source(
+        "flexible.rv",
+        include_str!("../models/flexible.rv"),
+    )
+    .unwrap();
+    for set in [
+        ("kzc", -1.0),
+        ("mc", -1.0),
+        ("fvb", -8.0),
+        ("cmc", -2e5),
+        ("Lc", 0.0),
+    ] {
+        let a = err(Prepared::new(flexible(), &[set])).to_string();
+        let b = err(Prepared::new(&file, &[set])).to_string();
+        assert_eq!(a, b);
+    }
+}
+
+#[test]
+fn non_finite_matrices_are_named() {
+    // Finite parameters whose products overflow: C is not finite.
+    let e = err(Prepared::new(flexible(), &[("hc", 1e200)]));
     assert!(
         matches!(e, AnalysisError::NotFinite { matrix: "C", .. }),
         "{e}"
     );
-    assert!(e.to_string().contains("C[zc, zc] is not finite"), "{e}");
+    assert!(e.to_string().contains("C[thc, thc] is not finite"), "{e}");
+}
+
+#[test]
+fn extreme_parameters_are_refused_by_coordinate() {
+    for (set, dof) in [
+        (("zeta_b", 1e200), "zb1"),
+        (("mb", 1e-300), "zb1"),
+        (("kzc", 1e300), "zc"),
+    ] {
+        let e = err(Prepared::new(flexible(), &[set]));
+        let text = e.to_string();
+        assert!(
+            text.contains(&format!("coordinate `{dof}`")) && text.contains("100 kHz"),
+            "{text}"
+        );
+    }
 }
 
 #[test]
@@ -105,8 +171,16 @@ fn unrestrained_coordinate_is_named() {
 
 #[test]
 fn unstable_mode_is_named() {
-    // Negative modal damping of the carbody makes its bending mode grow.
-    let e = err(Prepared::new(flexible(), &[("cmc", -2e5)]));
+    // Negative modal damping of the carbody makes its bending mode grow. The DSL refuses a
+    // negative damping, so the matrices are edited directly: the check guards any system.
+    use railvib::model_runtime::modes::{eigen, modes};
+    let mut sys = flexible().build_dyn(&[]).unwrap().to_dyn();
+    let dofs = &flexible().info().dofs;
+    let tc = dofs.iter().position(|d| d == "Tc").unwrap();
+    sys.c[(tc, tc)] = -2e5;
+    let e = eigen(&sys, dofs)
+        .and_then(|eig| modes(&sys, &eig, dofs))
+        .unwrap_err();
     match &e {
         AnalysisError::Unstable { frequency_hz, dof } => {
             assert!((7.5..8.5).contains(frequency_hz), "{e}");

@@ -42,7 +42,9 @@ fn every_bad_file_fails_with_its_diagnostic() {
             && rendered.contains(&format!("--> {file}:"))
             && rendered.contains('^'))
         {
-            problems.push(format!("{name}: expected `{expect}` with a location in\n{rendered}"));
+            problems.push(format!(
+                "{name}: expected `{expect}` with a location in\n{rendered}"
+            ));
         }
         insta::assert_snapshot!(format!("bad_{name}"), rendered);
     }
@@ -71,6 +73,8 @@ fn the_corpus_covers_every_diagnostic_of_the_compiler() {
 #[test]
 fn huge_files_are_refused_before_parsing() {
     let text = "# padding\n".repeat(200_000);
-    let e = model_compiler::compile("huge.rv", &text).unwrap_err().to_string();
+    let e = model_compiler::compile("huge.rv", &text)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("at most 1048576"), "{e}");
 }

@@ -87,7 +87,7 @@ fn sweep_argument_errors() {
         &opts,
     )
     .unwrap_err();
-    assert!(e.to_string().contains("must be positive"), "{e}");
+    assert!(e.to_string().contains("railway speeds lie in"), "{e}");
     let e = sweep(
         model,
         &[],
