@@ -23,7 +23,7 @@ fn interrupt(mut child: Child, after: Duration) -> bool {
         .args(["-INT", &child.id().to_string()])
         .status();
     let status = child.wait().unwrap();
-    status.code().is_none_or(|c| c == 130)
+    status.code().map_or(true, |c| c == 130)
 }
 
 fn temp_dir(tag: &str) -> PathBuf {
