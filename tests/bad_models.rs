@@ -78,3 +78,24 @@ fn huge_files_are_refused_before_parsing() {
         .to_string();
     assert!(e.contains("at most 1048576"), "{e}");
 }
+
+#[test]
+fn pathological_expressions_stay_bounded() {
+    // Expanding these symbolically would take 1e8 terms (a multinomial power) or 2^200 (a
+    // product of binomials); the algebra keeps large products unexpanded instead.
+    let power = "(a + b + c + d + e + f)^60".to_string();
+    let product = (0..200).map(|_| "(a + b)").collect::<Vec<_>>().join(" * ");
+    for mass in [power, product] {
+        let text = format!(
+            "vehicle p \"pathological\"\nparam a = 1 [kg] \"a\"\nparam b = 2 [kg] \"b\"\n\
+             param c = 1 [kg] \"c\"\nparam d = 1 [kg] \"d\"\nparam e = 1 [kg] \"e\"\n\
+             param f = 1 [kg] \"f\"\nparam k = 1e4 [N/m] \"k\"\n\
+             body car: rigid {{ mass = 1e-40 * {mass} bounce z }}\ninput w at 0\n\
+             vertical s {{ between car and w at = 0 stiffness = k }}\noutput top on car at 0\n"
+        );
+        // A hang here would be the regression (the expansion used to be unbounded).
+        let model = model_compiler::compile("p.rv", &text).expect("compiles");
+        let m = model.symbolic.m.get(0, 0).eval(&model.defaults());
+        assert!(m.is_finite() && m > 0.0, "{m}");
+    }
+}
