@@ -1,5 +1,6 @@
 //! Fuzz target: any bytes through the DSL compiler (lexer, parser, checks, assembly) and, for
-//! files that compile, evaluation of the matrices at the defaults. Nothing may panic or hang.
+//! files that compile, the parameter checks, the matrices at the defaults and the points of
+//! every body. Nothing may panic, hang or grow without bound.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -11,8 +12,15 @@ fuzz_target!(|data: &[u8]| {
     match model_compiler::compile("fuzz.rv", text) {
         Ok(model) => {
             let values = model.defaults();
+            let _ = values.check();
             let _ = model.numeric_text(&values);
             let _ = model.symbolic_text();
+            let v = &model.vehicle;
+            for b in 0..v.bodies.len() {
+                if let Some(e) = v.extent(b, &values) {
+                    let _ = v.point_row(b, e.front, &values);
+                }
+            }
         }
         Err(d) => {
             let _ = d.to_string();
