@@ -204,6 +204,21 @@ fn simulate_json_and_time_histories() {
     // 2000 m at 160 km/h is 45 s, written at 200 samples per second.
     let rows = lines.count();
     assert!((8990..=9001).contains(&rows), "{rows}");
+    // The vehicle file gives the run of the compiled model, bit for bit.
+    let file = json(&[
+        "simulate",
+        "--model",
+        "models/rigid.rv",
+        "--speed",
+        "160",
+        "--length",
+        "2000",
+        "--seed",
+        "7",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(file["rms"], doc["rms"]);
     // The same seed gives the same run; another seed another.
     let again = json(&[
         "simulate", "--model", "rigid", "--speed", "160", "--length", "2000", "--seed", "7",
@@ -232,8 +247,10 @@ fn simulate_usage_errors_exit_2() {
         "100",
         "--length",
         "10",
+        "--set",
+        "mc=-1",
     ]);
-    assert!(e.contains("rigid, flexible"), "{e}");
+    assert!(e.contains("mass of `carbody` is -1 kg"), "{e}");
     let e = fails(&[
         "simulate", "--model", "rigid", "--speed", "100", "--length", "10", "--dt", "1",
     ]);

@@ -118,6 +118,48 @@ fn welch_psd_matches_the_computed_psd_around_the_peaks() {
 }
 
 #[test]
+fn the_generated_and_the_dynamic_paths_agree() {
+    // The same integrator on the compiled fixed-size matrices and on the matrices of the
+    // vehicle file loaded at run time (assembled independently): the same histories.
+    use railvib::model_runtime::timedomain::simulate_dyn;
+    use railvib::model_runtime::{Interpreted, Vehicle};
+    let file =
+        Interpreted::from_source("flexible.rv", include_str!("../models/flexible.rv")).unwrap();
+    let set = [("fvb", 10.0), ("zeta_c", 0.2)];
+    let mut params = railvib::FlexibleParams::default();
+    for (n, x) in set {
+        railvib::model_runtime::ParamSet::set(&mut params, n, x).unwrap();
+    }
+    let opts = SimulationOptions::default();
+    let track = OreB176::default();
+    let fixed = simulate(
+        &railvib::Flexible::assemble(&params),
+        &track,
+        kmh(160.0),
+        3000.0,
+        &opts,
+    )
+    .unwrap();
+    let dynamic = simulate_dyn(
+        &file.build(&set).unwrap(),
+        &track,
+        kmh(160.0),
+        3000.0,
+        &opts,
+    )
+    .unwrap();
+    for (a, b) in fixed.acceleration.iter().zip(&dynamic.acceleration) {
+        let scale = rms(a);
+        let worst = a
+            .iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max);
+        assert!(worst <= 1e-9 * scale, "{worst} vs {scale}");
+    }
+}
+
+#[test]
 fn bad_arguments_are_errors() {
     let sys = railvib::Rigid::assemble(&Default::default());
     let track = OreB176::default();

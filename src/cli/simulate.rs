@@ -4,12 +4,12 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use model_runtime::kmh;
-use model_runtime::timedomain::{rms, SimulationOptions};
+use model_runtime::timedomain::{rms, simulate_dyn, SimulationOptions};
 use serde_json::json;
 
 use super::commands::print;
 use super::error::CliError;
-use super::spec;
+use super::spec::{self, ModelRef};
 use super::{Format, ModelArgs, TrackArgs};
 use crate::output::emit;
 
@@ -70,29 +70,34 @@ pub fn run(r: &Request) -> Result<(), CliError> {
         ..Default::default()
     };
     opts.profile.seed = r.seed;
-    let name = r.model.model.as_str();
-    let sim = crate::models::simulate(
-        name,
-        &overrides,
-        track.as_ref(),
-        kmh(speed),
-        r.length,
-        &opts,
-    )
-    .ok_or_else(|| {
-        CliError::usage(format!(
-            "simulate runs the compiled models on their generated fixed-size matrices: \
-                 use one of {} (a vehicle file must be compiled with `vehicle!` first)",
-            crate::models::names().join(", ")
-        ))
-    })?
-    .map_err(|e| match e {
+    let model = spec::model(&r.model.model)?;
+    let v = kmh(speed);
+    let param_error = |e: model_runtime::AnalysisError| match e {
         model_runtime::AnalysisError::Param(p) => CliError::usage(p.to_string()),
         e => e.into(),
-    })?;
-    let info = crate::models::find(name)
-        .map(|m| m.info().clone())
-        .ok_or_else(|| CliError::failure("model vanished"))?;
+    };
+    let sim = match &model {
+        // Compiled: the generated fixed-size matrices.
+        ModelRef::Compiled(m) => crate::models::simulate(
+            &m.info().name,
+            &overrides,
+            track.as_ref(),
+            v,
+            r.length,
+            &opts,
+        )
+        .ok_or_else(|| CliError::failure("a compiled model without a simulation"))?,
+        // A file: the same integrator on its dynamically sized matrices.
+        ModelRef::Loaded(file) => (|| {
+            use model_runtime::Vehicle;
+            let sys = file.build(&overrides)?;
+            let info = Vehicle::info(file.as_ref());
+            model_runtime::modes::check(&sys, &info.dofs, &info.inputs, &info.outputs)?;
+            simulate_dyn(&sys, track.as_ref(), v, r.length, &opts)
+        })(),
+    }
+    .map_err(param_error)?;
+    let info = model.get().info().clone();
     if let Some(path) = r.out {
         let every = ((1.0 / r.sample_rate) / r.dt).round().max(1.0) as usize;
         let mut t = "time_s".to_string();

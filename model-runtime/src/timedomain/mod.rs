@@ -7,6 +7,6 @@ mod realisation;
 mod signal;
 
 pub use filter::DigitalWeighting;
-pub use newmark::{simulate, Simulation, SimulationOptions};
+pub use newmark::{simulate, simulate_dyn, Simulation, SimulationOptions};
 pub use realisation::{BandLimited, Profile, ProfileOptions};
 pub use signal::{rms, running_rms, welch_psd};

@@ -1,5 +1,5 @@
-//! Newmark integration of `M q'' + C q' + K q = -(Ku u + Cu u')` on a track profile, on the
-//! generated fixed-size matrices.
+//! Newmark integration of `M q'' + C q' + K q = -(Ku u + Cu u')` on a track profile: on the
+//! generated fixed-size matrices (no allocation per step), or on a loaded file's.
 //!
 //! The average-acceleration scheme (gamma = 1/2, beta = 1/4) is unconditionally stable and
 //! second order; its relative period error is `(w h)^2 / 12`, 3e-4 at 10 Hz for the default
@@ -9,11 +9,12 @@
 //! `u_j' = V r'`. The run starts from the static position on the profile and the first
 //! `transient_s` seconds are discarded.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, Dyn, OMatrix, OVector, U1};
 
 use super::realisation::{Profile, ProfileOptions};
 use crate::error::{check_speed, AnalysisError};
-use crate::system::FixedSystem;
+use crate::system::{DynSystem, FixedSystem};
 use crate::track::TrackSpectrum;
 
 /// Step, transient and profile of a simulation.
@@ -48,7 +49,8 @@ pub struct Simulation {
     pub inputs: Vec<Vec<f64>>,
 }
 
-/// Simulates `sys` at speed `v` (m/s) over `length` metres of a realisation of `track`.
+/// Simulates the generated fixed-size `sys` at speed `v` (m/s) over `length` metres of a
+/// realisation of `track`.
 pub fn simulate<const N: usize, const NI: usize, const NO: usize>(
     sys: &FixedSystem<N, NI, NO>,
     track: &dyn TrackSpectrum,
@@ -56,6 +58,67 @@ pub fn simulate<const N: usize, const NI: usize, const NO: usize>(
     length: f64,
     opts: &SimulationOptions,
 ) -> Result<Simulation, AnalysisError> {
+    let m = Matrices {
+        m: &sys.m,
+        c: &sys.c,
+        k: &sys.k,
+        ku: &sys.ku,
+        cu: &sys.cu,
+        out: &sys.out,
+        positions: sys.input_positions.as_slice(),
+    };
+    integrate(&m, track, v, length, opts)
+}
+
+/// [`simulate`] on dynamically sized matrices (a vehicle file loaded at run time).
+pub fn simulate_dyn(
+    sys: &DynSystem,
+    track: &dyn TrackSpectrum,
+    v: f64,
+    length: f64,
+    opts: &SimulationOptions,
+) -> Result<Simulation, AnalysisError> {
+    let m: Matrices<Dyn, Dyn, Dyn> = Matrices {
+        m: &sys.m,
+        c: &sys.c,
+        k: &sys.k,
+        ku: &sys.ku,
+        cu: &sys.cu,
+        out: &sys.out,
+        positions: sys.input_positions.as_slice(),
+    };
+    integrate(&m, track, v, length, opts)
+}
+
+/// The matrices of either size.
+struct Matrices<'a, N: Dim, NI: Dim, NO: Dim>
+where
+    DefaultAllocator: Allocator<N, N> + Allocator<N, NI> + Allocator<NO, N>,
+{
+    m: &'a OMatrix<f64, N, N>,
+    c: &'a OMatrix<f64, N, N>,
+    k: &'a OMatrix<f64, N, N>,
+    ku: &'a OMatrix<f64, N, NI>,
+    cu: &'a OMatrix<f64, N, NI>,
+    out: &'a OMatrix<f64, NO, N>,
+    positions: &'a [f64],
+}
+
+fn integrate<N: Dim, NI: Dim, NO: Dim>(
+    sys: &Matrices<N, NI, NO>,
+    track: &dyn TrackSpectrum,
+    v: f64,
+    length: f64,
+    opts: &SimulationOptions,
+) -> Result<Simulation, AnalysisError>
+where
+    DefaultAllocator: Allocator<N, N>
+        + Allocator<N, NI>
+        + Allocator<NO, N>
+        + Allocator<N>
+        + Allocator<NI>
+        + Allocator<NO>,
+{
     let v = check_speed(v)?;
     let h = opts.dt;
     if !(h.is_finite() && h > 0.0 && h <= 0.1) {
@@ -74,12 +137,15 @@ pub fn simulate<const N: usize, const NI: usize, const NO: usize>(
             "track length {length} m: need a positive length"
         )));
     }
+    let (n_dim, ni_dim) = sys.ku.shape_generic();
+    let no = sys.out.nrows();
+    let ni = ni_dim.value();
     let lead = sys
-        .input_positions
+        .positions
         .iter()
         .copied()
         .fold(f64::NEG_INFINITY, f64::max);
-    let behind: SVector<f64, NI> = sys.input_positions.map(|x| lead - x);
+    let behind: Vec<f64> = sys.positions.iter().map(|x| lead - x).collect();
     let span = behind.iter().copied().fold(0.0, f64::max);
     let start = v * opts.transient_s;
     let total = start + length;
@@ -92,53 +158,53 @@ pub fn simulate<const N: usize, const NI: usize, const NO: usize>(
     }
     // The profile starts `span` behind the leading axle, so every axle stays on it.
     let profile = Profile::generate(track, total + span + 1.0, &opts.profile)?;
-    let input = |t: f64| {
-        let mut u = SVector::<f64, NI>::zeros();
-        let mut du = SVector::<f64, NI>::zeros();
-        for j in 0..NI {
+    let zeros_i = || OVector::<f64, NI>::zeros_generic(ni_dim, U1);
+    let zeros_n = || OVector::<f64, N>::zeros_generic(n_dim, U1);
+    let input = |t: f64, u: &mut OVector<f64, NI>, du: &mut OVector<f64, NI>| {
+        for j in 0..ni {
             let (z, slope) = profile.at(span + v * t - behind[j]);
             u[j] = z;
             du[j] = v * slope;
         }
-        (u, du)
     };
-    let force = |u: &SVector<f64, NI>, du: &SVector<f64, NI>| -(sys.ku * u + sys.cu * du);
+    let force = |u: &OVector<f64, NI>, du: &OVector<f64, NI>| -(sys.ku * u + sys.cu * du);
 
     let (gamma, beta) = (0.5, 0.25);
-    let k_eff = sys.k + sys.c * (gamma / (beta * h)) + sys.m * (1.0 / (beta * h * h));
+    let (a0, a1, a2) = (1.0 / (beta * h * h), 1.0 / (beta * h), 0.5 / beta - 1.0);
+    let (b0, b1, b2) = (
+        gamma / (beta * h),
+        gamma / beta - 1.0,
+        h * (0.5 * gamma / beta - 1.0),
+    );
+    let k_eff = sys.k + sys.c * b0 + sys.m * a0;
     let singular = |what: &str| AnalysisError::BadArgument(format!("{what} is singular"));
     let lu = Lu::new(k_eff).ok_or_else(|| singular("the effective stiffness"))?;
-    let (u0, du0) = input(0.0);
-    let mut q = Lu::new(sys.k)
+    let (mut u, mut du) = (zeros_i(), zeros_i());
+    input(0.0, &mut u, &mut du);
+    let mut q = Lu::new(sys.k.clone())
         .ok_or_else(|| singular("K"))?
-        .solve(&(-(sys.ku * u0)));
-    let mut qd = SVector::<f64, N>::zeros();
-    let mut qdd = Lu::new(sys.m)
+        .solve(&(-(sys.ku * &u)));
+    let mut qd = zeros_n();
+    let mut qdd = Lu::new(sys.m.clone())
         .ok_or_else(|| singular("M"))?
-        .solve(&(force(&u0, &du0) - sys.k * q));
+        .solve(&(force(&u, &du) - sys.k * &q));
 
     let first = steps - recorded;
-    let mut acceleration = vec![Vec::with_capacity(recorded); NO];
-    let mut inputs = vec![Vec::with_capacity(recorded); NI];
+    let mut acceleration = vec![Vec::with_capacity(recorded); no];
+    let mut inputs = vec![Vec::with_capacity(recorded); ni];
     for n in 1..=steps {
         let t = n as f64 * h;
-        let (u, du) = input(t);
+        input(t, &mut u, &mut du);
         let rhs = force(&u, &du)
-            + sys.m
-                * (q * (1.0 / (beta * h * h)) + qd * (1.0 / (beta * h)) + qdd * (0.5 / beta - 1.0))
-            + sys.c
-                * (q * (gamma / (beta * h))
-                    + qd * (gamma / beta - 1.0)
-                    + qdd * (h * (0.5 * gamma / beta - 1.0)));
+            + sys.m * (&q * a0 + &qd * a1 + &qdd * a2)
+            + sys.c * (&q * b0 + &qd * b1 + &qdd * b2);
         let q_next = lu.solve(&rhs);
-        let qdd_next = (q_next - q) * (1.0 / (beta * h * h))
-            - qd * (1.0 / (beta * h))
-            - qdd * (0.5 / beta - 1.0);
-        qd += (qdd * (1.0 - gamma) + qdd_next * gamma) * h;
+        let qdd_next = (&q_next - &q) * a0 - &qd * a1 - &qdd * a2;
+        qd += (&qdd * (1.0 - gamma) + &qdd_next * gamma) * h;
         q = q_next;
         qdd = qdd_next;
         if n > first {
-            let a = sys.out * qdd;
+            let a = sys.out * &qdd;
             for (o, series) in acceleration.iter_mut().enumerate() {
                 series.push(a[o]);
             }
@@ -159,34 +225,39 @@ pub fn simulate<const N: usize, const NI: usize, const NO: usize>(
     })
 }
 
-/// LU factors with partial pivoting of a fixed-size matrix, on the stack.
-struct Lu<const N: usize> {
-    a: SMatrix<f64, N, N>,
-    perm: [usize; N],
+/// LU factors with partial pivoting, of either size (on the stack for fixed sizes).
+struct Lu<N: Dim>
+where
+    DefaultAllocator: Allocator<N, N> + Allocator<N>,
+{
+    a: OMatrix<f64, N, N>,
+    perm: OVector<usize, N>,
 }
 
-impl<const N: usize> Lu<N> {
+impl<N: Dim> Lu<N>
+where
+    DefaultAllocator: Allocator<N, N> + Allocator<N>,
+{
     /// Factorises `a`; `None` when a pivot vanishes relative to the matrix's scale.
-    fn new(mut a: SMatrix<f64, N, N>) -> Option<Self> {
+    fn new(mut a: OMatrix<f64, N, N>) -> Option<Self> {
         let scale = a.amax();
-        let mut perm = [0usize; N];
-        for (i, p) in perm.iter_mut().enumerate() {
-            *p = i;
-        }
-        for k in 0..N {
-            let p = (k..N).max_by(|&i, &j| a[(i, k)].abs().total_cmp(&a[(j, k)].abs()))?;
+        let (dim, _) = a.shape_generic();
+        let n = dim.value();
+        let mut perm = OVector::<usize, N>::from_fn_generic(dim, U1, |i, _| i);
+        for k in 0..n {
+            let p = (k..n).max_by(|&i, &j| a[(i, k)].abs().total_cmp(&a[(j, k)].abs()))?;
             // Also refuses NaN pivots.
             if a[(p, k)].abs().partial_cmp(&(1e-14 * scale)) != Some(std::cmp::Ordering::Greater) {
                 return None;
             }
             if p != k {
                 a.swap_rows(p, k);
-                perm.swap(p, k);
+                perm.swap_rows(p, k);
             }
-            for i in k + 1..N {
+            for i in k + 1..n {
                 let f = a[(i, k)] / a[(k, k)];
                 a[(i, k)] = f;
-                for j in k + 1..N {
+                for j in k + 1..n {
                     a[(i, j)] -= f * a[(k, j)];
                 }
             }
@@ -195,15 +266,17 @@ impl<const N: usize> Lu<N> {
     }
 
     /// Solves `A x = b`.
-    fn solve(&self, b: &SVector<f64, N>) -> SVector<f64, N> {
-        let mut x = SVector::<f64, N>::from_fn(|i, _| b[self.perm[i]]);
-        for i in 0..N {
+    fn solve(&self, b: &OVector<f64, N>) -> OVector<f64, N> {
+        let (dim, _) = self.a.shape_generic();
+        let n = dim.value();
+        let mut x = OVector::<f64, N>::from_fn_generic(dim, U1, |i, _| b[self.perm[i]]);
+        for i in 0..n {
             for j in 0..i {
                 x[i] -= self.a[(i, j)] * x[j];
             }
         }
-        for i in (0..N).rev() {
-            for j in i + 1..N {
+        for i in (0..n).rev() {
+            for j in i + 1..n {
                 x[i] -= self.a[(i, j)] * x[j];
             }
             x[i] /= self.a[(i, i)];
