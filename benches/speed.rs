@@ -1,6 +1,7 @@
 //! Benchmarks (divan): one frequency point (generated, interpreted, pole-residue), the RMS of
 //! one configuration (quadrature at 1e-6 against exact), and the 201-speed sweep of the
-//! flexible model. `cargo bench --bench speed`; see benches/README.md for the whole-process
+//! flexible model; the time-domain simulation (generated against interpreted) and the comfort
+//! indices. `cargo bench --bench speed`; see benches/README.md for the whole-process
 //! timings against the numpy baseline.
 
 use std::hint::black_box;
@@ -149,6 +150,63 @@ mod sweep_201_speeds {
                 &v,
                 &OreB176::default(),
                 &options(RmsMethod::Exact),
+            )
+            .unwrap()
+        });
+    }
+}
+
+mod simulate_10km_200kmh {
+    use super::*;
+    use railvib::model_runtime::timedomain::{simulate, simulate_dyn, SimulationOptions};
+
+    /// The generated fixed-size matrices: stack vectors, no allocation per step.
+    #[divan::bench(sample_count = 5)]
+    fn generated(b: divan::Bencher) {
+        let sys = railvib::Flexible::assemble(&Default::default());
+        let opts = SimulationOptions::default();
+        b.bench_local(|| simulate(&sys, &OreB176::default(), kmh(200.0), 10_000.0, &opts).unwrap());
+    }
+
+    /// The same integrator on the file's dynamically sized matrices.
+    #[divan::bench(sample_count = 5)]
+    fn interpreted(b: divan::Bencher) {
+        let file =
+            Interpreted::from_source("flexible.rv", include_str!("../models/flexible.rv")).unwrap();
+        let sys = file.build(&[]).unwrap();
+        let opts = SimulationOptions::default();
+        b.bench_local(|| {
+            simulate_dyn(&sys, &OreB176::default(), kmh(200.0), 10_000.0, &opts).unwrap()
+        });
+    }
+}
+
+mod comfort_200kmh {
+    use super::*;
+    use railvib::model_runtime::comfort::{comfort, profile};
+    use railvib::model_runtime::Weighting;
+
+    /// Plain, Wb-weighted and Sperling RMS and the bandwidth at the three outputs.
+    #[divan::bench(sample_count = 20)]
+    fn three_points(b: divan::Bencher) {
+        let p = Prepared::new(flexible(), &[]).unwrap();
+        b.bench_local(|| {
+            comfort(&p, &OreB176::default(), kmh(200.0), Weighting::WbEn12299).unwrap()
+        });
+    }
+
+    /// The profile along the carbody: 53 points and the refinement of the worst.
+    #[divan::bench(sample_count = 10)]
+    fn along_carbody(b: divan::Bencher) {
+        let p = Prepared::new(flexible(), &[]).unwrap();
+        b.bench_local(|| {
+            profile(
+                &p,
+                None,
+                53,
+                &OreB176::default(),
+                kmh(200.0),
+                Weighting::WbEn12299,
             )
             .unwrap()
         });
