@@ -163,10 +163,24 @@ fn unrestrained_coordinate_is_named() {
         e,
         AnalysisError::Singular {
             matrix: "K",
-            dof: "th".into()
+            dof: "th".into(),
+            zero_stiffness: vec![],
         }
     );
     assert!(e.to_string().contains("coordinate `th` is unrestrained"));
+}
+
+#[test]
+fn a_zero_stiffness_is_named_with_the_singular_coordinate() {
+    let e = err(Prepared::new(flexible(), &[("kzc", 0.0)]));
+    let text = e.to_string();
+    assert!(
+        text.contains("K is singular: coordinate `zc`")
+            && text.contains(
+                "elements with zero stiffness at these parameters: secondary1, secondary2"
+            ),
+        "{text}"
+    );
 }
 
 #[test]

@@ -260,3 +260,118 @@ fn simulate_usage_errors_exit_2() {
     ]);
     assert!(e.contains("bogus"), "{e}");
 }
+
+#[test]
+fn adversarial_numbers_are_errors_never_nan() {
+    // Each must fail with a message (status 1 or 2), and nothing may print NaN or inf.
+    let cases: &[&[&str]] = &[
+        &["rms", "--model", "flexible", "--speed", "1e-300"],
+        &["rms", "--model", "flexible", "--speed", "1e300"],
+        &["rms", "--model", "flexible", "--speed", "nan"],
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "mc=0",
+        ],
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "mc=-1",
+        ],
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "mc=inf",
+        ],
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "kzc=-1e6",
+        ],
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "kzb=0",
+        ],
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "Lc=0",
+        ],
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "fvb=-8",
+        ],
+        &[
+            "rms",
+            "--model",
+            "flexible",
+            "--speed",
+            "200",
+            "--set",
+            "zeta_c=-0.5",
+        ],
+        &[
+            "rms",
+            "--model",
+            "flexible",
+            "--speed",
+            "200",
+            "--set",
+            "zeta_b=1e200",
+        ],
+        &[
+            "rms",
+            "--model",
+            "flexible",
+            "--speed",
+            "200",
+            "--set",
+            "mb=1e-300",
+        ],
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "hc=1e200",
+        ],
+        &["modes", "--model", "flexible", "--set", "zeta_b=1e200"],
+        &[
+            "psd", "--model", "flexible", "--speed", "200", "--fmax", "1e-300", "--df", "1e-301",
+        ],
+        &[
+            "psd", "--model", "flexible", "--speed", "200", "--fmax", "1e300", "--df", "1e299",
+        ],
+        &["sweep", "--model", "rigid", "--speed", "100:1e9:1e8"],
+        &[
+            "comfort",
+            "--model",
+            "flexible",
+            "--speed",
+            "200",
+            "--set",
+            "zeta_b=1e200",
+        ],
+        &[
+            "simulate", "--model", "flexible", "--speed", "200", "--length", "1e300",
+        ],
+        &[
+            "simulate",
+            "--model",
+            "flexible",
+            "--speed",
+            "200",
+            "--length",
+            "100",
+            "--set",
+            "mb=1e-300",
+        ],
+        &[
+            "optimize", "--model", "rigid", "--param", "zeta_c", "--range", "-1:0.5", "--output",
+            "centre", "--speed", "200",
+        ],
+    ];
+    for args in cases {
+        let out = railvib(args);
+        let (stdout, stderr) = (
+            String::from_utf8_lossy(&out.stdout),
+            String::from_utf8_lossy(&out.stderr),
+        );
+        assert!(
+            matches!(out.status.code(), Some(1) | Some(2)),
+            "{args:?}: {:?}\n{stdout}{stderr}",
+            out.status
+        );
+        assert!(
+            stderr.starts_with("error: ") && !stderr.contains("panicked"),
+            "{args:?}: {stderr}"
+        );
+        for bad in ["NaN", "inf"] {
+            assert!(!stdout.contains(bad), "{args:?}: {stdout}");
+        }
+    }
+}

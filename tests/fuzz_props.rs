@@ -165,6 +165,12 @@ fn random_text_never_panics() {
     runner(1000)
         .run(&any::<String>(), |text| pipeline(&text))
         .unwrap();
+    // Raw bytes, as a file of any encoding would be read (invalid UTF-8 replaced).
+    runner(1000)
+        .run(&proptest::collection::vec(any::<u8>(), 0..2000), |bytes| {
+            pipeline(&String::from_utf8_lossy(&bytes))
+        })
+        .unwrap();
     // Text made of the DSL's own characters reaches further into the parser.
     runner(1000)
         .run(&"[a-z0-9_ {}()=+*/^,.\\[\\]\"#\n-]{0,400}", |text| {
@@ -172,7 +178,7 @@ fn random_text_never_panics() {
         })
         .unwrap();
     // Random text reaches the compiler and no further: this test is about the front end.
-    assert_eq!(stages()[0], 2000);
+    assert_eq!(stages()[0], 3000);
 }
 
 #[test]

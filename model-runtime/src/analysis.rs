@@ -10,6 +10,27 @@ use crate::rms::{exact_rms, rms, RmsMethod, RmsOptions, RmsResult};
 use crate::system::LinearSystem;
 use crate::track::TrackSpectrum;
 
+/// The elements of `info`'s file whose stiffness is zero at `overrides`: the diagnosis of a
+/// singular K (only computed on that error path).
+fn zero_stiffness(info: &ModelInfo, overrides: &[(&str, f64)]) -> Vec<String> {
+    let Ok(model) = model_compiler::compile(&info.name, &info.source) else {
+        return Vec::new();
+    };
+    let mut values = model.defaults();
+    for (n, x) in overrides {
+        if values.set(n, *x).is_err() {
+            return Vec::new();
+        }
+    }
+    model
+        .vehicle
+        .elements
+        .iter()
+        .filter(|e| e.stiffness.eval(&values) == 0.0)
+        .map(|e| e.name.clone())
+        .collect()
+}
+
 /// A checked system with its modes and its receptances in pole-residue form, computed once
 /// per parameter set and shared by every speed.
 pub struct Prepared<'m> {
@@ -30,7 +51,16 @@ impl<'m> Prepared<'m> {
         let info = model.info();
         let system = model.build_dyn(overrides)?;
         let dense = system.to_dyn();
-        check(&dense, &info.dofs, &info.inputs, &info.outputs)?;
+        check(&dense, &info.dofs, &info.inputs, &info.outputs).map_err(|e| match e {
+            AnalysisError::Singular { matrix, dof, .. } if matrix == "K" => {
+                AnalysisError::Singular {
+                    matrix,
+                    dof,
+                    zero_stiffness: zero_stiffness(info, overrides),
+                }
+            }
+            e => e,
+        })?;
         let eig = eigen(&dense, &info.dofs)?;
         let modes = modes(&dense, &eig, &info.dofs)?;
         let modal = ModalForm::new(&dense, &eig);

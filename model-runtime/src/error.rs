@@ -31,6 +31,8 @@ pub enum AnalysisError {
         matrix: &'static str,
         /// The coordinate that dominates its null space.
         dof: String,
+        /// Elements whose stiffness is zero at these parameters (a likely cause).
+        zero_stiffness: Vec<String>,
     },
     /// A mode grows in time.
     Unstable {
@@ -59,10 +61,24 @@ impl fmt::Display for AnalysisError {
                 "{matrix}[{}, {}] is not finite: check the parameters (a derived value may divide by zero or take the root of a negative number)",
                 at.0, at.1
             ),
-            AnalysisError::Singular { matrix, dof } => write!(
-                f,
-                "{matrix} is singular: coordinate `{dof}` is unrestrained (attach it to an element with stiffness, or give it mass)"
-            ),
+            AnalysisError::Singular {
+                matrix,
+                dof,
+                zero_stiffness,
+            } => {
+                write!(
+                    f,
+                    "{matrix} is singular: coordinate `{dof}` is unrestrained (attach it to an element with stiffness, or give it mass)"
+                )?;
+                if !zero_stiffness.is_empty() {
+                    write!(
+                        f,
+                        "; elements with zero stiffness at these parameters: {}",
+                        zero_stiffness.join(", ")
+                    )?;
+                }
+                Ok(())
+            }
             AnalysisError::Unstable { frequency_hz, dof } => write!(
                 f,
                 "the model is unstable: a mode at {frequency_hz:.4} Hz dominated by `{dof}` grows in time (check for negative stiffness or damping)"

@@ -58,6 +58,7 @@ pub fn check(
                 dofs,
                 dominant_of_smallest(&eig.eigenvalues, &eig.eigenvectors),
             ),
+            zero_stiffness: Vec::new(),
         });
     }
     check_rates(sys, dofs)?;
@@ -78,6 +79,7 @@ pub fn check(
                 dofs,
                 dominant_of_smallest(&eig.eigenvalues, &eig.eigenvectors),
             ),
+            zero_stiffness: Vec::new(),
         });
     }
     Ok(())
@@ -140,6 +142,7 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     let chol = sys.m.clone().cholesky().ok_or(AnalysisError::Singular {
         matrix: "M",
         dof: label(dofs, 0),
+        zero_stiffness: Vec::new(),
     })?;
     let mk = chol.solve(&sys.k);
     let mc = chol.solve(&sys.c);
