@@ -32,12 +32,7 @@ pub fn run(
     let p = l.prepared()?;
     let v = kmh(speed);
     let at_outputs = comfort(&p, track.as_ref(), v, weighting)?;
-    let along = profile(&p, body, points, track.as_ref(), v, weighting).map_err(|e| match e {
-        model_runtime::AnalysisError::BadArgument(m) if m.starts_with("unknown body") => {
-            CliError::usage(m)
-        }
-        e => e.into(),
-    })?;
+    let along = profile(&p, body, points, track.as_ref(), v, weighting)?;
     let info = p.info();
     let (worst_x, worst) = along.worst;
     let text = match format {

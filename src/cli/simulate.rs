@@ -72,10 +72,6 @@ pub fn run(r: &Request) -> Result<(), CliError> {
     opts.profile.seed = r.seed;
     let model = spec::model(&r.model.model)?;
     let v = kmh(speed);
-    let param_error = |e: model_runtime::AnalysisError| match e {
-        model_runtime::AnalysisError::Param(p) => CliError::usage(p.to_string()),
-        e => e.into(),
-    };
     let sim = match &model {
         // Compiled: the generated fixed-size matrices.
         ModelRef::Compiled(m) => crate::models::simulate(
@@ -95,8 +91,7 @@ pub fn run(r: &Request) -> Result<(), CliError> {
             model_runtime::modes::check(&sys, &info.dofs, &info.inputs, &info.outputs)?;
             simulate_dyn(&sys, track.as_ref(), v, r.length, &opts)
         })(),
-    }
-    .map_err(param_error)?;
+    }?;
     let info = model.get().info().clone();
     if let Some(path) = r.out {
         let every = ((1.0 / r.sample_rate) / r.dt).round().max(1.0) as usize;
