@@ -243,3 +243,63 @@ fn the_comfort_index_relation_holds_in_the_time_domain() {
         }
     }
 }
+
+#[test]
+fn the_profile_realises_the_spectrum_over_its_band() {
+    // Harmonic superposition with deterministic amplitudes: over the full period the mean
+    // square is exactly sum a_k^2 / 2, the Riemann sum of (1/pi) int S dOmega over the band.
+    use railvib::model_runtime::timedomain::{Profile, ProfileOptions};
+    let ore = OreB176::default();
+    let opts = ProfileOptions::default();
+    let profile = Profile::generate(&ore, 20_000.0, &opts).unwrap();
+    let mean_square = profile.z.iter().map(|z| z * z).sum::<f64>() / profile.z.len() as f64;
+    let (lo, hi) = (
+        2.0 * std::f64::consts::PI / opts.lambda_max,
+        2.0 * std::f64::consts::PI / opts.lambda_min,
+    );
+    let steps = 200_000;
+    let d = (hi - lo) / steps as f64;
+    let integral: f64 = (0..steps)
+        .map(|i| ore.wavenumber_psd(lo + (i as f64 + 0.5) * d) * d)
+        .sum::<f64>()
+        / std::f64::consts::PI;
+    // The exact sum over the realised harmonics n_k = k / period within the band:
+    let period = profile.z.len() as f64 * profile.dx;
+    let dn = 1.0 / period;
+    let (k_lo, k_hi) = (
+        (1.0 / (opts.lambda_max * dn)).ceil() as usize,
+        (1.0 / (opts.lambda_min * dn)).floor() as usize,
+    );
+    let sum: f64 = (k_lo..=k_hi)
+        .map(|k| 2.0 * ore.wavenumber_psd(2.0 * std::f64::consts::PI * k as f64 * dn) * dn)
+        .sum();
+    assert!(
+        (mean_square / sum - 1.0).abs() < 1e-9,
+        "{mean_square} vs {sum}"
+    );
+    // and the sum is the integral up to the rectangle rule on 1/period steps (0.3 % here, the
+    // spectrum being steep at the long-wavelength edge).
+    assert!((sum / integral - 1.0).abs() < 5e-3, "{sum} vs {integral}");
+    // Its Welch PSD over distance (one-sided per cycle/m, Phi = 2 S) in octave bands within
+    // 10 % (about 300 segments per estimate at the shortest wavelengths, fewer at the longest).
+    let dx = profile.dx;
+    let (n, phi) = welch_psd(&profile.z, dx, 1 << 14);
+    let dn = n[1] - n[0];
+    for (a, b) in [
+        (1.0 / 100.0, 1.0 / 50.0),
+        (1.0 / 20.0, 1.0 / 10.0),
+        (1.0 / 4.0, 1.0 / 2.0),
+    ] {
+        let bins: Vec<usize> = (0..n.len()).filter(|&k| n[k] >= a && n[k] < b).collect();
+        let estimated: f64 = bins.iter().map(|&k| phi[k]).sum::<f64>() * dn;
+        let expected: f64 = bins
+            .iter()
+            .map(|&k| 2.0 * ore.wavenumber_psd(2.0 * std::f64::consts::PI * n[k]))
+            .sum::<f64>()
+            * dn;
+        assert!(
+            (estimated / expected - 1.0).abs() < 0.1,
+            "{a}-{b} 1/m: {estimated} vs {expected}"
+        );
+    }
+}
