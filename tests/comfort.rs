@@ -237,6 +237,13 @@ fn the_worst_point_of_the_flexible_carbody_is_at_an_end_and_beats_every_grid_poi
 }
 
 #[test]
+fn the_comfort_index_needs_a_filter_weighting() {
+    let p = Prepared::new(railvib::models::find("rigid").unwrap(), &[]).unwrap();
+    let e = comfort(&p, &OreB176::default(), 30.0, Weighting::Sperling).unwrap_err();
+    assert!(e.to_string().contains("needs a filter weighting"), "{e}");
+}
+
+#[test]
 fn an_unknown_body_is_named_with_the_valid_ones() {
     let p = Prepared::new(railvib::models::find("rigid").unwrap(), &[]).unwrap();
     let e = profile(

@@ -77,6 +77,12 @@ pub fn comfort(
     v: f64,
     weighting: Weighting,
 ) -> Result<Vec<ComfortIndices>, AnalysisError> {
+    if weighting.sections().is_none() {
+        return Err(AnalysisError::BadArgument(format!(
+            "the comfort index needs a filter weighting (wb-en12299, wb-iso8041, wk, wd), not \
+             `{weighting}`; Sperling's Wz is computed alongside"
+        )));
+    }
     let plain = p.rms(track, v, &RmsOptions::default())?;
     let weighted_opts = RmsOptions {
         method: RmsMethod::Quadrature,
