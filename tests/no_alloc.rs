@@ -1,5 +1,6 @@
-//! The per-frequency work of the generated (fixed-size) path and of the pole-residue form
-//! allocates nothing: counted by a global allocator, per thread.
+//! The per-frequency work of the generated (fixed-size) path and of the pole-residue form,
+//! and each step of a fixed-size simulation, allocate nothing: counted by a global
+//! allocator, per thread.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -71,4 +72,24 @@ fn generated_and_modal_hot_loops_do_not_allocate() {
         dynamic.output_receptance(1.0, &mut y);
     });
     assert!(n > 0);
+}
+
+#[test]
+fn a_fixed_size_simulation_allocates_nothing_per_step() {
+    // Twice the track is 90 000 more steps at 1 ms; the allocations (profile, FFT plan,
+    // output buffers) do not grow with them.
+    use railvib::model_runtime::timedomain::{simulate, SimulationOptions};
+    use railvib::model_runtime::OreB176;
+    let sys = railvib::Flexible::assemble(&Default::default());
+    let opts = SimulationOptions {
+        transient_s: 0.0,
+        ..Default::default()
+    };
+    let run = |length: f64| {
+        allocations_during(|| {
+            simulate(&sys, &OreB176::default(), kmh(200.0), length, &opts).unwrap();
+        })
+    };
+    let (short, long) = (run(5_000.0), run(10_000.0));
+    assert!(long.abs_diff(short) < 100, "{short} vs {long} allocations");
 }
