@@ -258,3 +258,56 @@ fn an_unknown_body_is_named_with_the_valid_ones() {
     let text = e.to_string();
     assert!(text.contains("roof") && text.contains("carbody"), "{text}");
 }
+
+#[test]
+fn the_exact_weighted_rms_equals_the_quadrature_on_random_parameters() {
+    // Residues over the vehicle's and the filter's poles against adaptive quadrature at 1e-10,
+    // on seeded random parameter sets and speeds, both models, every filter weighting.
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut worst: f64 = 0.0;
+    for case in 0..12 {
+        let name = if case % 2 == 0 { "rigid" } else { "flexible" };
+        let mut set = vec![
+            ("zeta_c", 0.05 + 0.4 * next()),
+            ("zeta_b", 0.05 + 0.4 * next()),
+            ("kzc", 3e5 + 9e5 * next()),
+        ];
+        if name == "flexible" {
+            set.push(("fvb", 6.0 + 8.0 * next()));
+        }
+        let p = Prepared::new(railvib::models::find(name).unwrap(), &set).unwrap();
+        let v = kmh(40.0 + 180.0 * next());
+        for w in [
+            Weighting::WbEn12299,
+            Weighting::WbIso8041,
+            Weighting::Wk,
+            Weighting::Wd,
+        ] {
+            let exact = RmsOptions {
+                method: RmsMethod::Exact,
+                weighting: Some(w),
+                ..Default::default()
+            };
+            let quad = RmsOptions {
+                method: RmsMethod::Quadrature,
+                rel_tol: 1e-10,
+                ..exact.clone()
+            };
+            let (a, b) = (
+                p.rms(&OreB176::default(), v, &exact).unwrap(),
+                p.rms(&OreB176::default(), v, &quad).unwrap(),
+            );
+            for (x, y) in a.rms.iter().zip(&b.rms) {
+                worst = worst.max((x / y - 1.0).abs());
+            }
+        }
+    }
+    // Seen: 2e-12.
+    assert!(worst < 1e-8, "largest relative difference {worst}");
+}

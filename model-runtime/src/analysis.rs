@@ -6,7 +6,7 @@ use crate::modal::ModalForm;
 use crate::model::{DynModel, ModelInfo};
 use crate::modes::{check, eigen, modes, Eigen, Mode};
 use crate::response::{psd, Quantity};
-use crate::rms::{exact_rms, rms, RmsMethod, RmsOptions, RmsResult};
+use crate::rms::{exact_result, exact_rms, rms, RmsMethod, RmsOptions, RmsResult};
 use crate::system::LinearSystem;
 use crate::track::TrackSpectrum;
 
@@ -145,24 +145,34 @@ impl<'m> Prepared<'m> {
         opts.validate()?;
         let ore = track.as_ore_b176();
         let whole_axis = opts.band().is_none();
-        if opts.weighting.is_some() && opts.method == RmsMethod::Exact {
-            return Err(AnalysisError::BadArgument(
-                "the exact RMS has no frequency weighting; use the quadrature".into(),
-            ));
-        }
-        let ore = if opts.weighting.is_some() { None } else { ore };
-        let result = match (opts.method, ore) {
-            (RmsMethod::Exact, None) => Err(AnalysisError::BadArgument(
+        let result = match (opts.method, ore, opts.weighting) {
+            (RmsMethod::Exact, None, _) => Err(AnalysisError::BadArgument(
                 "the exact RMS needs an ORE B176 (rational) track spectrum; use the quadrature"
                     .into(),
             )),
-            (RmsMethod::Exact, Some(_)) if !whole_axis => Err(AnalysisError::BadArgument(
+            (RmsMethod::Exact, Some(_), _) if !whole_axis => Err(AnalysisError::BadArgument(
                 "the exact RMS integrates the whole axis; use the quadrature for a band".into(),
             )),
-            (RmsMethod::Exact | RmsMethod::Auto, Some(ore)) if whole_axis => {
+            (RmsMethod::Exact | RmsMethod::Auto, Some(ore), None) if whole_axis => {
                 exact_rms(&self.modal, &ore, v, opts.quantity)
             }
-            (RmsMethod::Modal, _) => rms(&self.modal, &self.modes, track, v, opts),
+            (RmsMethod::Exact | RmsMethod::Auto, Some(ore), Some(w))
+                if whole_axis && opts.quantity == Quantity::Acceleration =>
+            {
+                match self.modal.exact_weighted_variance(&ore, v, w) {
+                    Some((var, err)) => Ok(exact_result(&var, &err)),
+                    None if opts.method == RmsMethod::Auto => {
+                        rms(self.system.as_ref(), &self.modes, track, v, opts)
+                    }
+                    None => Err(AnalysisError::BadArgument(format!(
+                        "the exact RMS needs a rational weighting, not `{w}`; use the quadrature"
+                    ))),
+                }
+            }
+            (RmsMethod::Exact, Some(_), Some(_)) => Err(AnalysisError::BadArgument(
+                "the exact weighted RMS is of acceleration; use the quadrature".into(),
+            )),
+            (RmsMethod::Modal, _, _) => rms(&self.modal, &self.modes, track, v, opts),
             _ => rms(self.system.as_ref(), &self.modes, track, v, opts),
         }?;
         check_result("RMS", &result.rms)?;

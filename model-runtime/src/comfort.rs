@@ -84,8 +84,8 @@ pub fn comfort(
         )));
     }
     let plain = p.rms(track, v, &RmsOptions::default())?;
+    // Exact (residues over the vehicle's and the filter's poles) on ORE B176 tracks.
     let weighted_opts = RmsOptions {
-        method: RmsMethod::Quadrature,
         weighting: Some(weighting),
         ..Default::default()
     };
@@ -94,14 +94,18 @@ pub fn comfort(
         track,
         v,
         &RmsOptions {
+            method: RmsMethod::Quadrature,
             weighting: Some(Weighting::Sperling),
-            ..weighted_opts.clone()
+            ..Default::default()
         },
     )?;
+    // The band of the quadrature, or for an exact result past every mode and the filters'
+    // 100 Hz band limit.
+    let top_mode = p.modes().iter().map(|m| m.damped_hz).fold(0.0, f64::max);
     let upper = if weighted.upper_hz.is_finite() {
         weighted.upper_hz
     } else {
-        400.0
+        400f64.max(4.0 * top_mode)
     };
     let squared = weighted_psd_squared(p, track, v, weighting, upper)?;
     Ok((0..plain.rms.len())

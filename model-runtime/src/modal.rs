@@ -19,8 +19,54 @@ use num_complex::Complex64;
 use crate::modes::Eigen;
 use crate::system::{DynSystem, LinearSystem};
 use crate::track::OreB176;
+use crate::weighting::Weighting;
 
 const I: Complex64 = Complex64 { re: 0.0, im: 1.0 };
+
+/// `sum_r R_r / (z - s_r)` for each of `rows` x `ni` entries at the complex point `z`.
+fn eval(
+    poles: &[Complex64],
+    residues: &[Complex64],
+    rows: usize,
+    ni: usize,
+    z: Complex64,
+    out: &mut [Complex64],
+) {
+    out.fill(Complex64::new(0.0, 0.0));
+    let block = rows * ni;
+    for (r, &s) in poles.iter().enumerate() {
+        let f = (z - s).inv();
+        for (slot, res) in out.iter_mut().zip(&residues[r * block..(r + 1) * block]) {
+            *slot += res * f;
+        }
+    }
+}
+
+/// `[r][o][j]`: `Y_oj(i s_r)` at every pole, for residues `[r][o][j]`.
+fn at_poles(poles: &[Complex64], residues: &[Complex64], block: usize) -> Vec<Complex64> {
+    let nr = poles.len();
+    let mut out = vec![Complex64::new(0.0, 0.0); nr * block];
+    for r in 0..nr {
+        for q in 0..nr {
+            let inv = (-poles[r] - poles[q]).inv();
+            let (dst, src) = (r * block, q * block);
+            for x in 0..block {
+                out[dst + x] += residues[src + x] * inv;
+            }
+        }
+    }
+    out
+}
+
+/// Output receptances as poles and residues only: what the exact variance needs.
+struct Residues<'a> {
+    poles: &'a [Complex64],
+    out: &'a [Complex64],
+    at_poles: &'a [Complex64],
+    positions: &'a [f64],
+    ni: usize,
+    no: usize,
+}
 
 /// Receptances in pole-residue form, built once per parameter set.
 #[derive(Debug, Clone)]
@@ -92,16 +138,7 @@ impl ModalForm {
                 }
             }
         }
-        let mut at_poles = vec![Complex64::new(0.0, 0.0); nr * no * ni];
-        for r in 0..nr {
-            for q in 0..nr {
-                let inv = (-eig.values[r] - eig.values[q]).inv();
-                let (dst, src) = (r * no * ni, q * no * ni);
-                for x in 0..no * ni {
-                    at_poles[dst + x] += out_residues[src + x] * inv;
-                }
-            }
-        }
+        let at_poles = at_poles(&eig.values, &out_residues, no * ni);
         ModalForm {
             n,
             ni,
@@ -120,22 +157,94 @@ impl ModalForm {
         &self.poles
     }
 
-    /// `sum_r R_r / (z - s_r)` for each output and input at the complex point `z`.
-    fn eval(&self, residues: &[Complex64], rows: usize, z: Complex64, out: &mut [Complex64]) {
-        out.fill(Complex64::new(0.0, 0.0));
-        let block = rows * self.ni;
-        for (r, &s) in self.poles.iter().enumerate() {
-            let f = (z - s).inv();
-            for (slot, res) in out.iter_mut().zip(&residues[r * block..(r + 1) * block]) {
-                *slot += res * f;
-            }
-        }
-    }
-
     /// Exact variance of every output at speed `v` (m/s) on an ORE B176 track, for the
     /// quantity whose PSD is `w^power` times the displacement PSD (`power` 0 or 4), with a
     /// bound on the rounding error of each.
     pub fn exact_variance(&self, track: &OreB176, v: f64, power: i32) -> (Vec<f64>, Vec<f64>) {
+        self.residues().exact_variance(track, v, power)
+    }
+
+    /// Exact variance of the frequency-weighted acceleration `W(s) s^2 y` on an ORE B176 track:
+    /// `H(s) = s^2 W(s)` is rational and strictly proper, so `H(s) R_r / (s - s_r)` splits into
+    /// `H(s_r) R_r / (s - s_r)` and, at each filter pole `p_m` with residue `c_m` of H,
+    /// `c_m R_r / ((p_m - s_r)(s - p_m))`: the weighted receptances in pole-residue form over
+    /// the vehicle's and the filter's poles, summed by [`ModalForm::exact_variance`]'s method.
+    /// `None` for a weighting without a filter form or with a repeated pole.
+    pub fn exact_weighted_variance(
+        &self,
+        track: &OreB176,
+        v: f64,
+        weighting: Weighting,
+    ) -> Option<(Vec<f64>, Vec<f64>)> {
+        let sections = weighting.sections()?;
+        let quad =
+            |c: &[f64; 6], off: usize, s: Complex64| c[off] * s * s + c[off + 1] * s + c[off + 2];
+        let h = |s: Complex64| {
+            sections
+                .iter()
+                .fold(s * s, |acc, c| acc * quad(c, 0, s) / quad(c, 3, s))
+        };
+        let mut filter = Vec::new();
+        for (k, c) in sections.iter().enumerate() {
+            let (a2, a1, a0) = (c[3], c[4], c[5]);
+            let disc = Complex64::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
+            let roots = [(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)];
+            if (roots[0] - roots[1]).norm() <= 1e-9 * roots[0].norm() {
+                return None;
+            }
+            for (p, other) in [(roots[0], roots[1]), (roots[1], roots[0])] {
+                let mut residue = p * p * quad(c, 0, p) / (a2 * (p - other));
+                for (i, ci) in sections.iter().enumerate() {
+                    if i != k {
+                        residue *= quad(ci, 0, p) / quad(ci, 3, p);
+                    }
+                }
+                filter.push((p, residue));
+            }
+        }
+        let block = self.no * self.ni;
+        let mut poles = self.poles.clone();
+        let mut residues: Vec<Complex64> = Vec::with_capacity((poles.len() + filter.len()) * block);
+        for (r, &s) in self.poles.iter().enumerate() {
+            let hs = h(s);
+            residues.extend(
+                self.out_residues[r * block..(r + 1) * block]
+                    .iter()
+                    .map(|x| x * hs),
+            );
+        }
+        let mut y = vec![Complex64::new(0.0, 0.0); block];
+        for &(p, c) in &filter {
+            eval(&self.poles, &self.out_residues, self.no, self.ni, p, &mut y);
+            residues.extend(y.iter().map(|x| x * c));
+            poles.push(p);
+        }
+        let at = at_poles(&poles, &residues, block);
+        let weighted = Residues {
+            poles: &poles,
+            out: &residues,
+            at_poles: &at,
+            positions: &self.positions,
+            ni: self.ni,
+            no: self.no,
+        };
+        Some(weighted.exact_variance(track, v, 0))
+    }
+
+    fn residues(&self) -> Residues<'_> {
+        Residues {
+            poles: &self.poles,
+            out: &self.out_residues,
+            at_poles: &self.at_poles,
+            positions: &self.positions,
+            ni: self.ni,
+            no: self.no,
+        }
+    }
+}
+
+impl Residues<'_> {
+    fn exact_variance(&self, track: &OreB176, v: f64, power: i32) -> (Vec<f64>, Vec<f64>) {
         let (no, ni) = (self.no, self.ni);
         let block = no * ni;
         let a = v * track.omega_c;
@@ -163,14 +272,28 @@ impl ModalForm {
         let mut g_res = [Complex64::new(0.0, 0.0); 2];
         for (ci, (c, other)) in [(a, b), (b, a)].into_iter().enumerate() {
             // Y(w) at w = -ic is sum_r R / (i(-ic) - s) = sum_r R / (c - s).
-            self.eval(&self.out_residues, no, Complex64::new(c, 0.0), &mut ym[ci]);
+            eval(
+                self.poles,
+                self.out,
+                no,
+                ni,
+                Complex64::new(c, 0.0),
+                &mut ym[ci],
+            );
             // Y(w) at w = +ic: sum_r R / (-c - s), evaluated as -sum R / (c + s).
-            self.eval(&self.out_residues, no, Complex64::new(-c, 0.0), &mut yp[ci]);
+            eval(
+                self.poles,
+                self.out,
+                no,
+                ni,
+                Complex64::new(-c, 0.0),
+                &mut yp[ci],
+            );
             g_res[ci] = Complex64::new(k0, 0.0)
                 / (Complex64::new(0.0, -2.0 * c) * (other * other - c * c))
                 * wp(Complex64::new(0.0, -c));
         }
-        let tau = crate::response::delays(&self.positions, v);
+        let tau = crate::response::delays(self.positions, v);
         // Each input pair, oriented so that its delay difference is non-negative, with the
         // exponentials of the poles at that difference (shared by every output).
         let mut pairs = Vec::with_capacity(ni * (ni + 1) / 2);
@@ -198,7 +321,7 @@ impl ModalForm {
                 let mut sum = Complex64::new(0.0, 0.0);
                 let mut size = 0.0;
                 for (r, d) in decay.iter().enumerate() {
-                    let term = self.out_residues[r * block + o * ni + q]
+                    let term = self.out[r * block + o * ni + q]
                         * self.at_poles[r * block + o * ni + p]
                         * d;
                     size += term.l1_norm();
@@ -229,12 +352,26 @@ impl LinearSystem for ModalForm {
     }
 
     fn dof_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
-        self.eval(&self.dof_residues, self.n, Complex64::new(0.0, w), out);
+        eval(
+            &self.poles,
+            &self.dof_residues,
+            self.n,
+            self.ni,
+            Complex64::new(0.0, w),
+            out,
+        );
         true
     }
 
     fn output_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
-        self.eval(&self.out_residues, self.no, Complex64::new(0.0, w), out);
+        eval(
+            &self.poles,
+            &self.out_residues,
+            self.no,
+            self.ni,
+            Complex64::new(0.0, w),
+            out,
+        );
         true
     }
 

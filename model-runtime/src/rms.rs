@@ -218,6 +218,11 @@ pub fn exact_rms(
     Ok(finish(&var, &err, 1, f64::INFINITY, true))
 }
 
+/// An exact result from variances and their rounding bounds.
+pub(crate) fn exact_result(var: &[f64], err: &[f64]) -> RmsResult {
+    finish(var, err, 1, f64::INFINITY, true)
+}
+
 fn singular(w: f64) -> AnalysisError {
     AnalysisError::BadArgument(format!(
         "the dynamic stiffness is singular at {:.6} Hz (an undamped resonance?)",
