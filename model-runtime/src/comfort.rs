@@ -100,12 +100,12 @@ pub fn comfort(
         },
     )?;
     // The band of the quadrature, or for an exact result past every mode and the filters'
-    // 100 Hz band limit.
+    // 100 Hz band limit (Gw^2 falls faster than Gw: beyond it the bandwidth does not move).
     let top_mode = p.modes().iter().map(|m| m.damped_hz).fold(0.0, f64::max);
     let upper = if weighted.upper_hz.is_finite() {
         weighted.upper_hz
     } else {
-        400f64.max(4.0 * top_mode)
+        200f64.max(3.0 * top_mode)
     };
     let squared = weighted_psd_squared(p, track, v, weighting, upper)?;
     Ok((0..plain.rms.len())
