@@ -194,7 +194,18 @@ fn simulate_json_and_time_histories() {
     for o in ["centre", "front", "rear"] {
         let r = doc["rms"][o].as_f64().unwrap();
         assert!(r > 0.01 && r < 1.0, "{o}: {r}");
+        // Wb attenuates a carbody's acceleration; N_MV = 6 a_P95 >= 6 x the weighted RMS
+        // of most windows.
+        let w = doc["weighted_rms"][o].as_f64().unwrap();
+        assert!(w > 0.2 * r && w < r, "{o}: {w} vs {r}");
+        let n = doc["n_mv"][o].as_f64().unwrap();
+        assert!(n > 6.0 * w && n < 12.0 * w, "{o}: {n} vs {w}");
     }
+    // Shorter than one 5-s window: no N_MV.
+    let short = json(&[
+        "simulate", "--model", "rigid", "--speed", "160", "--length", "100", "--format", "json",
+    ]);
+    assert!(short["n_mv"]["centre"].is_null());
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();
     assert_eq!(

@@ -173,13 +173,6 @@ fn bad_arguments_are_errors() {
     assert!(simulate(&sys, &track, 30.0, 1000.0, &bad_step).is_err());
 }
 
-/// The 95th percentile of `values` (nearest rank).
-fn percentile_95(values: &[f64]) -> f64 {
-    let mut v = values.to_vec();
-    v.sort_by(f64::total_cmp);
-    v[((0.95 * v.len() as f64).ceil() as usize).clamp(1, v.len()) - 1]
-}
-
 #[test]
 fn the_comfort_index_relation_holds_in_the_time_domain() {
     // Wb-filtered simulated acceleration: its RMS against the frequency-domain weighted RMS,
@@ -187,7 +180,7 @@ fn the_comfort_index_relation_holds_in_the_time_domain() {
     // stationary-Gaussian relation of `comfort` (model-runtime/src/comfort.rs). 100 km at
     // 200 km/h gives 360 five-second values; their P95 has a sampling error of a few %.
     use railvib::model_runtime::comfort::comfort;
-    use railvib::model_runtime::timedomain::{running_rms, DigitalWeighting};
+    use railvib::model_runtime::timedomain::{percentile_95, running_rms, DigitalWeighting};
     use railvib::model_runtime::Weighting;
     let v = kmh(200.0);
     let opts = SimulationOptions::default();
@@ -232,7 +225,7 @@ fn the_comfort_index_relation_holds_in_the_time_domain() {
                 c.weighted_rms
             );
             let window = (5.0 / sim.dt).round() as usize;
-            let p95 = percentile_95(&running_rms(&weighted, window));
+            let p95 = percentile_95(&running_rms(&weighted, window)).unwrap();
             // Measured: within 1.5 %, where a_P95 = sigma_w would be 25-30 % low.
             assert!(
                 (p95 / c.a_p95 - 1.0).abs() < 0.05,

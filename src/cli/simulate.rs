@@ -3,8 +3,12 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
+use model_runtime::comfort::N_MV_AVERAGING_S;
 use model_runtime::kmh;
-use model_runtime::timedomain::{rms, simulate_dyn, SimulationOptions};
+use model_runtime::timedomain::{
+    percentile_95, rms, running_rms, simulate_dyn, DigitalWeighting, SimulationOptions,
+};
+use model_runtime::Weighting;
 use serde_json::json;
 
 use super::commands::print;
@@ -114,23 +118,47 @@ pub fn run(r: &Request) -> Result<(), CliError> {
         emit(Some(path), &t)?;
     }
     let values: Vec<f64> = sim.acceleration.iter().map(|a| rms(a)).collect();
+    // EN 12299 from the histories: Wb-weighted RMS and 6 times the 95th percentile of the
+    // 5-s RMS values (none when the run is shorter than 5 s).
+    let wb = DigitalWeighting::new(Weighting::WbEn12299, sim.dt)
+        .ok_or_else(|| CliError::failure("Wb has a filter form"))?;
+    let window = (N_MV_AVERAGING_S / sim.dt).round() as usize;
+    let comfort: Vec<(f64, Option<f64>)> = sim
+        .acceleration
+        .iter()
+        .map(|a| {
+            let w = wb.apply(a);
+            (
+                rms(&w),
+                percentile_95(&running_rms(&w, window)).map(|p| 6.0 * p),
+            )
+        })
+        .collect();
     let text = match r.format {
         Format::Json => {
-            let mut m = serde_json::Map::new();
-            for (o, v) in info.outputs.iter().zip(&values) {
+            let (mut m, mut wm, mut nm) = (
+                serde_json::Map::new(),
+                serde_json::Map::new(),
+                serde_json::Map::new(),
+            );
+            for ((o, v), (w, n)) in info.outputs.iter().zip(&values).zip(&comfort) {
                 m.insert(o.clone(), json!(v));
+                wm.insert(o.clone(), json!(w));
+                nm.insert(o.clone(), json!(n));
             }
             let doc = json!({"model": info.name, "speed_kmh": speed, "rms": m, "seed": r.seed,
-                             "length_m": r.length, "dt_s": r.dt, "track": track.describe()});
+                             "length_m": r.length, "dt_s": r.dt, "track": track.describe(),
+                             "weighted_rms": wm, "n_mv": nm});
             format!(
                 "{}\n",
                 serde_json::to_string_pretty(&doc).unwrap_or_default()
             )
         }
         Format::Csv => {
-            let mut t = "output,rms_m_s2\n".to_string();
-            for (o, v) in info.outputs.iter().zip(&values) {
-                let _ = writeln!(t, "{o},{v}");
+            let mut t = "output,rms_m_s2,weighted_rms_m_s2,n_mv\n".to_string();
+            for ((o, v), (w, n)) in info.outputs.iter().zip(&values).zip(&comfort) {
+                let n = n.map_or(String::new(), |n| n.to_string());
+                let _ = writeln!(t, "{o},{v},{w},{n}");
             }
             t
         }
@@ -139,9 +167,19 @@ pub fn run(r: &Request) -> Result<(), CliError> {
                 "Simulated RMS acceleration of `{}` at {speed} km/h over {} m (seed {}, dt {} s) on {}\n",
                 info.name, r.length, r.seed, r.dt, track.describe()
             );
-            for (o, v) in info.outputs.iter().zip(&values) {
-                let _ = writeln!(t, "{o:<12} {v:>12.6} m/s^2");
+            let _ = writeln!(
+                t,
+                "{:<12} {:>12} {:>14} {:>8}",
+                "output", "RMS [m/s^2]", "Wb RMS", "N_MV"
+            );
+            for ((o, v), (w, n)) in info.outputs.iter().zip(&values).zip(&comfort) {
+                let n = n.map_or("-".to_string(), |n| format!("{n:.3}"));
+                let _ = writeln!(t, "{o:<12} {v:>12.6} {w:>14.6} {n:>8}");
             }
+            let _ = writeln!(
+                t,
+                "N_MV = 6 x the 95th percentile of the 5-s RMS values of the Wb-weighted acceleration (EN 12299)."
+            );
             t
         }
     };

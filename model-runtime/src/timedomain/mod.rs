@@ -9,4 +9,4 @@ mod signal;
 pub use filter::DigitalWeighting;
 pub use newmark::{simulate, simulate_dyn, Simulation, SimulationOptions};
 pub use realisation::{BandLimited, Profile, ProfileOptions};
-pub use signal::{rms, running_rms, welch_psd};
+pub use signal::{percentile_95, rms, running_rms, welch_psd};

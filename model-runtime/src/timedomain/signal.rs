@@ -20,6 +20,18 @@ pub fn running_rms(x: &[f64], window: usize) -> Vec<f64> {
     x.chunks_exact(window).map(rms).collect()
 }
 
+/// The 95th percentile of `values` by nearest rank (`None` when empty): with 5-s running RMS
+/// values of the Wb-weighted acceleration, EN 12299's `a_P95`.
+pub fn percentile_95(values: &[f64]) -> Option<f64> {
+    if values.is_empty() {
+        return None;
+    }
+    let mut v = values.to_vec();
+    v.sort_by(f64::total_cmp);
+    let rank = ((0.95 * v.len() as f64).ceil() as usize).clamp(1, v.len());
+    Some(v[rank - 1])
+}
+
 /// Welch's estimate of the one-sided PSD per Hz of `x` sampled every `dt` seconds: Hann
 /// segments of `segment` samples with half overlap, mean removed per segment. Returns
 /// `(frequencies_hz, psd)`; its integral over frequency is the variance.
