@@ -212,3 +212,31 @@ mod comfort_200kmh {
         });
     }
 }
+
+mod weighted_rms {
+    use super::*;
+    use railvib::model_runtime::Weighting;
+
+    fn weighted(method: RmsMethod) -> RmsOptions {
+        RmsOptions {
+            weighting: Some(Weighting::WbEn12299),
+            ..options(method)
+        }
+    }
+
+    /// Residues over the vehicle's and the Wb filter's poles.
+    #[divan::bench]
+    fn exact(b: divan::Bencher) {
+        let p = Prepared::new(flexible(), &[]).unwrap();
+        let o = weighted(RmsMethod::Exact);
+        b.bench_local(|| p.rms(&OreB176::default(), kmh(200.0), &o).unwrap());
+    }
+
+    /// Adaptive quadrature of the weighted PSD to 1e-6.
+    #[divan::bench]
+    fn quadrature_1e6(b: divan::Bencher) {
+        let p = Prepared::new(flexible(), &[]).unwrap();
+        let o = weighted(RmsMethod::Quadrature);
+        b.bench_local(|| p.rms(&OreB176::default(), kmh(200.0), &o).unwrap());
+    }
+}
