@@ -60,7 +60,7 @@ mod frequency_point {
     fn pole_residue(b: divan::Bencher) {
         let p = Prepared::new(flexible(), &[]).unwrap();
         let mut y = [Complex64::new(0.0, 0.0); 12];
-        b.bench_local(|| p.modal().output_receptance(black_box(W), &mut y));
+        b.bench_local(|| p.modal().unwrap().output_receptance(black_box(W), &mut y));
     }
 }
 

@@ -126,7 +126,7 @@ fn pole_residue_receptances_equal_the_direct_solve() {
                     vec![Complex64::new(0.0, 0.0); no * ni],
                 );
                 p.system().output_receptance(w, &mut a);
-                p.modal().output_receptance(w, &mut b);
+                p.modal().unwrap().output_receptance(w, &mut b);
                 let scale = a.iter().map(|x| x.norm()).fold(0.0, f64::max);
                 for (x, y) in a.iter().zip(&b) {
                     assert!(
@@ -140,7 +140,7 @@ fn pole_residue_receptances_equal_the_direct_solve() {
                     vec![Complex64::new(0.0, 0.0); n * ni],
                 );
                 p.system().dof_receptance(w, &mut c);
-                p.modal().dof_receptance(w, &mut d);
+                p.modal().unwrap().dof_receptance(w, &mut d);
                 let scale = c.iter().map(|x| x.norm()).fold(0.0, f64::max);
                 for (x, y) in c.iter().zip(&d) {
                     assert!((x - y).norm() <= 1e-10 * scale);

@@ -63,7 +63,7 @@ fn generated_and_modal_hot_loops_do_not_allocate() {
     assert!((a / g - 1.0).abs() < 1e-9, "{a} vs {g}");
     let model = railvib::models::find("flexible").unwrap();
     let prepared = Prepared::new(model, &[]).unwrap();
-    let b = sweep_frequencies(prepared.modal());
+    let b = sweep_frequencies(prepared.modal().unwrap());
     assert!((a / b - 1.0).abs() < 1e-9, "{a} vs {b}");
     // The counter works: the dynamic path allocates in each solve.
     let dynamic = fixed.to_dyn();

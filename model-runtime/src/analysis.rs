@@ -1,8 +1,8 @@
 //! One vehicle at one parameter set, checked, with its modes and pole-residue form: the entry
 //! point of the analyses (RMS, PSD, modes) for compiled and interpreted models alike.
 
-use crate::error::{check_result, AnalysisError};
-use crate::modal::ModalForm;
+use crate::error::{check_result, check_speed, AnalysisError};
+use crate::modal::{ModalCheck, ModalForm};
 use crate::model::{DynModel, ModelInfo};
 use crate::modes::{check, eigen, modes, Eigen, Mode};
 use crate::response::{psd, Quantity};
@@ -40,6 +40,7 @@ pub struct Prepared<'m> {
     eig: Eigen,
     modes: Vec<Mode>,
     modal: ModalForm,
+    check: ModalCheck,
 }
 
 impl<'m> Prepared<'m> {
@@ -64,6 +65,7 @@ impl<'m> Prepared<'m> {
         let eig = eigen(&dense, &info.dofs)?;
         let modes = modes(&dense, &eig, &info.dofs)?;
         let modal = ModalForm::new(&dense, &eig);
+        let check = modal.check(system.as_ref());
         Ok(Prepared {
             info: std::borrow::Cow::Borrowed(info),
             system,
@@ -71,6 +73,7 @@ impl<'m> Prepared<'m> {
             eig,
             modes,
             modal,
+            check,
         })
     }
 
@@ -100,6 +103,7 @@ impl<'m> Prepared<'m> {
         let mut info = self.info.clone().into_owned();
         info.outputs = names;
         let modal = ModalForm::new(&dense, &self.eig);
+        let check = modal.check(&dense);
         Ok(Prepared {
             info: std::borrow::Cow::Owned(info),
             system: Box::new(dense),
@@ -107,6 +111,7 @@ impl<'m> Prepared<'m> {
             eig: self.eig.clone(),
             modes: self.modes.clone(),
             modal,
+            check,
         })
     }
 
@@ -130,12 +135,61 @@ impl<'m> Prepared<'m> {
         &self.modes
     }
 
-    /// The receptances in pole-residue form.
-    pub fn modal(&self) -> &ModalForm {
-        &self.modal
+    /// The receptances in pole-residue form, once they passed the self-check against the
+    /// direct solve ([`ModalForm::check`]); otherwise the error naming the modes concerned.
+    pub fn modal(&self) -> Result<&ModalForm, AnalysisError> {
+        if self.check.passed() {
+            Ok(&self.modal)
+        } else {
+            Err(self.not_exact(None))
+        }
     }
 
-    /// RMS of every output at speed `v` (m/s), by the method of `opts`.
+    /// The result of the pole-residue form's self-check.
+    pub fn modal_check(&self) -> &ModalCheck {
+        &self.check
+    }
+
+    /// Why the exact method cannot answer: `reason`, or the self-check's failure.
+    fn not_exact(&self, reason: Option<&str>) -> AnalysisError {
+        let named = |m: &Mode| format!("{:.4} Hz ({})", m.frequency_hz, self.info.dofs[m.dominant]);
+        let mut modes: Vec<String> = self
+            .modes
+            .iter()
+            .filter(|m| m.multiplicity > 1)
+            .map(named)
+            .collect();
+        let reason = match reason {
+            Some(r) => r.to_string(),
+            None if !self.check.complete => {
+                "the invariant subspace of a cluster of poles did not converge".to_string()
+            }
+            None => format!(
+                "its pole-residue form differs from the direct solve by {:.1e} (relative) at \
+                 {:.4} Hz, beyond {:.0e}",
+                self.check.max_error,
+                self.check.at_hz,
+                ModalCheck::TOLERANCE
+            ),
+        };
+        if modes.is_empty() {
+            let at = self.check.at_hz;
+            let distance = |m: &Mode| (m.damped_hz.max(0.0) - at).abs();
+            if let Some(m) = self
+                .modes
+                .iter()
+                .min_by(|a, b| distance(a).total_cmp(&distance(b)))
+            {
+                modes.push(named(m));
+            }
+        }
+        AnalysisError::NotExact { reason, modes }
+    }
+
+    /// RMS of every output at speed `v` (m/s), by the method of `opts`; the result says which
+    /// method produced it. `Auto` is exact where the spectrum and weighting are rational, the
+    /// band is the whole axis, the pole-residue form passed its self-check and the rounding
+    /// bound is within `rel_tol`; otherwise it is the quadrature.
     pub fn rms(
         &self,
         track: &dyn TrackSpectrum,
@@ -143,41 +197,95 @@ impl<'m> Prepared<'m> {
         opts: &RmsOptions,
     ) -> Result<RmsResult, AnalysisError> {
         opts.validate()?;
-        let ore = track.as_ore_b176();
-        let whole_axis = opts.band().is_none();
-        let result = match (opts.method, ore, opts.weighting) {
-            (RmsMethod::Exact, None, _) => Err(AnalysisError::BadArgument(
-                "the exact RMS needs an ORE B176 (rational) track spectrum; use the quadrature"
-                    .into(),
-            )),
-            (RmsMethod::Exact, Some(_), _) if !whole_axis => Err(AnalysisError::BadArgument(
-                "the exact RMS integrates the whole axis; use the quadrature for a band".into(),
-            )),
-            (RmsMethod::Exact | RmsMethod::Auto, Some(ore), None) if whole_axis => {
-                exact_rms(&self.modal, &ore, v, opts.quantity)
-            }
-            (RmsMethod::Exact | RmsMethod::Auto, Some(ore), Some(w))
-                if whole_axis && opts.quantity == Quantity::Acceleration =>
-            {
-                match self.modal.exact_weighted_variance(&ore, v, w) {
-                    Some((var, err)) => Ok(exact_result(&var, &err)),
-                    None if opts.method == RmsMethod::Auto => {
-                        rms(self.system.as_ref(), &self.modes, track, v, opts)
-                    }
-                    None => Err(AnalysisError::BadArgument(format!(
-                        "the exact RMS needs a rational weighting, not `{w}`; use the quadrature"
-                    ))),
+        let result = match opts.method {
+            RmsMethod::Quadrature => rms(self.system.as_ref(), &self.modes, track, v, opts)?,
+            RmsMethod::Modal => {
+                let modal = self.modal()?;
+                RmsResult {
+                    method: RmsMethod::Modal,
+                    ..rms(modal, &self.modes, track, v, opts)?
                 }
             }
-            (RmsMethod::Exact, Some(_), Some(_)) => Err(AnalysisError::BadArgument(
-                "the exact weighted RMS is of acceleration; use the quadrature".into(),
-            )),
-            (RmsMethod::Modal, _, _) => rms(&self.modal, &self.modes, track, v, opts),
-            _ => rms(self.system.as_ref(), &self.modes, track, v, opts),
-        }?;
+            RmsMethod::Exact => {
+                self.exact_applies(track, opts)?;
+                self.modal()?;
+                self.exact(track, v, opts)?.ok_or_else(|| {
+                    self.not_exact(Some(
+                        "the Taylor series of a cluster of poles does not converge at this speed",
+                    ))
+                })?
+            }
+            RmsMethod::Auto => {
+                let exact = match self.exact_applies(track, opts) {
+                    Ok(()) if self.check.passed() => self.exact(track, v, opts)?,
+                    _ => None,
+                };
+                let within = |r: &RmsResult| {
+                    r.error
+                        .iter()
+                        .zip(&r.rms)
+                        .all(|(e, x)| *e <= opts.rel_tol * x)
+                };
+                match exact {
+                    Some(r) if within(&r) => r,
+                    _ => rms(self.system.as_ref(), &self.modes, track, v, opts)?,
+                }
+            }
+        };
         check_result("RMS", &result.rms)?;
         check_result("RMS error estimate", &result.error)?;
         Ok(result)
+    }
+
+    /// Whether the exact method applies to this track and these options.
+    fn exact_applies(
+        &self,
+        track: &dyn TrackSpectrum,
+        opts: &RmsOptions,
+    ) -> Result<(), AnalysisError> {
+        if track.as_ore_b176().is_none() {
+            return Err(AnalysisError::BadArgument(
+                "the exact RMS needs an ORE B176 (rational) track spectrum; use the quadrature"
+                    .into(),
+            ));
+        }
+        if opts.band().is_some() {
+            return Err(AnalysisError::BadArgument(
+                "the exact RMS integrates the whole axis; use the quadrature for a band".into(),
+            ));
+        }
+        match opts.weighting {
+            Some(_) if opts.quantity != Quantity::Acceleration => Err(AnalysisError::BadArgument(
+                "the exact weighted RMS is of acceleration; use the quadrature".into(),
+            )),
+            Some(w) if w.sections().is_none() => Err(AnalysisError::BadArgument(format!(
+                "the exact RMS needs a rational weighting, not `{w}`; use the quadrature"
+            ))),
+            _ => Ok(()),
+        }
+    }
+
+    /// The exact RMS (where [`Prepared::exact_applies`]); `None` when a cluster's series does
+    /// not converge.
+    fn exact(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        opts: &RmsOptions,
+    ) -> Result<Option<RmsResult>, AnalysisError> {
+        let Some(ore) = track.as_ore_b176() else {
+            return Ok(None);
+        };
+        match opts.weighting {
+            None => exact_rms(&self.modal, &ore, v, opts.quantity),
+            Some(w) => {
+                check_speed(v)?;
+                Ok(self
+                    .modal
+                    .exact_weighted_variance(&ore, v, w)
+                    .map(|(var, err)| exact_result(&var, &err)))
+            }
+        }
     }
 
     /// One-sided PSD per Hz of every output at speed `v` (m/s) on `freqs_hz`.

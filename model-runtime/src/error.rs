@@ -43,6 +43,14 @@ pub enum AnalysisError {
     },
     /// An argument outside its valid range.
     BadArgument(String),
+    /// The exact method cannot answer for this model: its pole-residue form failed the
+    /// self-check against the direct solve, or a cluster of poles could not be summed.
+    NotExact {
+        /// What failed.
+        reason: String,
+        /// The modes concerned, as `frequency Hz (dominant coordinate)`.
+        modes: Vec<String>,
+    },
 }
 
 impl fmt::Display for AnalysisError {
@@ -84,6 +92,12 @@ impl fmt::Display for AnalysisError {
                 "the model is unstable: a mode at {frequency_hz:.4} Hz dominated by `{dof}` grows in time (check for negative stiffness or damping)"
             ),
             AnalysisError::BadArgument(s) => write!(f, "{s}"),
+            AnalysisError::NotExact { reason, modes } => write!(
+                f,
+                "the exact method cannot answer for this model: {reason}; modes concerned: {}; \
+                 use the quadrature (`--method quadrature`, or `auto`, which falls back to it)",
+                modes.join(", ")
+            ),
         }
     }
 }

@@ -2,10 +2,12 @@
 //! matrices, and the analyses: frequency response, PSD, RMS, modes, sweeps and optimisation.
 
 pub mod analysis;
+pub mod cluster;
 pub mod comfort;
 pub mod error;
 pub mod hqr;
 pub mod interpreted;
+pub mod jet;
 pub mod modal;
 pub mod model;
 pub mod modes;
@@ -13,6 +15,7 @@ pub mod optimize;
 pub mod quadrature;
 pub mod response;
 pub mod rms;
+pub mod shapes;
 pub mod sweep;
 pub mod system;
 pub mod timedomain;

@@ -4,6 +4,7 @@
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
+use crate::cluster::Block;
 use crate::error::AnalysisError;
 use crate::system::DynSystem;
 
@@ -24,6 +25,12 @@ pub struct Mode {
     pub energy: Vec<f64>,
     /// Mode shape, scaled so that its largest component is 1.
     pub shape: Vec<Complex64>,
+    /// The number of eigenvalues in its cluster (1 for a simple eigenvalue): the modes of a
+    /// repeated eigenvalue have independent shapes.
+    pub multiplicity: usize,
+    /// True for a member of a defective (non-diagonalisable) cluster, such as a critically
+    /// damped mount: its shapes span the generalised eigenspace.
+    pub defective: bool,
 }
 
 /// Checks that every matrix is finite, M is positive definite and K is not singular.
@@ -125,18 +132,44 @@ fn dominant_of_smallest(values: &nalgebra::DVector<f64>, vectors: &DMatrix<f64>)
         .unwrap_or(0)
 }
 
-/// All 2N eigenpairs `(s^2 M + s C + K) phi = 0` of a checked system.
+/// All 2N eigenpairs `(s^2 M + s C + K) phi = 0` of a checked system, with the clusters of
+/// equal or nearly equal eigenvalues as blocks ([`crate::cluster`]).
 #[derive(Debug, Clone)]
 pub struct Eigen {
     /// Eigenvalues `s_r` (rad/s), in conjugate pairs.
     pub values: Vec<Complex64>,
-    /// Eigenvectors `phi_r`, largest component 1.
+    /// Eigenvectors `phi_r`, largest component 1 (for a member of a block: its null vector,
+    /// not used by the pole-residue form).
     pub vectors: Vec<Vec<Complex64>>,
+    /// The clusters, each a block of the resolvent.
+    pub blocks: Vec<Block>,
+    /// Clusters whose invariant subspace did not converge (indices into `values`): the
+    /// pole-residue form is then incomplete and must not be used.
+    pub unresolved: Vec<Vec<usize>>,
+}
+
+impl Eigen {
+    /// For each eigenvalue, the block it belongs to.
+    pub fn block_of(&self) -> Vec<Option<usize>> {
+        let mut of = vec![None; self.values.len()];
+        for (b, block) in self.blocks.iter().enumerate() {
+            for &i in &block.members {
+                of[i] = Some(b);
+            }
+        }
+        for group in &self.unresolved {
+            for &i in group {
+                of[i] = Some(usize::MAX);
+            }
+        }
+        of
+    }
 }
 
 /// Eigenvalues of the first-order form `[[0, I], [-M^-1 K, -M^-1 C]]` (double-shift QR,
 /// [`crate::hqr`]; nalgebra's real Schur if that does not converge), each
-/// refined by a Newton step on `phi^T P(s) phi`, with null vectors of `P(s) = s^2 M + s C + K`.
+/// refined by a Newton step on `phi^T P(s) phi`, with null vectors of `P(s) = s^2 M + s C + K`;
+/// then clusters ([`crate::cluster::clusters`]) become blocks.
 pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     let n = sys.m.nrows();
     let chol = sys.m.clone().cholesky().ok_or(AnalysisError::Singular {
@@ -183,7 +216,36 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
         values.push(s);
         vectors.push(phi);
     }
-    Ok(Eigen { values, vectors })
+    let states: Vec<Vec<Complex64>> = values
+        .iter()
+        .zip(&vectors)
+        .map(|(&s, phi)| {
+            let velocity = phi.iter().map(|x| x * s / w0);
+            phi.iter().copied().chain(velocity).collect()
+        })
+        .collect();
+    let groups = crate::cluster::clusters(&values, &states);
+    let (blocks, unresolved) = if groups.is_empty() {
+        (Vec::new(), Vec::new())
+    } else {
+        let minv = |v: &DMatrix<Complex64>| {
+            let re = chol.solve(&v.map(|z| z.re));
+            let im = chol.solve(&v.map(|z| z.im));
+            DMatrix::from_fn(v.nrows(), v.ncols(), |i, j| {
+                Complex64::new(re[(i, j)], im[(i, j)]) / w0
+            })
+        };
+        match crate::cluster::blocks(&a, &values, &groups, &minv) {
+            Some(b) => (b, Vec::new()),
+            None => (Vec::new(), groups),
+        }
+    };
+    Ok(Eigen {
+        values,
+        vectors,
+        blocks,
+        unresolved,
+    })
 }
 
 /// One Newton step on `phi^T P(s) phi = 0` (P symmetric), `ds = -phi^T P phi / phi^T P' phi`,
@@ -226,40 +288,36 @@ fn bilinear(x: &[Complex64], a: &DMatrix<Complex64>, y: &[Complex64]) -> Complex
 }
 
 /// The modes (upper half plane), sorted by natural frequency; fails for an unstable model.
+/// The members of a cluster get independent shapes ([`crate::shapes`]).
 pub fn modes(sys: &DynSystem, eig: &Eigen, dofs: &[String]) -> Result<Vec<Mode>, AnalysisError> {
-    let n = sys.m.nrows();
     let mut out = Vec::new();
-    for (&s, shape) in eig.values.iter().zip(&eig.vectors) {
-        if s.im < 0.0 {
+    let block_of = eig.block_of();
+    for (r, (&s, shape)) in eig.values.iter().zip(&eig.vectors).enumerate() {
+        if s.im >= 0.0 && block_of[r].is_none() {
+            out.push(mode(sys, s, shape.clone(), 1, false));
+        }
+    }
+    for block in &eig.blocks {
+        let mu = block.centre;
+        if mu.im < -1e-9 * mu.norm() {
             continue;
         }
-        let shape = shape.clone();
-        let mphi: Vec<Complex64> = (0..n)
-            .map(|i| (0..n).map(|j| shape[j] * sys.m[(i, j)]).sum())
-            .collect();
-        let raw: Vec<f64> = (0..n)
-            .map(|i| (shape[i].conj() * mphi[i]).re.max(0.0))
-            .collect();
-        let total: f64 = raw.iter().sum();
-        let energy: Vec<f64> = raw.iter().map(|e| e / total).collect();
-        let dominant = (0..n)
-            .max_by(|&i, &j| energy[i].total_cmp(&energy[j]))
-            .unwrap_or(0);
-        let abs = s.norm();
-        let overdamped = s.im <= 1e-9 * abs;
-        out.push(Mode {
-            eigenvalue: s,
-            frequency_hz: abs / (2.0 * std::f64::consts::PI),
-            damped_hz: if overdamped {
-                0.0
-            } else {
-                s.im / (2.0 * std::f64::consts::PI)
-            },
-            damping_ratio: if overdamped { 1.0 } else { -s.re / abs },
-            dominant,
-            energy,
-            shape,
-        });
+        for (s, shape) in crate::shapes::block_shapes(block, &sys.m) {
+            out.push(mode(sys, s, shape, block.size(), block.defective));
+        }
+    }
+    for group in &eig.unresolved {
+        for &r in group {
+            if eig.values[r].im >= 0.0 {
+                out.push(mode(
+                    sys,
+                    eig.values[r],
+                    eig.vectors[r].clone(),
+                    group.len(),
+                    false,
+                ));
+            }
+        }
     }
     // The fastest-growing mode, if any, names the instability.
     let growing = out
@@ -274,6 +332,45 @@ pub fn modes(sys: &DynSystem, eig: &Eigen, dofs: &[String]) -> Result<Vec<Mode>,
     }
     out.sort_by(|a, b| a.frequency_hz.total_cmp(&b.frequency_hz));
     Ok(out)
+}
+
+/// A mode from its eigenvalue and shape: frequencies, damping and kinetic-energy shares.
+fn mode(
+    sys: &DynSystem,
+    s: Complex64,
+    shape: Vec<Complex64>,
+    multiplicity: usize,
+    defective: bool,
+) -> Mode {
+    let n = sys.m.nrows();
+    let mphi: Vec<Complex64> = (0..n)
+        .map(|i| (0..n).map(|j| shape[j] * sys.m[(i, j)]).sum())
+        .collect();
+    let raw: Vec<f64> = (0..n)
+        .map(|i| (shape[i].conj() * mphi[i]).re.max(0.0))
+        .collect();
+    let total: f64 = raw.iter().sum();
+    let energy: Vec<f64> = raw.iter().map(|e| e / total).collect();
+    let dominant = (0..n)
+        .max_by(|&i, &j| energy[i].total_cmp(&energy[j]))
+        .unwrap_or(0);
+    let abs = s.norm();
+    let overdamped = s.im.abs() <= 1e-9 * abs;
+    Mode {
+        eigenvalue: s,
+        frequency_hz: abs / (2.0 * std::f64::consts::PI),
+        damped_hz: if overdamped {
+            0.0
+        } else {
+            s.im / (2.0 * std::f64::consts::PI)
+        },
+        damping_ratio: if overdamped { 1.0 } else { -s.re / abs },
+        dominant,
+        energy,
+        shape,
+        multiplicity,
+        defective,
+    }
 }
 
 /// The null vector of `P(s) = s^2 M + s C + K` by Gaussian elimination with complete

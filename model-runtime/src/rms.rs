@@ -26,16 +26,35 @@ pub const MAX_BAND_HZ: f64 = 1e4;
 /// Which RMS method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum RmsMethod {
-    /// Exact (residues) where the spectrum is rational and the band is the whole axis,
-    /// adaptive quadrature otherwise.
+    /// Exact (residues) where the spectrum is rational, the band is the whole axis and the
+    /// pole-residue form passed its self-check; adaptive quadrature otherwise.
     #[default]
     Auto,
     /// Adaptive quadrature of the full matrices' receptances: the reference.
     Quadrature,
     /// Adaptive quadrature of the pole-residue receptances.
     Modal,
-    /// Sum of residues (ORE B176 spectra, whole axis).
+    /// Sum of residues (ORE B176 spectra, whole axis); an error where the pole-residue form
+    /// cannot be trusted.
     Exact,
+}
+
+impl RmsMethod {
+    /// The name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            RmsMethod::Auto => "auto",
+            RmsMethod::Quadrature => "quadrature",
+            RmsMethod::Modal => "modal",
+            RmsMethod::Exact => "exact",
+        }
+    }
+}
+
+impl std::fmt::Display for RmsMethod {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
 }
 
 /// How the RMS is computed.
@@ -107,6 +126,9 @@ pub struct RmsResult {
     pub upper_hz: f64,
     /// True when the tolerance was met within the budget.
     pub converged: bool,
+    /// The method that produced it: [`RmsMethod::Exact`], [`RmsMethod::Quadrature`] or
+    /// [`RmsMethod::Modal`] (never `Auto`).
+    pub method: RmsMethod,
 }
 
 const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
@@ -206,16 +228,18 @@ pub fn rms<S: LinearSystem + ?Sized>(
     Ok(finish(&values, &errors, evaluations, upper, converged))
 }
 
-/// The exact RMS by residues (see [`crate::modal`]); `error` bounds the rounding.
+/// The exact RMS by residues (see [`crate::modal`]); `error` bounds the rounding. `None`
+/// when a cluster's series does not converge.
 pub fn exact_rms(
     modal: &ModalForm,
     track: &OreB176,
     v: f64,
     quantity: Quantity,
-) -> Result<RmsResult, AnalysisError> {
+) -> Result<Option<RmsResult>, AnalysisError> {
     let v = check_speed(v)?;
-    let (var, err) = modal.exact_variance(track, v, quantity.w_power());
-    Ok(finish(&var, &err, 1, f64::INFINITY, true))
+    Ok(modal
+        .exact_variance(track, v, quantity.w_power())
+        .map(|(var, err)| exact_result(&var, &err)))
 }
 
 /// An exact result from variances and their rounding bounds.
@@ -249,6 +273,11 @@ fn finish(
         evaluations,
         upper_hz,
         converged,
+        method: if upper_hz.is_finite() {
+            RmsMethod::Quadrature
+        } else {
+            RmsMethod::Exact
+        },
     }
 }
 

@@ -1,0 +1,100 @@
+//! The exact variance of a frequency-weighted acceleration `W(s) s^2 y`.
+//!
+//! `H(s) = s^2 W(s)` is rational and strictly proper, so `H(s) R_r / (s - s_r)` splits into
+//! `H(s_r) R_r / (s - s_r)` and, at each filter pole `p_m` with residue `c_m` of H,
+//! `c_m R_r / ((p_m - s_r)(s - p_m))`: the weighted receptances in pole-residue form over the
+//! vehicle's and the filter's poles. A cluster's block `c (sI - T)^-1 b` becomes
+//! `c (sI - T)^-1 H(T) b` in the same way, with the matrix function `H(T)`.
+
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+
+use super::{at_poles, eval, ModalForm, Residues, ZERO};
+use crate::track::OreB176;
+use crate::weighting::Weighting;
+
+/// See the module; `None` for a weighting without a filter form or with a repeated pole, or
+/// when a cluster's series does not converge.
+pub(super) fn exact_weighted_variance(
+    form: &ModalForm,
+    track: &OreB176,
+    v: f64,
+    weighting: Weighting,
+) -> Option<(Vec<f64>, Vec<f64>)> {
+    let sections = weighting.sections()?;
+    let quad =
+        |c: &[f64; 6], off: usize, s: Complex64| c[off] * s * s + c[off + 1] * s + c[off + 2];
+    let h = |s: Complex64| {
+        sections
+            .iter()
+            .fold(s * s, |acc, c| acc * quad(c, 0, s) / quad(c, 3, s))
+    };
+    let mut filter = Vec::new();
+    for (k, c) in sections.iter().enumerate() {
+        let (a2, a1, a0) = (c[3], c[4], c[5]);
+        let disc = Complex64::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
+        let roots = [(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)];
+        if (roots[0] - roots[1]).norm() <= 1e-9 * roots[0].norm() {
+            return None;
+        }
+        for (p, other) in [(roots[0], roots[1]), (roots[1], roots[0])] {
+            let mut residue = p * p * quad(c, 0, p) / (a2 * (p - other));
+            for (i, ci) in sections.iter().enumerate() {
+                if i != k {
+                    residue *= quad(ci, 0, p) / quad(ci, 3, p);
+                }
+            }
+            filter.push((p, residue));
+        }
+    }
+    let block = form.no * form.ni;
+    let mut poles = form.poles.clone();
+    let mut residues: Vec<Complex64> = Vec::with_capacity((poles.len() + filter.len()) * block);
+    for (r, &s) in form.poles.iter().enumerate() {
+        let hs = h(s);
+        residues.extend(
+            form.out_residues[r * block..(r + 1) * block]
+                .iter()
+                .map(|x| x * hs),
+        );
+    }
+    let mut y = vec![ZERO; block];
+    for &(p, c) in &filter {
+        eval(
+            &form.poles,
+            &form.out_residues,
+            &form.out_blocks,
+            block,
+            p,
+            &mut y,
+        );
+        residues.extend(y.iter().map(|x| x * c));
+        poles.push(p);
+    }
+    let mut blocks = Vec::with_capacity(form.out_blocks.len());
+    for bp in &form.out_blocks {
+        let t = &bp.t;
+        let m = t.nrows();
+        let id = DMatrix::<Complex64>::identity(m, m);
+        let re = |x: f64| Complex64::new(x, 0.0);
+        let quad_m = |c: &[f64; 6], off: usize| {
+            t * t * re(c[off]) + t * re(c[off + 1]) + &id * re(c[off + 2])
+        };
+        let mut hm = t * t;
+        for c in sections.iter() {
+            hm = hm * quad_m(c, 0) * quad_m(c, 3).try_inverse()?;
+        }
+        blocks.push(bp.weighted(&hm));
+    }
+    let at = at_poles(&poles, &residues, &blocks, block);
+    let weighted = Residues {
+        poles: &poles,
+        out: &residues,
+        at_poles: &at,
+        blocks: &blocks,
+        positions: &form.positions,
+        ni: form.ni,
+        no: form.no,
+    };
+    weighted.exact_variance(track, v, 0)
+}
