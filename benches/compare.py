@@ -29,7 +29,9 @@ def timed(cmd, repeat):
 
 
 def rows(text):
-    return [[float(x) for x in r] for r in list(csv.reader(io.StringIO(text)))[1:]]
+    table = list(csv.reader(io.StringIO(text)))
+    keep = [i for i, h in enumerate(table[0]) if h != "method"]
+    return [[float(r[i]) for i in keep] for r in table[1:]]
 
 
 def main():

@@ -268,9 +268,11 @@ fn psd_csv_is_one_sided_per_hz() {
 fn sweeps_over_speed_and_parameter() {
     let t = ok(&["sweep", "--model", "rigid", "--speed", "100:140:20"]);
     let lines: Vec<&str> = t.lines().collect();
-    assert_eq!(lines[0], "speed_kmh,centre,front,rear");
+    assert_eq!(lines[0], "speed_kmh,centre,front,rear,method");
     assert_eq!(lines.len(), 4);
-    let row: Vec<f64> = lines[2].split(',').map(|x| x.parse().unwrap()).collect();
+    let (values, method) = lines[2].rsplit_once(',').unwrap();
+    assert_eq!(method, "exact");
+    let row: Vec<f64> = values.split(',').map(|x| x.parse().unwrap()).collect();
     assert_eq!(row[0], 120.0);
     let lib = library_rms("rigid", &[], 120.0);
     for o in 0..3 {
@@ -286,9 +288,11 @@ fn sweeps_over_speed_and_parameter() {
         "200",
     ]);
     let lines: Vec<&str> = t.lines().collect();
-    assert_eq!(lines[0], "zeta_c,centre,front,rear");
+    assert_eq!(lines[0], "zeta_c,centre,front,rear,method");
     assert_eq!(lines.len(), 4);
-    let row: Vec<f64> = lines[3].split(',').map(|x| x.parse().unwrap()).collect();
+    let (values, method) = lines[3].rsplit_once(',').unwrap();
+    assert_eq!(method, "exact");
+    let row: Vec<f64> = values.split(',').map(|x| x.parse().unwrap()).collect();
     assert!((row[0] - 0.3).abs() < 1e-12);
     let lib = library_rms("flexible", &[("zeta_c", 0.3)], 200.0);
     assert!((row[1] / lib[0] - 1.0).abs() < 1e-12);

@@ -44,6 +44,9 @@ pub struct ComfortIndices {
     pub n_mv: f64,
     /// Sperling's ride index Wz (vertical).
     pub wz: f64,
+    /// How the weighted RMS was obtained (exact, or the quadrature where the pole-residue
+    /// form cannot be trusted); Sperling's Wz is always a quadrature over its band.
+    pub method: RmsMethod,
 }
 
 /// The 95th percentile of `sqrt(chi^2_nu / nu)`: the ratio `a_P95 / sigma` of an RMS taken over
@@ -120,6 +123,7 @@ pub fn comfort(
                 a_p95,
                 n_mv,
                 wz: sperling_wz(sperling.rms[o].powi(2)),
+                method: weighted.method,
             }
         })
         .collect())

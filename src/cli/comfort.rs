@@ -49,6 +49,7 @@ pub fn run(
                 "model": info.name,
                 "speed_kmh": speed,
                 "weighting": weighting.name(),
+                "method": at_outputs.first().map_or("exact", |c| c.method.name()),
                 "track": track.describe(),
                 "points": pts,
                 "worst": {"body": along.body, "position_m": worst_x,
@@ -91,6 +92,9 @@ pub fn run(
                  weighted RMS {:.5} m/s^2, N_MV {:.3}, Wz {:.3}",
                 along.body, worst.weighted_rms, worst.n_mv, worst.wz
             );
+            if let Some(c) = at_outputs.first() {
+                let _ = writeln!(t, "weighted RMS by the {} method", c.method);
+            }
             let _ = writeln!(
                 t,
                 "N_MV = 6 a_P95, a_P95 the 95th percentile of 5-s RMS values of a stationary \

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use model_runtime::optimize::minimise;
 use model_runtime::sweep::{sweep as run_sweep, Axis};
-use model_runtime::{kmh, DynModel, Prepared, Quantity};
+use model_runtime::{kmh, DynModel, Prepared, Quantity, RmsMethod, RmsResult};
 use serde_json::json;
 
 use super::error::CliError;
@@ -159,7 +159,7 @@ pub fn modes(args: &ModelArgs, format: Format) -> Result<(), CliError> {
             let modes: Vec<_> = p
                 .modes()
                 .iter()
-                .map(|m| json!({"frequency_hz": m.frequency_hz, "damped_hz": m.damped_hz, "damping_ratio": m.damping_ratio, "dominant": dofs[m.dominant]}))
+                .map(|m| json!({"frequency_hz": m.frequency_hz, "damped_hz": m.damped_hz, "damping_ratio": m.damping_ratio, "dominant": dofs[m.dominant], "multiplicity": m.multiplicity, "defective": m.defective}))
                 .collect();
             format!(
                 "{}\n",
@@ -167,12 +167,18 @@ pub fn modes(args: &ModelArgs, format: Format) -> Result<(), CliError> {
             )
         }
         Format::Csv => {
-            let mut t = "frequency_hz,damped_hz,damping_ratio,dominant\n".to_string();
+            let mut t = "frequency_hz,damped_hz,damping_ratio,dominant,multiplicity,defective\n"
+                .to_string();
             for m in p.modes() {
                 let _ = writeln!(
                     t,
-                    "{},{},{},{}",
-                    m.frequency_hz, m.damped_hz, m.damping_ratio, dofs[m.dominant]
+                    "{},{},{},{},{},{}",
+                    m.frequency_hz,
+                    m.damped_hz,
+                    m.damping_ratio,
+                    dofs[m.dominant],
+                    m.multiplicity,
+                    m.defective
                 );
             }
             t
@@ -188,9 +194,14 @@ pub fn modes(args: &ModelArgs, format: Format) -> Result<(), CliError> {
                 "dominant (kinetic energy share)"
             );
             for (i, m) in p.modes().iter().enumerate() {
+                let cluster = match (m.multiplicity, m.defective) {
+                    (1, _) => String::new(),
+                    (k, false) => format!("  [repeated eigenvalue, {k} modes]"),
+                    (k, true) => format!("  [defective eigenvalue of multiplicity {k}]"),
+                };
                 let _ = writeln!(
                     t,
-                    "{:>3}  {:>14.4}  {:>12.4}  {:>13.4}  {} ({:.0} %)",
+                    "{:>3}  {:>14.4}  {:>12.4}  {:>13.4}  {} ({:.0} %){cluster}",
                     i + 1,
                     m.frequency_hz,
                     m.damped_hz,
@@ -216,9 +227,8 @@ pub fn rms(
     let speed = spec::speed_kmh(speed)?;
     let track = track.spectrum()?;
     let l = Loaded::new(args)?;
-    let r = l
-        .prepared()?
-        .rms(track.as_ref(), kmh(speed), &method.options())?;
+    let p = l.prepared()?;
+    let r = p.rms(track.as_ref(), kmh(speed), &method.options())?;
     let info = l.get().info();
     let text = match format {
         Format::Json => {
@@ -228,16 +238,15 @@ pub fn rms(
             }
             format!(
                 "{}\n",
-                serde_json::to_string_pretty(
-                    &json!({"model": info.name, "speed_kmh": speed, "rms": rms})
-                )
+                serde_json::to_string_pretty(&json!({"model": info.name, "speed_kmh": speed,
+                    "method": r.method.name(), "rms": rms}))
                 .unwrap_or_default()
             )
         }
         Format::Csv => {
-            let mut t = "output,rms_m_s2,error_m_s2\n".to_string();
+            let mut t = "output,rms_m_s2,error_m_s2,method\n".to_string();
             for (o, name) in info.outputs.iter().enumerate() {
-                let _ = writeln!(t, "{name},{},{}", r.rms[o], r.error[o]);
+                let _ = writeln!(t, "{name},{},{},{}", r.rms[o], r.error[o], r.method);
             }
             t
         }
@@ -255,10 +264,32 @@ pub fn rms(
             for (o, name) in info.outputs.iter().enumerate() {
                 let _ = writeln!(t, "{name:<12} {:>14.6} {:>12.1e}", r.rms[o], r.error[o]);
             }
+            t.push_str(&method_note(&p, &r));
             t
         }
     };
     print(&text)
+}
+
+/// The line under a table that says how its RMS values were obtained.
+pub(crate) fn method_note(p: &Prepared, r: &RmsResult) -> String {
+    let check = p.modal_check();
+    match r.method {
+        RmsMethod::Exact => format!(
+            "method: exact (sum of residues; the pole-residue form agrees with the direct solve \
+             to {:.0e} at {} frequencies)\n",
+            check.max_error.max(1e-16),
+            check.points
+        ),
+        RmsMethod::Modal => "method: adaptive quadrature of the pole-residue receptances\n".into(),
+        _ => {
+            let why = match p.modal() {
+                Err(e) => format!("; not exact because {e}"),
+                Ok(_) => String::new(),
+            };
+            format!("method: adaptive quadrature of the direct solve{why}\n")
+        }
+    }
 }
 
 /// `railvib psd`.
@@ -304,6 +335,7 @@ pub fn sweep(
     param: Option<&str>,
     track: &TrackArgs,
     method: Method,
+    format: Format,
     out: Option<&Path>,
 ) -> Result<(), CliError> {
     let track = track.spectrum()?;
@@ -350,19 +382,46 @@ pub fn sweep(
         &method.options(),
     )?;
     let info = l.get().info();
-    let mut t = format!("{header},{}\n", info.outputs.join(","));
-    for p in &points {
+    let x = |p: &model_runtime::sweep::SweepPoint| {
         let x = if header == "speed_kmh" {
             p.speed * 3.6
         } else {
             p.coords[0]
         };
-        let _ = write!(t, "{}", (x * 1e9).round() / 1e9);
-        for r in &p.result.rms {
-            let _ = write!(t, ",{r}");
+        (x * 1e9).round() / 1e9
+    };
+    let t = match format {
+        Format::Json => {
+            let rows: Vec<_> = points
+                .iter()
+                .map(|p| {
+                    let rms: serde_json::Map<String, serde_json::Value> = info
+                        .outputs
+                        .iter()
+                        .zip(&p.result.rms)
+                        .map(|(n, r)| (n.clone(), json!(r)))
+                        .collect();
+                    json!({header.as_str(): x(p), "method": p.result.method.name(), "rms": rms})
+                })
+                .collect();
+            let doc = json!({"model": info.name, "rows": rows});
+            format!(
+                "{}\n",
+                serde_json::to_string_pretty(&doc).unwrap_or_default()
+            )
         }
-        t.push('\n');
-    }
+        _ => {
+            let mut t = format!("{header},{},method\n", info.outputs.join(","));
+            for p in &points {
+                let _ = write!(t, "{}", x(p));
+                for r in &p.result.rms {
+                    let _ = write!(t, ",{r}");
+                }
+                let _ = writeln!(t, ",{}", p.result.method);
+            }
+            t
+        }
+    };
     Ok(emit(out, &t)?)
 }
 

@@ -197,6 +197,9 @@ pub enum Command {
         /// RMS method.
         #[arg(long, value_enum, default_value_t = Method::Auto)]
         method: Method,
+        /// Output format (csv by default; table is csv).
+        #[arg(long, value_enum, default_value_t = Format::Csv)]
+        format: Format,
         /// Write to this file (atomically) instead of standard output.
         #[arg(long)]
         out: Option<PathBuf>,
@@ -313,6 +316,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             param,
             track,
             method,
+            format,
             out,
         } => c::sweep(
             &model,
@@ -320,6 +324,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             param.as_deref(),
             &track,
             method,
+            format,
             out.as_deref(),
         ),
         Command::Optimize {

@@ -10,8 +10,9 @@ use crate::track::OreB176;
 
 const I: Complex64 = Complex64 { re: 0.0, im: 1.0 };
 
-/// The relative size below which the last two terms of a block's series must fall.
-const SERIES_TOL: f64 = 1e-15;
+/// The relative size (of all the terms of an output) below which the last two terms of a
+/// block's series must fall; they are added to the error bound.
+const SERIES_TOL: f64 = 1e-12;
 
 /// One input pair, oriented so that its delay difference is non-negative.
 struct Pair {
@@ -167,7 +168,7 @@ impl Residues<'_> {
             return None;
         }
         let extra = if ratio > 0.0 {
-            (SERIES_TOL.ln() / ratio.ln()).ceil() as usize
+            ((1e-17f64).ln() / ratio.ln()).ceil() as usize
         } else {
             0
         };
