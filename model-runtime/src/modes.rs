@@ -97,11 +97,23 @@ pub fn check(
 /// lose every digit.
 pub const MAX_RATE: f64 = 2.0 * std::f64::consts::PI * 1e5;
 
-/// Refuses coordinates whose stiffness or damping per unit mass is beyond [`MAX_RATE`].
+/// The slowest rate (rad/s) a stiff coordinate may have: `sqrt(K_ii/M_ii)` below 2 pi 1e-6
+/// (a period of 12 days) means an inertia or mass many orders of magnitude too large.
+pub const MIN_RATE: f64 = 2.0 * std::f64::consts::PI * 1e-6;
+
+/// Refuses coordinates whose stiffness or damping per unit mass is beyond [`MAX_RATE`], or
+/// whose stiffness per unit mass is below [`MIN_RATE`].
 fn check_rates(sys: &DynSystem, dofs: &[String]) -> Result<(), AnalysisError> {
     for i in 0..sys.m.nrows() {
         let (m, k, c) = (sys.m[(i, i)], sys.k[(i, i)], sys.c[(i, i)]);
         let (wk, wc) = ((k / m).abs().sqrt(), (c / m).abs());
+        if k > 0.0 && wk < MIN_RATE {
+            return Err(AnalysisError::BadArgument(format!(
+                "coordinate `{}`: sqrt(stiffness / mass) is {wk:.3e} rad/s, below {MIN_RATE:.3e} \
+                 (a period of 12 days): check the parameters for extreme values",
+                label(dofs, i)
+            )));
+        }
         if wk > MAX_RATE || wc > MAX_RATE {
             let (what, rate) = if wk > MAX_RATE {
                 ("sqrt(stiffness / mass)", wk)

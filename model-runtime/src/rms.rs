@@ -161,6 +161,11 @@ pub fn rms<S: LinearSystem + ?Sized>(
         for slot in out.iter_mut() {
             *slot *= g;
         }
+        // Overflowing matrices: stop refining there, report it after.
+        if out.iter().any(|x| !x.is_finite()) {
+            singular_at.set(singular_at.get().or(Some(f64::NAN)));
+            out.fill(0.0);
+        }
     };
     // Breakpoints at the resonances and where a band-limited track starts or stops.
     let mut peaks: Vec<f64> = modes
@@ -247,7 +252,11 @@ pub(crate) fn exact_result(var: &[f64], err: &[f64]) -> RmsResult {
     finish(var, err, 1, f64::INFINITY, true)
 }
 
+/// The error of a frequency where the solve failed; `NaN` for a result that is not finite.
 fn singular(w: f64) -> AnalysisError {
+    if w.is_nan() {
+        return crate::error::check_result("RMS", &[f64::NAN]).unwrap_err();
+    }
     AnalysisError::BadArgument(format!(
         "the dynamic stiffness is singular at {:.6} Hz (an undamped resonance?)",
         w / TWO_PI
@@ -337,6 +346,10 @@ fn tail<S: LinearSystem + ?Sized>(
                 }
             }
             *slot = g * s;
+        }
+        if out.iter().any(|x| !x.is_finite()) {
+            singular_at.set(singular_at.get().or(Some(f64::NAN)));
+            out.fill(0.0);
         }
     };
     let q = integrate(

@@ -1,5 +1,13 @@
 //! The self-check of a pole-residue form: its receptances against the direct solve at every
 //! resonance and between consecutive ones.
+//!
+//! Where the two differ by more than [`ModalCheck::TOLERANCE`], the difference may be the
+//! problem's own ill-conditioning (parameters orders of magnitude apart, a very lightly damped
+//! mode), which both solutions share; there the form is still trusted if it solves the
+//! equations it stands for to rounding: its normwise backward error
+//! `||P(iw) Y + F|| / (||P|| ||Y|| + ||F||)`, with `P = K - w^2 M + iw C`, `F = Ku + iw Cu` and
+//! `Y` its coordinate receptances, is within [`ModalCheck::BACKWARD_TOLERANCE`]. A wrong form
+//! (a vector found twice, residues that cancel) has a backward error of order one.
 
 use num_complex::Complex64;
 
@@ -23,15 +31,24 @@ pub struct ModalCheck {
     pub points: usize,
     /// False when a cluster could not be resolved into a block: the form is incomplete.
     pub complete: bool,
+    /// The largest backward error where the difference exceeded the tolerance (0 if nowhere).
+    pub backward_error: f64,
+    /// True when every difference beyond the tolerance is explained by ill-conditioning (a
+    /// backward error within [`ModalCheck::BACKWARD_TOLERANCE`]).
+    pub explained: bool,
 }
 
 impl ModalCheck {
     /// The largest relative difference at which the form is trusted.
     pub const TOLERANCE: f64 = 1e-8;
 
-    /// True when the form is complete and within [`ModalCheck::TOLERANCE`].
+    /// The backward error within which a difference is the problem's conditioning.
+    pub const BACKWARD_TOLERANCE: f64 = 1e-12;
+
+    /// True when the form is complete and within [`ModalCheck::TOLERANCE`] of the direct
+    /// solve wherever its backward error does not explain the difference.
     pub fn passed(&self) -> bool {
-        self.complete && self.max_error <= Self::TOLERANCE
+        self.complete && (self.max_error <= Self::TOLERANCE || self.explained)
     }
 }
 
@@ -75,6 +92,8 @@ impl ModalForm {
             at_hz: 0.0,
             points: 0,
             complete: self.unresolved.is_empty(),
+            backward_error: 0.0,
+            explained: true,
         };
         for &w in &points {
             if !direct.output_receptance(w, &mut exact) {
@@ -90,6 +109,7 @@ impl ModalForm {
                     .sqrt()
             };
             let largest = (0..self.no).map(|o| row(&exact, o)).fold(0.0, f64::max);
+            let mut worst_here: f64 = 0.0;
             for o in 0..self.no {
                 let diff: f64 = (0..self.ni)
                     .map(|j| (modal[o * self.ni + j] - exact[o * self.ni + j]).norm_sqr())
@@ -98,12 +118,48 @@ impl ModalForm {
                 let scale = row(&exact, o).max(1e-10 * largest).max(f64::MIN_POSITIVE);
                 let error = diff / scale;
                 // A NaN difference is a failure too.
-                if !(error <= result.max_error) {
-                    result.max_error = if error.is_nan() { f64::INFINITY } else { error };
+                let error = if error.is_nan() { f64::INFINITY } else { error };
+                worst_here = worst_here.max(error);
+                if error > result.max_error {
+                    result.max_error = error;
                     result.at_hz = w / TWO_PI;
                 }
             }
+            if worst_here > ModalCheck::TOLERANCE {
+                let eta = self.backward_error(w);
+                result.backward_error = result.backward_error.max(eta);
+                result.explained &= eta <= ModalCheck::BACKWARD_TOLERANCE;
+            }
         }
         result
+    }
+
+    /// `||P(iw) Y + F||_F / (||P||_F ||Y||_F + ||F||_F)` for the form's coordinate receptances.
+    fn backward_error(&self, w: f64) -> f64 {
+        let (n, ni) = (self.n, self.ni);
+        let sys = &self.full;
+        let mut y = vec![ZERO; n * ni];
+        self.dof_receptance(w, &mut y);
+        let iw = Complex64::new(0.0, w);
+        let p = |i: usize, k: usize| sys.k[(i, k)] - w * w * sys.m[(i, k)] + iw * sys.c[(i, k)];
+        let (mut residual, mut p_norm, mut f_norm) = (0.0, 0.0, 0.0);
+        for i in 0..n {
+            for k in 0..n {
+                p_norm += p(i, k).norm_sqr();
+            }
+            for j in 0..ni {
+                let f = sys.ku[(i, j)] + iw * sys.cu[(i, j)];
+                f_norm += f.norm_sqr();
+                let py: Complex64 = (0..n).map(|k| p(i, k) * y[k * ni + j]).sum();
+                residual += (py + f).norm_sqr();
+            }
+        }
+        let y_norm: f64 = y.iter().map(|z| z.norm_sqr()).sum::<f64>().sqrt();
+        let eta = residual.sqrt() / (p_norm.sqrt() * y_norm + f_norm.sqrt());
+        if eta.is_nan() {
+            f64::INFINITY
+        } else {
+            eta
+        }
     }
 }
