@@ -70,9 +70,20 @@ impl Block {
 }
 
 /// Groups of indices of `values` that belong together (each of two or more), from the
-/// eigenvalues and the state vectors `[phi; s phi / w0]`.
-pub fn clusters(values: &[C], states: &[Vec<C>]) -> Vec<Vec<usize>> {
+/// eigenvalues and, for close pairs only, their state vectors `[phi; s phi / w0]`.
+pub fn clusters(values: &[C], state: &dyn Fn(usize) -> Vec<C>) -> Vec<Vec<usize>> {
     let n = values.len();
+    let close: Vec<(usize, usize, bool)> = (0..n)
+        .flat_map(|i| (i + 1..n).map(move |j| (i, j)))
+        .filter_map(|(i, j)| {
+            let scale = values[i].norm().max(values[j].norm());
+            let d = (values[i] - values[j]).norm();
+            (d <= NEAR_REL * scale).then_some((i, j, d <= MERGE_REL * scale))
+        })
+        .collect();
+    if close.is_empty() {
+        return Vec::new();
+    }
     let mut parent: Vec<usize> = (0..n).collect();
     fn root(parent: &mut [usize], mut i: usize) -> usize {
         while parent[i] != i {
@@ -81,28 +92,17 @@ pub fn clusters(values: &[C], states: &[Vec<C>]) -> Vec<Vec<usize>> {
         }
         i
     }
-    let norms: Vec<f64> = states
-        .iter()
-        .map(|v| v.iter().map(|x| x.norm_sqr()).sum())
-        .collect();
-    for i in 0..n {
-        for j in i + 1..n {
-            let scale = values[i].norm().max(values[j].norm());
-            let d = (values[i] - values[j]).norm();
-            let merge = d <= MERGE_REL * scale
-                || (d <= NEAR_REL * scale && {
-                    let dot: C = states[i]
-                        .iter()
-                        .zip(&states[j])
-                        .map(|(a, b)| a.conj() * b)
-                        .sum();
-                    let cos2 = dot.norm_sqr() / (norms[i] * norms[j]);
-                    1.0 - cos2 <= PARALLEL_SIN * PARALLEL_SIN
-                });
-            if merge {
-                let (a, b) = (root(&mut parent, i), root(&mut parent, j));
-                parent[a] = b;
-            }
+    let parallel = |i: usize, j: usize| {
+        let (a, b) = (state(i), state(j));
+        let dot: C = a.iter().zip(&b).map(|(x, y)| x.conj() * y).sum();
+        let na: f64 = a.iter().map(|x| x.norm_sqr()).sum();
+        let nb: f64 = b.iter().map(|x| x.norm_sqr()).sum();
+        1.0 - dot.norm_sqr() / (na * nb) <= PARALLEL_SIN * PARALLEL_SIN
+    };
+    for (i, j, repeated) in close {
+        if repeated || parallel(i, j) {
+            let (a, b) = (root(&mut parent, i), root(&mut parent, j));
+            parent[a] = b;
         }
     }
     let mut groups: Vec<Vec<usize>> = Vec::new();

@@ -11,6 +11,7 @@ pub mod jet;
 pub mod modal;
 pub mod model;
 pub mod modes;
+mod nullvec;
 pub mod optimize;
 pub mod quadrature;
 pub mod response;

@@ -206,6 +206,7 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
             a[(n + i, n + j)] = -mc[(i, j)];
         }
     }
+    let mut null = crate::nullvec::NullVectors::new(sys);
     let mut values = Vec::with_capacity(2 * n);
     let mut vectors = Vec::with_capacity(2 * n);
     let rows: Vec<f64> = (0..2 * n)
@@ -220,7 +221,7 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
         if s0.im < 0.0 {
             continue;
         }
-        let (s, phi) = refine(sys, s0);
+        let (s, phi) = null.refine(s0);
         if s0.im > 0.0 {
             values.push(s.conj());
             vectors.push(phi.iter().map(|x| x.conj()).collect());
@@ -228,15 +229,14 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
         values.push(s);
         vectors.push(phi);
     }
-    let states: Vec<Vec<Complex64>> = values
-        .iter()
-        .zip(&vectors)
-        .map(|(&s, phi)| {
-            let velocity = phi.iter().map(|x| x * s / w0);
-            phi.iter().copied().chain(velocity).collect()
-        })
-        .collect();
-    let groups = crate::cluster::clusters(&values, &states);
+    let state = |r: usize| -> Vec<Complex64> {
+        let (s, phi) = (values[r], &vectors[r]);
+        phi.iter()
+            .copied()
+            .chain(phi.iter().map(|x| x * s / w0))
+            .collect()
+    };
+    let groups = crate::cluster::clusters(&values, &state);
     let (blocks, unresolved) = if groups.is_empty() {
         (Vec::new(), Vec::new())
     } else {
@@ -258,45 +258,6 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
         blocks,
         unresolved,
     })
-}
-
-/// One Newton step on `phi^T P(s) phi = 0` (P symmetric), `ds = -phi^T P phi / phi^T P' phi`,
-/// and the null vector at the refined root.
-fn refine(sys: &DynSystem, s0: Complex64) -> (Complex64, Vec<Complex64>) {
-    let phi = null_vector(sys, s0);
-    let num = bilinear(&phi, &quadratic(sys, s0), &phi);
-    let den = bilinear(&phi, &derivative(sys, s0), &phi);
-    if den.norm_sqr() > 0.0 {
-        let step = num / den;
-        if step.norm() < 1e-6 * s0.norm().max(1.0) {
-            let s = s0 - step;
-            return (s, null_vector(sys, s));
-        }
-    }
-    (s0, phi)
-}
-
-fn quadratic(sys: &DynSystem, s: Complex64) -> DMatrix<Complex64> {
-    let n = sys.m.nrows();
-    DMatrix::from_fn(n, n, |i, j| {
-        s * s * sys.m[(i, j)] + s * sys.c[(i, j)] + sys.k[(i, j)]
-    })
-}
-
-fn derivative(sys: &DynSystem, s: Complex64) -> DMatrix<Complex64> {
-    let n = sys.m.nrows();
-    DMatrix::from_fn(n, n, |i, j| s * 2.0 * sys.m[(i, j)] + sys.c[(i, j)])
-}
-
-fn bilinear(x: &[Complex64], a: &DMatrix<Complex64>, y: &[Complex64]) -> Complex64 {
-    let n = x.len();
-    let mut acc = Complex64::new(0.0, 0.0);
-    for i in 0..n {
-        for j in 0..n {
-            acc += x[i] * a[(i, j)] * y[j];
-        }
-    }
-    acc
 }
 
 /// The modes (upper half plane), sorted by natural frequency; fails for an unstable model.
@@ -383,63 +344,4 @@ fn mode(
         multiplicity,
         defective,
     }
-}
-
-/// The null vector of `P(s) = s^2 M + s C + K` by Gaussian elimination with complete
-/// pivoting (the last pivot is the near-zero one), scaled so its largest component is 1.
-fn null_vector(sys: &DynSystem, s: Complex64) -> Vec<Complex64> {
-    let n = sys.m.nrows();
-    let mut p = quadratic(sys, s);
-    let mut cols: Vec<usize> = (0..n).collect();
-    for k in 0..n.saturating_sub(1) {
-        let (mut bi, mut bj, mut best) = (k, k, -1.0);
-        for i in k..n {
-            for j in k..n {
-                let v = p[(i, j)].norm_sqr();
-                if v > best {
-                    (bi, bj, best) = (i, j, v);
-                }
-            }
-        }
-        p.swap_rows(k, bi);
-        p.swap_columns(k, bj);
-        cols.swap(k, bj);
-        if best == 0.0 {
-            continue;
-        }
-        let inv = p[(k, k)].inv();
-        for i in k + 1..n {
-            let f = p[(i, k)] * inv;
-            for j in k..n {
-                let v = p[(k, j)];
-                p[(i, j)] -= f * v;
-            }
-        }
-    }
-    // Back substitution with the last (permuted) unknown set to 1.
-    let mut x = vec![Complex64::new(0.0, 0.0); n];
-    if n > 0 {
-        x[n - 1] = Complex64::new(1.0, 0.0);
-    }
-    for k in (0..n.saturating_sub(1)).rev() {
-        let mut acc = Complex64::new(0.0, 0.0);
-        for j in k + 1..n {
-            acc += p[(k, j)] * x[j];
-        }
-        x[k] = if p[(k, k)].norm_sqr() > 0.0 {
-            -acc / p[(k, k)]
-        } else {
-            Complex64::new(0.0, 0.0)
-        };
-    }
-    let mut v = vec![Complex64::new(0.0, 0.0); n];
-    for (k, &c) in cols.iter().enumerate() {
-        v[c] = x[k];
-    }
-    let big = v
-        .iter()
-        .copied()
-        .max_by(|a, b| a.norm_sqr().total_cmp(&b.norm_sqr()))
-        .unwrap_or(Complex64::new(1.0, 0.0));
-    v.into_iter().map(|x| x / big).collect()
 }
