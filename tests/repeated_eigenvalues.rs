@@ -256,7 +256,7 @@ fn a_duplicated_eigenvector_fails_the_self_check() {
 fn generated(seed: u64) -> (String, bool) {
     let mut rng = Rng(seed.wrapping_mul(0x5851_f42d_4c95_7f2d));
     let symmetric = seed % 3 == 0;
-    let mut vary = |x: f64, rng: &mut Rng| {
+    let vary = |x: f64, rng: &mut Rng| {
         if symmetric {
             x
         } else {

@@ -358,18 +358,12 @@ impl Lu {
         let b: Vec<C> = self.perm.iter().map(|&p| x[p]).collect();
         x.copy_from_slice(&b);
         for i in 0..n {
-            let mut acc = x[i];
-            for j in 0..i {
-                acc -= self.lu[(i, j)] * x[j];
-            }
-            x[i] = acc;
+            let acc: C = (0..i).map(|j| self.lu[(i, j)] * x[j]).sum();
+            x[i] -= acc;
         }
         for i in (0..n).rev() {
-            let mut acc = x[i];
-            for j in i + 1..n {
-                acc -= self.lu[(i, j)] * x[j];
-            }
-            x[i] = acc / self.lu[(i, i)];
+            let acc: C = (i + 1..n).map(|j| self.lu[(i, j)] * x[j]).sum();
+            x[i] = (x[i] - acc) / self.lu[(i, i)];
         }
     }
 
@@ -377,18 +371,12 @@ impl Lu {
     fn solve_adjoint(&self, x: &mut [C]) {
         let n = x.len();
         for i in 0..n {
-            let mut acc = x[i];
-            for j in 0..i {
-                acc -= self.lu[(j, i)].conj() * x[j];
-            }
-            x[i] = acc / self.lu[(i, i)].conj();
+            let acc: C = (0..i).map(|j| self.lu[(j, i)].conj() * x[j]).sum();
+            x[i] = (x[i] - acc) / self.lu[(i, i)].conj();
         }
         for i in (0..n).rev() {
-            let mut acc = x[i];
-            for j in i + 1..n {
-                acc -= self.lu[(j, i)].conj() * x[j];
-            }
-            x[i] = acc;
+            let acc: C = (i + 1..n).map(|j| self.lu[(j, i)].conj() * x[j]).sum();
+            x[i] -= acc;
         }
         let mut out = vec![ZERO; n];
         for (k, &p) in self.perm.iter().enumerate() {

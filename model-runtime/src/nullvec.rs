@@ -61,7 +61,7 @@ impl NullVectors {
             return (s0, phi);
         }
         let step = num / den;
-        if !(step.norm() < 1e-6 * s0.norm().max(1.0)) {
+        if step.norm().is_nan() || step.norm() >= 1e-6 * s0.norm().max(1.0) {
             return (s0, phi);
         }
         // r = -ds P' phi = step P' phi, through the row swaps and L, then U.

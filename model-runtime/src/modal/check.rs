@@ -58,7 +58,7 @@ impl ModalForm {
     /// consecutive ones.
     pub fn check(&self, direct: &dyn LinearSystem) -> ModalCheck {
         let mut peaks: Vec<f64> = self
-            .all_poles
+            .poles
             .iter()
             .filter(|s| s.im >= 0.0)
             .map(|s| {

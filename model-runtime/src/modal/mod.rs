@@ -72,6 +72,14 @@ fn at_poles(
     let nr = poles.len();
     let mut out = vec![ZERO; nr * block];
     for r in 0..nr {
+        // Y is real-rational: at the conjugate of the previous pole it is the conjugate.
+        if r > 0 && poles[r].im != 0.0 && poles[r] == poles[r - 1].conj() {
+            let (done, dst) = out.split_at_mut(r * block);
+            for (x, y) in dst[..block].iter_mut().zip(&done[(r - 1) * block..]) {
+                *x = y.conj();
+            }
+            continue;
+        }
         let dst = &mut out[r * block..(r + 1) * block];
         for q in 0..nr {
             let inv = (-poles[r] - poles[q]).inv();
@@ -104,9 +112,9 @@ pub struct ModalForm {
     ni: usize,
     no: usize,
     /// Simple poles (not in a cluster).
-    poles: Vec<Complex64>,
+    simple: Vec<Complex64>,
     /// Every eigenvalue.
-    all_poles: Vec<Complex64>,
+    poles: Vec<Complex64>,
     /// `[r][o][j]`: output residues of the simple poles.
     out_residues: Vec<Complex64>,
     /// `[r][i][j]`: coordinate residues of the simple poles.
@@ -156,6 +164,18 @@ impl ModalForm {
         let ob = nonzero(no, n, &|k, i| (sys.out[(k, i)], 0.0));
         for (r, &e) in simple.iter().enumerate() {
             let (s, phi) = (eig.values[e], &eig.vectors[e]);
+            // The conjugate pair of the previous pole (conjugate vector): conjugate residues.
+            if r > 0 && s.im != 0.0 && s == eig.values[simple[r - 1]].conj() {
+                let conjugate = |v: &mut [Complex64], block: usize| {
+                    let (done, dst) = v.split_at_mut(r * block);
+                    for (x, y) in dst[..block].iter_mut().zip(&done[(r - 1) * block..]) {
+                        *x = y.conj();
+                    }
+                };
+                conjugate(&mut out_residues, no * ni);
+                conjugate(&mut dof_residues, n * ni);
+                continue;
+            }
             // a_r = phi^T (2 s M + C) phi.
             let a: Complex64 = mc
                 .iter()
@@ -192,14 +212,14 @@ impl ModalForm {
             .iter()
             .map(|b| BlockPart::new(b, &identity, &sys.ku, &sys.cu))
             .collect();
-        let poles: Vec<Complex64> = simple.iter().map(|&r| eig.values[r]).collect();
-        let at_poles = at_poles(&poles, &out_residues, &out_blocks, no * ni);
+        let simple: Vec<Complex64> = simple.iter().map(|&r| eig.values[r]).collect();
+        let at_poles = at_poles(&simple, &out_residues, &out_blocks, no * ni);
         ModalForm {
             n,
             ni,
             no,
-            poles,
-            all_poles: eig.values.clone(),
+            simple,
+            poles: eig.values.clone(),
             out_residues,
             dof_residues,
             out_blocks,
@@ -213,7 +233,7 @@ impl ModalForm {
 
     /// The poles `s_r` (rad/s), all 2N.
     pub fn poles(&self) -> &[Complex64] {
-        &self.all_poles
+        &self.poles
     }
 
     /// The number of clusters kept as blocks (each side of the real axis counted).
@@ -247,7 +267,7 @@ impl ModalForm {
 
     fn residues(&self) -> Residues<'_> {
         Residues {
-            poles: &self.poles,
+            poles: &self.simple,
             out: &self.out_residues,
             at_poles: &self.at_poles,
             blocks: &self.out_blocks,
@@ -269,7 +289,7 @@ impl LinearSystem for ModalForm {
 
     fn dof_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
         eval(
-            &self.poles,
+            &self.simple,
             &self.dof_residues,
             &self.dof_blocks,
             self.n * self.ni,
@@ -281,7 +301,7 @@ impl LinearSystem for ModalForm {
 
     fn output_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
         eval(
-            &self.poles,
+            &self.simple,
             &self.out_residues,
             &self.out_blocks,
             self.no * self.ni,

@@ -125,7 +125,7 @@ impl Residues<'_> {
         if tails
             .iter()
             .zip(&magnitude)
-            .any(|(t, m)| !(*t <= SERIES_TOL * m))
+            .any(|(t, m)| t.is_nan() || *t > SERIES_TOL * m)
         {
             return None;
         }
@@ -164,7 +164,7 @@ impl Residues<'_> {
         let radius = mirrored.chain(spectral).fold(f64::INFINITY, f64::min);
         let spread = bp.spread();
         let ratio = (spread / radius).max(spread * max_delta);
-        if !(ratio < 0.5) {
+        if ratio.is_nan() || ratio >= 0.5 {
             return None;
         }
         let extra = if ratio > 0.0 {

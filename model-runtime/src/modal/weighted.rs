@@ -48,9 +48,9 @@ pub(super) fn exact_weighted_variance(
         }
     }
     let block = form.no * form.ni;
-    let mut poles = form.poles.clone();
+    let mut poles = form.simple.clone();
     let mut residues: Vec<Complex64> = Vec::with_capacity((poles.len() + filter.len()) * block);
-    for (r, &s) in form.poles.iter().enumerate() {
+    for (r, &s) in form.simple.iter().enumerate() {
         let hs = h(s);
         residues.extend(
             form.out_residues[r * block..(r + 1) * block]
@@ -61,7 +61,7 @@ pub(super) fn exact_weighted_variance(
     let mut y = vec![ZERO; block];
     for &(p, c) in &filter {
         eval(
-            &form.poles,
+            &form.simple,
             &form.out_residues,
             &form.out_blocks,
             block,
