@@ -105,6 +105,8 @@ fn modes_json_matches_the_library() {
         assert_eq!(m["frequency_hz"].as_f64().unwrap(), l.frequency_hz);
         assert_eq!(m["damped_hz"].as_f64().unwrap(), l.damped_hz);
         assert_eq!(m["damping_ratio"].as_f64().unwrap(), l.damping_ratio);
+        assert_eq!(m["multiplicity"].as_u64().unwrap(), l.multiplicity as u64);
+        assert_eq!(m["defective"].as_bool().unwrap(), l.defective);
     }
     let f: Vec<f64> = modes
         .iter()
@@ -114,7 +116,7 @@ fn modes_json_matches_the_library() {
     assert_eq!(modes[0]["dominant"], "zc");
     assert!(ok(&["modes", "--model", "rigid"]).contains("thc"));
     assert!(ok(&["modes", "--model", "rigid", "--format", "csv"])
-        .starts_with("frequency_hz,damped_hz,damping_ratio,dominant\n"));
+        .starts_with("frequency_hz,damped_hz,damping_ratio,dominant,multiplicity,defective\n"));
 }
 
 #[test]
@@ -449,4 +451,71 @@ fn reproduce_writes_figures_csvs_and_report() {
         assert!(cells.last().unwrap().starts_with(status), "{row}");
     }
     assert!(report.contains("+108.0 %") && report.contains("1.533 Hz"));
+}
+
+#[test]
+fn repeated_eigenvalues_say_how_they_were_solved() {
+    let dir = temp_dir("twin");
+    let file = dir.join("twin.rv");
+    std::fs::write(
+        &file,
+        "vehicle twin \"two identical quarter cars\"\n\
+         body s1: rigid { mass = 400 at = 0 bounce z1 }\n\
+         body s2: rigid { mass = 400 at = 0 bounce z2 }\n\
+         input r at 0\n\
+         vertical k1 { between s1 and r at = 0 stiffness = 2e4 damping = 1000 }\n\
+         vertical k2 { between s2 and r at = 0 stiffness = 2e4 damping = 1000 }\n\
+         output o1 on s1 at 0\n\
+         output o2 on s2 at 0\n",
+    )
+    .unwrap();
+    let path = file.to_str().unwrap();
+    let v = json(&["rms", "--model", path, "--speed", "160", "--format", "json"]);
+    assert_eq!(v["method"], "exact");
+    let (o1, o2) = (
+        v["rms"]["o1"].as_f64().unwrap(),
+        v["rms"]["o2"].as_f64().unwrap(),
+    );
+    assert!((o1 / o2 - 1.0).abs() < 1e-12, "{o1} {o2}");
+    let q = json(&[
+        "rms",
+        "--model",
+        path,
+        "--speed",
+        "160",
+        "--method",
+        "quadrature",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(q["method"], "quadrature");
+    assert!((q["rms"]["o1"].as_f64().unwrap() / o1 - 1.0).abs() < 1e-7);
+    let table = ok(&["rms", "--model", path, "--speed", "160"]);
+    assert!(table.contains("method: exact"), "{table}");
+    let modes = json(&["modes", "--model", path, "--format", "json"]);
+    let dominant: Vec<&str> = modes["modes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["dominant"].as_str().unwrap())
+        .collect();
+    assert!(
+        dominant.contains(&"z1") && dominant.contains(&"z2"),
+        "{dominant:?}"
+    );
+    assert_eq!(modes["modes"][0]["multiplicity"], 2);
+    let rows = json(&[
+        "sweep",
+        "--model",
+        path,
+        "--speed",
+        "100:120:20",
+        "--format",
+        "json",
+    ]);
+    let rows = rows["rows"].as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    assert!(rows.iter().all(|r| r["method"] == "exact"));
+    assert_eq!(rows[1]["speed_kmh"], 120.0);
+    let _ = std::fs::remove_dir_all(dir);
 }
