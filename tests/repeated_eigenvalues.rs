@@ -402,3 +402,40 @@ fn generated_vehicles_default_method_matches_the_quadrature() {
         "no generated vehicle had a repeated eigenvalue"
     );
 }
+
+#[test]
+fn weighted_rms_of_clusters_matches_the_quadrature() {
+    use railvib::model_runtime::Weighting;
+    let crit = "vehicle crit \"critically damped\"\n\
+                body s: rigid { mass = 400 at = 0 bounce z }\n\
+                input r at 0\n\
+                vertical mount { between s and r at = 0 stiffness = 2e4 damping = 5656.854249492381 }\n\
+                output o on s at 0\n";
+    for text in [twin(0.0, 0.0, "1000"), decoupled_bogies(), crit.to_string()] {
+        let model = load(&text);
+        let p = Prepared::new(&model, &[]).unwrap();
+        for weighting in [Weighting::WbEn12299, Weighting::Wk] {
+            let opts = |method| RmsOptions {
+                weighting: Some(weighting),
+                ..options(method)
+            };
+            let v = kmh(160.0);
+            let auto = p
+                .rms(&OreB176::default(), v, &opts(RmsMethod::Auto))
+                .unwrap();
+            assert_eq!(auto.method, RmsMethod::Exact);
+            let quad = p
+                .rms(&OreB176::default(), v, &opts(RmsMethod::Quadrature))
+                .unwrap();
+            for o in 0..auto.rms.len() {
+                assert!(quad.error[o] <= 1e-9 * quad.rms[o]);
+                assert!(
+                    close(auto.rms[o], quad.rms[o], 1e-8),
+                    "{weighting} {o}: {} vs {}",
+                    auto.rms[o],
+                    quad.rms[o]
+                );
+            }
+        }
+    }
+}
