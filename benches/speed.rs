@@ -93,6 +93,15 @@ mod rms_one_configuration {
         });
     }
 
+    /// The pole-residue form's self-check against the direct solve (paid once per parameter
+    /// set, inside the next benchmark).
+    #[divan::bench]
+    fn self_check(b: divan::Bencher) {
+        let p = Prepared::new(flexible(), &[]).unwrap();
+        let form = p.modal().unwrap();
+        b.bench_local(|| form.check(black_box(p.system())));
+    }
+
     /// Parameters to RMS: build, check, eigen-decompose, then the exact RMS.
     #[divan::bench]
     fn exact_from_parameters(b: divan::Bencher) {

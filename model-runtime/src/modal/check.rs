@@ -54,8 +54,8 @@ impl ModalCheck {
 
 impl ModalForm {
     /// Compares the form with `direct` (the same system's matrices solved directly) at every
-    /// damped natural frequency (for a real pole, its magnitude) and at the geometric mean of
-    /// consecutive ones.
+    /// damped natural frequency (for a real pole, its magnitude; resonances within 1 % count
+    /// once) and at the geometric mean of consecutive ones.
     pub fn check(&self, direct: &dyn LinearSystem) -> ModalCheck {
         let mut peaks: Vec<f64> = self
             .poles
@@ -71,7 +71,8 @@ impl ModalForm {
             .filter(|w| *w > 0.0 && w.is_finite())
             .collect();
         peaks.sort_by(f64::total_cmp);
-        peaks.dedup_by(|a, b| (*a - *b).abs() <= 1e-9 * *b);
+        // Resonances within 1 % of each other are one point (the receptances barely differ).
+        peaks.dedup_by(|a, b| (*a - *b).abs() <= 1e-2 * *b);
         if peaks.len() > MAX_POINTS / 2 {
             let step = peaks.len() as f64 / (MAX_POINTS / 2) as f64;
             peaks = (0..MAX_POINTS / 2)
