@@ -29,7 +29,7 @@ fn every_bad_file_fails_with_its_diagnostic() {
             .and_then(|l| l.strip_prefix("# expect: "))
             .unwrap_or_else(|| panic!("{name}: first line must be `# expect: TEXT`"));
         let file = format!("{name}.rv");
-        let diagnostics = match model_compiler::compile(&file, &text) {
+        let diagnostics = match model_frontend::compile(&file, &text) {
             Ok(_) => {
                 problems.push(format!("{name} compiled"));
                 continue;
@@ -55,7 +55,7 @@ fn every_bad_file_fails_with_its_diagnostic() {
 fn the_corpus_covers_every_diagnostic_of_the_compiler() {
     // Every place the compiler raises an error has a file here: count the raising sites in
     // the compiler's source (the file-size limit, tested below, needs no file).
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("model-compiler/src");
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("model-frontend/src");
     let mut sites = 0;
     for f in ["lexer.rs", "parser.rs", "resolve.rs"] {
         let text = std::fs::read_to_string(src.join(f)).unwrap();
@@ -73,7 +73,7 @@ fn the_corpus_covers_every_diagnostic_of_the_compiler() {
 #[test]
 fn huge_files_are_refused_before_parsing() {
     let text = "# padding\n".repeat(200_000);
-    let e = model_compiler::compile("huge.rv", &text)
+    let e = model_frontend::compile("huge.rv", &text)
         .unwrap_err()
         .to_string();
     assert!(e.contains("at most 1048576"), "{e}");
@@ -94,7 +94,7 @@ fn pathological_expressions_stay_bounded() {
              vertical s {{ between car and w at = 0 stiffness = k }}\noutput top on car at 0\n"
         );
         // A hang here would be the regression (the expansion used to be unbounded).
-        let model = model_compiler::compile("p.rv", &text).expect("compiles");
+        let model = model_frontend::compile("p.rv", &text).expect("compiles");
         let m = model.symbolic.m.get(0, 0).eval(&model.defaults());
         assert!(m.is_finite() && m > 0.0, "{m}");
     }

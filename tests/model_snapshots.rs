@@ -1,7 +1,7 @@
 //! Snapshots per model file: symbolic matrices, numeric matrices at the defaults (`{:.6e}`)
 //! from the generated code, and the emitted code (prettyplease).
 
-use model_compiler::emit::{emit, EmitOptions};
+use model_codegen::{emit, EmitOptions};
 use model_runtime::{DynSystem, Model};
 use quote::{format_ident, quote};
 
@@ -13,9 +13,9 @@ const FILES: [(&str, &str); 3] = [
     ("two_bending_modes", "examples/two_bending_modes.rv"),
 ];
 
-fn compile(path: &str) -> model_compiler::CompiledModel {
+fn compile(path: &str) -> model_frontend::CompiledModel {
     let text = std::fs::read_to_string(path).unwrap();
-    model_compiler::compile(path, &text).unwrap_or_else(|d| panic!("{d}"))
+    model_frontend::compile(path, &text).unwrap_or_else(|d| panic!("{d}"))
 }
 
 fn numeric(sys: &DynSystem) -> String {

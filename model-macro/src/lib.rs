@@ -1,6 +1,6 @@
 //! The `vehicle!` macro: compiles a vehicle DSL file into a fixed-size `model_runtime::Model`.
 //! A thin shell: reading the file and reporting errors here, everything else in
-//! `model-compiler`.
+//! `model-frontend` (parse, check, assemble) and `model-codegen` (emit).
 
 use std::path::{Path, PathBuf};
 
@@ -63,15 +63,15 @@ fn expand(call: &Call) -> proc_macro2::TokenStream {
         Ok(t) => t,
         Err(e) => return fail(format!("cannot read model file `{}`: {e}", full.display())),
     };
-    match model_compiler::compile(&rel, &text) {
+    match model_frontend::compile(&rel, &text) {
         Ok(model) => {
             let abs = full.to_string_lossy().into_owned();
-            let opts = model_compiler::emit::EmitOptions {
+            let opts = model_codegen::EmitOptions {
                 vis: quote! { #vis },
                 type_name: name.clone(),
                 source: quote! { ::core::include_str!(#abs) },
             };
-            model_compiler::emit::emit(&model, &opts)
+            model_codegen::emit(&model, &opts)
         }
         Err(diags) => {
             let errors = diags.errors.iter().map(|d| {

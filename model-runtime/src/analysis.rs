@@ -13,7 +13,7 @@ use crate::track::TrackSpectrum;
 /// The elements of `info`'s file whose stiffness is zero at `overrides`: the diagnosis of a
 /// singular K (only computed on that error path).
 fn zero_stiffness(info: &ModelInfo, overrides: &[(&str, f64)]) -> Vec<String> {
-    let Ok(model) = model_compiler::compile(&info.name, &info.source) else {
+    let Ok(model) = model_frontend::compile(&info.name, &info.source) else {
         return Vec::new();
     };
     let mut values = model.defaults();

@@ -255,16 +255,16 @@ fn argmax(indices: &[ComfortIndices]) -> usize {
 
 /// A body of a prepared vehicle, able to give output rows at any of its points.
 struct BodyPoints {
-    model: model_compiler::CompiledModel,
+    model: model_frontend::CompiledModel,
     body: usize,
     name: String,
-    extent: model_compiler::Extent,
+    extent: model_frontend::Extent,
 }
 
 impl BodyPoints {
     fn new(p: &Prepared, body: Option<&str>) -> Result<Self, AnalysisError> {
         let info = p.info();
-        let model = model_compiler::compile(&format!("{}.rv", info.name), &info.source)
+        let model = model_frontend::compile(&format!("{}.rv", info.name), &info.source)
             .map_err(|d| AnalysisError::BadArgument(format!("the model's source: {d}")))?;
         let mut values = model.defaults();
         for (n, x) in p.overrides() {

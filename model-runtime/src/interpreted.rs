@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use model_compiler::{CompiledModel, Diagnostics, Values};
+use model_frontend::{CompiledModel, Diagnostics, Values};
 
 use crate::model::{ModelInfo, ParamSpec, Vehicle};
 use crate::system::DynSystem;
@@ -39,7 +39,7 @@ impl std::error::Error for LoadError {}
 impl Interpreted {
     /// Checks `text` (named `file_name` in messages) and prepares it for evaluation.
     pub fn from_source(file_name: &str, text: &str) -> Result<Self, Diagnostics> {
-        let model = model_compiler::compile(file_name, text)?;
+        let model = model_frontend::compile(file_name, text)?;
         let v = &model.vehicle;
         let defaults = model.defaults();
         let params = v
@@ -51,8 +51,8 @@ impl Interpreted {
                 doc: p.doc.clone(),
                 default: defaults.get(&p.name).unwrap_or(f64::NAN),
                 definition: match &p.value {
-                    model_compiler::ir::ParamValue::Derived(e) => Some(e.to_string()),
-                    model_compiler::ir::ParamValue::Primary(_) => None,
+                    model_frontend::ir::ParamValue::Derived(e) => Some(e.to_string()),
+                    model_frontend::ir::ParamValue::Primary(_) => None,
                 },
             })
             .collect();
@@ -102,7 +102,7 @@ impl Vehicle for Interpreted {
         let values = self.values(overrides)?;
         values.check()?;
         let s = &self.model.symbolic;
-        let dense = |m: &model_compiler::SymMatrix| {
+        let dense = |m: &model_frontend::SymMatrix| {
             nalgebra::DMatrix::from_row_slice(m.rows, m.cols, &m.eval(&values))
         };
         let positions: Vec<f64> = s.input_positions.iter().map(|p| p.eval(&values)).collect();

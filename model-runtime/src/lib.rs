@@ -29,7 +29,7 @@ pub use interpreted::{Interpreted, LoadError};
 pub use model::{
     Compiled, CompiledSystem, DynModel, Model, ModelInfo, ParamSet, ParamSpec, Vehicle,
 };
-pub use model_compiler::ValueError as ParamError;
+pub use model_frontend::ValueError as ParamError;
 pub use modes::Mode;
 pub use response::{Quantity, ReceptanceTable, Response};
 pub use rms::{RmsMethod, RmsOptions, RmsResult};

@@ -93,7 +93,7 @@ pub type Constraint = (
     &'static [&'static str],
 );
 
-/// Checks a generated parameter set, in the order of [`model_compiler::Values::check`]: wrong
+/// Checks a generated parameter set, in the order of [`model_frontend::Values::check`]: wrong
 /// signs of finite values, then non-finite parameters (`values`, by name), then quantities
 /// made non-finite.
 pub fn check_constraints(

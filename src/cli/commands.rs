@@ -96,7 +96,7 @@ pub fn check(file: &Path) -> Result<(), CliError> {
     let shown = file.display().to_string();
     let text = std::fs::read_to_string(file)
         .map_err(|e| CliError::usage(format!("cannot read `{shown}`: {e}")))?;
-    match model_compiler::compile(&shown, &text) {
+    match model_frontend::compile(&shown, &text) {
         Ok(m) => {
             let v = &m.vehicle;
             print(&format!(

@@ -35,7 +35,7 @@ impl CliError {
     }
 
     /// A file's diagnostics, already rendered with `error:` lines (exit 1).
-    pub fn diagnostics(d: &model_compiler::Diagnostics) -> Self {
+    pub fn diagnostics(d: &model_frontend::Diagnostics) -> Self {
         CliError {
             code: 1,
             message: d.to_string(),

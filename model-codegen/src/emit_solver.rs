@@ -11,7 +11,7 @@ use std::collections::BTreeSet;
 use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::assemble::SymbolicSystem;
+use model_frontend::assemble::SymbolicSystem;
 
 /// The elimination plan: order, filled pattern, right-hand-side pattern, rows needed.
 struct Plan {

@@ -1,6 +1,6 @@
 //! Every diagnostic of the checker, on small files: message, location, caret and help.
 
-use model_compiler::{compile, Diagnostics};
+use model_frontend::{compile, Diagnostics};
 
 /// A valid two-body vehicle; tests break one line of it at a time.
 const BASE: &str = r#"vehicle test "two bodies on two wheelsets"

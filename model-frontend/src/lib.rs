@@ -1,5 +1,7 @@
-//! railvib's vehicle-model compiler: the DSL's parser, checks, symbolic assembly, diagnostics
-//! and Rust code emission, shared by the `vehicle!` macro and the run-time interpreter.
+//! railvib's vehicle-model front end: the DSL's lexer, parser, resolution, IR, symbolic
+//! assembly, beam modes, parameter values and diagnostics. Shared by the code generator
+//! (`model-codegen`, behind the `vehicle!` macro) and the runtime (for files loaded at run
+//! time); it has no proc-macro dependencies.
 //!
 //! ```
 //! let src = r#"
@@ -11,7 +13,7 @@
 //!     vertical spring { between car and w at = 0 stiffness = k }
 //!     output top on car at 0
 //! "#;
-//! let model = model_compiler::compile("quarter.rv", src).unwrap();
+//! let model = model_frontend::compile("quarter.rv", src).unwrap();
 //! assert_eq!(model.symbolic.k.get(0, 0).to_string(), "k");
 //! ```
 
@@ -19,8 +21,6 @@ pub mod assemble;
 pub mod ast;
 pub mod beam;
 pub mod diagnostic;
-pub mod emit;
-pub mod emit_solver;
 pub mod ir;
 pub mod lexer;
 pub mod parser;

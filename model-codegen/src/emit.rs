@@ -6,10 +6,10 @@ use std::collections::{BTreeMap, HashMap};
 use proc_macro2::{Ident, Literal, Span as PmSpan, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::ir::{ParamValue, Vehicle};
-use crate::poly::{Atom, Monomial, Poly};
-use crate::values::Values;
-use crate::CompiledModel;
+use model_frontend::ir::{ParamValue, Vehicle};
+use model_frontend::poly::{Atom, Monomial, Poly};
+use model_frontend::values::Values;
+use model_frontend::CompiledModel;
 
 /// What the generated items are called and where the model file is.
 pub struct EmitOptions {
@@ -289,7 +289,7 @@ struct ShapeNames<'v> {
 }
 
 impl<'v> ShapeNames<'v> {
-    fn new(v: &'v Vehicle, s: &crate::SymbolicSystem) -> Self {
+    fn new(v: &'v Vehicle, s: &model_frontend::SymbolicSystem) -> Self {
         let mut atoms = Vec::new();
         for (_, mat) in s.named() {
             for p in &mat.data {
