@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-use railvib::model_runtime::{kmh, OreB176, Prepared, Quantity, RmsOptions};
+use railvib::model_runtime::{kmh, DynModel, OreB176, Prepared, Quantity, RmsOptions};
 use serde_json::Value;
 
 fn railvib(args: &[&str]) -> Output {
@@ -82,6 +82,19 @@ fn check_reports_ok_and_diagnostics() {
     assert!(e.contains("joins `bogie2` to itself"), "{e}");
     assert!(e.contains("bad.rv:") && e.contains('^'), "{e}");
     assert!(e.contains("errors in"), "{e}");
+    // Not UTF-8: an invalid file (exit 1), located at the first bad byte.
+    let latin1 = dir.join("latin1.rv");
+    let mut bytes = b"vehicle v \"a vehicle\"\n# Gew\xE4hr\n".to_vec();
+    bytes.extend_from_slice(b"body b: rigid { mass = 1 bounce z }\n");
+    std::fs::write(&latin1, &bytes).unwrap();
+    for args in [
+        vec!["check", latin1.to_str().unwrap()],
+        vec!["modes", "--model", latin1.to_str().unwrap()],
+    ] {
+        let e = fails(&args, 1);
+        assert!(e.contains("invalid UTF-8 (byte 0xE4)"), "{e}");
+        assert!(e.contains("latin1.rv:2:6"), "{e}");
+    }
 }
 
 #[test]
@@ -93,6 +106,35 @@ fn matrices_numeric_and_symbolic() {
     assert!(s.contains("K[zc, zc] = 4*kzc"), "{s}");
     let changed = ok(&["matrices", "--model", "rigid", "--set", "kzc=1e6"]);
     assert!(changed.contains("4.000000e6"), "{changed}");
+    // JSON: labels and every value exactly as the library builds it.
+    let v = json(&["matrices", "--model", "flexible", "--format", "json"]);
+    let model = railvib::models::find("flexible").unwrap();
+    let sys = model.build_dyn(&[]).unwrap().to_dyn();
+    let info = model.info();
+    for (name, m) in sys.named() {
+        let j = &v["matrices"][name];
+        let rows = j["values"].as_array().unwrap();
+        assert_eq!(rows.len(), m.nrows(), "{name}");
+        for (i, row) in rows.iter().enumerate() {
+            for (k, x) in row.as_array().unwrap().iter().enumerate() {
+                assert_eq!(x.as_f64().unwrap().to_bits(), m[(i, k)].to_bits(), "{name}");
+            }
+        }
+    }
+    assert_eq!(v["matrices"]["Ku"]["columns"][0], info.inputs[0].as_str());
+    assert_eq!(v["matrices"]["O"]["rows"][0], info.outputs[0].as_str());
+    assert_eq!(v["matrices"]["K"]["rows"][1], info.dofs[1].as_str());
+    fails(
+        &[
+            "matrices",
+            "--model",
+            "rigid",
+            "--symbolic",
+            "--format",
+            "json",
+        ],
+        2,
+    );
 }
 
 #[test]

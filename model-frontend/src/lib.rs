@@ -64,6 +64,28 @@ impl CompiledModel {
 /// The largest vehicle file accepted (bytes).
 pub const MAX_FILE_BYTES: usize = 1 << 20;
 
+/// The text of a vehicle file read as bytes: UTF-8, or a diagnostic at the first bad byte
+/// (`invalid UTF-8 (byte 0xE4)`, with its line and column).
+pub fn decode<'b>(file_name: &str, bytes: &'b [u8]) -> Result<&'b str, Diagnostics> {
+    std::str::from_utf8(bytes).map_err(|e| {
+        let at = e.valid_up_to();
+        let error = Diagnostic::error(
+            Span {
+                start: at,
+                end: at + 1,
+            },
+            format!("invalid UTF-8 (byte 0x{:02X})", bytes[at]),
+        )
+        .with_help("vehicle files are UTF-8 text: save the file as UTF-8");
+        Diagnostics {
+            file: file_name.to_string(),
+            text: String::from_utf8_lossy(&bytes[..at]).into_owned()
+                + &String::from_utf8_lossy(&bytes[at..]),
+            errors: vec![error],
+        }
+    })
+}
+
 /// Parses and checks a vehicle file; `file_name` is used in messages. All errors of the file
 /// are returned together.
 pub fn compile(file_name: &str, text: &str) -> Result<CompiledModel, Diagnostics> {

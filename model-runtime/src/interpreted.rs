@@ -69,11 +69,13 @@ impl Interpreted {
         Ok(Interpreted { model, info })
     }
 
-    /// Reads and checks a file.
+    /// Reads and checks a file; a file that is not UTF-8 is invalid (a diagnostic at the first
+    /// bad byte), one that cannot be read is an I/O error.
     pub fn from_file(path: &Path) -> Result<Self, LoadError> {
         let shown = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| LoadError::Io(shown.clone(), e))?;
-        Self::from_source(&shown, &text).map_err(LoadError::Invalid)
+        let bytes = std::fs::read(path).map_err(|e| LoadError::Io(shown.clone(), e))?;
+        let text = model_frontend::decode(&shown, &bytes).map_err(LoadError::Invalid)?;
+        Self::from_source(&shown, text).map_err(LoadError::Invalid)
     }
 
     /// The checked model and its symbolic matrices.

@@ -94,9 +94,10 @@ fn format_g(x: f64) -> String {
 /// `railvib check FILE`.
 pub fn check(file: &Path) -> Result<(), CliError> {
     let shown = file.display().to_string();
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| CliError::usage(format!("cannot read `{shown}`: {e}")))?;
-    match model_frontend::compile(&shown, &text) {
+    let bytes =
+        std::fs::read(file).map_err(|e| CliError::usage(format!("cannot read `{shown}`: {e}")))?;
+    let text = model_frontend::decode(&shown, &bytes).map_err(|d| CliError::diagnostics(&d))?;
+    match model_frontend::compile(&shown, text) {
         Ok(m) => {
             let v = &m.vehicle;
             print(&format!(
@@ -113,10 +114,15 @@ pub fn check(file: &Path) -> Result<(), CliError> {
 }
 
 /// `railvib matrices`.
-pub fn matrices(args: &ModelArgs, symbolic: bool) -> Result<(), CliError> {
+pub fn matrices(args: &ModelArgs, symbolic: bool, format: Format) -> Result<(), CliError> {
     let l = Loaded::new(args)?;
     let info = l.get().info();
     if symbolic {
+        if format == Format::Json {
+            return Err(CliError::usage(
+                "--symbolic prints text; --format json gives the numbers",
+            ));
+        }
         return print(&info.symbolic);
     }
     let sys = l
@@ -124,13 +130,32 @@ pub fn matrices(args: &ModelArgs, symbolic: bool) -> Result<(), CliError> {
         .build_dyn(&l.overrides())
         .map_err(|e| CliError::usage(e.to_string()))?
         .to_dyn();
+    let labels = |name: &str| match name {
+        "Ku" | "Cu" => (&info.dofs, &info.inputs),
+        "O" => (&info.outputs, &info.dofs),
+        _ => (&info.dofs, &info.dofs),
+    };
+    if format == Format::Json {
+        let mut doc = serde_json::Map::new();
+        for (name, m) in sys.named() {
+            let (rows, cols) = labels(name);
+            let values: Vec<Vec<f64>> = (0..rows.len())
+                .map(|i| (0..cols.len()).map(|j| m[(i, j)]).collect())
+                .collect();
+            doc.insert(
+                name.to_string(),
+                json!({"rows": rows, "columns": cols, "values": values}),
+            );
+        }
+        let doc = json!({"model": info.name, "matrices": doc});
+        return print(&format!(
+            "{}\n",
+            serde_json::to_string_pretty(&doc).unwrap_or_default()
+        ));
+    }
     let mut t = String::new();
     for (name, m) in sys.named() {
-        let (rows, cols) = match name {
-            "Ku" | "Cu" => (&info.dofs, &info.inputs),
-            "O" => (&info.outputs, &info.dofs),
-            _ => (&info.dofs, &info.dofs),
-        };
+        let (rows, cols) = labels(name);
         let _ = writeln!(t, "{name}:");
         let _ = write!(t, "{:>8}", "");
         for c in cols {

@@ -138,6 +138,10 @@ pub enum Command {
         /// Print the symbolic form instead of the numbers.
         #[arg(long)]
         symbolic: bool,
+        /// Output format (json: each matrix's rows of numbers with its row and column labels,
+        /// exact to the last bit).
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
     },
     /// Natural frequencies, damping ratios and dominant coordinates of the modes.
     Modes {
@@ -293,7 +297,11 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Models => c::models(),
         Command::Check { file } => c::check(&file),
-        Command::Matrices { model, symbolic } => c::matrices(&model, symbolic),
+        Command::Matrices {
+            model,
+            symbolic,
+            format,
+        } => c::matrices(&model, symbolic, format),
         Command::Modes { model, format } => c::modes(&model, format),
         Command::Rms {
             model,
