@@ -328,9 +328,10 @@ pub fn psd(
 ) -> Result<(), CliError> {
     let speed = spec::speed_kmh(speed)?;
     let track = track.spectrum()?;
-    if !(fmax > 0.0 && fmax <= 1e4 && df >= 1e-6 && df <= fmax && fmax / df <= 1e6) {
+    let top = model_runtime::rms::MAX_BAND_HZ;
+    if !(fmax > 0.0 && fmax <= top && df >= 1e-6 && df <= fmax && fmax / df <= 1e6) {
         return Err(CliError::usage(format!(
-            "--fmax {} --df {}: need 0 < fmax <= 10000 Hz, 1e-6 Hz <= df <= fmax, \
+            "--fmax {} --df {}: need 0 < fmax <= {top} Hz, 1e-6 Hz <= df <= fmax, \
              at most 1e6 points",
             show(fmax),
             show(df)

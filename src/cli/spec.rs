@@ -116,8 +116,10 @@ pub fn speed_kmh(v: f64) -> Result<f64, CliError> {
         Ok(v)
     } else {
         Err(CliError::usage(format!(
-            "speed {} km/h: the speed must be positive, from {MIN_KMH} to {MAX_KMH} km/h",
-            show(v)
+            "speed {} km/h: the speed must be positive, from {} to {} km/h",
+            show(v),
+            (MIN_KMH * 1e9).round() / 1e9,
+            (MAX_KMH * 1e9).round() / 1e9
         )))
     }
 }
@@ -131,10 +133,10 @@ pub fn show(x: f64) -> String {
     }
 }
 
-/// The slowest speed accepted on the command line (km/h).
-pub const MIN_KMH: f64 = 0.1;
-/// The fastest speed accepted on the command line (km/h).
-pub const MAX_KMH: f64 = 1000.0;
+/// The slowest speed accepted on the command line (km/h): the runtime's limit.
+pub const MIN_KMH: f64 = model_runtime::error::MIN_SPEED * 3.6;
+/// The fastest speed accepted on the command line (km/h): the runtime's limit.
+pub const MAX_KMH: f64 = model_runtime::error::MAX_SPEED * 3.6;
 
 /// `--track`: a preset name, or `A=<value>` for an explicit ORE B176 roughness (m rad).
 pub fn track(text: &str) -> Result<Box<dyn TrackSpectrum>, CliError> {
