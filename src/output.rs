@@ -9,16 +9,27 @@ use std::sync::Mutex;
 static IN_FLIGHT: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
 
 /// On SIGINT or SIGTERM: removes the temporary files being written, says so and exits with
-/// status 130. Finished files are complete (they were renamed into place); earlier outputs
-/// that were not yet replaced are untouched.
+/// status 128 + the signal (130 for SIGINT, 143 for SIGTERM). Finished files are complete
+/// (they were renamed into place); earlier outputs that were not yet replaced are untouched.
 pub fn install_interrupt_handler() {
-    let _ = ctrlc::set_handler(|| {
-        let paths = IN_FLIGHT.lock().map(|g| g.clone()).unwrap_or_default();
-        for p in paths {
-            let _ = std::fs::remove_file(p);
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM]) else {
+        return;
+    };
+    std::thread::spawn(move || {
+        if let Some(signal) = signals.forever().next() {
+            let paths = IN_FLIGHT.lock().map(|g| g.clone()).unwrap_or_default();
+            for p in paths {
+                let _ = std::fs::remove_file(p);
+            }
+            let name = if signal == SIGTERM {
+                "SIGTERM"
+            } else {
+                "SIGINT"
+            };
+            eprintln!("interrupted by {name}: no partial output left");
+            std::process::exit(128 + signal);
         }
-        eprintln!("interrupted: no partial output left");
-        std::process::exit(130);
     });
 }
 

@@ -1,5 +1,5 @@
-//! Nothing lost: `sweep --out` and `reproduce` interrupted with SIGINT leave the previous
-//! outputs intact and no partial or temporary files.
+//! Nothing lost: `sweep --out` and `reproduce` interrupted with SIGINT or SIGTERM leave the
+//! previous outputs intact and no partial or temporary files, and exit with 130 or 143.
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Stdio};
@@ -15,15 +15,14 @@ fn start(args: &[&str]) -> Child {
         .expect("binary starts")
 }
 
-/// Sends SIGINT after `after`, then waits; true when the process was interrupted (status 130
-/// from the handler, or killed by the signal before the handler was installed).
-fn interrupt(mut child: Child, after: Duration) -> bool {
+/// Sends `signal` (`INT` or `TERM`) after `after`, then waits; the exit status (`None` when
+/// killed by the signal itself, with no handler).
+fn interrupt(mut child: Child, signal: &str, after: Duration) -> Option<i32> {
     std::thread::sleep(after);
     let _ = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
+        .args([&format!("-{signal}"), &child.id().to_string()])
         .status();
-    let status = child.wait().unwrap();
-    status.code().map_or(true, |c| c == 130)
+    child.wait().unwrap().code()
 }
 
 fn temp_dir(tag: &str) -> PathBuf {
@@ -58,7 +57,7 @@ fn an_interrupted_sweep_keeps_the_previous_file() {
     .unwrap();
     assert!(first.success());
     let previous = std::fs::read(&out).unwrap();
-    for ms in [100, 400] {
+    for (ms, signal, code) in [(100, "INT", 130), (400, "INT", 130), (250, "TERM", 143)] {
         // About 2000 quadrature RMS evaluations: seconds, interrupted long before the end.
         let child = start(&[
             "sweep",
@@ -71,9 +70,10 @@ fn an_interrupted_sweep_keeps_the_previous_file() {
             "--out",
             path,
         ]);
-        assert!(
-            interrupt(child, Duration::from_millis(ms)),
-            "not interrupted at {ms} ms"
+        assert_eq!(
+            interrupt(child, signal, Duration::from_millis(ms)),
+            Some(code),
+            "SIG{signal} at {ms} ms"
         );
         assert_eq!(std::fs::read(&out).unwrap(), previous, "changed at {ms} ms");
         no_temporaries(&dir);
@@ -106,15 +106,21 @@ fn an_interrupted_reproduce_leaves_only_complete_files() {
     let previous = snapshot(&dir);
     // The run is deterministic, so every file is byte-identical whether it is the old one or
     // a new one; a partial file would differ. Interrupt at several points of the run.
-    for ms in [20, 120, 250, 400] {
+    // A run that finished before the signal exits 0; otherwise the handler's status.
+    for (ms, signal, code) in [
+        (60, "INT", 130),
+        (150, "TERM", 143),
+        (250, "INT", 130),
+        (400, "TERM", 143),
+    ] {
         let child = start(&["reproduce", "--out", path]);
-        let interrupted = interrupt(child, Duration::from_millis(ms));
-        no_temporaries(&dir);
-        assert_eq!(
-            snapshot(&dir),
-            previous,
-            "at {ms} ms (interrupted: {interrupted})"
+        let status = interrupt(child, signal, Duration::from_millis(ms));
+        assert!(
+            status == Some(code) || status == Some(0),
+            "SIG{signal} at {ms} ms: {status:?}"
         );
+        no_temporaries(&dir);
+        assert_eq!(snapshot(&dir), previous, "SIG{signal} at {ms} ms");
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
