@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
-use railvib::model_runtime::{kmh, DynModel, OreB176, Prepared, Quantity, RmsOptions};
+use railvib::model_runtime::{kmh, OreB176, Prepared, Quantity, RmsOptions};
 use serde_json::Value;
 
 fn railvib(args: &[&str]) -> Output {
