@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
-"""numpy baseline: RMS vertical acceleration of the flexible vehicle (MODEL.md, defaults) at
+"""numpy baseline: RMS vertical acceleration of the flexible vehicle (docs/model.md, defaults) at
 20..220 km/h in 1 km/h steps, computed the way a careful researcher would: matrices built per
-element from MODEL.md section 3, speed-independent receptances solved once on a fine uniform
+element from docs/model.md section 3, speed-independent receptances solved once on a fine uniform
 grid (batched), then per speed the delays and the ORE B176 spectrum, trapezoid rule.
 
 Writes CSV (speed_kmh,centre,front,rear) to stdout. Not part of the test suite; run by
@@ -11,7 +11,7 @@ import sys
 
 import numpy as np
 
-# Parameters (MODEL.md section 5).
+# Parameters (docs/model.md section 5).
 mc, Jc, Lc, ac, hc = 34000.0, 1963840.0, 26.4, 9.5, 1.3
 mb, Jb, ab, hb = 3200.0, 2048.0, 1.28, 0.2
 kzc, zeta_c, kxc, cxc, kthc, cthc = 0.6e6, 0.12, 2.0e6, 25e3, 128e3, 1e3
@@ -19,7 +19,7 @@ kzb, zeta_b, fvb, cmc = 1.1e6, 0.22, 8.0, 53117.0
 czc = zeta_c * np.sqrt(4 * kzc * mc) / 2
 czb = zeta_b * np.sqrt(4 * kzb * mb) / 2
 
-# First free-free bending mode (MODEL.md section 4).
+# First free-free bending mode (docs/model.md section 4).
 bl = 4.730040744862704
 beta = bl / Lc
 g = (np.sin(bl) - np.sinh(bl)) / (np.cos(bl) - np.cosh(bl))

@@ -1,4 +1,4 @@
-//! The published claims (MODEL.md section 8) beside the computed values, and `report.md`.
+//! The published claims (docs/model.md section 9) beside the computed values, and `report.md`.
 
 use std::fmt::Write as _;
 
@@ -62,7 +62,7 @@ fn reading(value: f64, published: f64) -> Status {
     })
 }
 
-/// Every claim of MODEL.md section 8, evaluated on the study.
+/// Every claim of docs/model.md section 9, evaluated on the study.
 pub fn claims(s: &Study) -> Vec<Claim> {
     let mut out = Vec::new();
     let (fb, fbd) = mode(s, 2, "zc");
@@ -87,7 +87,7 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         computed: format!("{fp:.3} Hz natural, {fpd:.3} Hz damped"),
         status: check((fp - 1.46).abs() < 0.005, || format!("{:+.3} Hz, {:+.1} %", fp - 1.46, 100.0 * (fp / 1.46 - 1.0))),
         note: format!(
-            "The traction links (2kxc = 4 MN/m at hc = 1.3 m) stiffen pitch; without them the model gives {:.3} Hz damped ({:.3} Hz natural), close to the published value. An independent implementation of MODEL.md also gives 1.533 Hz. Not tuned.",
+            "The traction links (2kxc = 4 MN/m at hc = 1.3 m) stiffen pitch; without them the model gives {:.3} Hz damped ({:.3} Hz natural), close to the published value. An independent implementation of docs/model.md also gives 1.533 Hz. Not tuned.",
             s.pitch_without_link.1, s.pitch_without_link.0
         ),
     });
@@ -110,7 +110,7 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         published: "+93.6 %".into(),
         computed: format!("{i6:+.1} %"),
         status: check((i6 - 93.6).abs() < 1.0, || format!("{:+.1} percentage points", i6 - 93.6)),
-        note: "An independent implementation of MODEL.md gives about +108 % as well. The paper's value cannot be reached without changing the model; it is reported, not tuned.".into(),
+        note: "An independent implementation of docs/model.md gives about +108 % as well. The paper's value cannot be reached without changing the model; it is reported, not tuned.".into(),
     });
     for (k, fvb) in [(1usize, 8.0), (2, 10.0), (3, 12.0)] {
         let i = inc[k][at200][0];
@@ -123,7 +123,7 @@ pub fn claims(s: &Study) -> Vec<Claim> {
                 format!("{:+.1} percentage points above 20 %", i - 20.0)
             }),
             note: if i > 20.0 {
-                "Marginally above the stated bound; MODEL.md's independent value is about +20 %."
+                "Marginally above the stated bound; an independent implementation's value is about +20 %."
                     .into()
             } else {
                 String::new()
@@ -292,7 +292,7 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         published: "qualitative".into(),
         computed: (1..5).map(|v| format!("{}: {}", VARIANTS[v].label, fmt_drop(v))).collect::<Vec<_>>().join("; "),
         status: check(failing.is_empty(), || format!("does not hold at {}", failing.join(", "))),
-        note: "MODEL.md's independent implementation also finds the centre falling slower than the bogie points at 12 Hz.".into(),
+        note: "An independent implementation of docs/model.md also finds the centre falling slower than the bogie points at 12 Hz.".into(),
     });
     out
 }
@@ -303,7 +303,7 @@ pub fn markdown(s: &Study, claims: &[Claim], figures: &[(String, String)], secon
     let _ = writeln!(t, "# railvib reproduction of Dumitriu & Dihoru (2021)\n");
     let _ = writeln!(
         t,
-        "Models `models/rigid.rv` and `models/flexible.rv` (MODEL.md), ORE B176 vertical level with A = 1.080e-6 m rad, \
+        "Models `models/rigid.rv` and `models/flexible.rv` (docs/model.md), ORE B176 vertical level with A = 1.080e-6 m rad, \
          RMS by the exact residue method (`RmsMethod::Auto`; it agrees with the adaptive quadrature \
          to better than 1e-8, see `tests/exact_rms.rs`): {} RMS evaluations in {seconds:.2} s.\n",
         s.rms_evaluations

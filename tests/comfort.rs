@@ -17,7 +17,7 @@ fn third_octave(n: i32) -> f64 {
 
 #[test]
 fn wb_magnitudes_match_the_collected_values() {
-    // shared/STANDARDS.md (PyRidy comfort.py, comfpy filters.py, Larson Davis HVM200 manual).
+    // docs/model.md section 8 (PyRidy comfort.py, comfpy filters.py, Larson Davis HVM200 manual).
     let en = [(1.0, 0.391), (4.0, 0.822), (8.0, 1.056), (16.0, 0.918)];
     let iso = [(1.0, 0.385), (4.0, 0.889), (8.0, 1.025), (16.0, 0.810)];
     for (f, m) in en {

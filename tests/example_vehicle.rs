@@ -12,7 +12,7 @@ fn freq(p: &TwoModesParams, m: &str, k: &str) -> f64 {
 #[test]
 fn frequencies_from_ei_follow_beam_theory() {
     let p = TwoModesParams::default();
-    // MODEL.md section 4: EI = 3.158e9 N m^2 is the carbody bending at 8 Hz.
+    // docs/model.md section 4: EI = 3.158e9 N m^2 is the carbody bending at 8 Hz.
     assert!(
         (freq(&p, "m1", "k1") - 8.0).abs() < 2e-3,
         "{}",

@@ -1,12 +1,12 @@
 //! Independent check: the generated M, C, K, Ku, Cu, O of the paper's models equal a
-//! per-element assembly written here directly from MODEL.md section 3, and the beam values
+//! per-element assembly written here directly from docs/model.md section 3, and the beam values
 //! equal those of section 4.
 
 use nalgebra::{DMatrix, DVector};
 use railvib::model_runtime::{DynSystem, Model, ParamSet};
 use railvib::{Flexible, FlexibleParams, Rigid, RigidParams};
 
-/// Free-free mode 1, written out as MODEL.md section 4 states it (plain form, no rewriting).
+/// Free-free mode 1, written out as docs/model.md section 4 states it (plain form, no rewriting).
 fn x_shape(x: f64, l: f64) -> f64 {
     let bl: f64 = 4.730_040_744_862_704;
     let b = bl / l;

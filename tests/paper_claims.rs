@@ -1,4 +1,4 @@
-//! MODEL.md section 8: every published claim of Dumitriu & Dihoru (2021), computed on the
+//! docs/model.md section 9: every published claim of Dumitriu & Dihoru (2021), computed on the
 //! compiled models. Each test asserts the model's own value; where the paper's published
 //! figure differs, the comment says so and the report of `railvib reproduce` states the gap.
 
@@ -31,7 +31,7 @@ fn mode_of(model: &dyn DynModel, set: &[(&str, f64)], dof: &str) -> (f64, f64) {
 
 #[test]
 fn bounce_frequency() {
-    // Published 1.17 Hz; MODEL.md: 1.175 natural, 1.171 damped (flexible model). The values
+    // Published 1.17 Hz; docs/model.md: 1.175 natural, 1.171 damped (flexible model). The values
     // are given to 4 digits, hence +-0.001.
     let (f, fd) = mode_of(flexible(), &[], "zc");
     assert!((f - 1.175).abs() < 1e-3, "{f}");
@@ -42,7 +42,7 @@ fn bounce_frequency() {
 #[test]
 fn pitch_frequency_is_the_models_not_the_papers() {
     // Published 1.46 Hz; this model (and an independent implementation) gives 1.533 Hz. The
-    // traction links stiffen pitch: without them (kxc = cxc = 0) MODEL.md gives 1.47 Hz, which
+    // traction links stiffen pitch: without them (kxc = cxc = 0) docs/model.md gives 1.47 Hz, which
     // is this model's damped frequency there (1.467 Hz; natural 1.477 Hz).
     let (f, _) = mode_of(flexible(), &[], "thc");
     assert!((f - 1.533).abs() < 1e-3, "{f}");

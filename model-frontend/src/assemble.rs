@@ -75,7 +75,7 @@ impl SymbolicSystem {
 }
 
 /// Assembles the symbolic matrices: each element adds `k a a^T` to K, `c a a^T` to C,
-/// `k a b^T` to Ku and `c a b^T` to Cu (MODEL.md section 3).
+/// `k a b^T` to Ku and `c a b^T` to Cu (docs/model.md section 3).
 pub fn assemble(v: &Vehicle) -> SymbolicSystem {
     let n = v.dofs.len();
     let ni = v.inputs.len();

@@ -1,7 +1,7 @@
 //! Free-free Euler-Bernoulli beam: bending eigenvalues, eigenfunctions and modal integrals.
 //!
 //! `X(x) = sin bx + sinh bx - g (cos bx + cosh bx)`, `g = (sin bL - sinh bL) / (cos bL - cosh bL)`,
-//! `cos bL cosh bL = 1` (MODEL.md section 4). Evaluated in a form without the cancellation of
+//! `cos bL cosh bL = 1` (docs/model.md section 4). Evaluated in a form without the cancellation of
 //! `sinh - g cosh` for large arguments: `sinh u - g cosh u = ((1-g) e^u - (1+g) e^-u) / 2`.
 
 /// One bending mode of a free-free uniform beam, in the dimensionless variable `u = b x`.

@@ -143,7 +143,7 @@ impl ReceptanceTable {
 
     /// One-sided PSD per Hz of each output at speed `v` (m/s): `psd[output][frequency]`, in
     /// (m/s^2)^2/Hz for acceleration. Its integral over f is the variance:
-    /// `2 G(w) w^4 |y(w)|^2` at `w = 2 pi f` (MODEL.md section 7 with `dw = 2 pi df`).
+    /// `2 G(w) w^4 |y(w)|^2` at `w = 2 pi f` (docs/model.md section 7 with `dw = 2 pi df`).
     pub fn psd(
         &self,
         track: &dyn TrackSpectrum,

@@ -1,6 +1,6 @@
 //! RMS of the outputs by adaptive quadrature of the PSD over [0, inf), with the tail bounded.
 //!
-//! `a^2 = (1/pi) int_0^inf G(w) w^4 |y(w)|^2 dw` (MODEL.md section 7). The interval
+//! `a^2 = (1/pi) int_0^inf G(w) w^4 |y(w)|^2 dw` (docs/model.md section 7). The interval
 //! [0, W] is integrated adaptively, starting from breakpoints every 0.5 Hz and at every
 //! damped natural frequency so that lightly damped resonances are seen. Beyond W (chosen
 //! past every resonance) the integrand is `sum_j |Y_j|^2 g(w)` plus cross terms

@@ -5,7 +5,7 @@
 //! `Hl = w2^2 / (s^2 + w2 s / Q2 + w2^2)` (low pass, f2 = 100 Hz), Q1 = Q2 = 1/sqrt(2),
 //! `Ht = (1 + s/w3) / (1 + s/(Q4 w4) + s^2/w4^2)` (acceleration-velocity transition),
 //! `Hs = K (1 + s/(Q5 w5) + s^2/w5^2) / (1 + s/(Q6 w6) + s^2/w6^2)` (upward step).
-//! Constants as collected in `shared/STANDARDS.md`. Sperling's vertical weighting is
+//! Constants as collected in docs/model.md section 8. Sperling's vertical weighting is
 //! `B(f) = 0.588 sqrt((1.911 f^2 + (0.25 f^2)^2) / ((1 - 0.277 f^2)^2 + (1.563 f - 0.0368 f^3)^2))`
 //! with f in Hz; it is a magnitude only.
 

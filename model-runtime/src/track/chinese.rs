@@ -1,6 +1,6 @@
 //! Chinese high-speed ballastless track, vertical profile (TB/T 3352-2014): a piecewise power
 //! law `Phi(n) = A / n^k` in mm^2/(1/m), one-sided per cycle/m, n in 1/m over 0.005-0.5 1/m
-//! (wavelengths 2-200 m). Constants as collected in `shared/STANDARDS.md`. railvib's `S` is
+//! (wavelengths 2-200 m). Constants as collected in docs/model.md section 6. railvib's `S` is
 //! `1e-6 Phi(Omega / 2 pi) / 2` (m^2/(rad/m)), zero outside the band.
 
 use super::{from_one_sided_per_cycle, TrackSpectrum};

@@ -2,7 +2,7 @@
 //!
 //! `S1(Omega) = k A Oc^2 / (Omega^2 (Omega^2 + Oc^2))` in cm^2/(rad/m), one-sided per rad/m,
 //! k = 0.25, Oc = 0.8245 rad/m, A in cm^2 rad/m per class, valid over wavelengths
-//! 1.524-304.8 m (5-1000 ft). Constants as collected in `shared/STANDARDS.md` (TTB-2D and a
+//! 1.524-304.8 m (5-1000 ft). Constants as collected in docs/model.md section 6 (TTB-2D and a
 //! second open implementation). railvib's `S` is `pi * 1e-4 * S1` (m^2), zero outside the band.
 
 use super::{from_one_sided_per_rad, TrackSpectrum};

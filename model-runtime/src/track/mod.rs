@@ -1,7 +1,7 @@
 //! Track irregularity spectra: ORE B176, US FRA classes 1-6, the Chinese high-speed
 //! ballastless spectrum and user tables, behind one trait, with the named presets.
 //!
-//! Convention (MODEL.md sections 6 and 7): railvib's `S(Omega)`, in m^2/(rad/m) over the
+//! Convention (docs/model.md sections 6 and 7): railvib's `S(Omega)`, in m^2/(rad/m) over the
 //! wavenumber Omega (rad/m), is the density whose variance is `sigma^2 = (1/pi) int_0^inf
 //! S(Omega) dOmega`; this is how the paper reads the ORE B176 formula. At speed V,
 //! `w = V Omega` and `G(w) = S(w/V) / V` in m^2/(rad/s), `sigma^2 = (1/pi) int_0^inf G dw`.

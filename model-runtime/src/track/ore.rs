@@ -57,7 +57,7 @@ impl TrackSpectrum for OreB176 {
     }
 
     fn angular_psd(&self, w: f64, v: f64) -> f64 {
-        // The closed form of MODEL.md section 6, same value as S(w/V)/V.
+        // The closed form of docs/model.md section 6, same value as S(w/V)/V.
         let (w2, vc2, vr2) = (
             w * w,
             (v * self.omega_c).powi(2),
@@ -118,7 +118,7 @@ mod tests {
         assert_eq!(OreB176::preset("ore-b176-high").unwrap().a, 1.080e-6);
         assert_eq!(OreB176::preset("ore-b176-low").unwrap().a, 4.032e-7);
         assert!(OreB176::preset("ore-b176-lateral").is_none());
-        // MODEL.md: the paper's models default to A = 1.080e-6.
+        // docs/model.md: the paper's models default to A = 1.080e-6.
         assert_eq!(OreB176::default().a, 1.080e-6);
     }
 }
