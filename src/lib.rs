@@ -13,7 +13,6 @@ pub mod figures;
 pub mod output;
 pub mod plot;
 pub mod report;
-pub mod reproduce;
 pub mod study;
 
 /// The compiled vehicle models of `models/`.

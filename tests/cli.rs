@@ -426,8 +426,20 @@ fn reproduce_writes_figures_csvs_and_report() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    // Not a terminal: no progress output.
-    assert!(out.stderr.is_empty() && out.stdout.is_empty());
+    // Not a terminal: no progress output; one summary line on standard output.
+    assert!(out.stderr.is_empty());
+    let summary = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert_eq!(summary.lines().count(), 1, "{summary}");
+    let files = std::fs::read_dir(&dir).unwrap().count();
+    let expected_start = format!(
+        "wrote {files} files to {} (11 figures, report.md): ",
+        dir.display()
+    );
+    assert!(summary.starts_with(&expected_start), "{summary}");
+    assert!(
+        summary.contains("17 of 21 claims agree; ") && summary.trim_end().ends_with(" s"),
+        "{summary}"
+    );
     let mut svgs = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let p = entry.unwrap().path();

@@ -3,6 +3,7 @@
 pub mod comfort;
 pub mod commands;
 pub mod error;
+pub mod reproduce;
 pub mod simulate;
 pub mod spec;
 
@@ -385,6 +386,6 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
             out: out.as_deref(),
             format,
         }),
-        Command::Reproduce { out } => crate::reproduce::run(&out),
+        Command::Reproduce { out } => reproduce::run(&out),
     }
 }

@@ -5,7 +5,7 @@ use std::io::{IsTerminal, Write};
 use std::path::Path;
 use std::time::Instant;
 
-use crate::cli::CliError;
+use super::CliError;
 use crate::output::write_atomic;
 use crate::study::{Study, STEPS};
 
@@ -66,6 +66,10 @@ pub fn run(out: &Path) -> Result<(), CliError> {
         listed.push((svg_name, fig.title));
     }
     let claims = crate::report::claims(&study);
+    let agree = claims
+        .iter()
+        .filter(|c| c.status == crate::report::Status::Agrees)
+        .count();
     let mut report =
         crate::report::markdown(&study, &claims, &listed, start.elapsed().as_secs_f64());
     report.push_str(&comfort.report_section());
@@ -73,5 +77,14 @@ pub fn run(out: &Path) -> Result<(), CliError> {
     for (name, bytes) in &files {
         write_atomic(&out.join(name), bytes)?;
     }
+    // The one line a newcomer running the README's first command sees.
+    println!(
+        "wrote {} files to {} ({} figures, report.md): {agree} of {} claims agree; {:.2} s",
+        files.len(),
+        out.display(),
+        listed.len(),
+        claims.len(),
+        start.elapsed().as_secs_f64()
+    );
     Ok(())
 }
