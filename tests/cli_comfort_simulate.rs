@@ -126,7 +126,18 @@ fn a_track_file_drives_comfort_and_rms() {
         "--format",
         "json",
     ]);
-    assert!(c["points"]["centre"]["n_mv"].as_f64().unwrap() > 0.0);
+    // The table samples FRA class 6: its comfort is the preset's, to the interpolation's 2e-3.
+    let c_preset = json(&[
+        "comfort", "--model", "rigid", "--speed", "120", "--track", "fra-6", "--format", "json",
+    ]);
+    for o in ["centre", "front", "rear"] {
+        let (a, b) = (
+            c["points"][o]["n_mv"].as_f64().unwrap(),
+            c_preset["points"][o]["n_mv"].as_f64().unwrap(),
+        );
+        assert!((a / b - 1.0).abs() < 2e-3, "{o}: {a} vs {b}");
+    }
+    assert_eq!(c["method"], "quadrature", "a table is not rational");
     std::fs::write(&file, "wavelength [ft], psd [m^2/(1/m)]\n1,2\n").unwrap();
     let e = fails(&[
         "comfort",
@@ -191,15 +202,34 @@ fn simulate_json_and_time_histories() {
     ]);
     assert_eq!(doc["seed"], 7);
     assert_eq!(doc["length_m"], 2000.0);
-    for o in ["centre", "front", "rear"] {
-        let r = doc["rms"][o].as_f64().unwrap();
-        assert!(r > 0.01 && r < 1.0, "{o}: {r}");
-        // Wb attenuates a carbody's acceleration; N_MV = 6 a_P95 >= 6 x the weighted RMS
-        // of most windows.
+    // The run is seeded and deterministic: the CLI gives exactly the library's simulation
+    // of the compiled model and its comfort from the histories (their statistics against
+    // the frequency domain are tests/time_domain.rs's).
+    let mut opts = railvib::model_runtime::timedomain::SimulationOptions::default();
+    opts.profile.seed = 7;
+    let sim = railvib::models::simulate(
+        "rigid",
+        &[],
+        &railvib::model_runtime::OreB176::default(),
+        160.0 / 3.6,
+        2000.0,
+        &opts,
+    )
+    .unwrap()
+    .unwrap();
+    let lib = railvib::model_runtime::timedomain::history_comfort(&sim.acceleration, sim.dt);
+    for (o, c) in ["centre", "front", "rear"].into_iter().zip(&lib) {
+        assert_eq!(
+            doc["rms"][o].as_f64().unwrap().to_bits(),
+            c.rms.to_bits(),
+            "{o}"
+        );
         let w = doc["weighted_rms"][o].as_f64().unwrap();
-        assert!(w > 0.2 * r && w < r, "{o}: {w} vs {r}");
+        assert_eq!(w.to_bits(), c.weighted_rms.to_bits(), "{o}");
         let n = doc["n_mv"][o].as_f64().unwrap();
-        assert!(n > 6.0 * w && n < 12.0 * w, "{o}: {n} vs {w}");
+        assert_eq!(n.to_bits(), c.n_mv.unwrap().to_bits(), "{o}");
+        // Wb attenuates a carbody's acceleration; N_MV = 6 a_P95 lies above 6 sigma_w.
+        assert!(w < c.rms && n > 6.0 * w, "{o}");
     }
     // Shorter than one 5-s window: no N_MV.
     let short = json(&[
@@ -274,106 +304,163 @@ fn simulate_usage_errors_exit_2() {
 
 #[test]
 fn adversarial_numbers_are_errors_never_nan() {
-    // Each must fail with a message (status 1 or 2), and nothing may print NaN or inf.
-    let cases: &[&[&str]] = &[
-        &["rms", "--model", "flexible", "--speed", "1e-300"],
-        &["rms", "--model", "flexible", "--speed", "1e300"],
-        &["rms", "--model", "flexible", "--speed", "nan"],
-        &[
-            "rms", "--model", "flexible", "--speed", "200", "--set", "mc=0",
-        ],
-        &[
-            "rms", "--model", "flexible", "--speed", "200", "--set", "mc=-1",
-        ],
-        &[
-            "rms", "--model", "flexible", "--speed", "200", "--set", "mc=inf",
-        ],
-        &[
-            "rms", "--model", "flexible", "--speed", "200", "--set", "kzc=-1e6",
-        ],
-        &[
-            "rms", "--model", "flexible", "--speed", "200", "--set", "kzb=0",
-        ],
-        &[
-            "rms", "--model", "flexible", "--speed", "200", "--set", "Lc=0",
-        ],
-        &[
-            "rms", "--model", "flexible", "--speed", "200", "--set", "fvb=-8",
-        ],
-        &[
-            "rms",
-            "--model",
-            "flexible",
-            "--speed",
-            "200",
-            "--set",
-            "zeta_c=-0.5",
-        ],
-        &[
-            "rms",
-            "--model",
-            "flexible",
-            "--speed",
-            "200",
-            "--set",
-            "zeta_b=1e200",
-        ],
-        &[
-            "rms",
-            "--model",
-            "flexible",
-            "--speed",
-            "200",
-            "--set",
-            "mb=1e-300",
-        ],
-        &[
-            "rms", "--model", "flexible", "--speed", "200", "--set", "hc=1e200",
-        ],
-        &["modes", "--model", "flexible", "--set", "zeta_b=1e200"],
-        &[
-            "psd", "--model", "flexible", "--speed", "200", "--fmax", "1e-300", "--df", "1e-301",
-        ],
-        &[
-            "psd", "--model", "flexible", "--speed", "200", "--fmax", "1e300", "--df", "1e299",
-        ],
-        &["sweep", "--model", "rigid", "--speed", "100:1e9:1e8"],
-        &[
-            "comfort",
-            "--model",
-            "flexible",
-            "--speed",
-            "200",
-            "--set",
-            "zeta_b=1e200",
-        ],
-        &[
-            "simulate", "--model", "flexible", "--speed", "200", "--length", "1e300",
-        ],
-        &[
-            "simulate",
-            "--model",
-            "flexible",
-            "--speed",
-            "200",
-            "--length",
-            "100",
-            "--set",
-            "mb=1e-300",
-        ],
-        &[
-            "optimize", "--model", "rigid", "--param", "zeta_c", "--range", "-1:0.5", "--output",
-            "centre", "--speed", "200",
-        ],
+    // Each must fail with a message and its status (2: a bad argument; 1: a model that cannot
+    // be analysed, named), and nothing may print NaN or inf.
+    let cases: &[(&[&str], i32)] = &[
+        (&["rms", "--model", "flexible", "--speed", "1e-300"], 2),
+        (&["rms", "--model", "flexible", "--speed", "1e300"], 2),
+        (&["rms", "--model", "flexible", "--speed", "nan"], 2),
+        (
+            &[
+                "rms", "--model", "flexible", "--speed", "200", "--set", "mc=0",
+            ],
+            2,
+        ),
+        (
+            &[
+                "rms", "--model", "flexible", "--speed", "200", "--set", "mc=-1",
+            ],
+            2,
+        ),
+        (
+            &[
+                "rms", "--model", "flexible", "--speed", "200", "--set", "mc=inf",
+            ],
+            2,
+        ),
+        (
+            &[
+                "rms", "--model", "flexible", "--speed", "200", "--set", "kzc=-1e6",
+            ],
+            2,
+        ),
+        (
+            &[
+                "rms", "--model", "flexible", "--speed", "200", "--set", "kzb=0",
+            ],
+            1,
+        ),
+        (
+            &[
+                "rms", "--model", "flexible", "--speed", "200", "--set", "Lc=0",
+            ],
+            2,
+        ),
+        (
+            &[
+                "rms", "--model", "flexible", "--speed", "200", "--set", "fvb=-8",
+            ],
+            2,
+        ),
+        (
+            &[
+                "rms",
+                "--model",
+                "flexible",
+                "--speed",
+                "200",
+                "--set",
+                "zeta_c=-0.5",
+            ],
+            2,
+        ),
+        (
+            &[
+                "rms",
+                "--model",
+                "flexible",
+                "--speed",
+                "200",
+                "--set",
+                "zeta_b=1e200",
+            ],
+            1,
+        ),
+        (
+            &[
+                "rms",
+                "--model",
+                "flexible",
+                "--speed",
+                "200",
+                "--set",
+                "mb=1e-300",
+            ],
+            1,
+        ),
+        (
+            &[
+                "rms", "--model", "flexible", "--speed", "200", "--set", "hc=1e200",
+            ],
+            1,
+        ),
+        (
+            &["modes", "--model", "flexible", "--set", "zeta_b=1e200"],
+            1,
+        ),
+        (
+            &[
+                "psd", "--model", "flexible", "--speed", "200", "--fmax", "1e-300", "--df",
+                "1e-301",
+            ],
+            2,
+        ),
+        (
+            &[
+                "psd", "--model", "flexible", "--speed", "200", "--fmax", "1e300", "--df", "1e299",
+            ],
+            2,
+        ),
+        (&["sweep", "--model", "rigid", "--speed", "100:1e9:1e8"], 2),
+        (
+            &[
+                "comfort",
+                "--model",
+                "flexible",
+                "--speed",
+                "200",
+                "--set",
+                "zeta_b=1e200",
+            ],
+            1,
+        ),
+        (
+            &[
+                "simulate", "--model", "flexible", "--speed", "200", "--length", "1e300",
+            ],
+            2,
+        ),
+        (
+            &[
+                "simulate",
+                "--model",
+                "flexible",
+                "--speed",
+                "200",
+                "--length",
+                "100",
+                "--set",
+                "mb=1e-300",
+            ],
+            1,
+        ),
+        (
+            &[
+                "optimize", "--model", "rigid", "--param", "zeta_c", "--range", "-1:0.5",
+                "--output", "centre", "--speed", "200",
+            ],
+            2,
+        ),
     ];
-    for args in cases {
+    for &(args, code) in cases {
         let out = railvib(args);
         let (stdout, stderr) = (
             String::from_utf8_lossy(&out.stdout),
             String::from_utf8_lossy(&out.stderr),
         );
-        assert!(
-            matches!(out.status.code(), Some(1) | Some(2)),
+        assert_eq!(
+            out.status.code(),
+            Some(code),
             "{args:?}: {:?}\n{stdout}{stderr}",
             out.status
         );

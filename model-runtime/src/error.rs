@@ -43,6 +43,9 @@ pub enum AnalysisError {
     },
     /// An argument outside its valid range.
     BadArgument(String),
+    /// The model cannot be analysed accurately: parameters many orders of magnitude apart
+    /// (a coordinate's rate beyond the allowed range) or a result that is not finite.
+    IllConditioned(String),
     /// The exact method cannot answer for this model: its pole-residue form failed the
     /// self-check against the direct solve, or a cluster of poles could not be summed.
     NotExact {
@@ -91,7 +94,7 @@ impl fmt::Display for AnalysisError {
                 f,
                 "the model is unstable: a mode at {frequency_hz:.4} Hz dominated by `{dof}` grows in time (check for negative stiffness or damping)"
             ),
-            AnalysisError::BadArgument(s) => write!(f, "{s}"),
+            AnalysisError::BadArgument(s) | AnalysisError::IllConditioned(s) => write!(f, "{s}"),
             AnalysisError::NotExact { reason, modes } => write!(
                 f,
                 "the exact method cannot answer for this model: {reason}; modes concerned: {}; \
@@ -110,7 +113,7 @@ pub fn check_result(what: &str, values: &[f64]) -> Result<(), AnalysisError> {
     if values.iter().all(|x| x.is_finite()) {
         Ok(())
     } else {
-        Err(AnalysisError::BadArgument(format!(
+        Err(AnalysisError::IllConditioned(format!(
             "the {what} is not finite: the matrices are too ill-conditioned to solve; check \
              the parameters for extreme values (many orders of magnitude apart)"
         )))

@@ -108,7 +108,7 @@ fn check_rates(sys: &DynSystem, dofs: &[String]) -> Result<(), AnalysisError> {
         let (m, k, c) = (sys.m[(i, i)], sys.k[(i, i)], sys.c[(i, i)]);
         let (wk, wc) = ((k / m).abs().sqrt(), (c / m).abs());
         if k > 0.0 && wk < MIN_RATE {
-            return Err(AnalysisError::BadArgument(format!(
+            return Err(AnalysisError::IllConditioned(format!(
                 "coordinate `{}`: sqrt(stiffness / mass) is {wk:.3e} rad/s, below {MIN_RATE:.3e} \
                  (a period of 12 days): check the parameters for extreme values",
                 label(dofs, i)
@@ -120,7 +120,7 @@ fn check_rates(sys: &DynSystem, dofs: &[String]) -> Result<(), AnalysisError> {
             } else {
                 ("damping / mass", wc)
             };
-            return Err(AnalysisError::BadArgument(format!(
+            return Err(AnalysisError::IllConditioned(format!(
                 "coordinate `{}`: {what} is {rate:.3e} rad/s, beyond {MAX_RATE:.3e} (100 kHz): \
                  check the parameters for extreme values",
                 label(dofs, i)

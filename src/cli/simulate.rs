@@ -3,12 +3,8 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use model_runtime::comfort::N_MV_AVERAGING_S;
 use model_runtime::kmh;
-use model_runtime::timedomain::{
-    percentile_95, rms, running_rms, simulate_dyn, DigitalWeighting, SimulationOptions,
-};
-use model_runtime::Weighting;
+use model_runtime::timedomain::{history_comfort, simulate_dyn, SimulationOptions};
 use serde_json::json;
 
 use super::commands::print;
@@ -117,23 +113,7 @@ pub fn run(r: &Request) -> Result<(), CliError> {
         }
         emit(Some(path), &t)?;
     }
-    let values: Vec<f64> = sim.acceleration.iter().map(|a| rms(a)).collect();
-    // EN 12299 from the histories: Wb-weighted RMS and 6 times the 95th percentile of the
-    // 5-s RMS values (none when the run is shorter than 5 s).
-    let wb = DigitalWeighting::new(Weighting::WbEn12299, sim.dt)
-        .ok_or_else(|| CliError::failure("Wb has a filter form"))?;
-    let window = (N_MV_AVERAGING_S / sim.dt).round() as usize;
-    let comfort: Vec<(f64, Option<f64>)> = sim
-        .acceleration
-        .iter()
-        .map(|a| {
-            let w = wb.apply(a);
-            (
-                rms(&w),
-                percentile_95(&running_rms(&w, window)).map(|p| 6.0 * p),
-            )
-        })
-        .collect();
+    let comfort = history_comfort(&sim.acceleration, sim.dt);
     let text = match r.format {
         Format::Json => {
             let (mut m, mut wm, mut nm) = (
@@ -141,7 +121,8 @@ pub fn run(r: &Request) -> Result<(), CliError> {
                 serde_json::Map::new(),
                 serde_json::Map::new(),
             );
-            for ((o, v), (w, n)) in info.outputs.iter().zip(&values).zip(&comfort) {
+            for (o, c) in info.outputs.iter().zip(&comfort) {
+                let (v, w, n) = (c.rms, c.weighted_rms, c.n_mv);
                 m.insert(o.clone(), json!(v));
                 wm.insert(o.clone(), json!(w));
                 nm.insert(o.clone(), json!(n));
@@ -156,7 +137,8 @@ pub fn run(r: &Request) -> Result<(), CliError> {
         }
         Format::Csv => {
             let mut t = "output,rms_m_s2,weighted_rms_m_s2,n_mv\n".to_string();
-            for ((o, v), (w, n)) in info.outputs.iter().zip(&values).zip(&comfort) {
+            for (o, c) in info.outputs.iter().zip(&comfort) {
+                let (v, w, n) = (c.rms, c.weighted_rms, c.n_mv);
                 let n = n.map_or(String::new(), |n| n.to_string());
                 let _ = writeln!(t, "{o},{v},{w},{n}");
             }
@@ -172,7 +154,8 @@ pub fn run(r: &Request) -> Result<(), CliError> {
                 "{:<12} {:>12} {:>14} {:>8}",
                 "output", "RMS [m/s^2]", "Wb RMS", "N_MV"
             );
-            for ((o, v), (w, n)) in info.outputs.iter().zip(&values).zip(&comfort) {
+            for (o, c) in info.outputs.iter().zip(&comfort) {
+                let (v, w, n) = (c.rms, c.weighted_rms, c.n_mv);
                 let n = n.map_or("-".to_string(), |n| format!("{n:.3}"));
                 let _ = writeln!(t, "{o:<12} {v:>12.6} {w:>14.6} {n:>8}");
             }
