@@ -207,16 +207,16 @@ fn simulate_json_and_time_histories() {
     // the frequency domain are tests/time_domain.rs's).
     let mut opts = railvib::model_runtime::timedomain::SimulationOptions::default();
     opts.profile.seed = 7;
-    let sim = railvib::models::simulate(
-        "rigid",
-        &[],
-        &railvib::model_runtime::OreB176::default(),
-        160.0 / 3.6,
-        2000.0,
-        &opts,
-    )
-    .unwrap()
-    .unwrap();
+    let sim = railvib::models::find("rigid")
+        .unwrap()
+        .simulate(
+            &[],
+            &railvib::model_runtime::OreB176::default(),
+            160.0 / 3.6,
+            2000.0,
+            &opts,
+        )
+        .unwrap();
     let lib = railvib::model_runtime::timedomain::history_comfort(&sim.acceleration, sim.dt);
     for (o, c) in ["centre", "front", "rear"].into_iter().zip(&lib) {
         assert_eq!(

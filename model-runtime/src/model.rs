@@ -171,6 +171,16 @@ impl<M: Model> LinearSystem for CompiledSystem<M> {
     fn to_dyn(&self) -> crate::system::DynSystem {
         self.0.to_dyn()
     }
+
+    fn simulate(
+        &self,
+        track: &dyn crate::TrackSpectrum,
+        v: f64,
+        length: f64,
+        opts: &crate::timedomain::SimulationOptions,
+    ) -> Result<crate::timedomain::Simulation, crate::AnalysisError> {
+        self.0.simulate(track, v, length, opts)
+    }
 }
 
 /// A vehicle whose matrices are built from the defaults with parameter overrides.
@@ -189,6 +199,23 @@ pub trait DynModel: Send + Sync {
     fn info(&self) -> &ModelInfo;
     /// Assembles the matrices at the defaults with `overrides` applied in order.
     fn build_dyn(&self, overrides: &[(&str, f64)]) -> Result<Box<dyn LinearSystem>, ParamError>;
+
+    /// Builds and checks the matrices at `overrides`, then simulates `length` metres at `v`
+    /// (m/s) on a realisation of `track` ([`crate::timedomain`]): compiled models on their
+    /// generated fixed-size matrices, files on the same integrator with dynamic sizes.
+    fn simulate(
+        &self,
+        overrides: &[(&str, f64)],
+        track: &dyn crate::TrackSpectrum,
+        v: f64,
+        length: f64,
+        opts: &crate::timedomain::SimulationOptions,
+    ) -> Result<crate::timedomain::Simulation, crate::AnalysisError> {
+        let sys = self.build_dyn(overrides)?;
+        let info = self.info();
+        crate::modes::check(&sys.to_dyn(), &info.dofs, &info.inputs, &info.outputs)?;
+        sys.simulate(track, v, length, opts)
+    }
 }
 
 impl<V: Vehicle> DynModel for V {

@@ -3,6 +3,10 @@
 use nalgebra::{DMatrix, DVector, SMatrix, SVector};
 use num_complex::Complex64;
 
+use crate::error::AnalysisError;
+use crate::timedomain::{Simulation, SimulationOptions};
+use crate::track::TrackSpectrum;
+
 /// Matrices that can be solved in the frequency domain: what every analysis needs.
 pub trait LinearSystem: Send + Sync {
     /// Numbers of coordinates, inputs and outputs.
@@ -17,6 +21,17 @@ pub trait LinearSystem: Send + Sync {
     fn output_receptance(&self, w: f64, out: &mut [Complex64]) -> bool;
     /// The matrices with dynamic sizes.
     fn to_dyn(&self) -> DynSystem;
+    /// A time-domain simulation on these matrices ([`crate::timedomain`]); fixed-size systems
+    /// run the integrator on their own sizes, on the stack.
+    fn simulate(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        length: f64,
+        opts: &SimulationOptions,
+    ) -> Result<Simulation, AnalysisError> {
+        crate::timedomain::simulate_dyn(&self.to_dyn(), track, v, length, opts)
+    }
 }
 
 /// Matrices of a vehicle with `N` coordinates, `NI` inputs and `NO` outputs, fixed-size.
@@ -222,6 +237,16 @@ impl<const N: usize, const NI: usize, const NO: usize> LinearSystem for FixedSys
 
     fn to_dyn(&self) -> DynSystem {
         FixedSystem::to_dyn(self)
+    }
+
+    fn simulate(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        length: f64,
+        opts: &SimulationOptions,
+    ) -> Result<Simulation, AnalysisError> {
+        crate::timedomain::simulate(self, track, v, length, opts)
     }
 }
 

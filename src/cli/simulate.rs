@@ -4,12 +4,12 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 use model_runtime::kmh;
-use model_runtime::timedomain::{history_comfort, simulate_dyn, SimulationOptions};
+use model_runtime::timedomain::{history_comfort, SimulationOptions};
 use serde_json::json;
 
 use super::commands::print;
 use super::error::CliError;
-use super::spec::{self, ModelRef};
+use super::spec;
 use super::{Format, ModelArgs, TrackArgs};
 use crate::output::emit;
 
@@ -72,26 +72,9 @@ pub fn run(r: &Request) -> Result<(), CliError> {
     opts.profile.seed = r.seed;
     let model = spec::model(&r.model.model)?;
     let v = kmh(speed);
-    let sim = match &model {
-        // Compiled: the generated fixed-size matrices.
-        ModelRef::Compiled(m) => crate::models::simulate(
-            &m.info().name,
-            &overrides,
-            track.as_ref(),
-            v,
-            r.length,
-            &opts,
-        )
-        .ok_or_else(|| CliError::failure("a compiled model without a simulation"))?,
-        // A file: the same integrator on its dynamically sized matrices.
-        ModelRef::Loaded(file) => (|| {
-            use model_runtime::Vehicle;
-            let sys = file.build(&overrides)?;
-            let info = Vehicle::info(file.as_ref());
-            model_runtime::modes::check(&sys, &info.dofs, &info.inputs, &info.outputs)?;
-            simulate_dyn(&sys, track.as_ref(), v, r.length, &opts)
-        })(),
-    }?;
+    let sim = model
+        .get()
+        .simulate(&overrides, track.as_ref(), v, r.length, &opts)?;
     let info = model.get().info().clone();
     if let Some(path) = r.out {
         let every = ((1.0 / r.sample_rate) / r.dt).round().max(1.0) as usize;
