@@ -439,3 +439,32 @@ fn weighted_rms_of_clusters_matches_the_quadrature() {
         }
     }
 }
+
+#[test]
+fn generated_vehicles_bogie_accelerations_match_the_quadrature() {
+    // Bogie accelerations fall off slowly (primary dampers): the quadrature runs its full
+    // budget and stops short of 1e-10 with a stated error; the default method must lie within
+    // 1e-8 of it plus that estimate, and the estimate must stay small for the comparison to
+    // mean something. Two vehicles (seed 0 symmetric, 4 not): each costs seconds.
+    let track = OreB176::default();
+    for seed in [0, 4] {
+        let (text, _) = generated(seed);
+        let model = load(&text);
+        let p = Prepared::new(&model, &[]).unwrap();
+        let v = kmh(60.0 + 150.0 * ((seed % 5) as f64 / 4.0));
+        let auto = p.rms(&track, v, &options(RmsMethod::Auto)).unwrap();
+        assert_eq!(auto.method, RmsMethod::Exact, "seed {seed}");
+        let quad = p.rms(&track, v, &options(RmsMethod::Quadrature)).unwrap();
+        for o in 0..auto.rms.len() {
+            assert!(quad.error[o] <= 3e-9 * quad.rms[o], "seed {seed}: {quad:?}");
+            assert!(
+                (auto.rms[o] - quad.rms[o]).abs() <= 1e-8 * quad.rms[o] + quad.error[o],
+                "seed {seed} at {}: {} vs {} (+- {})",
+                p.info().outputs[o],
+                auto.rms[o],
+                quad.rms[o],
+                quad.error[o]
+            );
+        }
+    }
+}
