@@ -56,17 +56,25 @@ fn the_corpus_covers_every_diagnostic_of_the_compiler() {
     // Every place the compiler raises an error has a file here: count the raising sites in
     // the compiler's source (the file-size limit, tested below, needs no file).
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("model-frontend/src");
+    let mut files: Vec<std::path::PathBuf> = ["lexer.rs", "parser.rs"]
+        .iter()
+        .map(|f| src.join(f))
+        .collect();
+    for e in std::fs::read_dir(src.join("resolve")).unwrap() {
+        files.push(e.unwrap().path());
+    }
     let mut sites = 0;
-    for f in ["lexer.rs", "parser.rs", "resolve.rs"] {
-        let text = std::fs::read_to_string(src.join(f)).unwrap();
+    for f in &files {
+        let text = std::fs::read_to_string(f).unwrap();
         sites += text.matches("self.err(").count() + text.matches("Diagnostic::error(").count();
     }
+    assert!(files.len() > 8, "{files:?}");
     // `fail` is one site for every "expected X, found Y"; `err` and `declare` are helpers.
     let helpers = 2;
-    let files = corpus().len();
+    let corpus = corpus().len();
     assert!(
-        files >= sites - helpers,
-        "{files} corpus files for {sites} diagnostic sites: add a file for the new one"
+        corpus >= sites - helpers,
+        "{corpus} corpus files for {sites} diagnostic sites: add a file for the new one"
     );
 }
 

@@ -1,0 +1,64 @@
+//! Numeric checks of the vehicle at its defaults.
+
+use super::*;
+
+impl Resolver<'_> {
+    pub(super) fn numeric_checks(&mut self, v: &Vehicle) {
+        let values = Values::defaults(v);
+        if let Err(e) = values.check_finite() {
+            let span = v
+                .param(match &e {
+                    crate::values::ValueError::NotFinite { name, .. } => name,
+                    _ => "",
+                })
+                .map_or(Span::new(0, 0), |p| p.span);
+            self.err(
+                span,
+                e.to_string(),
+                "check the expression at the defaults (division by zero, sqrt of a negative)",
+            );
+            return;
+        }
+        for c in std::mem::take(&mut self.checks) {
+            let x = c.poly.eval(&values);
+            let bad = if c.allow_zero { x < 0.0 } else { x <= 0.0 };
+            if bad || !x.is_finite() {
+                let need = if c.allow_zero {
+                    "must not be negative"
+                } else {
+                    "must be positive"
+                };
+                self.err(
+                    c.span,
+                    format!("{} is {x} {} at the defaults", c.what, c.unit).replace("  ", " "),
+                    format!(
+                        "a {} {need}",
+                        c.what.split(" of ").next().unwrap_or("value")
+                    ),
+                );
+            }
+        }
+        for (bi, local, span) in std::mem::take(&mut self.beam_points) {
+            let body = &v.bodies[bi];
+            let l = body.length.as_ref().map_or(0.0, |l| l.eval(&values));
+            let xi = local.eval(&values);
+            // A length that is not positive has its own error already.
+            if l > 0.0 && xi.abs() > 0.5 * l * (1.0 + 1e-12) {
+                let centre = body.at.eval(&values);
+                self.err(
+                    span,
+                    format!(
+                        "point {:.4} m from the centre of `{}` lies outside it (length {l} m)",
+                        xi, body.name
+                    ),
+                    format!(
+                        "points on `{}` must lie within {} +- {} m",
+                        body.name,
+                        centre,
+                        l / 2.0
+                    ),
+                );
+            }
+        }
+    }
+}

@@ -1,0 +1,137 @@
+//! Expressions of the parameters: names resolved to polynomials, required keys, sign
+//! conditions, and the parameters' own values.
+
+use super::*;
+
+impl Resolver<'_> {
+    /// Converts an expression; unknown names are reported and give `None`.
+    pub(super) fn poly(&mut self, e: &Expr) -> Option<Poly> {
+        match &e.kind {
+            ExprKind::Num(v) => Some(Poly::constant(*v)),
+            ExprKind::Name(n) if n == "pi" => Some(Poly::constant(std::f64::consts::PI)),
+            ExprKind::Name(n) => {
+                if self.param_names.contains_key(n) {
+                    Some(Poly::param(n))
+                } else {
+                    let mut known: Vec<&String> = self.param_names.keys().collect();
+                    known.sort();
+                    let help = if known.is_empty() {
+                        "no parameters are declared; declare it with `param NAME = VALUE [unit] \"doc\"`".to_string()
+                    } else {
+                        format!("known parameters: {}, and the constant pi", list(known))
+                    };
+                    self.err(e.span, format!("unknown parameter `{n}`"), help);
+                    None
+                }
+            }
+            ExprKind::Neg(x) => Some(self.poly(x)?.scale(-1.0)),
+            ExprKind::Bin(op, a, b) => {
+                let a = self.poly(a);
+                let b = self.poly(b);
+                let (a, b) = (a?, b?);
+                Some(match op {
+                    BinOp::Add => a.add(&b),
+                    BinOp::Sub => a.sub(&b),
+                    BinOp::Mul => a.mul(&b),
+                    BinOp::Div => a.div(&b),
+                    BinOp::Pow => a.pow(&b),
+                })
+            }
+            ExprKind::Call(f, args) => {
+                let Some(func) = Func::from_name(&f.text) else {
+                    self.err(
+                        f.span,
+                        format!("unknown function `{}`", f.text),
+                        "functions are: sqrt, sin, cos, exp",
+                    );
+                    return None;
+                };
+                if args.len() != 1 {
+                    self.err(
+                        e.span,
+                        format!("`{}` takes one argument, found {}", f.text, args.len()),
+                        format!("write `{}(x)`", f.text),
+                    );
+                    return None;
+                }
+                let arg = self.poly(&args[0])?;
+                Some(Poly::func(func, &arg))
+            }
+        }
+    }
+
+    pub(super) fn required(
+        &mut self,
+        e: &Option<ast::Keyed<Expr>>,
+        owner: &Name,
+        key: &str,
+        help: &str,
+    ) -> Option<Poly> {
+        match e {
+            Some(k) => self.poly(&k.value),
+            None => {
+                self.err(
+                    owner.span,
+                    format!("`{}` has no `{key}`", owner.text),
+                    help.to_string(),
+                );
+                None
+            }
+        }
+    }
+
+    pub(super) fn positive(&mut self, poly: &Poly, span: Span, what: String, unit: &'static str) {
+        self.checks.push(Check {
+            poly: poly.clone(),
+            span,
+            what,
+            unit,
+            allow_zero: false,
+        });
+    }
+
+    /// The parameters with their values: a number for `param`, an expression for `let`.
+    pub(super) fn params(&mut self, items: &Items) -> Vec<Param> {
+        let mut params = Vec::new();
+        for p in &items.params {
+            let Some(poly) = self.poly(&p.value) else {
+                continue;
+            };
+            let value = if p.derived {
+                ParamValue::Derived(poly)
+            } else {
+                match poly.as_constant() {
+                    Some(c) => ParamValue::Primary(c),
+                    None => {
+                        self.err(
+                            p.value.span,
+                            format!("the default of `param {}` must be a number", p.name.text),
+                            format!(
+                                "write `let {} = ...` for a value derived from other parameters",
+                                p.name.text
+                            ),
+                        );
+                        continue;
+                    }
+                }
+            };
+            params.push(Param {
+                name: p.name.text.clone(),
+                unit: p.unit.clone().unwrap_or_default(),
+                doc: p.doc.clone().unwrap_or_default(),
+                value,
+                span: p.name.span,
+            });
+        }
+        params
+    }
+}
+
+pub(super) fn list<S: AsRef<str>>(items: impl IntoIterator<Item = S>) -> String {
+    let v: Vec<String> = items.into_iter().map(|s| s.as_ref().to_string()).collect();
+    if v.is_empty() {
+        "(none)".into()
+    } else {
+        v.join(", ")
+    }
+}

@@ -1,0 +1,175 @@
+//! Name resolution and checks: the syntax tree becomes a [`Vehicle`], or diagnostics.
+//!
+//! In passes: the namespaces ([`names`]), the parameters' expressions ([`exprs`]), bodies
+//! and their coordinates ([`bodies`]), inputs and outputs ([`points`]), elements
+//! ([`elements`]), the parameters' order ([`order`]) and the numeric checks at the defaults
+//! ([`checks`]); [`rows`] builds the deflection rows they share.
+
+use std::collections::{HashMap, HashSet};
+
+use crate::ast::{self, BinOp, BodyKind, ElementKind, Expr, ExprKind, Item, Name};
+use crate::beam::FreeFreeMode;
+use crate::diagnostic::{line_col, Diagnostic, Span};
+use crate::ir::*;
+use crate::poly::{Atom, Func, Poly};
+use crate::values::Values;
+
+/// Names that a parameter may not take: they are constants, or the generated Rust uses them.
+const RESERVED: &[&str] = &[
+    "pi", "params", "sys", "Self", "self", "as", "break", "const", "continue", "crate", "else",
+    "enum", "extern", "false", "fn", "for", "if", "impl", "in", "let", "loop", "match", "mod",
+    "move", "mut", "pub", "ref", "return", "static", "struct", "super", "trait", "true", "type",
+    "unsafe", "use", "where", "while", "async", "await", "dyn", "abstract", "become", "box", "do",
+    "final", "macro", "override", "priv", "typeof", "unsized", "virtual", "yield", "try", "gen",
+];
+
+mod bodies;
+mod checks;
+mod elements;
+mod exprs;
+mod names;
+mod order;
+mod points;
+mod rows;
+
+use exprs::list;
+use rows::add_slope;
+pub(crate) use rows::add_vertical;
+
+/// Checks a parsed file; all problems found are appended to `errors`.
+pub fn resolve(text: &str, file: &ast::File, errors: &mut Vec<Diagnostic>) -> Option<Vehicle> {
+    let mut r = Resolver {
+        text,
+        errors,
+        param_names: HashMap::new(),
+        checks: Vec::new(),
+        beam_points: Vec::new(),
+    };
+    r.run(file)
+}
+
+/// A value that must be positive (or non-negative) at the defaults.
+struct Check {
+    poly: Poly,
+    span: Span,
+    what: String,
+    unit: &'static str,
+    allow_zero: bool,
+}
+
+struct Resolver<'a> {
+    text: &'a str,
+    errors: &'a mut Vec<Diagnostic>,
+    param_names: HashMap<String, Span>,
+    checks: Vec<Check>,
+    beam_points: Vec<(usize, Poly, Span)>,
+}
+
+enum Node {
+    Body(usize),
+    Input(usize),
+}
+
+/// The file's items, by kind, in file order.
+struct Items<'f> {
+    params: Vec<&'f ast::ParamDecl>,
+    bodies: Vec<&'f ast::BodyDecl>,
+    inputs: Vec<&'f ast::InputDecl>,
+    outputs: Vec<&'f ast::OutputDecl>,
+    elements: Vec<&'f ast::ElementDecl>,
+}
+
+impl<'f> Items<'f> {
+    fn of(file: &'f ast::File) -> Self {
+        let mut items = Items {
+            params: Vec::new(),
+            bodies: Vec::new(),
+            inputs: Vec::new(),
+            outputs: Vec::new(),
+            elements: Vec::new(),
+        };
+        for item in &file.items {
+            match item {
+                Item::Param(p) => items.params.push(p),
+                Item::Body(b) => items.bodies.push(b),
+                Item::Input(i) => items.inputs.push(i),
+                Item::Output(o) => items.outputs.push(o),
+                Item::Element(e) => items.elements.push(e),
+            }
+        }
+        items
+    }
+}
+
+impl Resolver<'_> {
+    fn err(&mut self, span: Span, msg: impl Into<String>, help: impl Into<String>) {
+        self.errors
+            .push(Diagnostic::error(span, msg).with_help(help));
+    }
+
+    fn line_of(&self, span: Span) -> usize {
+        line_col(self.text, span.start).0
+    }
+
+    /// The passes, in order; `None` when any reported an error.
+    fn run(&mut self, file: &ast::File) -> Option<Vehicle> {
+        let start_errors = self.errors.len();
+        let (vname, vdoc) = self.vehicle_line(file);
+        let items = Items::of(file);
+        let nodes = self.namespaces(&items);
+        let mut params = self.params(&items);
+        let mut bodies = Vec::new();
+        let mut dofs = Vec::new();
+        let mut modes = Vec::new();
+        for (bi, b) in items.bodies.iter().enumerate() {
+            let body = self.body(bi, b, &mut dofs, &mut modes, &mut params);
+            bodies.push(body);
+        }
+        let inputs = self.inputs(&items);
+        let outputs = self.outputs(&items, &nodes, &bodies, &modes, dofs.len());
+        let elements = self.elements(&items, &nodes, &bodies, &modes, &inputs, dofs.len());
+        let order = self.order_params(&params);
+        if self.errors.len() > start_errors {
+            return None;
+        }
+        let params = order.into_iter().map(|i| params[i].clone()).collect();
+        let vehicle = Vehicle {
+            name: vname,
+            doc: vdoc,
+            params,
+            bodies,
+            dofs,
+            modes,
+            inputs,
+            outputs,
+            elements,
+            constraints: self
+                .checks
+                .iter()
+                .map(|c| Constraint {
+                    poly: c.poly.clone(),
+                    what: c.what.clone(),
+                    unit: c.unit.to_string(),
+                    allow_zero: c.allow_zero,
+                })
+                .collect(),
+        };
+        self.numeric_checks(&vehicle);
+        (self.errors.len() == start_errors).then_some(vehicle)
+    }
+
+    /// The `vehicle` line's name and description.
+    fn vehicle_line(&mut self, file: &ast::File) -> (String, String) {
+        match &file.vehicle {
+            Some((n, d)) => (n.text.clone(), d.clone().unwrap_or_default()),
+            None => {
+                self.err(
+                    Span::new(0, 0),
+                    "missing `vehicle` line",
+                    "start the file with `vehicle NAME \"description\"`",
+                );
+                (String::new(), String::new())
+            }
+        }
+    }
+}

@@ -1,0 +1,88 @@
+//! The parameters' order: each after its dependencies, cycles named.
+
+use super::*;
+
+impl Resolver<'_> {
+    /// Orders parameters so that each follows its dependencies; reports cycles.
+    pub(super) fn order_params(&mut self, params: &[Param]) -> Vec<usize> {
+        let index: HashMap<&str, usize> = params
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (p.name.as_str(), i))
+            .collect();
+        let deps: Vec<Vec<usize>> = params
+            .iter()
+            .map(|p| match &p.value {
+                ParamValue::Derived(e) => e
+                    .params()
+                    .iter()
+                    .filter_map(|n| index.get(n.as_str()).copied())
+                    .collect(),
+                ParamValue::Primary(_) => Vec::new(),
+            })
+            .collect();
+        let mut state = vec![0u8; params.len()]; // 0 new, 1 on stack, 2 done
+        let mut order: Vec<usize> = (0..params.len())
+            .filter(|&i| !params[i].is_derived())
+            .collect();
+        for &i in &order {
+            state[i] = 2;
+        }
+        let mut reported: HashSet<Vec<usize>> = HashSet::new();
+        for start in 0..params.len() {
+            let mut stack = Vec::new();
+            self.visit(
+                start,
+                &deps,
+                &mut state,
+                &mut stack,
+                &mut order,
+                params,
+                &mut reported,
+            );
+        }
+        order
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn visit(
+        &mut self,
+        i: usize,
+        deps: &[Vec<usize>],
+        state: &mut [u8],
+        stack: &mut Vec<usize>,
+        order: &mut Vec<usize>,
+        params: &[Param],
+        reported: &mut HashSet<Vec<usize>>,
+    ) {
+        match state[i] {
+            2 => return,
+            1 => {
+                let from = stack.iter().position(|&j| j == i).unwrap_or(0);
+                let cycle: Vec<usize> = stack[from..].to_vec();
+                let mut key = cycle.clone();
+                key.sort();
+                if reported.insert(key) {
+                    let mut names: Vec<&str> =
+                        cycle.iter().map(|&j| params[j].name.as_str()).collect();
+                    names.push(&params[i].name);
+                    self.err(
+                        params[i].span,
+                        format!("derived parameters form a cycle: {}", names.join(" -> ")),
+                        "a derived parameter cannot depend on itself: make one of them a `param` with a value",
+                    );
+                }
+                return;
+            }
+            _ => {}
+        }
+        state[i] = 1;
+        stack.push(i);
+        for &d in &deps[i] {
+            self.visit(d, deps, state, stack, order, params, reported);
+        }
+        stack.pop();
+        state[i] = 2;
+        order.push(i);
+    }
+}
