@@ -40,6 +40,8 @@ pub struct Block {
     pub centre: C,
     /// `T` (m x m): `A X = X T`.
     pub t: DMatrix<C>,
+    /// The eigenvalues of `T` (the cluster's, refined).
+    pub values: Vec<C>,
     /// The coordinate rows of `X` (N x m): displacements of the basis.
     pub x: DMatrix<C>,
     /// The left basis applied to a force (m x N): `Y^H [0; M^-1 f / w0]` is `y_f f` for the
@@ -62,6 +64,7 @@ impl Block {
             members,
             centre: self.centre.conj(),
             t: self.t.map(|z| z.conj()),
+            values: self.values.iter().map(|z| z.conj()).collect(),
             x: self.x.map(|z| z.conj()),
             y_f: self.y_f.map(|z| z.conj()),
             defective: self.defective,
@@ -221,11 +224,9 @@ fn block(
     let y_f = force(&y_h.columns(n, n).transpose()).transpose();
     // The strictly upper part of T's Schur form has Frobenius norm sqrt(||T||^2 - sum |l|^2);
     // with the centre removed this is the departure from normality.
+    let values = eigenvalues_small(&t);
     let shifted_t = &t - DMatrix::<C>::identity(m, m) * mu;
-    let eig_sq: f64 = eigenvalues_small(&shifted_t)
-        .iter()
-        .map(|l| l.norm_sqr())
-        .sum();
+    let eig_sq: f64 = values.iter().map(|l| (l - mu).norm_sqr()).sum();
     let departure = (shifted_t.norm_squared() - eig_sq).max(0.0).sqrt();
     Some(Block {
         members,
@@ -234,6 +235,7 @@ fn block(
         y_f,
         defective: departure > DEFECTIVE_REL * mu.norm().max(f64::MIN_POSITIVE),
         t,
+        values,
     })
 }
 

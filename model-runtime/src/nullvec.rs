@@ -164,8 +164,8 @@ impl NullVectors {
     }
 }
 
-/// Scaled so that the largest component is 1.
-fn normalised(mut v: Vec<C>) -> Vec<C> {
+/// Scaled so that the largest component is 1 (unchanged when zero).
+pub(crate) fn normalised(mut v: Vec<C>) -> Vec<C> {
     let big = v
         .iter()
         .copied()

@@ -11,7 +11,8 @@
 use nalgebra::{DMatrix, DVector};
 use num_complex::Complex64;
 
-use crate::cluster::{eigenvalues_small, Block};
+use crate::cluster::Block;
+use crate::nullvec::normalised;
 
 type C = Complex64;
 
@@ -87,8 +88,8 @@ fn interpolative(block: &Block, mass: &DMatrix<f64>) -> Option<Vec<(C, Vec<C>)>>
 
 fn eigenvectors(block: &Block) -> Vec<(C, Vec<C>)> {
     let k = block.size();
-    let values = eigenvalues_small(&block.t);
-    values
+    block
+        .values
         .iter()
         .map(|&l| {
             let shifted = &block.t - DMatrix::<C>::identity(k, k) * l;
@@ -102,16 +103,4 @@ fn eigenvectors(block: &Block) -> Vec<(C, Vec<C>)> {
             (s, normalised((&block.x * v).iter().copied().collect()))
         })
         .collect()
-}
-
-fn normalised(v: Vec<C>) -> Vec<C> {
-    let big = v
-        .iter()
-        .copied()
-        .max_by(|a, b| a.norm_sqr().total_cmp(&b.norm_sqr()))
-        .unwrap_or(C::new(1.0, 0.0));
-    if big.norm_sqr() == 0.0 {
-        return v;
-    }
-    v.into_iter().map(|x| x / big).collect()
 }

@@ -5,7 +5,7 @@
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
-use crate::cluster::{eigenvalues_small, Block};
+use crate::cluster::Block;
 
 type C = Complex64;
 
@@ -34,7 +34,7 @@ impl BlockPart {
         let b = -(yk + &block.t * yc);
         BlockPart {
             centre: block.centre,
-            values: eigenvalues_small(&block.t),
+            values: block.values.clone(),
             t: block.t.clone(),
             c: complex(o) * &block.x,
             b,

@@ -62,6 +62,19 @@ fn eval(
     }
 }
 
+/// True when pole `r` is the conjugate of pole `r - 1` (the order of [`Eigen::values`]).
+fn conjugate_of_previous(poles: &[Complex64], r: usize) -> bool {
+    r > 0 && poles[r].im != 0.0 && poles[r] == poles[r - 1].conj()
+}
+
+/// Block `r` of `v` (blocks of `block` entries) as the conjugate of block `r - 1`.
+fn conjugate_previous(v: &mut [Complex64], r: usize, block: usize) {
+    let (done, dst) = v.split_at_mut(r * block);
+    for (x, y) in dst[..block].iter_mut().zip(&done[(r - 1) * block..]) {
+        *x = y.conj();
+    }
+}
+
 /// `[r][o][j]`: `Y_oj(-s_r)` at every simple pole.
 fn at_poles(
     poles: &[Complex64],
@@ -73,11 +86,8 @@ fn at_poles(
     let mut out = vec![ZERO; nr * block];
     for r in 0..nr {
         // Y is real-rational: at the conjugate of the previous pole it is the conjugate.
-        if r > 0 && poles[r].im != 0.0 && poles[r] == poles[r - 1].conj() {
-            let (done, dst) = out.split_at_mut(r * block);
-            for (x, y) in dst[..block].iter_mut().zip(&done[(r - 1) * block..]) {
-                *x = y.conj();
-            }
+        if conjugate_of_previous(poles, r) {
+            conjugate_previous(&mut out, r, block);
             continue;
         }
         let dst = &mut out[r * block..(r + 1) * block];
@@ -138,10 +148,10 @@ impl ModalForm {
         let ni = sys.ku.ncols();
         let no = sys.out.nrows();
         let block_of = eig.block_of();
-        let simple: Vec<usize> = (0..eig.values.len())
+        let simple_index: Vec<usize> = (0..eig.values.len())
             .filter(|&r| block_of[r].is_none())
             .collect();
-        let nr = simple.len();
+        let nr = simple_index.len();
         let mut out_residues = vec![ZERO; nr * no * ni];
         let mut dof_residues = vec![ZERO; nr * n * ni];
         let mut force = vec![ZERO; ni];
@@ -162,18 +172,13 @@ impl ModalForm {
         let mc = nonzero(n, n, &|i, j| (2.0 * sys.m[(i, j)], sys.c[(i, j)]));
         let kc = nonzero(n, ni, &|i, j| (sys.ku[(i, j)], sys.cu[(i, j)]));
         let ob = nonzero(no, n, &|k, i| (sys.out[(k, i)], 0.0));
-        for (r, &e) in simple.iter().enumerate() {
-            let (s, phi) = (eig.values[e], &eig.vectors[e]);
+        let simple: Vec<Complex64> = simple_index.iter().map(|&r| eig.values[r]).collect();
+        for (r, &s) in simple.iter().enumerate() {
+            let phi = &eig.vectors[simple_index[r]];
             // The conjugate pair of the previous pole (conjugate vector): conjugate residues.
-            if r > 0 && s.im != 0.0 && s == eig.values[simple[r - 1]].conj() {
-                let conjugate = |v: &mut [Complex64], block: usize| {
-                    let (done, dst) = v.split_at_mut(r * block);
-                    for (x, y) in dst[..block].iter_mut().zip(&done[(r - 1) * block..]) {
-                        *x = y.conj();
-                    }
-                };
-                conjugate(&mut out_residues, no * ni);
-                conjugate(&mut dof_residues, n * ni);
+            if conjugate_of_previous(&simple, r) {
+                conjugate_previous(&mut out_residues, r, no * ni);
+                conjugate_previous(&mut dof_residues, r, n * ni);
                 continue;
             }
             // a_r = phi^T (2 s M + C) phi.
@@ -212,7 +217,6 @@ impl ModalForm {
             .iter()
             .map(|b| BlockPart::new(b, &identity, &sys.ku, &sys.cu))
             .collect();
-        let simple: Vec<Complex64> = simple.iter().map(|&r| eig.values[r]).collect();
         let at_poles = at_poles(&simple, &out_residues, &out_blocks, no * ni);
         ModalForm {
             n,
