@@ -9,14 +9,14 @@ use std::hint::black_box;
 use num_complex::Complex64;
 use railvib::model_runtime::sweep::speed_sweep;
 use railvib::model_runtime::{
-    kmh, Interpreted, LinearSystem, Model, OreB176, Prepared, RmsMethod, RmsOptions, Vehicle,
+    kmh, Interpreted, LinearSystem, Model, OreB176, Prepared, RmsMethod, RmsOptions,
 };
 
 fn main() {
     divan::main();
 }
 
-fn flexible() -> &'static dyn railvib::model_runtime::DynModel {
+fn flexible() -> &'static dyn railvib::model_runtime::Model {
     railvib::models::find("flexible").unwrap()
 }
 
@@ -182,7 +182,7 @@ mod simulate_10km_200kmh {
     fn interpreted(b: divan::Bencher) {
         let file =
             Interpreted::from_source("flexible.rv", include_str!("../models/flexible.rv")).unwrap();
-        let sys = file.build(&[]).unwrap();
+        let sys = file.system(&[]).unwrap();
         let opts = SimulationOptions::default();
         b.bench_local(|| {
             simulate_dyn(&sys, &OreB176::default(), kmh(200.0), 10_000.0, &opts).unwrap()

@@ -9,7 +9,7 @@ use railvib::model_runtime::{Model, ParamSet};
 model_macro::vehicle!(TwoModes = "examples/two_bending_modes.rv");
 
 fn main() {
-    let info = TwoModes::info();
+    let info = TwoModes.info();
     println!("{}: {}", info.name, info.doc);
     println!("coordinates: {}", info.dofs.join(", "));
     let p = TwoModesParams::default();

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use model_runtime::comfort::{comfort, profile, ComfortIndices, Profile};
+use model_runtime::comfort::{comfort, profile, ComfortIndices, ComfortProfile};
 use model_runtime::{kmh, AnalysisError, OreB176, Prepared, Weighting};
 use rayon::prelude::*;
 
@@ -28,7 +28,7 @@ pub struct ComfortStudy {
     /// Indices at the three points for each variant and speed.
     pub by_speed: Vec<Vec<Vec<ComfortIndices>>>,
     /// Weighted RMS along the carbody at [`PROFILE_SPEED_KMH`], per variant.
-    pub profiles: Vec<Profile>,
+    pub profiles: Vec<ComfortProfile>,
 }
 
 impl ComfortStudy {

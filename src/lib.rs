@@ -18,22 +18,20 @@ pub mod study;
 /// The compiled vehicle models of `models/`.
 pub mod models {
     use model_macro::vehicle;
-    use model_runtime::{Compiled, DynModel};
+    use model_runtime::Model;
 
     vehicle!(pub Rigid = "models/rigid.rv");
     vehicle!(pub Flexible = "models/flexible.rv");
 
-    static RIGID: Compiled<Rigid> = Compiled::new();
-    static FLEXIBLE: Compiled<Flexible> = Compiled::new();
-    static REGISTRY: [&'static dyn DynModel; 2] = [&RIGID, &FLEXIBLE];
+    static REGISTRY: [&'static dyn Model; 2] = [&Rigid, &Flexible];
 
     /// Every compiled vehicle.
-    pub fn registry() -> &'static [&'static dyn DynModel] {
+    pub fn registry() -> &'static [&'static dyn Model] {
         &REGISTRY
     }
 
     /// A compiled vehicle by its file's `vehicle` name (`rigid`, `flexible`).
-    pub fn find(name: &str) -> Option<&'static dyn DynModel> {
+    pub fn find(name: &str) -> Option<&'static dyn Model> {
         REGISTRY.iter().copied().find(|m| m.info().name == name)
     }
 

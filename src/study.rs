@@ -3,7 +3,7 @@
 
 use model_runtime::optimize::minimise;
 use model_runtime::sweep::{param_sweep, speed_sweep};
-use model_runtime::{kmh, AnalysisError, DynModel, OreB176, Prepared, Quantity, RmsOptions};
+use model_runtime::{kmh, AnalysisError, Model, OreB176, Prepared, Quantity, RmsOptions};
 
 /// One of the five vehicles compared throughout the paper.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -16,7 +16,7 @@ pub struct Variant {
 
 impl Variant {
     /// The model.
-    pub fn model(&self) -> &'static dyn DynModel {
+    pub fn model(&self) -> &'static dyn Model {
         let name = if self.fvb.is_some() {
             "flexible"
         } else {

@@ -3,10 +3,10 @@
 
 use railvib::model_runtime::optimize::minimise;
 use railvib::model_runtime::{
-    AnalysisError, DynModel, Interpreted, OreB176, ParamError, Prepared, RmsOptions,
+    AnalysisError, Interpreted, MatrixKind, Model, OreB176, ParamError, Prepared, RmsOptions,
 };
 
-fn flexible() -> &'static dyn DynModel {
+fn flexible() -> &'static dyn Model {
     railvib::models::find("flexible").unwrap()
 }
 
@@ -105,7 +105,13 @@ fn non_finite_matrices_are_named() {
     // Finite parameters whose products overflow: C is not finite.
     let e = err(Prepared::new(flexible(), &[("hc", 1e200)]));
     assert!(
-        matches!(e, AnalysisError::NotFinite { matrix: "C", .. }),
+        matches!(
+            e,
+            AnalysisError::NotFinite {
+                matrix: MatrixKind::C,
+                ..
+            }
+        ),
         "{e}"
     );
     assert!(e.to_string().contains("C[thc, thc] is not finite"), "{e}");
@@ -158,11 +164,11 @@ fn unrestrained_coordinate_is_named() {
         output top on car at 0
     "#;
     let model = Interpreted::from_source("loose.rv", src).unwrap();
-    let e = err(Prepared::new(&model as &dyn DynModel, &[]));
+    let e = err(Prepared::new(&model as &dyn Model, &[]));
     assert_eq!(
         e,
         AnalysisError::Singular {
-            matrix: "K",
+            matrix: MatrixKind::K,
             dof: "th".into(),
             zero_stiffness: vec![],
         }
@@ -188,7 +194,7 @@ fn unstable_mode_is_named() {
     // Negative modal damping of the carbody makes its bending mode grow. The DSL refuses a
     // negative damping, so the matrices are edited directly: the check guards any system.
     use railvib::model_runtime::modes::{eigen, modes};
-    let mut sys = flexible().build_dyn(&[]).unwrap().to_dyn();
+    let mut sys = flexible().build(&[]).unwrap().to_dyn();
     let dofs = &flexible().info().dofs;
     let tc = dofs.iter().position(|d| d == "Tc").unwrap();
     sys.c[(tc, tc)] = -2e5;

@@ -29,7 +29,7 @@ fn every_bad_file_fails_with_its_diagnostic() {
             .and_then(|l| l.strip_prefix("# expect: "))
             .unwrap_or_else(|| panic!("{name}: first line must be `# expect: TEXT`"));
         let file = format!("{name}.rv");
-        let diagnostics = match model_frontend::compile(&file, &text) {
+        let diagnostics = match model_frontend::check(&file, &text) {
             Ok(_) => {
                 problems.push(format!("{name} compiled"));
                 continue;
@@ -81,7 +81,7 @@ fn the_corpus_covers_every_diagnostic_of_the_compiler() {
 #[test]
 fn huge_files_are_refused_before_parsing() {
     let text = "# padding\n".repeat(200_000);
-    let e = model_frontend::compile("huge.rv", &text)
+    let e = model_frontend::check("huge.rv", &text)
         .unwrap_err()
         .to_string();
     assert!(e.contains("at most 1048576"), "{e}");
@@ -102,7 +102,7 @@ fn pathological_expressions_stay_bounded() {
              vertical s {{ between car and w at = 0 stiffness = k }}\noutput top on car at 0\n"
         );
         // A hang here would be the regression (the expansion used to be unbounded).
-        let model = model_frontend::compile("p.rv", &text).expect("compiles");
+        let model = model_frontend::check("p.rv", &text).expect("compiles");
         let m = model.symbolic.m.get(0, 0).eval(&model.defaults());
         assert!(m.is_finite() && m > 0.0, "{m}");
     }

@@ -109,10 +109,10 @@ fn matrices_numeric_and_symbolic() {
     // JSON: labels and every value exactly as the library builds it.
     let v = json(&["matrices", "--model", "flexible", "--format", "json"]);
     let model = railvib::models::find("flexible").unwrap();
-    let sys = model.build_dyn(&[]).unwrap().to_dyn();
+    let sys = model.build(&[]).unwrap().to_dyn();
     let info = model.info();
     for (name, m) in sys.named() {
-        let j = &v["matrices"][name];
+        let j = &v["matrices"][name.name()];
         let rows = j["values"].as_array().unwrap();
         assert_eq!(rows.len(), m.nrows(), "{name}");
         for (i, row) in rows.iter().enumerate() {

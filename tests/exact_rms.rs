@@ -3,7 +3,7 @@
 
 use num_complex::Complex64;
 use railvib::model_runtime::{
-    kmh, DynModel, LinearSystem, OreB176, Prepared, Quantity, RmsMethod, RmsOptions,
+    kmh, LinearSystem, Model, OreB176, Prepared, Quantity, RmsMethod, RmsOptions,
 };
 
 mod common;
@@ -11,7 +11,7 @@ use common::Rng;
 
 /// A random parameter set: every primary parameter scaled by a factor in [0.6, 1.6), the
 /// bending frequency in 5-13 Hz, the half wheelbase inside the carbody.
-fn random_set(model: &dyn DynModel, rng: &mut Rng) -> Vec<(String, f64)> {
+fn random_set(model: &dyn Model, rng: &mut Rng) -> Vec<(String, f64)> {
     model
         .info()
         .params

@@ -1,7 +1,7 @@
 //! The third vehicle (examples/two_bending_modes.rv): bending modes given by EI, and the
 //! symmetry of its antisymmetric second mode.
 
-use railvib::model_runtime::{Model, ParamSet};
+use railvib::model_runtime::ParamSet;
 
 model_macro::vehicle!(TwoModes = "examples/two_bending_modes.rv");
 

@@ -72,7 +72,7 @@ fn runner(cases: u32) -> TestRunner {
 /// may fail, none may panic, and what succeeds is finite.
 fn pipeline(text: &str) -> Result<(), TestCaseError> {
     reached(0);
-    let Ok(model) = model_frontend::compile("prop.rv", text) else {
+    let Ok(model) = model_frontend::check("prop.rv", text) else {
         return Ok(());
     };
     reached(1);

@@ -3,18 +3,18 @@
 //! code falls back to the dense solve.
 
 use num_complex::Complex64;
-use railvib::model_runtime::{LinearSystem, Model, ParamSet};
+use railvib::model_runtime::{CompiledSystem, LinearSystem, ParamSet};
 use railvib::{Flexible, FlexibleParams, Rigid, RigidParams};
 
-fn compare<M: Model>(sys: &M::System, w: f64)
-where
-    M::System: LinearSystem,
-{
-    let (_, ni, no) = sys.dims();
-    let mut a = vec![Complex64::new(0.0, 0.0); ni * no];
-    let mut b = vec![Complex64::new(0.0, 0.0); ni * no];
-    assert!(M::output_receptance(sys, w, &mut a));
-    assert!(sys.output_receptance(w, &mut b));
+/// The generated solver of `compiled` against the dense solve of its matrices.
+fn compare<const N: usize, const NI: usize, const NO: usize>(
+    compiled: &CompiledSystem<N, NI, NO>,
+    w: f64,
+) {
+    let mut a = vec![Complex64::new(0.0, 0.0); NI * NO];
+    let mut b = vec![Complex64::new(0.0, 0.0); NI * NO];
+    assert!(compiled.output_receptance(w, &mut a));
+    assert!(compiled.system.output_receptance(w, &mut b));
     let scale = b.iter().map(|x| x.norm()).fold(0.0, f64::max);
     for (x, y) in a.iter().zip(&b) {
         assert!(x.re.is_finite() && x.im.is_finite());
@@ -32,14 +32,14 @@ fn generated_equals_dense_over_frequency_and_parameters() {
         let mut p = FlexibleParams::default();
         p.set("fvb", fvb).unwrap();
         p.set("zeta_c", 0.05 + 0.2 * k as f64).unwrap();
-        let sys = Flexible::assemble(&p);
+        let sys = Flexible::system(&p);
         for w in frequencies() {
-            compare::<Flexible>(&sys, w);
+            compare(&sys, w);
         }
     }
-    let sys = Rigid::assemble(&RigidParams::default());
+    let sys = Rigid::system(&RigidParams::default());
     for w in frequencies() {
-        compare::<Rigid>(&sys, w);
+        compare(&sys, w);
     }
 }
 
@@ -51,8 +51,8 @@ fn near_singular_static_pivot_falls_back_to_the_dense_solve() {
     for (name, value) in [("zeta_b", 1e-9), ("cxc", 0.0), ("cthc", 0.0)] {
         p.set(name, value).unwrap();
     }
-    let sys = Flexible::assemble(&p);
-    let w = (sys.k[(4, 4)] / sys.m[(4, 4)]).sqrt();
-    compare::<Flexible>(&sys, w);
-    compare::<Flexible>(&sys, w * (1.0 + 1e-9));
+    let sys = Flexible::system(&p);
+    let w = (sys.system.k[(4, 4)] / sys.system.m[(4, 4)]).sqrt();
+    compare(&sys, w);
+    compare(&sys, w * (1.0 + 1e-9));
 }

@@ -3,7 +3,7 @@
 //! equal those of section 4.
 
 use nalgebra::{DMatrix, DVector};
-use railvib::model_runtime::{DynSystem, Model, ParamSet};
+use railvib::model_runtime::{DynSystem, ParamSet};
 use railvib::{Flexible, FlexibleParams, Rigid, RigidParams};
 
 /// Free-free mode 1, written out as docs/model.md section 4 states it (plain form, no rewriting).

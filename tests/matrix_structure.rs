@@ -2,7 +2,7 @@
 //! positive semidefinite, at the defaults and for seeded random parameter sets.
 
 use nalgebra::DMatrix;
-use railvib::model_runtime::DynModel;
+use railvib::model_runtime::Model;
 
 mod common;
 use common::Rng;
@@ -37,14 +37,14 @@ fn check(sys: &railvib::model_runtime::DynSystem, label: &str) {
     assert!(sys.k.clone().cholesky().is_some(), "{label}: K singular");
 }
 
-fn models() -> Vec<&'static dyn DynModel> {
+fn models() -> Vec<&'static dyn Model> {
     railvib::models::registry().to_vec()
 }
 
 #[test]
 fn defaults_have_the_right_structure() {
     for m in models() {
-        let sys = m.build_dyn(&[]).unwrap().to_dyn();
+        let sys = m.build(&[]).unwrap().to_dyn();
         check(&sys, &m.info().name);
     }
 }
@@ -68,7 +68,7 @@ fn random_parameter_sets_keep_the_structure() {
                 };
                 set.push((p.name.as_str(), v));
             }
-            let sys = m.build_dyn(&set).unwrap().to_dyn();
+            let sys = m.build(&set).unwrap().to_dyn();
             check(&sys, &format!("{} case {case}", info.name));
         }
     }

@@ -2,7 +2,7 @@
 //! from the generated code, and the emitted code (prettyplease).
 
 use model_codegen::{emit, EmitOptions};
-use model_runtime::{DynSystem, Model};
+use model_runtime::DynSystem;
 use quote::{format_ident, quote};
 
 model_macro::vehicle!(TwoModes = "examples/two_bending_modes.rv");
@@ -13,9 +13,9 @@ const FILES: [(&str, &str); 3] = [
     ("two_bending_modes", "examples/two_bending_modes.rv"),
 ];
 
-fn compile(path: &str) -> model_frontend::CompiledModel {
+fn compile(path: &str) -> model_frontend::CheckedModel {
     let text = std::fs::read_to_string(path).unwrap();
-    model_frontend::compile(path, &text).unwrap_or_else(|d| panic!("{d}"))
+    model_frontend::check(path, &text).unwrap_or_else(|d| panic!("{d}"))
 }
 
 fn numeric(sys: &DynSystem) -> String {

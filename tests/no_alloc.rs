@@ -5,7 +5,7 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use railvib::model_runtime::{kmh, CompiledSystem, LinearSystem, Model, Prepared, Response};
+use railvib::model_runtime::{kmh, LinearSystem, Prepared, Response};
 
 struct Counting;
 
@@ -58,7 +58,7 @@ fn generated_and_modal_hot_loops_do_not_allocate() {
     let fixed = railvib::Flexible::assemble(&Default::default());
     let a = sweep_frequencies(&fixed);
     // The generated sparse solver, as the registry's compiled models use it.
-    let generated = CompiledSystem::<railvib::Flexible>(fixed.clone());
+    let generated = railvib::Flexible::system(&Default::default());
     let g = sweep_frequencies(&generated);
     assert!((a / g - 1.0).abs() < 1e-9, "{a} vs {g}");
     let model = railvib::models::find("flexible").unwrap();

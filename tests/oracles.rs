@@ -4,10 +4,52 @@
 use num_complex::Complex64;
 use railvib::model_runtime::response::{psd, Quantity};
 use railvib::model_runtime::{
-    kmh, DynModel, Interpreted, OreB176, Prepared, RmsMethod, RmsOptions, TrackSpectrum, Vehicle,
+    kmh, Interpreted, Layout, Model, OreB176, Prepared, RmsMethod, RmsOptions, TrackSpectrum,
 };
 
-fn models() -> Vec<&'static dyn DynModel> {
+/// The generated geometry against the one evaluated from the file: the same bodies,
+/// coordinates and mode shapes, numbers within 1e-12 (straight-line code and the polynomial
+/// evaluator round differently).
+fn same_layout(a: &Layout, b: &Layout, file: &str) {
+    let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * x.abs().max(1.0);
+    assert_eq!(a.dofs, b.dofs, "{file}");
+    assert_eq!(a.bodies.len(), b.bodies.len(), "{file}");
+    for (x, y) in a.bodies.iter().zip(&b.bodies) {
+        assert_eq!(
+            (&x.name, x.bounce, x.pitch),
+            (&y.name, y.bounce, y.pitch),
+            "{file}"
+        );
+        assert!(close(x.centre, y.centre), "{file} {}", x.name);
+        assert_eq!(x.length.is_some(), y.length.is_some(), "{file} {}", x.name);
+        if let (Some(lx), Some(ly)) = (x.length, y.length) {
+            assert!(close(lx, ly), "{file} {}", x.name);
+        }
+        assert_eq!(x.modes.len(), y.modes.len(), "{file} {}", x.name);
+        for (mx, my) in x.modes.iter().zip(&y.modes) {
+            assert_eq!(
+                (mx.coordinate, mx.shape),
+                (my.coordinate, my.shape),
+                "{file}"
+            );
+            assert!(close(mx.length, my.length), "{file} {}", x.name);
+        }
+    }
+    assert_eq!(a.outputs.len(), b.outputs.len(), "{file}");
+    for (x, y) in a.outputs.iter().zip(&b.outputs) {
+        assert!(x.body == y.body && close(x.at, y.at), "{file}");
+    }
+    assert_eq!(a.elements.len(), b.elements.len(), "{file}");
+    for (x, y) in a.elements.iter().zip(&b.elements) {
+        assert!(
+            x.name == y.name && close(x.stiffness, y.stiffness),
+            "{file} {}",
+            x.name
+        );
+    }
+}
+
+fn models() -> Vec<&'static dyn Model> {
     railvib::models::registry().to_vec()
 }
 
@@ -15,7 +57,7 @@ fn models() -> Vec<&'static dyn DynModel> {
 fn uniform_track_offset_moves_the_vehicle_rigidly() {
     // At w -> 0 a unit offset under every axle lifts every body by 1 without rotation or bending.
     for m in models() {
-        let sys = m.build_dyn(&[]).unwrap();
+        let sys = m.build(&[]).unwrap();
         let (n, ni, _) = sys.dims();
         let mut h = vec![Complex64::new(0.0, 0.0); n * ni];
         assert!(sys.dof_receptance(1e-6, &mut h));
@@ -103,20 +145,25 @@ fn interpreted_equals_generated() {
         ),
     ] {
         let interp = Interpreted::from_file(std::path::Path::new(file)).unwrap();
-        assert_eq!(Vehicle::info(&interp).params, compiled.info().params);
-        assert_eq!(Vehicle::info(&interp).dofs, compiled.info().dofs);
+        assert_eq!(interp.info().params, compiled.info().params);
+        assert_eq!(interp.info().dofs, compiled.info().dofs);
         for set in [
             vec![],
             vec![("mc", 41_000.0), ("zeta_c", 0.3), ("Lc", 25.0)],
         ] {
-            let a = compiled.build_dyn(&set).unwrap().to_dyn();
-            let b = interp.build(&set).unwrap();
+            let a = compiled.build(&set).unwrap().to_dyn();
+            let b = interp.system(&set).unwrap();
             for ((name, x), (_, y)) in a.named().into_iter().zip(b.named()) {
                 let scale = x.amax().max(f64::MIN_POSITIVE);
                 assert!((x - y).amax() <= 1e-12 * scale, "{file} {name}");
             }
+            same_layout(
+                &compiled.layout(&set).unwrap(),
+                &interp.layout(&set).unwrap(),
+                file,
+            );
             let pa = Prepared::new(compiled, &set).unwrap();
-            let pb = Prepared::new(&interp as &dyn DynModel, &set).unwrap();
+            let pb = Prepared::new(&interp as &dyn Model, &set).unwrap();
             let ra = pa.rms(&track, kmh(160.0), &RmsOptions::default()).unwrap();
             let rb = pb.rms(&track, kmh(160.0), &RmsOptions::default()).unwrap();
             for o in 0..ra.rms.len() {
@@ -171,7 +218,7 @@ fn single_dof_rms_equals_closed_form() {
         output top on mass at 0
     "#;
     let model = Interpreted::from_source("sdof.rv", src).unwrap();
-    let p = Prepared::new(&model as &dyn DynModel, &[]).unwrap();
+    let p = Prepared::new(&model as &dyn Model, &[]).unwrap();
     let g0 = 2.5e-7;
     let (m, k, c): (f64, f64, f64) = (1200.0, 3.5e5, 4.1e3);
     let exact = (g0 * (c * c + k * m) / (2.0 * c * m)).sqrt();

@@ -4,17 +4,17 @@
 
 use railvib::model_runtime::optimize::minimise;
 use railvib::model_runtime::sweep::{critical_point, param_sweep, speed_sweep};
-use railvib::model_runtime::{kmh, DynModel, OreB176, Prepared, RmsOptions};
+use railvib::model_runtime::{kmh, Model, OreB176, Prepared, RmsOptions};
 
-fn rigid() -> &'static dyn DynModel {
+fn rigid() -> &'static dyn Model {
     railvib::models::find("rigid").unwrap()
 }
 
-fn flexible() -> &'static dyn DynModel {
+fn flexible() -> &'static dyn Model {
     railvib::models::find("flexible").unwrap()
 }
 
-fn rms_at(model: &dyn DynModel, set: &[(&str, f64)], v_kmh: f64) -> Vec<f64> {
+fn rms_at(model: &dyn Model, set: &[(&str, f64)], v_kmh: f64) -> Vec<f64> {
     let p = Prepared::new(model, set).unwrap();
     p.rms(&OreB176::default(), kmh(v_kmh), &RmsOptions::default())
         .unwrap()
@@ -22,7 +22,7 @@ fn rms_at(model: &dyn DynModel, set: &[(&str, f64)], v_kmh: f64) -> Vec<f64> {
 }
 
 /// The mode dominated by `dof`.
-fn mode_of(model: &dyn DynModel, set: &[(&str, f64)], dof: &str) -> (f64, f64) {
+fn mode_of(model: &dyn Model, set: &[(&str, f64)], dof: &str) -> (f64, f64) {
     let p = Prepared::new(model, set).unwrap();
     let i = model.info().dofs.iter().position(|d| d == dof).unwrap();
     let m = p.modes().iter().find(|m| m.dominant == i).unwrap();
@@ -88,7 +88,7 @@ fn rms_increase_at_the_centre_at_200_kmh() {
 }
 
 /// Speeds 20..=220 km/h in 1 km/h steps, and the critical output at each.
-fn critical_sweep(model: &dyn DynModel, set: &[(&str, f64)]) -> Vec<(f64, usize)> {
+fn critical_sweep(model: &dyn Model, set: &[(&str, f64)]) -> Vec<(f64, usize)> {
     let speeds: Vec<f64> = (20..=220).map(|v| v as f64).collect();
     let ms: Vec<f64> = speeds.iter().map(|v| kmh(*v)).collect();
     let results =
@@ -148,7 +148,7 @@ fn critical_point_above_a_bogie_front_from_92_to_190() {
     }
 }
 
-fn optimum(model: &dyn DynModel, set: &[(&str, f64)], output: &str) -> f64 {
+fn optimum(model: &dyn Model, set: &[(&str, f64)], output: &str) -> f64 {
     let o = minimise(
         model,
         set,
@@ -213,7 +213,7 @@ fn rms_decreases_monotonically_with_zeta_b() {
     // Quoted to 0.1 %, hence +-0.5 point. The paper's "faster at the centre for any of the four
     // flexibilities" does not hold at 12 Hz in this model: the report says so.
     let values: Vec<f64> = (0..=8).map(|i| 0.1 + 0.05 * i as f64).collect();
-    type Case<'a> = (&'a str, &'a dyn DynModel, Vec<(&'a str, f64)>, [f64; 3]);
+    type Case<'a> = (&'a str, &'a dyn Model, Vec<(&'a str, f64)>, [f64; 3]);
     let cases: [Case; 4] = [
         ("rigid", rigid(), vec![], [9.0, 12.0, 11.6]),
         ("6 Hz", flexible(), vec![("fvb", 6.0)], [36.6, 16.6, 14.9]),

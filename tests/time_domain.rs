@@ -4,7 +4,7 @@
 use railvib::model_runtime::timedomain::{
     rms, simulate, welch_psd, BandLimited, SimulationOptions,
 };
-use railvib::model_runtime::{kmh, Model, OreB176, Prepared, Quantity, RmsMethod, RmsOptions};
+use railvib::model_runtime::{kmh, OreB176, Prepared, Quantity, RmsMethod, RmsOptions};
 use railvib::model_runtime::{FixedSystem, TrackSpectrum};
 
 fn frequency_domain(model: &str, track: &dyn TrackSpectrum, v: f64) -> Vec<f64> {
@@ -122,7 +122,7 @@ fn the_generated_and_the_dynamic_paths_agree() {
     // The same integrator on the compiled fixed-size matrices and on the matrices of the
     // vehicle file loaded at run time (assembled independently): the same histories.
     use railvib::model_runtime::timedomain::simulate_dyn;
-    use railvib::model_runtime::{Interpreted, Vehicle};
+    use railvib::model_runtime::Interpreted;
     let file =
         Interpreted::from_source("flexible.rv", include_str!("../models/flexible.rv")).unwrap();
     let set = [("fvb", 10.0), ("zeta_c", 0.2)];
@@ -141,7 +141,7 @@ fn the_generated_and_the_dynamic_paths_agree() {
     )
     .unwrap();
     let dynamic = simulate_dyn(
-        &file.build(&set).unwrap(),
+        &file.system(&set).unwrap(),
         &track,
         kmh(160.0),
         3000.0,

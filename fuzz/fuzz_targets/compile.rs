@@ -9,7 +9,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    match model_frontend::compile("fuzz.rv", text) {
+    match model_frontend::check("fuzz.rv", text) {
         Ok(model) => {
             let values = model.defaults();
             let _ = values.check();

@@ -1,5 +1,6 @@
 //! Code emission: a checked vehicle becomes a Rust type implementing `model_runtime::Model`,
-//! with fixed-size matrices assembled in straight-line code.
+//! with fixed-size matrices assembled in straight-line code (the solver in `emit_solver`, the
+//! geometry in `emit_layout`).
 
 use std::collections::{BTreeMap, HashMap};
 
@@ -9,7 +10,7 @@ use quote::{format_ident, quote};
 use model_frontend::ir::{ParamValue, Vehicle};
 use model_frontend::poly::{Atom, Monomial, Poly};
 use model_frontend::values::Values;
-use model_frontend::CompiledModel;
+use model_frontend::CheckedModel;
 
 /// What the generated items are called and where the model file is.
 pub struct EmitOptions {
@@ -23,7 +24,7 @@ pub struct EmitOptions {
 }
 
 /// Emits the model type, its parameter struct and their trait implementations.
-pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
+pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
     let v = &model.vehicle;
     let s = &model.symbolic;
     let vis = &opts.vis;
@@ -82,18 +83,11 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
         ParamValue::Primary(_) => None,
     });
     let derive: Vec<_> = derive.collect();
-    let shape_lets = shapes.lets.iter();
+    let shape_lets: Vec<_> = shapes.lets.iter().collect();
 
     let mut assigns = Vec::new();
-    for (field, mat) in [
-        ("m", &s.m),
-        ("c", &s.c),
-        ("k", &s.k),
-        ("ku", &s.ku),
-        ("cu", &s.cu),
-        ("out", &s.out),
-    ] {
-        let f = format_ident!("{field}");
+    for (kind, mat) in s.named() {
+        let f = format_ident!("{}", kind.field());
         for i in 0..mat.rows {
             for j in 0..mat.cols {
                 let e = mat.get(i, j);
@@ -156,6 +150,7 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
     let params_doc =
         format!("Primary parameters of [`{ty}`]; `Default` gives the model file's values.");
     let shape_fns = shapes.functions();
+    let layout = crate::emit_layout::layout_tokens(v, &shapes);
     let solver = crate::emit_solver::output_receptance_body(s);
 
     let all_names: Vec<&str> = v.params.iter().map(|p| p.name.as_str()).collect();
@@ -187,7 +182,7 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
         }
 
         impl #params_ty {
-            /// Every parameter's value, primary and derived, in the order of `Model::info().params`.
+            /// Every parameter's value, primary and derived, in the order of the model's `info().params`.
             #[allow(non_snake_case, unused_variables, clippy::all)]
             pub fn all_values(&self) -> [f64; #np] {
                 let params = self;
@@ -238,13 +233,49 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
 
         impl #ty {
             #(#shape_fns)*
+
+            /// The matrices at `params`, in straight-line code.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn assemble(params: &#params_ty) -> ::model_runtime::FixedSystem<#n_lit, #ni_lit, #no_lit> {
+                #(#unpack)*
+                #(#derive)*
+                #(#shape_lets)*
+                let mut sys = ::model_runtime::FixedSystem::<#n_lit, #ni_lit, #no_lit>::zeros();
+                #(#assigns)*
+                sys
+            }
+
+            /// Output receptances of `sys` at `w` (rad/s), row-major (outputs x inputs), by the
+            /// elimination planned for this vehicle's sparsity; false when singular.
+            #[allow(unused_mut, unused_variables, clippy::all)]
+            pub fn output_receptance(
+                sys: &::model_runtime::FixedSystem<#n_lit, #ni_lit, #no_lit>,
+                w: f64,
+                out: &mut [::model_runtime::num_complex::Complex64],
+            ) -> bool {
+                #solver
+            }
+
+            /// The matrices at `params` with the generated output solver.
+            pub fn system(params: &#params_ty) -> ::model_runtime::CompiledSystem<#n_lit, #ni_lit, #no_lit> {
+                ::model_runtime::CompiledSystem {
+                    system: Self::assemble(params),
+                    solver: Self::output_receptance,
+                }
+            }
+
+            /// The geometry at `params`: bodies, outputs, element stiffnesses.
+            #[allow(non_snake_case, unused_variables, clippy::all)]
+            pub fn layout_at(params: &#params_ty) -> ::model_runtime::Layout {
+                #(#unpack)*
+                #(#derive)*
+                #(#shape_lets)*
+                #layout
+            }
         }
 
         impl ::model_runtime::Model for #ty {
-            type Params = #params_ty;
-            type System = ::model_runtime::FixedSystem<#n_lit, #ni_lit, #no_lit>;
-
-            fn info() -> &'static ::model_runtime::ModelInfo {
+            fn info(&self) -> &::model_runtime::ModelInfo {
                 static INFO: ::std::sync::OnceLock<::model_runtime::ModelInfo> = ::std::sync::OnceLock::new();
                 INFO.get_or_init(|| ::model_runtime::ModelInfo {
                     name: #vname.into(),
@@ -258,31 +289,27 @@ pub fn emit(model: &CompiledModel, opts: &EmitOptions) -> TokenStream {
                 })
             }
 
-            /// Output receptances by the elimination planned for this vehicle's sparsity.
-            #[allow(unused_mut, unused_variables, clippy::all)]
-            fn output_receptance(
-                sys: &Self::System,
-                w: f64,
-                out: &mut [::model_runtime::num_complex::Complex64],
-            ) -> bool {
-                #solver
+            fn build(
+                &self,
+                overrides: &[(&str, f64)],
+            ) -> ::core::result::Result<::std::boxed::Box<dyn ::model_runtime::LinearSystem>, ::model_runtime::ParamError> {
+                let params = <#params_ty as ::model_runtime::ParamSet>::from_overrides(overrides)?;
+                Ok(::std::boxed::Box::new(Self::system(&params)))
             }
 
-            #[allow(non_snake_case, unused_variables, clippy::all)]
-            fn assemble(params: &#params_ty) -> Self::System {
-                #(#unpack)*
-                #(#derive)*
-                #(#shape_lets)*
-                let mut sys = ::model_runtime::FixedSystem::<#n_lit, #ni_lit, #no_lit>::zeros();
-                #(#assigns)*
-                sys
+            fn layout(
+                &self,
+                overrides: &[(&str, f64)],
+            ) -> ::core::result::Result<::model_runtime::Layout, ::model_runtime::ParamError> {
+                let params = <#params_ty as ::model_runtime::ParamSet>::from_overrides(overrides)?;
+                Ok(Self::layout_at(&params))
             }
         }
     }
 }
 
 /// The mode-shape values used by the matrices, bound once to local variables.
-struct ShapeNames<'v> {
+pub(crate) struct ShapeNames<'v> {
     vehicle: &'v Vehicle,
     locals: BTreeMap<Atom, Ident>,
     lets: Vec<TokenStream>,
@@ -378,7 +405,7 @@ fn ident(name: &str) -> Ident {
     Ident::new(name, PmSpan::call_site())
 }
 
-fn usize_lit(x: usize) -> Literal {
+pub(crate) fn usize_lit(x: usize) -> Literal {
     Literal::usize_unsuffixed(x)
 }
 
@@ -386,7 +413,7 @@ fn literal(x: f64) -> Literal {
     Literal::f64_unsuffixed(x)
 }
 
-fn literal_signed(x: f64) -> TokenStream {
+pub(crate) fn literal_signed(x: f64) -> TokenStream {
     if x.is_nan() {
         quote! { f64::NAN }
     } else if x < 0.0 {
@@ -399,7 +426,7 @@ fn literal_signed(x: f64) -> TokenStream {
 }
 
 /// Rust code computing a polynomial from local variables named after the parameters.
-fn poly_tokens(p: &Poly, locals: &ShapeNames) -> TokenStream {
+pub(crate) fn poly_tokens(p: &Poly, locals: &ShapeNames) -> TokenStream {
     let mut out = TokenStream::new();
     let terms: Vec<(&Monomial, f64)> = p.terms().collect();
     if terms.is_empty() {

@@ -4,6 +4,7 @@
 //! `vehicle!` macro; the runtime does not depend on it.
 
 pub mod emit;
+mod emit_layout;
 pub mod emit_solver;
 
 pub use emit::{emit, EmitOptions};

@@ -2,7 +2,7 @@
 fn main() {
     let path = std::env::args().nth(1).expect("usage: show FILE");
     let text = std::fs::read_to_string(&path).expect("readable file");
-    match model_frontend::compile(&path, &text) {
+    match model_frontend::check(&path, &text) {
         Ok(m) => {
             println!("{}", m.symbolic_text());
             println!("{}", m.numeric_text(&m.defaults()));

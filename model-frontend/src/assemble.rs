@@ -3,6 +3,7 @@
 use std::fmt::Write;
 
 use crate::ir::{DofKind, ParamValue, Vehicle};
+use crate::matrices::MatrixKind;
 use crate::poly::{Env, Poly};
 
 /// A dense matrix of expressions, row-major.
@@ -61,16 +62,21 @@ pub struct SymbolicSystem {
 }
 
 impl SymbolicSystem {
-    /// The matrices in order with their names.
-    pub fn named(&self) -> [(&'static str, &SymMatrix); 6] {
-        [
-            ("M", &self.m),
-            ("C", &self.c),
-            ("K", &self.k),
-            ("Ku", &self.ku),
-            ("Cu", &self.cu),
-            ("O", &self.out),
-        ]
+    /// The matrix of `kind`.
+    pub fn get(&self, kind: MatrixKind) -> &SymMatrix {
+        match kind {
+            MatrixKind::M => &self.m,
+            MatrixKind::C => &self.c,
+            MatrixKind::K => &self.k,
+            MatrixKind::Ku => &self.ku,
+            MatrixKind::Cu => &self.cu,
+            MatrixKind::O => &self.out,
+        }
+    }
+
+    /// The matrices in the order of [`MatrixKind::ALL`].
+    pub fn named(&self) -> [(MatrixKind, &SymMatrix); 6] {
+        MatrixKind::ALL.map(|kind| (kind, self.get(kind)))
     }
 }
 
@@ -170,12 +176,8 @@ pub fn symbolic_text(v: &Vehicle, s: &SymbolicSystem) -> String {
         );
     }
     for (name, mat) in s.named() {
-        let symmetric = matches!(name, "M" | "C" | "K");
-        let (rows, cols): (&[&str], &[&str]) = match name {
-            "Ku" | "Cu" => (&dofs, &inputs),
-            "O" => (&outputs, &dofs),
-            _ => (&dofs, &dofs),
-        };
+        let symmetric = name.is_symmetric();
+        let (rows, cols) = name.labels(&dofs, &inputs, &outputs);
         let _ = writeln!(
             t,
             "\n{name}{}:",

@@ -20,7 +20,7 @@ pub struct Vehicle {
     /// Generalised coordinates, in body order (bounce, pitch, modes).
     pub dofs: Vec<Dof>,
     /// Bending modes of beams.
-    pub modes: Vec<Mode>,
+    pub modes: Vec<BendingMode>,
     /// Track inputs, in file order.
     pub inputs: Vec<Input>,
     /// Output points, in file order.
@@ -131,7 +131,7 @@ pub struct Dof {
 
 /// A bending mode of a beam body.
 #[derive(Debug, Clone)]
-pub struct Mode {
+pub struct BendingMode {
     /// Its coordinate's name.
     pub dof: String,
     /// Index of its coordinate in [`Vehicle::dofs`].
@@ -200,7 +200,7 @@ impl Vehicle {
     }
 
     /// The mode whose coordinate is called `dof`.
-    pub fn mode(&self, dof: &str) -> Option<&Mode> {
+    pub fn mode(&self, dof: &str) -> Option<&BendingMode> {
         self.modes.iter().find(|m| m.dof == dof)
     }
 }

@@ -13,7 +13,7 @@
 //!     vertical spring { between car and w at = 0 stiffness = k }
 //!     output top on car at 0
 //! "#;
-//! let model = model_frontend::compile("quarter.rv", src).unwrap();
+//! let model = model_frontend::check("quarter.rv", src).unwrap();
 //! assert_eq!(model.symbolic.k.get(0, 0).to_string(), "k");
 //! ```
 
@@ -22,9 +22,10 @@ pub mod ast;
 pub mod beam;
 pub mod diagnostic;
 pub mod ir;
+pub mod layout;
 pub mod lexer;
+pub mod matrices;
 pub mod parser;
-pub mod points;
 pub mod poly;
 pub mod resolve;
 pub mod values;
@@ -32,19 +33,20 @@ pub mod values;
 pub use assemble::{SymMatrix, SymbolicSystem};
 pub use diagnostic::{Diagnostic, Diagnostics, Span};
 pub use ir::Vehicle;
-pub use points::Extent;
+pub use layout::{Extent, Layout};
+pub use matrices::{Axis, MatrixKind};
 pub use values::{ValueError, Values};
 
 /// A checked vehicle and its symbolic equations of motion.
 #[derive(Debug, Clone)]
-pub struct CompiledModel {
+pub struct CheckedModel {
     /// The checked model.
     pub vehicle: Vehicle,
     /// Its symbolic matrices.
     pub symbolic: SymbolicSystem,
 }
 
-impl CompiledModel {
+impl CheckedModel {
     /// The symbolic matrices as readable text.
     pub fn symbolic_text(&self) -> String {
         assemble::symbolic_text(&self.vehicle, &self.symbolic)
@@ -88,7 +90,7 @@ pub fn decode<'b>(file_name: &str, bytes: &'b [u8]) -> Result<&'b str, Diagnosti
 
 /// Parses and checks a vehicle file; `file_name` is used in messages. All errors of the file
 /// are returned together.
-pub fn compile(file_name: &str, text: &str) -> Result<CompiledModel, Diagnostics> {
+pub fn check(file_name: &str, text: &str) -> Result<CheckedModel, Diagnostics> {
     let mut errors = Vec::new();
     if text.len() > MAX_FILE_BYTES {
         errors.push(
@@ -118,7 +120,7 @@ pub fn compile(file_name: &str, text: &str) -> Result<CompiledModel, Diagnostics
     match vehicle {
         Some(vehicle) if errors.is_empty() => {
             let symbolic = assemble::assemble(&vehicle);
-            Ok(CompiledModel { vehicle, symbolic })
+            Ok(CheckedModel { vehicle, symbolic })
         }
         _ => {
             errors.sort_by_key(|d| d.span.start);

@@ -1,6 +1,6 @@
 //! Every diagnostic of the checker, on small files: message, location, caret and help.
 
-use model_frontend::{compile, Diagnostics};
+use model_frontend::{check, Diagnostics};
 
 /// A valid two-body vehicle; tests break one line of it at a time.
 const BASE: &str = r#"vehicle test "two bodies on two wheelsets"
@@ -22,7 +22,7 @@ output centre on car at 0
 "#;
 
 fn errors(text: &str) -> Diagnostics {
-    match compile("test.rv", text) {
+    match check("test.rv", text) {
         Ok(_) => panic!("expected errors in:\n{text}"),
         Err(d) => d,
     }
@@ -43,7 +43,7 @@ fn single(text: &str, message: &str) -> String {
 
 #[test]
 fn base_is_valid() {
-    let m = compile("test.rv", BASE).unwrap_or_else(|d| panic!("{d}"));
+    let m = check("test.rv", BASE).unwrap_or_else(|d| panic!("{d}"));
     assert_eq!(m.vehicle.dofs.len(), 5);
 }
 
@@ -262,7 +262,7 @@ fn lexical_errors_show_the_character() {
 fn never_panics_on_arbitrary_prefixes() {
     // Every prefix of a valid file is an invalid (or valid) file: none may panic.
     for cut in (0..BASE.len()).filter(|&i| BASE.is_char_boundary(i)) {
-        let _ = compile("test.rv", &BASE[..cut]);
+        let _ = check("test.rv", &BASE[..cut]);
     }
     for junk in [
         "{{{{",
@@ -275,6 +275,6 @@ fn never_panics_on_arbitrary_prefixes() {
         "let a = ((((1",
         "mode",
     ] {
-        assert!(compile("j.rv", junk).is_err());
+        assert!(check("j.rv", junk).is_err());
     }
 }

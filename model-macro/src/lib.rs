@@ -63,7 +63,7 @@ fn expand(call: &Call) -> proc_macro2::TokenStream {
         Ok(t) => t,
         Err(e) => return fail(format!("cannot read model file `{}`: {e}", full.display())),
     };
-    match model_frontend::compile(&rel, &text) {
+    match model_frontend::check(&rel, &text) {
         Ok(model) => {
             let abs = full.to_string_lossy().into_owned();
             let opts = model_codegen::EmitOptions {

@@ -1,39 +1,21 @@
 //! One vehicle at one parameter set, checked, with its modes and pole-residue form: the entry
 //! point of the analyses (RMS, PSD, modes) for compiled and interpreted models alike.
 
+use model_frontend::MatrixKind;
+
 use crate::error::{check_result, check_speed, AnalysisError};
 use crate::modal::{ModalCheck, ModalForm};
-use crate::model::{DynModel, ModelInfo};
+use crate::model::{Model, ModelInfo};
 use crate::modes::{check, eigen, modes, Eigen, Mode};
 use crate::response::{psd, Quantity};
 use crate::rms::{exact_result, exact_rms, rms, RmsMethod, RmsOptions, RmsResult};
 use crate::system::LinearSystem;
 use crate::track::TrackSpectrum;
 
-/// The elements of `info`'s file whose stiffness is zero at `overrides`: the diagnosis of a
-/// singular K (only computed on that error path).
-fn zero_stiffness(info: &ModelInfo, overrides: &[(&str, f64)]) -> Vec<String> {
-    let Ok(model) = model_frontend::compile(&info.name, &info.source) else {
-        return Vec::new();
-    };
-    let mut values = model.defaults();
-    for (n, x) in overrides {
-        if values.set(n, *x).is_err() {
-            return Vec::new();
-        }
-    }
-    model
-        .vehicle
-        .elements
-        .iter()
-        .filter(|e| e.stiffness.eval(&values) == 0.0)
-        .map(|e| e.name.clone())
-        .collect()
-}
-
 /// A checked system with its modes and its receptances in pole-residue form, computed once
 /// per parameter set and shared by every speed.
 pub struct Prepared<'m> {
+    model: &'m dyn Model,
     info: std::borrow::Cow<'m, ModelInfo>,
     system: Box<dyn LinearSystem>,
     overrides: Vec<(String, f64)>,
@@ -45,19 +27,19 @@ pub struct Prepared<'m> {
 
 impl<'m> Prepared<'m> {
     /// Builds `model` at the defaults with `overrides`, checks it and decomposes it.
-    pub fn new<M: DynModel + ?Sized>(
-        model: &'m M,
-        overrides: &[(&str, f64)],
-    ) -> Result<Self, AnalysisError> {
+    pub fn new(model: &'m dyn Model, overrides: &[(&str, f64)]) -> Result<Self, AnalysisError> {
         let info = model.info();
-        let system = model.build_dyn(overrides)?;
+        let system = model.build(overrides)?;
         let dense = system.to_dyn();
         check(&dense, &info.dofs, &info.inputs, &info.outputs).map_err(|e| match e {
-            AnalysisError::Singular { matrix, dof, .. } if matrix == "K" => {
+            AnalysisError::Singular { matrix, dof, .. } if matrix == MatrixKind::K => {
                 AnalysisError::Singular {
                     matrix,
                     dof,
-                    zero_stiffness: zero_stiffness(info, overrides),
+                    zero_stiffness: model
+                        .layout(overrides)
+                        .map(|l| l.zero_stiffness())
+                        .unwrap_or_default(),
                 }
             }
             e => e,
@@ -67,6 +49,7 @@ impl<'m> Prepared<'m> {
         let modal = ModalForm::new(&dense, &eig);
         let check = modal.check(system.as_ref());
         Ok(Prepared {
+            model,
             info: std::borrow::Cow::Borrowed(info),
             system,
             overrides: overrides.iter().map(|(n, v)| (n.to_string(), *v)).collect(),
@@ -105,6 +88,7 @@ impl<'m> Prepared<'m> {
         let modal = ModalForm::new(&dense, &self.eig);
         let check = modal.check(&dense);
         Ok(Prepared {
+            model: self.model,
             info: std::borrow::Cow::Owned(info),
             system: Box::new(dense),
             overrides: self.overrides.clone(),
@@ -120,9 +104,19 @@ impl<'m> Prepared<'m> {
         &self.overrides
     }
 
-    /// Names and parameters.
+    /// Names and parameters (the outputs those given to [`Prepared::with_outputs`]).
     pub fn info(&self) -> &ModelInfo {
         &self.info
+    }
+
+    /// The vehicle's geometry at these parameters.
+    pub fn layout(&self) -> Result<model_frontend::Layout, AnalysisError> {
+        let overrides: Vec<(&str, f64)> = self
+            .overrides
+            .iter()
+            .map(|(n, v)| (n.as_str(), *v))
+            .collect();
+        Ok(self.model.layout(&overrides)?)
     }
 
     /// The matrices.

@@ -173,7 +173,7 @@ fn weighted_psd_squared(
 
 /// Comfort along a body: the indices at each position and the worst point.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Profile {
+pub struct ComfortProfile {
     /// The body.
     pub body: String,
     /// Positions from the body's centre, positive to the front (m).
@@ -195,7 +195,7 @@ pub fn profile(
     track: &dyn TrackSpectrum,
     v: f64,
     weighting: Weighting,
-) -> Result<Profile, AnalysisError> {
+) -> Result<ComfortProfile, AnalysisError> {
     if points < 3 {
         return Err(AnalysisError::BadArgument(format!(
             "{points} points along the body: need at least 3"
@@ -221,7 +221,7 @@ pub fn profile(
         (lo, hi) = ((worst.0 - d).max(rear), (worst.0 + d).min(front));
     }
     let centre = geometry.extent.centre;
-    Ok(Profile {
+    Ok(ComfortProfile {
         body: geometry.name,
         positions_m: xs.iter().map(|x| x - centre).collect(),
         indices,
@@ -255,7 +255,7 @@ fn argmax(indices: &[ComfortIndices]) -> usize {
 
 /// A body of a prepared vehicle, able to give output rows at any of its points.
 struct BodyPoints {
-    model: model_frontend::CompiledModel,
+    layout: model_frontend::Layout,
     body: usize,
     name: String,
     extent: model_frontend::Extent,
@@ -263,35 +263,28 @@ struct BodyPoints {
 
 impl BodyPoints {
     fn new(p: &Prepared, body: Option<&str>) -> Result<Self, AnalysisError> {
-        let info = p.info();
-        let model = model_frontend::compile(&format!("{}.rv", info.name), &info.source)
-            .map_err(|d| AnalysisError::BadArgument(format!("the model's source: {d}")))?;
-        let mut values = model.defaults();
-        for (n, x) in p.overrides() {
-            values.set(n, *x)?;
-        }
-        let v = &model.vehicle;
+        let layout = p.layout()?;
         let index = match body {
-            Some(name) => v.body_index(name).ok_or_else(|| {
-                let names: Vec<&str> = v.bodies.iter().map(|b| b.name.as_str()).collect();
+            Some(name) => layout.body_index(name).ok_or_else(|| {
+                let names: Vec<&str> = layout.bodies.iter().map(|b| b.name.as_str()).collect();
                 AnalysisError::BadArgument(format!(
                     "unknown body `{name}`; bodies are: {}",
                     names.join(", ")
                 ))
             })?,
-            None => v.outputs.first().map(|o| o.body).ok_or_else(|| {
+            None => layout.outputs.first().map(|o| o.body).ok_or_else(|| {
                 AnalysisError::BadArgument("the model has no output to find its body".into())
             })?,
         };
-        let extent = v.extent(index, &values).ok_or_else(|| {
+        let extent = layout.extent(index).ok_or_else(|| {
             AnalysisError::BadArgument(format!(
                 "body `{}` has no length: give it outputs at two points or make it a beam",
-                v.bodies[index].name
+                layout.bodies[index].name
             ))
         })?;
-        let name = v.bodies[index].name.clone();
+        let name = layout.bodies[index].name.clone();
         Ok(BodyPoints {
-            model,
+            layout,
             body: index,
             name,
             extent,
@@ -306,15 +299,9 @@ impl BodyPoints {
         v: f64,
         weighting: Weighting,
     ) -> Result<Vec<ComfortIndices>, AnalysisError> {
-        let mut values = self.model.defaults();
-        for (n, x) in p.overrides() {
-            values.set(n, *x)?;
-        }
-        let n = self.model.vehicle.dofs.len();
-        let mut rows = nalgebra::DMatrix::zeros(xs.len(), n);
+        let mut rows = nalgebra::DMatrix::zeros(xs.len(), self.layout.dofs);
         for (i, x) in xs.iter().enumerate() {
-            let row = self.model.vehicle.point_row(self.body, *x, &values);
-            for (j, r) in row.iter().enumerate() {
+            for (j, r) in self.layout.point_row(self.body, *x).iter().enumerate() {
                 rows[(i, j)] = *r;
             }
         }

@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use model_frontend::MatrixKind;
+
 use crate::ParamError;
 
 /// Why an analysis could not run.
@@ -21,14 +23,14 @@ pub enum AnalysisError {
     /// A matrix entry is NaN or infinite.
     NotFinite {
         /// Which matrix.
-        matrix: &'static str,
+        matrix: MatrixKind,
         /// Row and column names.
         at: (String, String),
     },
     /// A matrix that must be invertible is singular.
     Singular {
         /// Which matrix.
-        matrix: &'static str,
+        matrix: MatrixKind,
         /// The coordinate that dominates its null space.
         dof: String,
         /// Elements whose stiffness is zero at these parameters (a likely cause).

@@ -3,16 +3,16 @@
 
 use std::path::Path;
 
-use model_frontend::{CompiledModel, Diagnostics, Values};
+use model_frontend::{CheckedModel, Diagnostics, Layout, Values};
 
-use crate::model::{ModelInfo, ParamSpec, Vehicle};
-use crate::system::DynSystem;
+use crate::model::{Model, ModelInfo, ParamSpec};
+use crate::system::{DynSystem, LinearSystem};
 use crate::ParamError;
 
 /// A vehicle file loaded at run time.
 #[derive(Debug, Clone)]
 pub struct Interpreted {
-    model: CompiledModel,
+    model: CheckedModel,
     info: ModelInfo,
 }
 
@@ -39,7 +39,7 @@ impl std::error::Error for LoadError {}
 impl Interpreted {
     /// Checks `text` (named `file_name` in messages) and prepares it for evaluation.
     pub fn from_source(file_name: &str, text: &str) -> Result<Self, Diagnostics> {
-        let model = model_frontend::compile(file_name, text)?;
+        let model = model_frontend::check(file_name, text)?;
         let v = &model.vehicle;
         let defaults = model.defaults();
         let params = v
@@ -78,29 +78,13 @@ impl Interpreted {
         Self::from_source(&shown, text).map_err(LoadError::Invalid)
     }
 
-    /// The checked model and its symbolic matrices.
-    pub fn compiled(&self) -> &CompiledModel {
+    /// The checked model (the front end's IR) and its symbolic matrices.
+    pub fn checked(&self) -> &CheckedModel {
         &self.model
     }
 
-    /// Parameter values at the defaults with `overrides` applied.
-    pub fn values(&self, overrides: &[(&str, f64)]) -> Result<Values<'_>, ParamError> {
-        let mut values = self.model.defaults();
-        for (name, value) in overrides {
-            values.set(name, *value)?;
-        }
-        Ok(values)
-    }
-}
-
-impl Vehicle for Interpreted {
-    type System = DynSystem;
-
-    fn info(&self) -> &ModelInfo {
-        &self.info
-    }
-
-    fn build(&self, overrides: &[(&str, f64)]) -> Result<DynSystem, ParamError> {
+    /// The matrices at the defaults with `overrides` applied, with dynamic sizes.
+    pub fn system(&self, overrides: &[(&str, f64)]) -> Result<DynSystem, ParamError> {
         let values = self.values(overrides)?;
         values.check()?;
         let s = &self.model.symbolic;
@@ -117,5 +101,30 @@ impl Vehicle for Interpreted {
             out: dense(&s.out),
             input_positions: nalgebra::DVector::from_vec(positions),
         })
+    }
+
+    /// Parameter values at the defaults with `overrides` applied.
+    pub fn values(&self, overrides: &[(&str, f64)]) -> Result<Values<'_>, ParamError> {
+        let mut values = self.model.defaults();
+        for (name, value) in overrides {
+            values.set(name, *value)?;
+        }
+        Ok(values)
+    }
+}
+
+impl Model for Interpreted {
+    fn info(&self) -> &ModelInfo {
+        &self.info
+    }
+
+    fn build(&self, overrides: &[(&str, f64)]) -> Result<Box<dyn LinearSystem>, ParamError> {
+        Ok(Box::new(self.system(overrides)?))
+    }
+
+    fn layout(&self, overrides: &[(&str, f64)]) -> Result<Layout, ParamError> {
+        let values = self.values(overrides)?;
+        values.check()?;
+        Ok(self.model.vehicle.layout(&values))
     }
 }

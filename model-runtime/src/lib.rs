@@ -1,4 +1,4 @@
-//! railvib runtime: the [`Model`] interfaces of compiled and interpreted vehicles, their system
+//! railvib runtime: the [`Model`] interface of compiled and interpreted vehicles, their system
 //! matrices, and the analyses: frequency response, PSD, RMS, modes, sweeps and optimisation.
 
 pub mod analysis;
@@ -26,14 +26,17 @@ pub mod weighting;
 pub use analysis::Prepared;
 pub use error::AnalysisError;
 pub use interpreted::{Interpreted, LoadError};
-pub use model::{
-    Compiled, CompiledSystem, DynModel, Model, ModelInfo, ParamSet, ParamSpec, Vehicle,
+pub use model::{Model, ModelInfo, ParamSet, ParamSpec};
+pub use model_frontend::beam::FreeFreeMode;
+pub use model_frontend::layout::{
+    self, BodyLayout, ElementLayout, Extent, Layout, ModeLayout, OutputLayout,
 };
 pub use model_frontend::ValueError as ParamError;
+pub use model_frontend::{Axis, MatrixKind};
 pub use modes::Mode;
 pub use response::{Quantity, ReceptanceTable, Response};
 pub use rms::{RmsMethod, RmsOptions, RmsResult};
-pub use system::{DynSystem, FixedSystem, LinearSystem};
+pub use system::{CompiledSystem, DynSystem, FixedSystem, LinearSystem, System};
 pub use track::{OreB176, TrackSpectrum};
 pub use weighting::Weighting;
 

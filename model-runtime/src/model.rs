@@ -1,7 +1,7 @@
-//! The interfaces of a vehicle model: compiled ([`Model`]), by parameter overrides
-//! ([`Vehicle`]), and object-safe by name ([`DynModel`]).
+//! The one interface of a vehicle model, [`Model`]: compiled by `vehicle!` or loaded from a
+//! file ([`crate::Interpreted`]), reached alike as `&dyn Model`.
 
-use std::marker::PhantomData;
+use model_frontend::Layout;
 
 use crate::system::LinearSystem;
 use crate::ParamError;
@@ -81,6 +81,16 @@ pub trait ParamSet: Clone + Default + Send + Sync + 'static {
     fn check(&self) -> Result<(), ParamError> {
         Ok(())
     }
+
+    /// The defaults with `overrides` applied in order, checked.
+    fn from_overrides(overrides: &[(&str, f64)]) -> Result<Self, ParamError> {
+        let mut p = Self::default();
+        for (name, value) in overrides {
+            p.set(name, *value)?;
+        }
+        p.check()?;
+        Ok(p)
+    }
 }
 
 /// A sign condition as the generated code states it: the quantity's value, what it is, its
@@ -130,75 +140,21 @@ pub fn check_constraints(
     }
 }
 
-/// A vehicle compiled by `vehicle!`: fixed-size matrices assembled in straight-line code.
-pub trait Model: Copy + Default + Send + Sync + 'static {
-    /// Its primary parameters.
-    type Params: ParamSet;
-    /// Its fixed-size matrices (a [`crate::FixedSystem`]).
-    type System: LinearSystem + Clone + 'static;
-    /// Names, parameters and symbolic form.
-    fn info() -> &'static ModelInfo;
-    /// Assembles the matrices at `params`.
-    fn assemble(params: &Self::Params) -> Self::System;
-
-    /// Output receptances of `sys` (from [`Model::assemble`]) at `w`, row-major (NO x NI).
-    /// Generated models solve on their compile-time sparsity; this default is the dense solve.
-    fn output_receptance(sys: &Self::System, w: f64, out: &mut [num_complex::Complex64]) -> bool {
-        sys.output_receptance(w, out)
-    }
-}
-
-/// The matrices of a compiled model, solved by the model's own [`Model::output_receptance`].
-pub struct CompiledSystem<M: Model>(pub M::System);
-
-impl<M: Model> LinearSystem for CompiledSystem<M> {
-    fn dims(&self) -> (usize, usize, usize) {
-        self.0.dims()
-    }
-
-    fn input_positions(&self) -> &[f64] {
-        self.0.input_positions()
-    }
-
-    fn dof_receptance(&self, w: f64, out: &mut [num_complex::Complex64]) -> bool {
-        self.0.dof_receptance(w, out)
-    }
-
-    fn output_receptance(&self, w: f64, out: &mut [num_complex::Complex64]) -> bool {
-        M::output_receptance(&self.0, w, out)
-    }
-
-    fn to_dyn(&self) -> crate::system::DynSystem {
-        self.0.to_dyn()
-    }
-
-    fn simulate(
-        &self,
-        track: &dyn crate::TrackSpectrum,
-        v: f64,
-        length: f64,
-        opts: &crate::timedomain::SimulationOptions,
-    ) -> Result<crate::timedomain::Simulation, crate::AnalysisError> {
-        self.0.simulate(track, v, length, opts)
-    }
-}
-
-/// A vehicle whose matrices are built from the defaults with parameter overrides.
-pub trait Vehicle: Send + Sync {
-    /// The matrices it builds.
-    type System: LinearSystem + 'static;
+/// A vehicle model. Compiled models (the unit types `vehicle!` generates) build their
+/// generated fixed-size matrices with the solver planned for their sparsity; files
+/// ([`crate::Interpreted`]) evaluate their symbolic matrices with dynamic sizes. Both give the
+/// same numbers, and every analysis takes `&dyn Model`.
+pub trait Model: Send + Sync {
     /// Names, parameters and symbolic form.
     fn info(&self) -> &ModelInfo;
-    /// Assembles the matrices at the defaults with `overrides` applied in order.
-    fn build(&self, overrides: &[(&str, f64)]) -> Result<Self::System, ParamError>;
-}
 
-/// A vehicle reached by name at run time: compiled or interpreted, behind one vtable.
-pub trait DynModel: Send + Sync {
-    /// Names, parameters and symbolic form.
-    fn info(&self) -> &ModelInfo;
-    /// Assembles the matrices at the defaults with `overrides` applied in order.
-    fn build_dyn(&self, overrides: &[(&str, f64)]) -> Result<Box<dyn LinearSystem>, ParamError>;
+    /// The matrices at the defaults with `overrides` applied in order, after checking every
+    /// parameter ([`ParamSet::check`]).
+    fn build(&self, overrides: &[(&str, f64)]) -> Result<Box<dyn LinearSystem>, ParamError>;
+
+    /// The geometry at the same parameters: bodies, the meaning of their coordinates along
+    /// them, element stiffnesses.
+    fn layout(&self, overrides: &[(&str, f64)]) -> Result<Layout, ParamError>;
 
     /// Builds and checks the matrices at `overrides`, then simulates `length` metres at `v`
     /// (m/s) on a realisation of `track` ([`crate::timedomain`]): compiled models on their
@@ -211,52 +167,9 @@ pub trait DynModel: Send + Sync {
         length: f64,
         opts: &crate::timedomain::SimulationOptions,
     ) -> Result<crate::timedomain::Simulation, crate::AnalysisError> {
-        let sys = self.build_dyn(overrides)?;
+        let sys = self.build(overrides)?;
         let info = self.info();
         crate::modes::check(&sys.to_dyn(), &info.dofs, &info.inputs, &info.outputs)?;
         sys.simulate(track, v, length, opts)
-    }
-}
-
-impl<V: Vehicle> DynModel for V {
-    fn info(&self) -> &ModelInfo {
-        Vehicle::info(self)
-    }
-
-    fn build_dyn(&self, overrides: &[(&str, f64)]) -> Result<Box<dyn LinearSystem>, ParamError> {
-        Ok(Box::new(self.build(overrides)?))
-    }
-}
-
-/// Adapts a compiled [`Model`] to [`Vehicle`] (and so to [`DynModel`]).
-pub struct Compiled<M>(PhantomData<M>);
-
-impl<M> Compiled<M> {
-    /// The adapter.
-    pub const fn new() -> Self {
-        Compiled(PhantomData)
-    }
-}
-
-impl<M> Default for Compiled<M> {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl<M: Model> Vehicle for Compiled<M> {
-    type System = CompiledSystem<M>;
-
-    fn info(&self) -> &ModelInfo {
-        M::info()
-    }
-
-    fn build(&self, overrides: &[(&str, f64)]) -> Result<CompiledSystem<M>, ParamError> {
-        let mut p = M::Params::default();
-        for (name, value) in overrides {
-            p.set(name, *value)?;
-        }
-        p.check()?;
-        Ok(CompiledSystem(M::assemble(&p)))
     }
 }

@@ -1,6 +1,7 @@
 //! Checks that a model can be analysed, and its modes: complex eigenvalues of the first-order
 //! form with frequency, damping, dominant coordinate and shape.
 
+use model_frontend::MatrixKind;
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
@@ -41,11 +42,7 @@ pub fn check(
     outputs: &[String],
 ) -> Result<(), AnalysisError> {
     for (name, m) in sys.named() {
-        let (rows, cols) = match name {
-            "Ku" | "Cu" => (dofs, inputs),
-            "O" => (outputs, dofs),
-            _ => (dofs, dofs),
-        };
+        let (rows, cols) = name.labels(dofs, inputs, outputs);
         for i in 0..m.nrows() {
             for j in 0..m.ncols() {
                 if !m[(i, j)].is_finite() {
@@ -60,7 +57,7 @@ pub fn check(
     if sys.m.clone().cholesky().is_none() {
         let eig = sys.m.clone().symmetric_eigen();
         return Err(AnalysisError::Singular {
-            matrix: "M",
+            matrix: MatrixKind::M,
             dof: label(
                 dofs,
                 dominant_of_smallest(&eig.eigenvalues, &eig.eigenvectors),
@@ -81,7 +78,7 @@ pub fn check(
         .fold(f64::INFINITY, |a, &b| a.min(b.abs()));
     if scale == 0.0 || smallest <= 1e-11 * scale {
         return Err(AnalysisError::Singular {
-            matrix: "K",
+            matrix: MatrixKind::K,
             dof: label(
                 dofs,
                 dominant_of_smallest(&eig.eigenvalues, &eig.eigenvectors),
@@ -185,7 +182,7 @@ impl Eigen {
 pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     let n = sys.m.nrows();
     let chol = sys.m.clone().cholesky().ok_or(AnalysisError::Singular {
-        matrix: "M",
+        matrix: MatrixKind::M,
         dof: label(dofs, 0),
         zero_stiffness: Vec::new(),
     })?;

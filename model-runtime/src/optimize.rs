@@ -6,7 +6,7 @@ use rayon::prelude::*;
 
 use crate::analysis::Prepared;
 use crate::error::{check_speed, AnalysisError};
-use crate::model::DynModel;
+use crate::model::Model;
 use crate::rms::RmsOptions;
 use crate::track::TrackSpectrum;
 
@@ -26,8 +26,8 @@ pub struct Optimum {
 /// Minimises the RMS of `output` over `param` in `[lo, hi]` at speed `v` (m/s), to a
 /// parameter tolerance of `1e-6 (hi - lo)`.
 #[allow(clippy::too_many_arguments)]
-pub fn minimise<M: DynModel + ?Sized>(
-    model: &M,
+pub fn minimise(
+    model: &dyn Model,
     base: &[(&str, f64)],
     param: &str,
     (lo, hi): (f64, f64),

@@ -5,7 +5,7 @@ use rayon::prelude::*;
 
 use crate::analysis::Prepared;
 use crate::error::{check_speed, AnalysisError};
-use crate::model::DynModel;
+use crate::model::Model;
 use crate::rms::{RmsOptions, RmsResult};
 use crate::track::TrackSpectrum;
 
@@ -40,8 +40,8 @@ pub struct SweepPoint {
 /// RMS over the cartesian product of `axes` (row-major: the last axis varies fastest).
 /// `speed` is used when no axis is a speed; `base` overrides apply everywhere. Each parameter
 /// set is built, checked and decomposed into modes once and shared by all its speeds.
-pub fn sweep<M: DynModel + ?Sized>(
-    model: &M,
+pub fn sweep(
+    model: &dyn Model,
     base: &[(&str, f64)],
     axes: &[Axis],
     speed: Option<f64>,
@@ -135,8 +135,8 @@ pub fn sweep<M: DynModel + ?Sized>(
 }
 
 /// RMS at each speed (m/s) of one parameter set.
-pub fn speed_sweep<M: DynModel + ?Sized>(
-    model: &M,
+pub fn speed_sweep(
+    model: &dyn Model,
     base: &[(&str, f64)],
     speeds: &[f64],
     track: &dyn TrackSpectrum,
@@ -154,8 +154,8 @@ pub fn speed_sweep<M: DynModel + ?Sized>(
 }
 
 /// RMS at each value of parameter `name`, at speed `v` (m/s).
-pub fn param_sweep<M: DynModel + ?Sized>(
-    model: &M,
+pub fn param_sweep(
+    model: &dyn Model,
     base: &[(&str, f64)],
     name: &str,
     values: &[f64],

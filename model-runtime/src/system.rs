@@ -1,6 +1,10 @@
 //! System matrices `M q'' + C q' + K q = -(Cu u' + Ku u)`, `y = O q`: fixed-size and dynamic.
 
-use nalgebra::{DMatrix, DVector, SMatrix, SVector};
+use model_frontend::MatrixKind;
+use nalgebra::allocator::Allocator;
+use nalgebra::{
+    Const, DMatrix, DVector, DefaultAllocator, Dim, Dyn, OMatrix, OVector, SMatrix, SVector,
+};
 use num_complex::Complex64;
 
 use crate::error::AnalysisError;
@@ -34,23 +38,55 @@ pub trait LinearSystem: Send + Sync {
     }
 }
 
-/// Matrices of a vehicle with `N` coordinates, `NI` inputs and `NO` outputs, fixed-size.
+/// The matrices of a vehicle with `N` coordinates, `NI` inputs and `NO` outputs: fixed sizes
+/// ([`FixedSystem`], generated code) or sizes known at run time ([`DynSystem`], files).
 #[derive(Debug, Clone, PartialEq)]
-pub struct FixedSystem<const N: usize, const NI: usize, const NO: usize> {
-    /// Mass matrix.
-    pub m: SMatrix<f64, N, N>,
+pub struct System<N: Dim, NI: Dim, NO: Dim>
+where
+    DefaultAllocator: Allocator<N, N> + Allocator<N, NI> + Allocator<NO, N> + Allocator<NI>,
+{
+    /// Mass matrix (kg, kg m^2 and modal masses).
+    pub m: OMatrix<f64, N, N>,
     /// Damping matrix.
-    pub c: SMatrix<f64, N, N>,
+    pub c: OMatrix<f64, N, N>,
     /// Stiffness matrix.
-    pub k: SMatrix<f64, N, N>,
+    pub k: OMatrix<f64, N, N>,
     /// Stiffness coupling to the inputs.
-    pub ku: SMatrix<f64, N, NI>,
+    pub ku: OMatrix<f64, N, NI>,
     /// Damping coupling to the inputs.
-    pub cu: SMatrix<f64, N, NI>,
+    pub cu: OMatrix<f64, N, NI>,
     /// Output rows: vertical displacement at each output point.
-    pub out: SMatrix<f64, NO, N>,
+    pub out: OMatrix<f64, NO, N>,
     /// Longitudinal positions of the inputs (m, positive to the front).
-    pub input_positions: SVector<f64, NI>,
+    pub input_positions: OVector<f64, NI>,
+}
+
+/// Matrices with compile-time sizes, as the `vehicle!` code assembles them.
+pub type FixedSystem<const N: usize, const NI: usize, const NO: usize> =
+    System<Const<N>, Const<NI>, Const<NO>>;
+
+/// Matrices with sizes known at run time.
+pub type DynSystem = System<Dyn, Dyn, Dyn>;
+
+impl<N: Dim, NI: Dim, NO: Dim> System<N, NI, NO>
+where
+    DefaultAllocator: Allocator<N, N> + Allocator<N, NI> + Allocator<NO, N> + Allocator<NI>,
+{
+    /// The same matrices with dynamic sizes.
+    pub fn to_dyn(&self) -> DynSystem {
+        let dynamic =
+            |rows: usize, cols: usize, data: &[f64]| DMatrix::from_column_slice(rows, cols, data);
+        let (n, ni, no) = (self.m.nrows(), self.ku.ncols(), self.out.nrows());
+        DynSystem {
+            m: dynamic(n, n, self.m.as_slice()),
+            c: dynamic(n, n, self.c.as_slice()),
+            k: dynamic(n, n, self.k.as_slice()),
+            ku: dynamic(n, ni, self.ku.as_slice()),
+            cu: dynamic(n, ni, self.cu.as_slice()),
+            out: dynamic(no, n, self.out.as_slice()),
+            input_positions: DVector::from_column_slice(self.input_positions.as_slice()),
+        }
+    }
 }
 
 impl<const N: usize, const NI: usize, const NO: usize> FixedSystem<N, NI, NO> {
@@ -64,19 +100,6 @@ impl<const N: usize, const NI: usize, const NO: usize> FixedSystem<N, NI, NO> {
             cu: SMatrix::zeros(),
             out: SMatrix::zeros(),
             input_positions: SVector::zeros(),
-        }
-    }
-
-    /// The same matrices with dynamic sizes.
-    pub fn to_dyn(&self) -> DynSystem {
-        DynSystem {
-            m: DMatrix::from_column_slice(N, N, self.m.as_slice()),
-            c: DMatrix::from_column_slice(N, N, self.c.as_slice()),
-            k: DMatrix::from_column_slice(N, N, self.k.as_slice()),
-            ku: DMatrix::from_column_slice(N, NI, self.ku.as_slice()),
-            cu: DMatrix::from_column_slice(N, NI, self.cu.as_slice()),
-            out: DMatrix::from_column_slice(NO, N, self.out.as_slice()),
-            input_positions: DVector::from_column_slice(self.input_positions.as_slice()),
         }
     }
 }
@@ -236,7 +259,7 @@ impl<const N: usize, const NI: usize, const NO: usize> LinearSystem for FixedSys
     }
 
     fn to_dyn(&self) -> DynSystem {
-        FixedSystem::to_dyn(self)
+        System::to_dyn(self)
     }
 
     fn simulate(
@@ -256,36 +279,22 @@ impl<const N: usize, const NI: usize, const NO: usize> From<FixedSystem<N, NI, N
     }
 }
 
-/// Matrices of a vehicle with sizes known at run time.
-#[derive(Debug, Clone, PartialEq)]
-pub struct DynSystem {
-    /// Mass matrix.
-    pub m: DMatrix<f64>,
-    /// Damping matrix.
-    pub c: DMatrix<f64>,
-    /// Stiffness matrix.
-    pub k: DMatrix<f64>,
-    /// Stiffness coupling to the inputs.
-    pub ku: DMatrix<f64>,
-    /// Damping coupling to the inputs.
-    pub cu: DMatrix<f64>,
-    /// Output rows.
-    pub out: DMatrix<f64>,
-    /// Longitudinal positions of the inputs.
-    pub input_positions: DVector<f64>,
-}
-
 impl DynSystem {
-    /// The matrices with their names, in the order M, C, K, Ku, Cu, O.
-    pub fn named(&self) -> [(&'static str, &DMatrix<f64>); 6] {
-        [
-            ("M", &self.m),
-            ("C", &self.c),
-            ("K", &self.k),
-            ("Ku", &self.ku),
-            ("Cu", &self.cu),
-            ("O", &self.out),
-        ]
+    /// The matrix of `kind`.
+    pub fn get(&self, kind: MatrixKind) -> &DMatrix<f64> {
+        match kind {
+            MatrixKind::M => &self.m,
+            MatrixKind::C => &self.c,
+            MatrixKind::K => &self.k,
+            MatrixKind::Ku => &self.ku,
+            MatrixKind::Cu => &self.cu,
+            MatrixKind::O => &self.out,
+        }
+    }
+
+    /// The matrices in the order of [`MatrixKind::ALL`].
+    pub fn named(&self) -> [(MatrixKind, &DMatrix<f64>); 6] {
+        MatrixKind::ALL.map(|kind| (kind, self.get(kind)))
     }
 }
 
@@ -342,5 +351,48 @@ impl LinearSystem for DynSystem {
 
     fn to_dyn(&self) -> DynSystem {
         self.clone()
+    }
+}
+
+/// Fixed-size matrices with the output solver the compiler planned for their sparsity
+/// (`vehicle!` code); everything else as [`FixedSystem`].
+#[derive(Debug, Clone)]
+pub struct CompiledSystem<const N: usize, const NI: usize, const NO: usize> {
+    /// The matrices.
+    pub system: FixedSystem<N, NI, NO>,
+    /// The generated output receptance (falls back to the dense solve when a planned pivot
+    /// is zero).
+    pub solver: fn(&FixedSystem<N, NI, NO>, f64, &mut [Complex64]) -> bool,
+}
+
+impl<const N: usize, const NI: usize, const NO: usize> LinearSystem for CompiledSystem<N, NI, NO> {
+    fn dims(&self) -> (usize, usize, usize) {
+        (N, NI, NO)
+    }
+
+    fn input_positions(&self) -> &[f64] {
+        self.system.input_positions.as_slice()
+    }
+
+    fn dof_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
+        self.system.dof_receptance(w, out)
+    }
+
+    fn output_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
+        (self.solver)(&self.system, w, out)
+    }
+
+    fn to_dyn(&self) -> DynSystem {
+        self.system.to_dyn()
+    }
+
+    fn simulate(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        length: f64,
+        opts: &SimulationOptions,
+    ) -> Result<Simulation, AnalysisError> {
+        self.system.simulate(track, v, length, opts)
     }
 }

@@ -5,7 +5,7 @@ use std::path::Path;
 
 use model_runtime::optimize::minimise;
 use model_runtime::sweep::{sweep as run_sweep, Axis};
-use model_runtime::{kmh, DynModel, Prepared, Quantity, RmsMethod, RmsResult};
+use model_runtime::{kmh, MatrixKind, Model, Prepared, Quantity, RmsMethod, RmsResult};
 use serde_json::json;
 
 use super::error::CliError;
@@ -32,7 +32,7 @@ impl Loaded {
         loaded
             .model
             .get()
-            .build_dyn(&loaded.overrides())
+            .build(&loaded.overrides())
             .map_err(|e| CliError::usage(e.to_string()))?;
         Ok(loaded)
     }
@@ -41,7 +41,7 @@ impl Loaded {
         self.set.iter().map(|(n, v)| (n.as_str(), *v)).collect()
     }
 
-    pub(crate) fn get(&self) -> &dyn DynModel {
+    pub(crate) fn get(&self) -> &dyn Model {
         self.model.get()
     }
 
@@ -97,7 +97,7 @@ pub fn check(file: &Path) -> Result<(), CliError> {
     let bytes =
         std::fs::read(file).map_err(|e| CliError::usage(format!("cannot read `{shown}`: {e}")))?;
     let text = model_frontend::decode(&shown, &bytes).map_err(|d| CliError::diagnostics(&d))?;
-    match model_frontend::compile(&shown, text) {
+    match model_frontend::check(&shown, text) {
         Ok(m) => {
             let v = &m.vehicle;
             print(&format!(
@@ -127,14 +127,10 @@ pub fn matrices(args: &ModelArgs, symbolic: bool, format: Format) -> Result<(), 
     }
     let sys = l
         .get()
-        .build_dyn(&l.overrides())
+        .build(&l.overrides())
         .map_err(|e| CliError::usage(e.to_string()))?
         .to_dyn();
-    let labels = |name: &str| match name {
-        "Ku" | "Cu" => (&info.dofs, &info.inputs),
-        "O" => (&info.outputs, &info.dofs),
-        _ => (&info.dofs, &info.dofs),
-    };
+    let labels = |kind: MatrixKind| kind.labels(&info.dofs, &info.inputs, &info.outputs);
     if format == Format::Json {
         let mut doc = serde_json::Map::new();
         for (name, m) in sys.named() {

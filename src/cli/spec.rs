@@ -3,21 +3,21 @@
 use std::path::Path;
 
 use model_runtime::track::TableSpectrum;
-use model_runtime::{DynModel, Interpreted, LoadError, OreB176, TrackSpectrum};
+use model_runtime::{Interpreted, LoadError, Model, OreB176, TrackSpectrum};
 
 use super::error::CliError;
 
 /// A model given by compiled name or by file path.
 pub enum ModelRef {
     /// A compiled model from the registry.
-    Compiled(&'static dyn DynModel),
+    Compiled(&'static dyn Model),
     /// A DSL file loaded at run time.
     Loaded(Box<Interpreted>),
 }
 
 impl ModelRef {
     /// The model behind one vtable.
-    pub fn get(&self) -> &dyn DynModel {
+    pub fn get(&self) -> &dyn Model {
         match self {
             ModelRef::Compiled(m) => *m,
             ModelRef::Loaded(m) => m.as_ref(),

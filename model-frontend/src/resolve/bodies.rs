@@ -8,7 +8,7 @@ impl Resolver<'_> {
         bi: usize,
         b: &ast::BodyDecl,
         dofs: &mut Vec<Dof>,
-        modes: &mut Vec<Mode>,
+        modes: &mut Vec<BendingMode>,
         params: &mut Vec<Param>,
     ) -> Body {
         let name = &b.name.text;
@@ -258,7 +258,7 @@ impl Resolver<'_> {
                 body: bi,
                 kind: DofKind::Mode(mi),
             });
-            modes.push(Mode {
+            modes.push(BendingMode {
                 dof: m.dof.text.clone(),
                 coordinate,
                 body: bi,

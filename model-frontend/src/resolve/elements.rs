@@ -10,7 +10,7 @@ impl Resolver<'_> {
         items: &Items,
         nodes: &HashMap<String, Node>,
         bodies: &[Body],
-        modes: &[Mode],
+        modes: &[BendingMode],
         inputs: &[Input],
         n: usize,
     ) -> Vec<Element> {
@@ -39,7 +39,7 @@ impl Resolver<'_> {
         e: &ast::ElementDecl,
         nodes: &HashMap<String, Node>,
         bodies: &[Body],
-        modes: &[Mode],
+        modes: &[BendingMode],
         inputs: &[Input],
         attached: &mut [bool],
         n: usize,

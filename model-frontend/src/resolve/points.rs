@@ -40,7 +40,7 @@ impl Resolver<'_> {
         items: &Items,
         nodes: &HashMap<String, Node>,
         bodies: &[Body],
-        modes: &[Mode],
+        modes: &[BendingMode],
         n: usize,
     ) -> Vec<Output> {
         let mut outputs = Vec::new();

@@ -4,7 +4,13 @@
 use super::*;
 
 /// Adds the vertical displacement of `body` at local position `xi`, times `sign`, to `row`.
-pub(crate) fn add_vertical(row: &mut [Poly], body: &Body, modes: &[Mode], xi: &Poly, sign: f64) {
+pub(crate) fn add_vertical(
+    row: &mut [Poly],
+    body: &Body,
+    modes: &[BendingMode],
+    xi: &Poly,
+    sign: f64,
+) {
     if let Some(i) = body.bounce {
         row[i] = row[i].add(&Poly::constant(sign));
     }
@@ -18,7 +24,13 @@ pub(crate) fn add_vertical(row: &mut [Poly], body: &Body, modes: &[Mode], xi: &P
 }
 
 /// Adds the slope of `body` at `xi`, times `factor`, to `row`.
-pub(super) fn add_slope(row: &mut [Poly], body: &Body, modes: &[Mode], xi: &Poly, factor: &Poly) {
+pub(super) fn add_slope(
+    row: &mut [Poly],
+    body: &Body,
+    modes: &[BendingMode],
+    xi: &Poly,
+    factor: &Poly,
+) {
     if let Some(i) = body.pitch {
         row[i] = row[i].add(factor);
     }
@@ -30,7 +42,7 @@ pub(super) fn add_slope(row: &mut [Poly], body: &Body, modes: &[Mode], xi: &Poly
 
 /// `X` (deriv 0) or `X'` (deriv 1) of a mode at `xi`, with the argument's sign made canonical
 /// by the mode's parity, and folded to a number at the centre where it does not depend on L.
-fn shape(mode: &Mode, deriv: u8, xi: &Poly) -> Poly {
+fn shape(mode: &BendingMode, deriv: u8, xi: &Poly) -> Poly {
     let parity = mode.shape.parity;
     let odd = if deriv == 0 {
         parity < 0.0

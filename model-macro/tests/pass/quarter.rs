@@ -7,5 +7,5 @@ fn main() {
     p.set("ks", 3e4).unwrap();
     let sys = Quarter::assemble(&p);
     assert_eq!(sys.k[(0, 0)], 3e4);
-    assert_eq!(Quarter::info().dofs, &["zs", "zu"]);
+    assert_eq!(Quarter.info().dofs, &["zs", "zu"]);
 }

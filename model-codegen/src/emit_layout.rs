@@ -1,0 +1,89 @@
+//! The geometry of a compiled vehicle as generated code: `layout_at(params)` builds the same
+//! `model_runtime::Layout` as the front end evaluates for a file, from straight-line
+//! expressions, so that a compiled model never needs its source at run time.
+
+use proc_macro2::TokenStream;
+use quote::quote;
+
+use model_frontend::ir::Vehicle;
+
+use crate::emit::{literal_signed, poly_tokens, usize_lit, ShapeNames};
+
+/// The expression of the layout, reading the parameters as local variables.
+pub(crate) fn layout_tokens(v: &Vehicle, shapes: &ShapeNames) -> TokenStream {
+    let option = |x: Option<usize>| match x {
+        Some(i) => {
+            let i = usize_lit(i);
+            quote! { Some(#i) }
+        }
+        None => quote! { None },
+    };
+    let bodies = v.bodies.iter().map(|b| {
+        let name = &b.name;
+        let centre = poly_tokens(&b.at, shapes);
+        let length = match &b.length {
+            Some(l) => {
+                let l = poly_tokens(l, shapes);
+                quote! { Some(#l) }
+            }
+            None => quote! { None },
+        };
+        let (bounce, pitch) = (option(b.bounce), option(b.pitch));
+        let modes = b.modes.iter().map(|&mi| {
+            let m = &v.modes[mi];
+            let coordinate = usize_lit(m.coordinate);
+            let length = poly_tokens(&m.length, shapes);
+            let sh = &m.shape;
+            let order = proc_macro2::Literal::u32_unsuffixed(sh.order);
+            let fields = [
+                sh.lambda,
+                sh.g,
+                sh.one_minus_g,
+                sh.one_plus_g,
+                sh.parity,
+                sh.mass_ratio,
+            ]
+            .map(literal_signed);
+            let [lambda, g, omg, opg, parity, mass_ratio] = fields;
+            quote! {
+                ::model_runtime::ModeLayout {
+                    coordinate: #coordinate,
+                    shape: ::model_runtime::FreeFreeMode {
+                        order: #order, lambda: #lambda, g: #g, one_minus_g: #omg,
+                        one_plus_g: #opg, parity: #parity, mass_ratio: #mass_ratio,
+                    },
+                    length: #length,
+                },
+            }
+        });
+        quote! {
+            ::model_runtime::BodyLayout {
+                name: #name.into(),
+                centre: #centre,
+                length: #length,
+                bounce: #bounce,
+                pitch: #pitch,
+                modes: vec![#(#modes)*],
+            },
+        }
+    });
+    let outputs = v.outputs.iter().map(|o| {
+        let body = usize_lit(o.body);
+        let at = poly_tokens(&o.at, shapes);
+        quote! { ::model_runtime::OutputLayout { body: #body, at: #at }, }
+    });
+    let elements = v.elements.iter().map(|e| {
+        let name = &e.name;
+        let stiffness = poly_tokens(&e.stiffness, shapes);
+        quote! { ::model_runtime::ElementLayout { name: #name.into(), stiffness: #stiffness }, }
+    });
+    let dofs = usize_lit(v.dofs.len());
+    quote! {
+        ::model_runtime::Layout {
+            dofs: #dofs,
+            bodies: vec![#(#bodies)*],
+            outputs: vec![#(#outputs)*],
+            elements: vec![#(#elements)*],
+        }
+    }
+}

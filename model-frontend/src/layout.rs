@@ -1,0 +1,248 @@
+//! A vehicle's geometry at one parameter set, as numbers: where each body is, what its
+//! coordinates mean at any point along it, and each element's stiffness. What the analyses
+//! along a body and the diagnosis of a singular stiffness matrix need, without the model file:
+//! compiled models emit it as generated code, files evaluate it from the IR
+//! ([`Vehicle::layout`]).
+
+use crate::beam::FreeFreeMode;
+use crate::ir::Vehicle;
+use crate::values::Values;
+
+/// The geometry of a vehicle at one parameter set.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layout {
+    /// Number of coordinates.
+    pub dofs: usize,
+    /// The bodies, in file order.
+    pub bodies: Vec<BodyLayout>,
+    /// The outputs, in row order of O.
+    pub outputs: Vec<OutputLayout>,
+    /// The spring-damper elements, in file order.
+    pub elements: Vec<ElementLayout>,
+}
+
+/// One output point.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OutputLayout {
+    /// Index of the body it is on.
+    pub body: usize,
+    /// Its longitudinal position (m, global).
+    pub at: f64,
+}
+
+/// One body: its centre, length and coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyLayout {
+    /// Name, as in the file.
+    pub name: String,
+    /// Longitudinal position of its centre (m, positive to the front).
+    pub centre: f64,
+    /// Its length (m): a beam's, or a rigid body's optional one.
+    pub length: Option<f64>,
+    /// Index of its bounce coordinate.
+    pub bounce: Option<usize>,
+    /// Index of its pitch coordinate (rad, nose up positive).
+    pub pitch: Option<usize>,
+    /// Its bending modes.
+    pub modes: Vec<ModeLayout>,
+}
+
+/// One bending mode of a beam body.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModeLayout {
+    /// Index of its modal coordinate.
+    pub coordinate: usize,
+    /// Its eigenfunction.
+    pub shape: FreeFreeMode,
+    /// The beam length it is normalised on (m).
+    pub length: f64,
+}
+
+/// One element and its stiffness.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ElementLayout {
+    /// Name, as in the file.
+    pub name: String,
+    /// Its stiffness at the parameter set (N/m).
+    pub stiffness: f64,
+}
+
+/// Where a body can be observed: its centre and the ends of its observable extent (global
+/// longitudinal positions, m).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Extent {
+    /// Centre of the body.
+    pub centre: f64,
+    /// Rear end.
+    pub rear: f64,
+    /// Front end.
+    pub front: f64,
+}
+
+impl Layout {
+    /// Index of the body called `name`.
+    pub fn body_index(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.name == name)
+    }
+
+    /// Row `r` with `z(x) = r . q`: the vertical displacement of body `body` at global position
+    /// `x` (m).
+    pub fn point_row(&self, body: usize, x: f64) -> Vec<f64> {
+        let b = &self.bodies[body];
+        let mut row = vec![0.0; self.dofs];
+        let xi = x - b.centre;
+        if let Some(i) = b.bounce {
+            row[i] += 1.0;
+        }
+        if let Some(i) = b.pitch {
+            row[i] += xi;
+        }
+        for m in &b.modes {
+            row[m.coordinate] += m.shape.shape(xi, m.length);
+        }
+        row
+    }
+
+    /// The observable extent of body `body`: its length, otherwise the span of its outputs;
+    /// `None` for a body without a length observed at a single point only.
+    pub fn extent(&self, body: usize) -> Option<Extent> {
+        let b = &self.bodies[body];
+        let centre = b.centre;
+        if let Some(length) = b.length {
+            let half = 0.5 * length;
+            return Some(Extent {
+                centre,
+                rear: centre - half,
+                front: centre + half,
+            });
+        }
+        let at = self.outputs.iter().filter(|o| o.body == body).map(|o| o.at);
+        let rear = at.clone().fold(f64::INFINITY, f64::min);
+        let front = at.fold(f64::NEG_INFINITY, f64::max);
+        (front > rear).then_some(Extent {
+            centre,
+            rear,
+            front,
+        })
+    }
+
+    /// The elements whose stiffness is zero.
+    pub fn zero_stiffness(&self) -> Vec<String> {
+        self.elements
+            .iter()
+            .filter(|e| e.stiffness == 0.0)
+            .map(|e| e.name.clone())
+            .collect()
+    }
+}
+
+impl Vehicle {
+    /// Index of the body called `name`.
+    pub fn body_index(&self, name: &str) -> Option<usize> {
+        self.bodies.iter().position(|b| b.name == name)
+    }
+
+    /// The geometry at `values`.
+    pub fn layout(&self, values: &Values) -> Layout {
+        let bodies = self
+            .bodies
+            .iter()
+            .map(|b| BodyLayout {
+                name: b.name.clone(),
+                centre: b.at.eval(values),
+                length: b.length.as_ref().map(|l| l.eval(values)),
+                bounce: b.bounce,
+                pitch: b.pitch,
+                modes: b
+                    .modes
+                    .iter()
+                    .map(|&mi| {
+                        let m = &self.modes[mi];
+                        ModeLayout {
+                            coordinate: m.coordinate,
+                            shape: m.shape,
+                            length: m.length.eval(values),
+                        }
+                    })
+                    .collect(),
+            })
+            .collect();
+        let elements = self
+            .elements
+            .iter()
+            .map(|e| ElementLayout {
+                name: e.name.clone(),
+                stiffness: e.stiffness.eval(values),
+            })
+            .collect();
+        let outputs = self
+            .outputs
+            .iter()
+            .map(|o| OutputLayout {
+                body: o.body,
+                at: o.at.eval(values),
+            })
+            .collect();
+        Layout {
+            dofs: self.dofs.len(),
+            bodies,
+            outputs,
+            elements,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::poly::Env;
+
+    const SRC: &str = include_str!("../../models/flexible.rv");
+
+    #[test]
+    fn point_rows_equal_the_output_rows_at_the_outputs() {
+        let model = crate::check("flexible.rv", SRC).unwrap();
+        let values = model.defaults();
+        let v = &model.vehicle;
+        let layout = v.layout(&values);
+        for o in &v.outputs {
+            let row = layout.point_row(o.body, o.at.eval(&values));
+            for (r, p) in row.iter().zip(&o.row) {
+                assert!(
+                    (r - p.eval(&values as &dyn Env)).abs() < 1e-12,
+                    "{}",
+                    o.name
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_beam_extends_over_its_length() {
+        let model = crate::check("flexible.rv", SRC).unwrap();
+        let layout = model.vehicle.layout(&model.defaults());
+        let e = layout.extent(0).unwrap();
+        assert_eq!((e.rear, e.centre, e.front), (-13.2, 0.0, 13.2));
+    }
+
+    #[test]
+    fn a_rigid_body_without_length_extends_over_its_outputs() {
+        let src = r#"
+            vehicle v "two outputs"
+            param m = 1000 [kg] "mass"
+            param k = 4e4 [N/m] "stiffness"
+            body car: rigid { mass = m inertia = m at = 0.5 bounce z pitch th }
+            input w1 at 2
+            input w2 at -2
+            vertical s1 { between car and w1 at = 2 stiffness = k }
+            vertical s2 { between car and w2 at = -2 stiffness = k }
+            output a on car at 3
+            output b on car at -1
+        "#;
+        let model = crate::check("v.rv", src).unwrap();
+        let layout = model.vehicle.layout(&model.defaults());
+        let e = layout.extent(0).unwrap();
+        assert_eq!((e.rear, e.centre, e.front), (-1.0, 0.5, 3.0));
+        let row = layout.point_row(0, 3.0);
+        assert_eq!(row, vec![1.0, 2.5]);
+    }
+}
