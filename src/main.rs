@@ -10,11 +10,11 @@ fn main() {
     };
     railvib::output::install_interrupt_handler();
     if let Err(e) = railvib::cli::run(cli) {
-        if e.rendered {
+        if e.rendered() {
             eprintln!("{e}");
         } else {
             eprintln!("error: {e}");
         }
-        std::process::exit(e.code);
+        std::process::exit(e.code());
     }
 }

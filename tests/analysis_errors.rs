@@ -1,9 +1,13 @@
 //! Clear errors, not panics: bad speed, parameters and output names, singular and unstable
-//! models, each naming what is wrong.
+//! models, each naming what is wrong. The tests match the errors' kinds and fields; the
+//! messages themselves are one snapshot (`error_messages`).
 
+use railvib::model_runtime::error::IllCondition;
+use railvib::model_runtime::modes::MAX_RATE;
 use railvib::model_runtime::optimize::minimise;
 use railvib::model_runtime::{
-    AnalysisError, Interpreted, MatrixKind, Model, OreB176, ParamError, Prepared, RmsOptions,
+    AnalysisError, ErrorKind, Interpreted, MatrixKind, Model, OreB176, ParamError, Prepared,
+    RmsMethod, RmsOptions,
 };
 
 fn flexible() -> &'static dyn Model {
@@ -24,63 +28,79 @@ fn speed_must_be_positive_and_finite() {
         let e = p
             .rms(&OreB176::default(), v, &RmsOptions::default())
             .unwrap_err();
-        assert!(matches!(e, AnalysisError::BadSpeed(_)), "{e}");
         assert!(
-            e.to_string()
-                .contains("railway speeds lie in 0.01..300 m/s"),
+            matches!(e, AnalysisError::BadSpeed(x) if x.to_bits() == v.to_bits()),
             "{e}"
         );
+        assert_eq!(e.kind(), ErrorKind::Usage);
     }
 }
 
 #[test]
 fn unknown_and_derived_parameters() {
     let e = err(Prepared::new(flexible(), &[("nosuch", 1.0)]));
-    let text = e.to_string();
-    assert!(
-        text.contains("unknown parameter `nosuch`") && text.contains("mc, Jc, Lc"),
-        "{text}"
-    );
+    match &e {
+        AnalysisError::Param(ParamError::Unknown { name, valid }) => {
+            assert_eq!(name, "nosuch");
+            assert_eq!(valid[..3], ["mc", "Jc", "Lc"]);
+        }
+        _ => panic!("{e}"),
+    }
     let e = err(Prepared::new(flexible(), &[("czc", 1.0)]));
-    assert!(
-        matches!(e, AnalysisError::Param(ParamError::Derived { .. })),
-        "{e}"
-    );
-    assert!(
-        e.to_string().contains("set `kzc`, `mc`, `zeta_c` instead"),
-        "{e}"
-    );
+    match &e {
+        AnalysisError::Param(ParamError::Derived { name, from }) => {
+            assert_eq!(name, "czc");
+            assert_eq!(from, &["kzc", "mc", "zeta_c"]);
+        }
+        _ => panic!("{e}"),
+    }
+    // The parameter error is the source of the analysis error.
+    let source = std::error::Error::source(&e).expect("a source");
+    assert_eq!(source.to_string(), e.to_string());
     let e = err(Prepared::new(flexible(), &[("mc", f64::NAN)]));
-    assert!(e.to_string().contains("`mc` is NaN"), "{e}");
+    assert!(
+        matches!(&e, AnalysisError::Param(ParamError::NotFinite { name, value })
+            if name == "mc" && value.is_nan()),
+        "{e}"
+    );
 }
 
 #[test]
 fn wrong_signs_are_named_before_what_they_break() {
     // A negative stiffness would make czc = sqrt(negative): the stiffness is named first.
-    let e = err(Prepared::new(flexible(), &[("kzc", -1.0)]));
-    assert!(
-        matches!(e, AnalysisError::Param(ParamError::Constraint { .. })),
-        "{e}"
-    );
-    let text = e.to_string();
-    assert!(
-        text.contains("stiffness of `secondary1` is -2 N/m; it must not be negative")
-            && text.contains("`kzc`"),
-        "{text}"
-    );
-    let e = err(Prepared::new(flexible(), &[("mc", -1.0)]));
-    assert!(
-        e.to_string()
-            .contains("mass of `carbody` is -1 kg; it must be positive"),
-        "{e}"
-    );
-    let e = err(Prepared::new(flexible(), &[("fvb", -8.0)]));
-    assert!(
-        e.to_string().contains("frequency of mode `Tc` is -8 Hz"),
-        "{e}"
-    );
+    for (set, what, value, allow_zero, params) in [
+        (
+            ("kzc", -1.0),
+            "stiffness of `secondary1`",
+            -2.0,
+            true,
+            &["kzc"][..],
+        ),
+        (("mc", -1.0), "mass of `carbody`", -1.0, false, &["mc"][..]),
+        (
+            ("fvb", -8.0),
+            "frequency of mode `Tc`",
+            -8.0,
+            false,
+            &["fvb"][..],
+        ),
+    ] {
+        let e = err(Prepared::new(flexible(), &[set]));
+        let expected = ParamError::Constraint {
+            what: what.into(),
+            value,
+            unit: e_unit(&e),
+            allow_zero,
+            params: params.iter().map(|p| p.to_string()).collect(),
+        };
+        assert_eq!(e, AnalysisError::Param(expected), "{e}");
+    }
     let e = err(Prepared::new(flexible(), &[("cmc", -2e5)]));
-    assert!(e.to_string().contains("damping of mode `Tc`"), "{e}");
+    assert!(
+        matches!(&e, AnalysisError::Param(ParamError::Constraint { what, .. })
+            if what == "damping of mode `Tc`"),
+        "{e}"
+    );
     // The interpreted file gives the same messages as the generated code.
     let file = railvib::model_runtime::Interpreted::from_source(
         "flexible.rv",
@@ -100,6 +120,14 @@ fn wrong_signs_are_named_before_what_they_break() {
     }
 }
 
+/// The unit a constraint error states (its what and value are the test's subject).
+fn e_unit(e: &AnalysisError) -> String {
+    match e {
+        AnalysisError::Param(ParamError::Constraint { unit, .. }) => unit.clone(),
+        _ => panic!("{e}"),
+    }
+}
+
 #[test]
 fn non_finite_matrices_are_named() {
     // Finite parameters whose products overflow: C is not finite.
@@ -114,7 +142,8 @@ fn non_finite_matrices_are_named() {
         ),
         "{e}"
     );
-    assert!(e.to_string().contains("C[thc, thc] is not finite"), "{e}");
+    assert!(matches!(&e, AnalysisError::NotFinite { at, .. } if at.0 == "thc" && at.1 == "thc"));
+    assert_eq!(e.kind(), ErrorKind::Analysis);
 }
 
 #[test]
@@ -125,11 +154,12 @@ fn extreme_parameters_are_refused_by_coordinate() {
         (("kzc", 1e300), "zc"),
     ] {
         let e = err(Prepared::new(flexible(), &[set]));
-        let text = e.to_string();
         assert!(
-            text.contains(&format!("coordinate `{dof}`")) && text.contains("100 kHz"),
-            "{text}"
+            matches!(&e, AnalysisError::IllConditioned(IllCondition::Rate { dof: d, rate, .. })
+                if d == dof && *rate > MAX_RATE),
+            "{e}"
         );
+        assert_eq!(e.kind(), ErrorKind::Analysis);
     }
 }
 
@@ -147,8 +177,11 @@ fn unknown_output_lists_the_valid_ones() {
     )
     .unwrap_err();
     assert_eq!(
-        e.to_string(),
-        "unknown output `roof`; valid outputs: centre, front, rear"
+        e,
+        AnalysisError::UnknownOutput {
+            name: "roof".into(),
+            valid: vec!["centre".into(), "front".into(), "rear".into()],
+        }
     );
 }
 
@@ -173,20 +206,23 @@ fn unrestrained_coordinate_is_named() {
             zero_stiffness: vec![],
         }
     );
-    assert!(e.to_string().contains("coordinate `th` is unrestrained"));
 }
 
 #[test]
 fn a_zero_stiffness_is_named_with_the_singular_coordinate() {
     let e = err(Prepared::new(flexible(), &[("kzc", 0.0)]));
-    let text = e.to_string();
-    assert!(
-        text.contains("K is singular: coordinate `zc`")
-            && text.contains(
-                "elements with zero stiffness at these parameters: secondary1, secondary2"
-            ),
-        "{text}"
+    assert_eq!(
+        e,
+        AnalysisError::Singular {
+            matrix: MatrixKind::K,
+            dof: "zc".into(),
+            zero_stiffness: vec!["secondary1".into(), "secondary2".into()],
+        }
     );
+    // A file names the same elements from its own layout.
+    let file =
+        Interpreted::from_source("flexible.rv", include_str!("../models/flexible.rv")).unwrap();
+    assert_eq!(err(Prepared::new(&file, &[("kzc", 0.0)])), e);
 }
 
 #[test]
@@ -223,7 +259,10 @@ fn bad_ranges_and_tolerances() {
         &RmsOptions::default(),
     )
     .unwrap_err();
-    assert!(e.to_string().contains("need finite low < high"), "{e}");
+    assert!(
+        matches!(&e, AnalysisError::OutOfRange { what: "range", value, .. } if value == "0.5:0.1"),
+        "{e}"
+    );
     let p = Prepared::new(flexible(), &[]).unwrap();
     let e = p
         .rms(
@@ -235,7 +274,16 @@ fn bad_ranges_and_tolerances() {
             },
         )
         .unwrap_err();
-    assert!(e.to_string().contains("tolerance"), "{e}");
+    assert!(
+        matches!(
+            &e,
+            AnalysisError::OutOfRange {
+                what: "relative tolerance",
+                ..
+            }
+        ),
+        "{e}"
+    );
     let e = p
         .rms(
             &OreB176::default(),
@@ -246,5 +294,77 @@ fn bad_ranges_and_tolerances() {
             },
         )
         .unwrap_err();
-    assert!(e.to_string().contains("band"), "{e}");
+    assert!(
+        matches!(
+            &e,
+            AnalysisError::OutOfRange {
+                what: "band (Hz)",
+                ..
+            }
+        ),
+        "{e}"
+    );
+    assert_eq!(e.kind(), ErrorKind::Usage);
+}
+
+/// Every message above, as printed: the text is reviewed here, not matched in the tests.
+#[test]
+fn error_messages() {
+    let p = Prepared::new(flexible(), &[]).unwrap();
+    let mut text = String::new();
+    let mut add = |e: AnalysisError| {
+        text.push_str(&format!("{:?}: {e}\n", e.kind()));
+    };
+    add(p
+        .rms(&OreB176::default(), 0.0, &RmsOptions::default())
+        .unwrap_err());
+    for set in [
+        ("nosuch", 1.0),
+        ("czc", 1.0),
+        ("mc", f64::NAN),
+        ("kzc", -1.0),
+        ("mc", -1.0),
+        ("fvb", -8.0),
+        ("cmc", -2e5),
+        ("hc", 1e200),
+        ("zeta_b", 1e200),
+        ("mb", 1e-300),
+        ("kzc", 0.0),
+    ] {
+        add(err(Prepared::new(flexible(), &[set])));
+    }
+    let options = [
+        RmsOptions {
+            rel_tol: 0.0,
+            ..Default::default()
+        },
+        RmsOptions {
+            band_hz: Some((5.0, 1.0)),
+            ..Default::default()
+        },
+        RmsOptions {
+            band_hz: Some((1.0, 5.0)),
+            method: RmsMethod::Exact,
+            ..Default::default()
+        },
+    ];
+    for opts in options {
+        add(p.rms(&OreB176::default(), 50.0, &opts).unwrap_err());
+    }
+    let optimum = |range, output| {
+        minimise(
+            flexible(),
+            &[],
+            "zeta_c",
+            range,
+            output,
+            50.0,
+            &OreB176::default(),
+            &RmsOptions::default(),
+        )
+        .unwrap_err()
+    };
+    add(optimum((0.5, 0.1), "centre"));
+    add(optimum((0.1, 0.5), "roof"));
+    insta::assert_snapshot!(text);
 }

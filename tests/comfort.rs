@@ -3,8 +3,8 @@
 
 use railvib::model_runtime::comfort::{comfort, comfort_along, p95_ratio, profile, sperling_wz};
 
-use railvib::model_runtime::Weighting;
 use railvib::model_runtime::{kmh, OreB176, Prepared, RmsMethod, RmsOptions, TrackSpectrum};
+use railvib::model_runtime::{AnalysisError, Weighting};
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * b.abs()
@@ -240,7 +240,7 @@ fn the_worst_point_of_the_flexible_carbody_is_at_an_end_and_beats_every_grid_poi
 fn the_comfort_index_needs_a_filter_weighting() {
     let p = Prepared::new(railvib::models::find("rigid").unwrap(), &[]).unwrap();
     let e = comfort(&p, &OreB176::default(), 30.0, Weighting::Sperling).unwrap_err();
-    assert!(e.to_string().contains("needs a filter weighting"), "{e}");
+    assert_eq!(e, AnalysisError::NeedsFilterWeighting("sperling".into()));
 }
 
 #[test]
@@ -255,8 +255,13 @@ fn an_unknown_body_is_named_with_the_valid_ones() {
         Weighting::Wk,
     )
     .unwrap_err();
-    let text = e.to_string();
-    assert!(text.contains("roof") && text.contains("carbody"), "{text}");
+    match &e {
+        AnalysisError::UnknownBody { name, valid } => {
+            assert_eq!(name, "roof");
+            assert!(valid.iter().any(|b| b == "carbody"), "{e}");
+        }
+        _ => panic!("{e}"),
+    }
 }
 
 #[test]

@@ -2,8 +2,9 @@
 //! against the direct solve, over seeded random parameter sets and speeds.
 
 use num_complex::Complex64;
+use railvib::model_runtime::error::ExactRequirement;
 use railvib::model_runtime::{
-    kmh, LinearSystem, Model, OreB176, Prepared, Quantity, RmsMethod, RmsOptions,
+    kmh, AnalysisError, LinearSystem, Model, OreB176, Prepared, Quantity, RmsMethod, RmsOptions,
 };
 
 mod common;
@@ -158,11 +159,10 @@ fn exact_needs_an_ore_spectrum_and_the_whole_axis() {
         band_hz: Some((0.0, 20.0)),
         ..Default::default()
     };
-    assert!(p
-        .rms(&OreB176::default(), 30.0, &band)
-        .unwrap_err()
-        .to_string()
-        .contains("whole axis"));
+    assert_eq!(
+        p.rms(&OreB176::default(), 30.0, &band).unwrap_err(),
+        AnalysisError::ExactNeeds(ExactRequirement::WholeAxis)
+    );
     let auto_band = RmsOptions {
         band_hz: Some((0.0, 20.0)),
         ..Default::default()

@@ -1,9 +1,10 @@
 //! Sweeps: a two-dimensional grid (parameter x speed) equals point-by-point RMS, in order;
 //! the critical point and the optimiser agree with direct evaluation.
 
+use railvib::model_runtime::error::SweepProblem;
 use railvib::model_runtime::optimize::minimise;
 use railvib::model_runtime::sweep::{critical_point, sweep, Axis};
-use railvib::model_runtime::{kmh, OreB176, Prepared, RmsOptions};
+use railvib::model_runtime::{kmh, AnalysisError, OreB176, Prepared, RmsOptions};
 
 #[test]
 fn two_dimensional_grid_equals_pointwise_rms() {
@@ -77,7 +78,7 @@ fn sweep_argument_errors() {
         &opts,
     )
     .unwrap_err();
-    assert!(e.to_string().contains("needs a speed"), "{e}");
+    assert_eq!(e, AnalysisError::BadSweep(SweepProblem::NoSpeed));
     let e = sweep(
         model,
         &[],
@@ -87,7 +88,7 @@ fn sweep_argument_errors() {
         &opts,
     )
     .unwrap_err();
-    assert!(e.to_string().contains("railway speeds lie in"), "{e}");
+    assert_eq!(e, AnalysisError::BadSpeed(-1.0));
     let e = sweep(
         model,
         &[],
@@ -97,5 +98,5 @@ fn sweep_argument_errors() {
         &opts,
     )
     .unwrap_err();
-    assert!(e.to_string().contains("at most one speed axis"), "{e}");
+    assert_eq!(e, AnalysisError::BadSweep(SweepProblem::TwoSpeedAxes));
 }

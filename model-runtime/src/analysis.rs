@@ -3,7 +3,7 @@
 
 use model_frontend::MatrixKind;
 
-use crate::error::{check_result, check_speed, AnalysisError};
+use crate::error::{check_result, check_speed, AnalysisError, ExactRequirement};
 use crate::modal::{ModalCheck, ModalForm};
 use crate::model::{Model, ModelInfo};
 use crate::modes::{check, eigen, modes, Eigen, Mode};
@@ -68,19 +68,15 @@ impl<'m> Prepared<'m> {
         rows: nalgebra::DMatrix<f64>,
     ) -> Result<Prepared<'m>, AnalysisError> {
         let mut dense = self.system.to_dyn();
-        if rows.ncols() != dense.m.ncols() || rows.nrows() != names.len() {
-            return Err(AnalysisError::BadArgument(format!(
-                "output rows are {}x{}, need {}x{}",
-                rows.nrows(),
-                rows.ncols(),
-                names.len(),
-                dense.m.ncols()
-            )));
-        }
-        if rows.iter().any(|x| !x.is_finite()) {
-            return Err(AnalysisError::BadArgument(
-                "an output row is not finite".into(),
-            ));
+        let finite = rows.iter().all(|x| x.is_finite());
+        if rows.ncols() != dense.m.ncols() || rows.nrows() != names.len() || !finite {
+            return Err(AnalysisError::BadOutputRows {
+                rows: rows.nrows(),
+                cols: rows.ncols(),
+                finite,
+                need_rows: names.len(),
+                need_cols: dense.m.ncols(),
+            });
         }
         dense.out = rows;
         let mut info = self.info.clone().into_owned();
@@ -238,23 +234,18 @@ impl<'m> Prepared<'m> {
         opts: &RmsOptions,
     ) -> Result<(), AnalysisError> {
         if track.as_ore_b176().is_none() {
-            return Err(AnalysisError::BadArgument(
-                "the exact RMS needs an ORE B176 (rational) track spectrum; use the quadrature"
-                    .into(),
-            ));
+            return Err(AnalysisError::ExactNeeds(ExactRequirement::RationalTrack));
         }
         if opts.band().is_some() {
-            return Err(AnalysisError::BadArgument(
-                "the exact RMS integrates the whole axis; use the quadrature for a band".into(),
-            ));
+            return Err(AnalysisError::ExactNeeds(ExactRequirement::WholeAxis));
         }
         match opts.weighting {
-            Some(_) if opts.quantity != Quantity::Acceleration => Err(AnalysisError::BadArgument(
-                "the exact weighted RMS is of acceleration; use the quadrature".into(),
+            Some(_) if opts.quantity != Quantity::Acceleration => Err(AnalysisError::ExactNeeds(
+                ExactRequirement::WeightedAcceleration,
             )),
-            Some(w) if w.sections().is_none() => Err(AnalysisError::BadArgument(format!(
-                "the exact RMS needs a rational weighting, not `{w}`; use the quadrature"
-            ))),
+            Some(w) if w.sections().is_none() => Err(AnalysisError::ExactNeeds(
+                ExactRequirement::RationalWeighting(w.to_string()),
+            )),
             _ => Ok(()),
         }
     }

@@ -81,10 +81,7 @@ pub fn comfort(
     weighting: Weighting,
 ) -> Result<Vec<ComfortIndices>, AnalysisError> {
     if weighting.sections().is_none() {
-        return Err(AnalysisError::BadArgument(format!(
-            "the comfort index needs a filter weighting (wb-en12299, wb-iso8041, wk, wd), not \
-             `{weighting}`; Sperling's Wz is computed alongside"
-        )));
+        return Err(AnalysisError::NeedsFilterWeighting(weighting.to_string()));
     }
     let plain = p.rms(track, v, &RmsOptions::default())?;
     // Exact (residues over the vehicle's and the filter's poles) on ORE B176 tracks.
@@ -164,9 +161,7 @@ fn weighted_psd_squared(
         1_000_000,
     );
     if singular {
-        return Err(AnalysisError::BadArgument(
-            "the dynamic stiffness is singular on the frequency axis".into(),
-        ));
+        return Err(AnalysisError::SingularAt { hz: None });
     }
     Ok(q.values)
 }
@@ -197,9 +192,11 @@ pub fn profile(
     weighting: Weighting,
 ) -> Result<ComfortProfile, AnalysisError> {
     if points < 3 {
-        return Err(AnalysisError::BadArgument(format!(
-            "{points} points along the body: need at least 3"
-        )));
+        return Err(AnalysisError::out_of_range(
+            "points along the body",
+            points,
+            "at least 3",
+        ));
     }
     let geometry = BodyPoints::new(p, body)?;
     let (rear, front) = (geometry.extent.rear, geometry.extent.front);
@@ -265,23 +262,21 @@ impl BodyPoints {
     fn new(p: &Prepared, body: Option<&str>) -> Result<Self, AnalysisError> {
         let layout = p.layout()?;
         let index = match body {
-            Some(name) => layout.body_index(name).ok_or_else(|| {
-                let names: Vec<&str> = layout.bodies.iter().map(|b| b.name.as_str()).collect();
-                AnalysisError::BadArgument(format!(
-                    "unknown body `{name}`; bodies are: {}",
-                    names.join(", ")
-                ))
-            })?,
-            None => layout.outputs.first().map(|o| o.body).ok_or_else(|| {
-                AnalysisError::BadArgument("the model has no output to find its body".into())
-            })?,
+            Some(name) => layout
+                .body_index(name)
+                .ok_or_else(|| AnalysisError::UnknownBody {
+                    name: name.to_string(),
+                    valid: layout.bodies.iter().map(|b| b.name.clone()).collect(),
+                })?,
+            None => layout
+                .outputs
+                .first()
+                .map(|o| o.body)
+                .ok_or(AnalysisError::NoOutputs)?,
         };
-        let extent = layout.extent(index).ok_or_else(|| {
-            AnalysisError::BadArgument(format!(
-                "body `{}` has no length: give it outputs at two points or make it a beam",
-                layout.bodies[index].name
-            ))
-        })?;
+        let extent = layout
+            .extent(index)
+            .ok_or_else(|| AnalysisError::NoExtent(layout.bodies[index].name.clone()))?;
         let name = layout.bodies[index].name.clone();
         Ok(BodyPoints {
             layout,

@@ -1,4 +1,5 @@
-//! Errors of the analyses: bad inputs, and models that cannot be analysed.
+//! Errors of the analyses, typed: wrong requests ([`ErrorKind::Usage`]) and models that cannot
+//! be analysed ([`ErrorKind::Analysis`]).
 
 use std::fmt;
 
@@ -6,21 +7,83 @@ use model_frontend::MatrixKind;
 
 use crate::ParamError;
 
-/// Why an analysis could not run.
-#[derive(Debug, Clone, PartialEq)]
+/// Why an analysis could not run. [`AnalysisError::kind`] tells a wrong request (usage) from
+/// a model that cannot be analysed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum AnalysisError {
     /// A parameter could not be set.
-    Param(ParamError),
-    /// The speed is not a positive finite number (m/s).
+    #[error("{0}")]
+    Param(#[from] ParamError),
+    /// The speed is outside [`MIN_SPEED`]..[`MAX_SPEED`] (m/s).
+    #[error("speed {0} m/s is not allowed: railway speeds lie in {MIN_SPEED}..{MAX_SPEED} m/s")]
     BadSpeed(f64),
     /// No output of that name.
+    #[error("unknown output `{name}`; valid outputs: {}", .valid.join(", "))]
     UnknownOutput {
         /// The name asked for.
         name: String,
         /// The model's outputs.
         valid: Vec<String>,
     },
+    /// No body of that name.
+    #[error("unknown body `{name}`; bodies are: {}", .valid.join(", "))]
+    UnknownBody {
+        /// The name asked for.
+        name: String,
+        /// The model's bodies.
+        valid: Vec<String>,
+    },
+    /// A numeric option outside its valid range.
+    #[error("{what} {value}: need {allowed}")]
+    OutOfRange {
+        /// The option, e.g. `time step (s)`.
+        what: &'static str,
+        /// The value given, as printed.
+        value: String,
+        /// The valid range, e.g. `0 < dt <= 0.1 s`.
+        allowed: String,
+    },
+    /// The exact RMS does not apply to this request.
+    #[error("the exact RMS {0}; use the quadrature")]
+    ExactNeeds(ExactRequirement),
+    /// The comfort index needs a filter weighting.
+    #[error(
+        "the comfort index needs a filter weighting (wb-en12299, wb-iso8041, wk, wd), not \
+         `{0}`; Sperling's Wz is computed alongside"
+    )]
+    NeedsFilterWeighting(String),
+    /// The axes of a sweep do not make a sweep.
+    #[error("{0}")]
+    BadSweep(SweepProblem),
+    /// Output rows given to [`crate::Prepared::with_outputs`] of the wrong shape or not finite.
+    #[error(
+        "output rows are {rows}x{cols} (all finite: {finite}); need {need_rows}x{need_cols}, \
+         all finite"
+    )]
+    BadOutputRows {
+        /// Rows given.
+        rows: usize,
+        /// Columns given.
+        cols: usize,
+        /// Whether every entry is finite.
+        finite: bool,
+        /// Rows needed (one per name).
+        need_rows: usize,
+        /// Columns needed (the coordinates).
+        need_cols: usize,
+    },
+    /// A body without a length observed at fewer than two points has no extent.
+    #[error("body `{0}` has no length: give it outputs at two points or make it a beam")]
+    NoExtent(String),
+    /// The model has no output (to find the body of an analysis along a body).
+    #[error("the model has no output to find its body")]
+    NoOutputs,
     /// A matrix entry is NaN or infinite.
+    #[error(
+        "{matrix}[{}, {}] is not finite: check the parameters (a derived value may divide by \
+         zero or take the root of a negative number)",
+        .at.0, .at.1
+    )]
     NotFinite {
         /// Which matrix.
         matrix: MatrixKind,
@@ -28,6 +91,11 @@ pub enum AnalysisError {
         at: (String, String),
     },
     /// A matrix that must be invertible is singular.
+    #[error(
+        "{matrix} is singular: coordinate `{dof}` is unrestrained (attach it to an element with \
+         stiffness, or give it mass){}",
+        zero_stiffness_note(.zero_stiffness)
+    )]
     Singular {
         /// Which matrix.
         matrix: MatrixKind,
@@ -36,20 +104,37 @@ pub enum AnalysisError {
         /// Elements whose stiffness is zero at these parameters (a likely cause).
         zero_stiffness: Vec<String>,
     },
+    /// The dynamic stiffness `K - w^2 M + i w C` is singular on the frequency axis.
+    #[error("the dynamic stiffness is singular {} (an undamped resonance?)", at_hz(.hz))]
+    SingularAt {
+        /// The frequency (Hz), when known.
+        hz: Option<f64>,
+    },
     /// A mode grows in time.
+    #[error(
+        "the model is unstable: a mode at {frequency_hz:.4} Hz dominated by `{dof}` grows in \
+         time (check for negative stiffness or damping)"
+    )]
     Unstable {
         /// Its frequency (Hz).
         frequency_hz: f64,
         /// Its dominant coordinate.
         dof: String,
     },
-    /// An argument outside its valid range.
-    BadArgument(String),
-    /// The model cannot be analysed accurately: parameters many orders of magnitude apart
-    /// (a coordinate's rate beyond the allowed range) or a result that is not finite.
-    IllConditioned(String),
+    /// The model cannot be analysed accurately: parameters many orders of magnitude apart,
+    /// or a result that is not finite.
+    #[error("{0}")]
+    IllConditioned(IllCondition),
+    /// The time-domain integration failed.
+    #[error("the simulation failed: {0}")]
+    Simulation(SimulationFailure),
     /// The exact method cannot answer for this model: its pole-residue form failed the
     /// self-check against the direct solve, or a cluster of poles could not be summed.
+    #[error(
+        "the exact method cannot answer for this model: {reason}; modes concerned: {}; use the \
+         quadrature (`--method quadrature`, or `auto`, which falls back to it)",
+        .modes.join(", ")
+    )]
     NotExact {
         /// What failed.
         reason: String,
@@ -58,73 +143,148 @@ pub enum AnalysisError {
     },
 }
 
-impl fmt::Display for AnalysisError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+/// What kind of failure an error is: what the command line's exit status follows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ErrorKind {
+    /// The request is wrong (a parameter, speed, name, option or range): exit 2.
+    Usage,
+    /// The model cannot be analysed, or the analysis failed: exit 1.
+    Analysis,
+}
+
+impl AnalysisError {
+    /// Whether the request or the model is at fault.
+    pub fn kind(&self) -> ErrorKind {
+        use AnalysisError as E;
         match self {
-            AnalysisError::Param(e) => write!(f, "{e}"),
-            AnalysisError::BadSpeed(v) => write!(
-                f,
-                "speed {v} m/s is not allowed: railway speeds lie in {MIN_SPEED}..{MAX_SPEED} m/s"
-            ),
-            AnalysisError::UnknownOutput { name, valid } => {
-                write!(f, "unknown output `{name}`; valid outputs: {}", valid.join(", "))
-            }
-            AnalysisError::NotFinite { matrix, at } => write!(
-                f,
-                "{matrix}[{}, {}] is not finite: check the parameters (a derived value may divide by zero or take the root of a negative number)",
-                at.0, at.1
-            ),
-            AnalysisError::Singular {
-                matrix,
-                dof,
-                zero_stiffness,
-            } => {
-                write!(
-                    f,
-                    "{matrix} is singular: coordinate `{dof}` is unrestrained (attach it to an element with stiffness, or give it mass)"
-                )?;
-                if !zero_stiffness.is_empty() {
-                    write!(
-                        f,
-                        "; elements with zero stiffness at these parameters: {}",
-                        zero_stiffness.join(", ")
-                    )?;
-                }
-                Ok(())
-            }
-            AnalysisError::Unstable { frequency_hz, dof } => write!(
-                f,
-                "the model is unstable: a mode at {frequency_hz:.4} Hz dominated by `{dof}` grows in time (check for negative stiffness or damping)"
-            ),
-            AnalysisError::BadArgument(s) | AnalysisError::IllConditioned(s) => write!(f, "{s}"),
-            AnalysisError::NotExact { reason, modes } => write!(
-                f,
-                "the exact method cannot answer for this model: {reason}; modes concerned: {}; \
-                 use the quadrature (`--method quadrature`, or `auto`, which falls back to it)",
-                modes.join(", ")
-            ),
+            E::Param(_)
+            | E::BadSpeed(_)
+            | E::UnknownOutput { .. }
+            | E::UnknownBody { .. }
+            | E::OutOfRange { .. }
+            | E::ExactNeeds(_)
+            | E::NeedsFilterWeighting(_)
+            | E::BadSweep(_)
+            | E::BadOutputRows { .. } => ErrorKind::Usage,
+            E::NoExtent(_)
+            | E::NoOutputs
+            | E::NotFinite { .. }
+            | E::Singular { .. }
+            | E::SingularAt { .. }
+            | E::Unstable { .. }
+            | E::IllConditioned(_)
+            | E::Simulation(_)
+            | E::NotExact { .. } => ErrorKind::Analysis,
+        }
+    }
+
+    /// An [`AnalysisError::OutOfRange`].
+    pub fn out_of_range(
+        what: &'static str,
+        value: impl fmt::Display,
+        allowed: impl Into<String>,
+    ) -> Self {
+        AnalysisError::OutOfRange {
+            what,
+            value: value.to_string(),
+            allowed: allowed.into(),
         }
     }
 }
 
-impl std::error::Error for AnalysisError {}
-
-/// Checks that every value of a result is finite: an ill-conditioned system (parameters many
-/// orders of magnitude apart) must fail, never print NaN.
-pub fn check_result(what: &str, values: &[f64]) -> Result<(), AnalysisError> {
-    if values.iter().all(|x| x.is_finite()) {
-        Ok(())
+fn zero_stiffness_note(elements: &[String]) -> String {
+    if elements.is_empty() {
+        String::new()
     } else {
-        Err(AnalysisError::IllConditioned(format!(
-            "the {what} is not finite: the matrices are too ill-conditioned to solve; check \
-             the parameters for extreme values (many orders of magnitude apart)"
-        )))
+        format!(
+            "; elements with zero stiffness at these parameters: {}",
+            elements.join(", ")
+        )
     }
 }
 
-impl From<ParamError> for AnalysisError {
-    fn from(e: ParamError) -> Self {
-        AnalysisError::Param(e)
+fn at_hz(hz: &Option<f64>) -> String {
+    match hz {
+        Some(f) => format!("at {f:.6} Hz"),
+        None => "on the frequency axis".to_string(),
+    }
+}
+
+/// What the exact RMS needs that the request lacks.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ExactRequirement {
+    /// A rational track spectrum (ORE B176).
+    #[error("needs an ORE B176 (rational) track spectrum")]
+    RationalTrack,
+    /// The whole frequency axis, not a band.
+    #[error("integrates the whole axis, not a band")]
+    WholeAxis,
+    /// Acceleration, when weighted.
+    #[error("weighted is of acceleration")]
+    WeightedAcceleration,
+    /// A rational weighting (one with filter sections).
+    #[error("needs a rational weighting, not `{0}`")]
+    RationalWeighting(String),
+}
+
+/// Why the axes of a sweep are not a sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum SweepProblem {
+    /// Two or more speed axes.
+    #[error("at most one speed axis")]
+    TwoSpeedAxes,
+    /// A parameter sweep without a speed.
+    #[error("a parameter sweep needs a speed")]
+    NoSpeed,
+    /// An axis without values.
+    #[error("a sweep axis has no values")]
+    EmptyAxis,
+}
+
+/// Why a model cannot be analysed accurately.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum IllCondition {
+    /// A coordinate's rate `sqrt(K_ii / M_ii)` or `C_ii / M_ii` beyond or below the allowed.
+    #[error(
+        "coordinate `{dof}`: {what} is {rate:.3e} rad/s, {bound}: check the parameters for \
+         extreme values"
+    )]
+    Rate {
+        /// The coordinate.
+        dof: String,
+        /// `sqrt(stiffness / mass)` or `damping / mass`.
+        what: &'static str,
+        /// Its value (rad/s).
+        rate: f64,
+        /// The bound passed, as printed.
+        bound: String,
+    },
+    /// A result that is not finite.
+    #[error(
+        "the {0} is not finite: the matrices are too ill-conditioned to solve; check the \
+         parameters for extreme values (many orders of magnitude apart)"
+    )]
+    NotFinite(&'static str),
+}
+
+/// Why a time-domain integration failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+pub enum SimulationFailure {
+    /// A matrix the integrator factorises is singular.
+    #[error("{0} is singular")]
+    Singular(&'static str),
+    /// The response grew without bound.
+    #[error("it diverged (non-finite acceleration)")]
+    Diverged,
+}
+
+/// Checks that every value of a result is finite: an ill-conditioned system (parameters many
+/// orders of magnitude apart) must fail, never print NaN.
+pub fn check_result(what: &'static str, values: &[f64]) -> Result<(), AnalysisError> {
+    if values.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(AnalysisError::IllConditioned(IllCondition::NotFinite(what)))
     }
 }
 

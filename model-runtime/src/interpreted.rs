@@ -17,24 +17,20 @@ pub struct Interpreted {
 }
 
 /// Why a file could not be loaded.
-#[derive(Debug)]
+#[derive(Debug, thiserror::Error)]
 pub enum LoadError {
     /// The file could not be read.
-    Io(String, std::io::Error),
-    /// The file has errors.
-    Invalid(Diagnostics),
+    #[error("cannot read model file `{path}`: {source}")]
+    Io {
+        /// The file, as given.
+        path: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The file has errors (each with file, line and column).
+    #[error("{0}")]
+    Invalid(#[from] Diagnostics),
 }
-
-impl std::fmt::Display for LoadError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            LoadError::Io(path, e) => write!(f, "cannot read model file `{path}`: {e}"),
-            LoadError::Invalid(d) => write!(f, "{d}"),
-        }
-    }
-}
-
-impl std::error::Error for LoadError {}
 
 impl Interpreted {
     /// Checks `text` (named `file_name` in messages) and prepares it for evaluation.
@@ -73,9 +69,12 @@ impl Interpreted {
     /// bad byte), one that cannot be read is an I/O error.
     pub fn from_file(path: &Path) -> Result<Self, LoadError> {
         let shown = path.display().to_string();
-        let bytes = std::fs::read(path).map_err(|e| LoadError::Io(shown.clone(), e))?;
-        let text = model_frontend::decode(&shown, &bytes).map_err(LoadError::Invalid)?;
-        Self::from_source(&shown, text).map_err(LoadError::Invalid)
+        let bytes = std::fs::read(path).map_err(|source| LoadError::Io {
+            path: shown.clone(),
+            source,
+        })?;
+        let text = model_frontend::decode(&shown, &bytes)?;
+        Ok(Self::from_source(&shown, text)?)
     }
 
     /// The checked model (the front end's IR) and its symbolic matrices.

@@ -24,7 +24,7 @@ pub mod track;
 pub mod weighting;
 
 pub use analysis::Prepared;
-pub use error::AnalysisError;
+pub use error::{AnalysisError, ErrorKind};
 pub use interpreted::{Interpreted, LoadError};
 pub use model::{Model, ModelInfo, ParamSet, ParamSpec};
 pub use model_frontend::beam::FreeFreeMode;

@@ -6,7 +6,7 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use crate::cluster::Block;
-use crate::error::AnalysisError;
+use crate::error::{AnalysisError, IllCondition};
 use crate::system::DynSystem;
 
 /// One mode of vibration.
@@ -105,11 +105,12 @@ fn check_rates(sys: &DynSystem, dofs: &[String]) -> Result<(), AnalysisError> {
         let (m, k, c) = (sys.m[(i, i)], sys.k[(i, i)], sys.c[(i, i)]);
         let (wk, wc) = ((k / m).abs().sqrt(), (c / m).abs());
         if k > 0.0 && wk < MIN_RATE {
-            return Err(AnalysisError::IllConditioned(format!(
-                "coordinate `{}`: sqrt(stiffness / mass) is {wk:.3e} rad/s, below {MIN_RATE:.3e} \
-                 (a period of 12 days): check the parameters for extreme values",
-                label(dofs, i)
-            )));
+            return Err(AnalysisError::IllConditioned(IllCondition::Rate {
+                dof: label(dofs, i),
+                what: "sqrt(stiffness / mass)",
+                rate: wk,
+                bound: format!("below {MIN_RATE:.3e} (a period of 12 days)"),
+            }));
         }
         if wk > MAX_RATE || wc > MAX_RATE {
             let (what, rate) = if wk > MAX_RATE {
@@ -117,11 +118,12 @@ fn check_rates(sys: &DynSystem, dofs: &[String]) -> Result<(), AnalysisError> {
             } else {
                 ("damping / mass", wc)
             };
-            return Err(AnalysisError::IllConditioned(format!(
-                "coordinate `{}`: {what} is {rate:.3e} rad/s, beyond {MAX_RATE:.3e} (100 kHz): \
-                 check the parameters for extreme values",
-                label(dofs, i)
-            )));
+            return Err(AnalysisError::IllConditioned(IllCondition::Rate {
+                dof: label(dofs, i),
+                what,
+                rate,
+                bound: format!("beyond {MAX_RATE:.3e} (100 kHz)"),
+            }));
         }
     }
     Ok(())

@@ -38,9 +38,11 @@ pub fn minimise(
 ) -> Result<Optimum, AnalysisError> {
     check_speed(v)?;
     if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-        return Err(AnalysisError::BadArgument(format!(
-            "range {lo}:{hi}: need finite low < high"
-        )));
+        return Err(AnalysisError::out_of_range(
+            "range",
+            format!("{lo}:{hi}"),
+            "finite low < high",
+        ));
     }
     let out = model.info().output_index(output)?;
     let eval = |x: f64| -> Result<f64, AnalysisError> {

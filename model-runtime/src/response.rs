@@ -121,15 +121,15 @@ impl ReceptanceTable {
         let mut y = vec![Complex64::new(0.0, 0.0); ni * no * freqs_hz.len()];
         for (k, f) in freqs_hz.iter().enumerate() {
             if !(f.is_finite() && *f >= 0.0) {
-                return Err(AnalysisError::BadArgument(format!(
-                    "frequency {f} Hz: frequencies must be finite and >= 0"
-                )));
+                return Err(AnalysisError::out_of_range(
+                    "frequency (Hz)",
+                    f,
+                    "a finite frequency >= 0",
+                ));
             }
             let w = 2.0 * std::f64::consts::PI * f;
             if !sys.output_receptance(w, &mut y[k * ni * no..(k + 1) * ni * no]) {
-                return Err(AnalysisError::BadArgument(format!(
-                    "the dynamic stiffness is singular at {f} Hz"
-                )));
+                return Err(AnalysisError::SingularAt { hz: Some(*f) });
             }
         }
         Ok(ReceptanceTable {

@@ -84,16 +84,19 @@ impl RmsOptions {
     /// Checks the tolerance and the band.
     pub fn validate(&self) -> Result<(), AnalysisError> {
         if !(self.rel_tol > 0.0 && self.rel_tol < 1.0) {
-            return Err(AnalysisError::BadArgument(format!(
-                "relative tolerance {} must lie in (0, 1)",
-                self.rel_tol
-            )));
+            return Err(AnalysisError::out_of_range(
+                "relative tolerance",
+                self.rel_tol,
+                "0 < tolerance < 1",
+            ));
         }
         if let Some((lo, hi)) = self.band() {
             if !(lo >= 0.0 && hi > lo && hi <= MAX_BAND_HZ) {
-                return Err(AnalysisError::BadArgument(format!(
-                    "band {lo}..{hi} Hz: need 0 <= low < high <= {MAX_BAND_HZ} Hz"
-                )));
+                return Err(AnalysisError::out_of_range(
+                    "band (Hz)",
+                    format!("{lo}..{hi}"),
+                    format!("0 <= low < high <= {MAX_BAND_HZ} Hz"),
+                ));
             }
         }
         Ok(())
@@ -257,10 +260,9 @@ fn singular(w: f64) -> AnalysisError {
     if w.is_nan() {
         return crate::error::check_result("RMS", &[f64::NAN]).unwrap_err();
     }
-    AnalysisError::BadArgument(format!(
-        "the dynamic stiffness is singular at {:.6} Hz (an undamped resonance?)",
-        w / TWO_PI
-    ))
+    AnalysisError::SingularAt {
+        hz: Some(w / TWO_PI),
+    }
 }
 
 fn finish(

@@ -4,7 +4,7 @@
 use rayon::prelude::*;
 
 use crate::analysis::Prepared;
-use crate::error::{check_speed, AnalysisError};
+use crate::error::{check_speed, AnalysisError, SweepProblem};
 use crate::model::Model;
 use crate::rms::{RmsOptions, RmsResult};
 use crate::track::TrackSpectrum;
@@ -50,21 +50,17 @@ pub fn sweep(
 ) -> Result<Vec<SweepPoint>, AnalysisError> {
     let speed_axes = axes.iter().filter(|a| matches!(a, Axis::Speed(_))).count();
     if speed_axes > 1 {
-        return Err(AnalysisError::BadArgument("at most one speed axis".into()));
+        return Err(AnalysisError::BadSweep(SweepProblem::TwoSpeedAxes));
     }
     if speed_axes == 0 && speed.is_none() {
-        return Err(AnalysisError::BadArgument(
-            "a parameter sweep needs a speed".into(),
-        ));
+        return Err(AnalysisError::BadSweep(SweepProblem::NoSpeed));
     }
     if let Some(v) = speed {
         check_speed(v)?;
     }
     for a in axes {
         if a.values().is_empty() {
-            return Err(AnalysisError::BadArgument(
-                "a sweep axis has no values".into(),
-            ));
+            return Err(AnalysisError::BadSweep(SweepProblem::EmptyAxis));
         }
         if let Axis::Speed(vs) = a {
             for v in vs {

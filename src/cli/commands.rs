@@ -29,11 +29,7 @@ impl Loaded {
             .collect::<Result<_, _>>()?;
         let loaded = Loaded { model, set };
         // Reject unknown or derived names before any work.
-        loaded
-            .model
-            .get()
-            .build(&loaded.overrides())
-            .map_err(|e| CliError::usage(e.to_string()))?;
+        loaded.model.get().build(&loaded.overrides())?;
         Ok(loaded)
     }
 
@@ -96,7 +92,7 @@ pub fn check(file: &Path) -> Result<(), CliError> {
     let shown = file.display().to_string();
     let bytes =
         std::fs::read(file).map_err(|e| CliError::usage(format!("cannot read `{shown}`: {e}")))?;
-    let text = model_frontend::decode(&shown, &bytes).map_err(|d| CliError::diagnostics(&d))?;
+    let text = model_frontend::decode(&shown, &bytes)?;
     match model_frontend::check(&shown, text) {
         Ok(m) => {
             let v = &m.vehicle;
@@ -109,7 +105,7 @@ pub fn check(file: &Path) -> Result<(), CliError> {
                 v.params.len()
             ))
         }
-        Err(d) => Err(CliError::diagnostics(&d)),
+        Err(d) => Err(d.into()),
     }
 }
 
@@ -125,11 +121,7 @@ pub fn matrices(args: &ModelArgs, symbolic: bool, format: Format) -> Result<(), 
         }
         return print(&info.symbolic);
     }
-    let sys = l
-        .get()
-        .build(&l.overrides())
-        .map_err(|e| CliError::usage(e.to_string()))?
-        .to_dyn();
+    let sys = l.get().build(&l.overrides())?.to_dyn();
     let labels = |kind: MatrixKind| kind.labels(&info.dofs, &info.inputs, &info.outputs);
     if format == Format::Json {
         let mut doc = serde_json::Map::new();

@@ -1,71 +1,76 @@
-//! CLI errors and their exit statuses: 2 for usage, 1 for a failed analysis or invalid file.
+//! CLI errors, typed; the exit status follows the kind: 2 for a wrong request, 1 for an invalid
+//! model file or a failed analysis.
 
-use std::fmt;
-
-use model_runtime::AnalysisError;
+use model_runtime::{AnalysisError, ErrorKind, LoadError};
 
 /// An error that ends the command.
-#[derive(Debug)]
-pub struct CliError {
-    /// Exit status.
-    pub code: i32,
-    /// What to print.
-    pub message: String,
-    /// Whether the message already carries its own `error:` lines (DSL diagnostics).
-    pub rendered: bool,
+#[derive(Debug, thiserror::Error)]
+pub enum CliError {
+    /// The arguments are wrong (exit 2).
+    #[error("{0}")]
+    Usage(String),
+    /// An analysis refused the request (exit 2) or could not be done (exit 1).
+    #[error("{0}")]
+    Analysis(#[from] AnalysisError),
+    /// A model file could not be read or has errors (exit 1).
+    #[error("{0}")]
+    Load(#[from] LoadError),
+    /// A file's diagnostics, rendered with their `error:` lines (exit 1).
+    #[error("{0}")]
+    Invalid(#[from] model_frontend::Diagnostics),
+    /// An output could not be written (exit 1).
+    #[error("{what}: {source}")]
+    Write {
+        /// What was being written.
+        what: String,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The command could not complete (exit 1).
+    #[error("{0}")]
+    Failure(String),
 }
 
 impl CliError {
     /// A usage error: the arguments are wrong (exit 2).
     pub fn usage(message: impl Into<String>) -> Self {
-        CliError {
-            code: 2,
-            message: message.into(),
-            rendered: false,
-        }
+        CliError::Usage(message.into())
     }
 
     /// The command could not complete (exit 1).
     pub fn failure(message: impl Into<String>) -> Self {
-        CliError {
-            code: 1,
-            message: message.into(),
-            rendered: false,
+        CliError::Failure(message.into())
+    }
+
+    /// The exit status: 2 for a wrong request, 1 otherwise.
+    pub fn code(&self) -> i32 {
+        match self {
+            CliError::Usage(_) => 2,
+            CliError::Analysis(e) if e.kind() == ErrorKind::Usage => 2,
+            _ => 1,
         }
     }
 
-    /// A file's diagnostics, already rendered with `error:` lines (exit 1).
-    pub fn diagnostics(d: &model_frontend::Diagnostics) -> Self {
-        CliError {
-            code: 1,
-            message: d.to_string(),
-            rendered: true,
-        }
-    }
-}
-
-impl fmt::Display for CliError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}", self.message)
+    /// Whether the message already carries its own `error:` lines (DSL diagnostics).
+    pub fn rendered(&self) -> bool {
+        matches!(
+            self,
+            CliError::Invalid(_) | CliError::Load(LoadError::Invalid(_))
+        )
     }
 }
 
-impl From<AnalysisError> for CliError {
-    /// Bad arguments (parameters, speeds, outputs, ranges) are usage errors; a model that
-    /// cannot be analysed is a failure.
-    fn from(e: AnalysisError) -> Self {
-        match e {
-            AnalysisError::Param(_)
-            | AnalysisError::BadSpeed(_)
-            | AnalysisError::UnknownOutput { .. }
-            | AnalysisError::BadArgument(_) => CliError::usage(e.to_string()),
-            _ => CliError::failure(e.to_string()),
-        }
+impl From<model_runtime::ParamError> for CliError {
+    fn from(e: model_runtime::ParamError) -> Self {
+        CliError::Analysis(e.into())
     }
 }
 
 impl From<std::io::Error> for CliError {
     fn from(e: std::io::Error) -> Self {
-        CliError::failure(format!("i/o error: {e}"))
+        CliError::Write {
+            what: "i/o error".into(),
+            source: e,
+        }
     }
 }

@@ -38,8 +38,10 @@ impl Progress {
 
 /// Runs the study and writes everything into `out`.
 pub fn run(out: &Path) -> Result<(), CliError> {
-    std::fs::create_dir_all(out)
-        .map_err(|e| CliError::failure(format!("cannot create `{}`: {e}", out.display())))?;
+    std::fs::create_dir_all(out).map_err(|source| CliError::Write {
+        what: format!("cannot create `{}`", out.display()),
+        source,
+    })?;
     let start = Instant::now();
     let progress = Progress {
         enabled: std::io::stderr().is_terminal(),

@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use model_runtime::track::TableSpectrum;
-use model_runtime::{Interpreted, LoadError, Model, OreB176, TrackSpectrum};
+use model_runtime::{Interpreted, Model, OreB176, TrackSpectrum};
 
 use super::error::CliError;
 
@@ -34,8 +34,7 @@ pub fn model(spec: &str) -> Result<ModelRef, CliError> {
     if path.exists() {
         return match Interpreted::from_file(path) {
             Ok(m) => Ok(ModelRef::Loaded(Box::new(m))),
-            Err(LoadError::Invalid(d)) => Err(CliError::diagnostics(&d)),
-            Err(e) => Err(CliError::failure(e.to_string())),
+            Err(e) => Err(e.into()),
         };
     }
     Err(CliError::usage(format!(
@@ -181,11 +180,11 @@ mod tests {
     #[test]
     fn assignments_and_ranges() {
         assert_eq!(assignment("mc=40000").unwrap(), ("mc".to_string(), 40000.0));
-        assert_eq!(assignment("mc=abc").unwrap_err().code, 2);
-        assert_eq!(range("0.5:0.1").unwrap_err().code, 2);
+        assert_eq!(assignment("mc=abc").unwrap_err().code(), 2);
+        assert_eq!(range("0.5:0.1").unwrap_err().code(), 2);
         assert_eq!(range("0.1:0.5").unwrap(), (0.1, 0.5));
         assert!(track("A=1e-6").is_ok());
         assert!(track("fra-4").is_ok() && track("china-hsr").is_ok());
-        assert!(track("bumpy").is_err_and(|e| e.code == 2 && e.message.contains("fra-6")));
+        assert!(track("bumpy").is_err_and(|e| e.code() == 2 && e.to_string().contains("fra-6")));
     }
 }

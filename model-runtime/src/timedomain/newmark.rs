@@ -13,7 +13,7 @@ use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, Dyn, OMatrix, OVector, U1};
 
 use super::realisation::{Profile, ProfileOptions};
-use crate::error::{check_speed, AnalysisError};
+use crate::error::{check_speed, AnalysisError, SimulationFailure};
 use crate::system::{DynSystem, FixedSystem};
 use crate::track::TrackSpectrum;
 
@@ -122,20 +122,25 @@ where
     let v = check_speed(v)?;
     let h = opts.dt;
     if !(h.is_finite() && h > 0.0 && h <= 0.1) {
-        return Err(AnalysisError::BadArgument(format!(
-            "time step {h} s: need 0 < dt <= 0.1 s"
-        )));
+        return Err(AnalysisError::out_of_range(
+            "time step (s)",
+            h,
+            "0 < dt <= 0.1 s",
+        ));
     }
     if !(opts.transient_s.is_finite() && opts.transient_s >= 0.0) {
-        return Err(AnalysisError::BadArgument(format!(
-            "transient {} s: need a finite value >= 0",
-            opts.transient_s
-        )));
+        return Err(AnalysisError::out_of_range(
+            "transient (s)",
+            opts.transient_s,
+            "a finite value >= 0",
+        ));
     }
     if !(length.is_finite() && length > 0.0) {
-        return Err(AnalysisError::BadArgument(format!(
-            "track length {length} m: need a positive length"
-        )));
+        return Err(AnalysisError::out_of_range(
+            "track length (m)",
+            length,
+            "a positive length",
+        ));
     }
     let (n_dim, ni_dim) = sys.ku.shape_generic();
     let no = sys.out.nrows();
@@ -152,9 +157,11 @@ where
     let steps = (total / (v * h)).ceil() as usize;
     let recorded = (length / (v * h)).floor() as usize;
     if steps > 200_000_000 {
-        return Err(AnalysisError::BadArgument(format!(
-            "{steps} steps: use a larger step or a shorter track"
-        )));
+        return Err(AnalysisError::out_of_range(
+            "time steps",
+            steps,
+            "at most 200000000: use a larger step or a shorter track",
+        ));
     }
     // The profile starts `span` behind the leading axle, so every axle stays on it.
     let profile = Profile::generate(track, total + span + 1.0, &opts.profile)?;
@@ -177,7 +184,8 @@ where
         h * (0.5 * gamma / beta - 1.0),
     );
     let k_eff = sys.k + sys.c * b0 + sys.m * a0;
-    let singular = |what: &str| AnalysisError::BadArgument(format!("{what} is singular"));
+    let singular =
+        |what: &'static str| AnalysisError::Simulation(SimulationFailure::Singular(what));
     let lu = Lu::new(k_eff).ok_or_else(|| singular("the effective stiffness"))?;
     let (mut u, mut du) = (zeros_i(), zeros_i());
     input(0.0, &mut u, &mut du);
@@ -214,9 +222,7 @@ where
         }
     }
     if acceleration.iter().flatten().any(|a| !a.is_finite()) {
-        return Err(AnalysisError::BadArgument(
-            "the simulation diverged (non-finite acceleration)".into(),
-        ));
+        return Err(AnalysisError::Simulation(SimulationFailure::Diverged));
     }
     Ok(Simulation {
         dt: h,

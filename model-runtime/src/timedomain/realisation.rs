@@ -109,9 +109,12 @@ impl Profile {
         length: f64,
         opts: &ProfileOptions,
     ) -> Result<Profile, AnalysisError> {
-        let bad = |m: String| Err(AnalysisError::BadArgument(m));
         if !(length.is_finite() && length > 0.0 && length <= 1e7) {
-            return bad(format!("track length {length} m: need 0 < length <= 1e7 m"));
+            return Err(AnalysisError::out_of_range(
+                "track length (m)",
+                length,
+                "0 < length <= 1e7 m",
+            ));
         }
         let ProfileOptions {
             lambda_min,
@@ -120,15 +123,18 @@ impl Profile {
             seed,
         } = *opts;
         if !(dx.is_finite() && dx > 0.0 && lambda_min >= 4.0 * dx && lambda_max > lambda_min) {
-            return bad(format!(
-                "wavelengths {lambda_min}-{lambda_max} m on a {dx} m grid: need \
-                 4 dx <= lambda_min < lambda_max"
+            return Err(AnalysisError::out_of_range(
+                "wavelengths (m)",
+                format!("{lambda_min}-{lambda_max} on a {dx} m grid"),
+                "4 dx <= lambda_min < lambda_max",
             ));
         }
         let needed = (length.max(lambda_max) / dx).ceil() as usize + 2;
         if needed > 1 << 27 {
-            return bad(format!(
-                "{needed} grid points: use a coarser grid or a shorter track"
+            return Err(AnalysisError::out_of_range(
+                "grid points",
+                needed,
+                "at most 2^27: use a coarser grid or a shorter track",
             ));
         }
         let n = needed.next_power_of_two();
