@@ -2,7 +2,7 @@
 //! and the published claims, on the compiled paper models.
 
 use model_runtime::optimize::minimise;
-use model_runtime::sweep::{param_sweep, speed_sweep};
+use model_runtime::sweep::{critical_point, param_sweep, speed_sweep};
 use model_runtime::{kmh, AnalysisError, Model, OreB176, Prepared, Quantity, RmsOptions};
 
 /// One of the five vehicles compared throughout the paper.
@@ -279,11 +279,7 @@ impl Study {
     pub fn critical(&self, variant: usize) -> Vec<usize> {
         self.by_speed[variant]
             .iter()
-            .map(|r| {
-                (0..r.len())
-                    .max_by(|&a, &b| r[a].total_cmp(&r[b]))
-                    .unwrap_or(0)
-            })
+            .map(|r| critical_point(r))
             .collect()
     }
 

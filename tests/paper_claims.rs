@@ -95,7 +95,7 @@ fn critical_sweep(model: &dyn Model, set: &[(&str, f64)]) -> Vec<(f64, usize)> {
         speed_sweep(model, set, &ms, &OreB176::default(), &RmsOptions::default()).unwrap();
     speeds
         .into_iter()
-        .zip(results.iter().map(critical_point))
+        .zip(results.iter().map(|r| critical_point(&r.rms)))
         .collect()
 }
 

@@ -27,7 +27,7 @@ fn two_dimensional_grid_equals_pointwise_rms() {
             .rms(&track, v, &opts)
             .unwrap();
         assert_eq!(p.result.rms, direct.rms);
-        assert_eq!(critical_point(&p.result), critical_point(&direct));
+        assert_eq!(critical_point(&p.result.rms), critical_point(&direct.rms));
     }
 }
 

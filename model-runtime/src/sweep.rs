@@ -170,10 +170,11 @@ pub fn param_sweep(
     Ok(pts.into_iter().map(|p| p.result).collect())
 }
 
-/// Index of the output with the largest RMS.
-pub fn critical_point(result: &RmsResult) -> usize {
-    (0..result.rms.len())
-        .max_by(|&a, &b| result.rms[a].total_cmp(&result.rms[b]))
+/// The critical point: index of the output with the largest RMS in `rms` (one value per
+/// output, e.g. [`RmsResult::rms`]); the last of equal ones, 0 when empty.
+pub fn critical_point(rms: &[f64]) -> usize {
+    (0..rms.len())
+        .max_by(|&a, &b| rms[a].total_cmp(&rms[b]))
         .unwrap_or(0)
 }
 

@@ -2,106 +2,134 @@
 
 use std::fmt::Write as _;
 
+use clap::Args;
 use model_runtime::comfort::{comfort, profile};
-use model_runtime::{kmh, Weighting};
+use model_runtime::kmh;
 use serde_json::json;
 
-use super::commands::{print, Loaded};
+use super::args::{Format, ModelArgs, TrackArgs, WeightingArg};
 use super::error::CliError;
+use super::loaded::{print, Loaded};
 use super::spec;
-use super::{Format, ModelArgs, TrackArgs};
 
-/// Runs `railvib comfort`.
-pub fn run(
-    args: &ModelArgs,
-    speed: f64,
-    weighting: Weighting,
-    track: &TrackArgs,
-    body: Option<&str>,
-    points: usize,
-    format: Format,
-) -> Result<(), CliError> {
-    let speed = spec::speed_kmh(speed)?;
-    if !(3..=10_000).contains(&points) {
-        return Err(CliError::usage(format!(
-            "--points {points}: between 3 and 10000 points along the body"
-        )));
-    }
-    let track = track.spectrum()?;
-    let l = Loaded::new(args)?;
-    let p = l.prepared()?;
-    let v = kmh(speed);
-    let at_outputs = comfort(&p, track.as_ref(), v, weighting)?;
-    let along = profile(&p, body, points, track.as_ref(), v, weighting)?;
-    let info = p.info();
-    let (worst_x, worst) = along.worst;
-    let text = match format {
-        Format::Json => {
-            let mut pts = serde_json::Map::new();
-            for (name, c) in info.outputs.iter().zip(&at_outputs) {
-                pts.insert(
-                    name.clone(),
-                    json!({"rms": c.rms, "weighted_rms": c.weighted_rms, "n_mv": c.n_mv,
-                           "wz": c.wz, "a_p95": c.a_p95, "bandwidth_hz": c.bandwidth_hz}),
+/// Ride comfort at every output and along the carbody: RMS, weighted RMS, N_MV, Sperling Wz.
+#[derive(Debug, Args)]
+pub struct ComfortArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Speed in km/h.
+    #[arg(long, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Frequency weighting of the comfort index.
+    #[arg(long, value_enum, default_value_t = WeightingArg::WbEn12299)]
+    pub weighting: WeightingArg,
+    #[command(flatten)]
+    pub track: TrackArgs,
+    /// The body scanned for the worst point (default: the body of the first output).
+    #[arg(long)]
+    pub body: Option<String>,
+    /// Evenly spaced points along the body (the worst is then refined between them).
+    #[arg(long, default_value_t = 53)]
+    pub points: usize,
+    /// Output format (csv: the profile along the body).
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+impl ComfortArgs {
+    /// Runs the command.
+    pub fn run(&self) -> Result<(), CliError> {
+        let (args, speed, weighting, track, body, points, format) = (
+            &self.model,
+            self.speed,
+            self.weighting.weighting(),
+            &self.track,
+            self.body.as_deref(),
+            self.points,
+            self.format,
+        );
+        let speed = spec::speed_kmh(speed)?;
+        if !(3..=10_000).contains(&points) {
+            return Err(CliError::usage(format!(
+                "--points {points}: between 3 and 10000 points along the body"
+            )));
+        }
+        let track = track.spectrum()?;
+        let l = Loaded::new(args)?;
+        let p = l.prepared()?;
+        let v = kmh(speed);
+        let at_outputs = comfort(&p, track.as_ref(), v, weighting)?;
+        let along = profile(&p, body, points, track.as_ref(), v, weighting)?;
+        let info = p.info();
+        let (worst_x, worst) = along.worst;
+        let text = match format {
+            Format::Json => {
+                let mut pts = serde_json::Map::new();
+                for (name, c) in info.outputs.iter().zip(&at_outputs) {
+                    pts.insert(
+                        name.clone(),
+                        json!({"rms": c.rms, "weighted_rms": c.weighted_rms, "n_mv": c.n_mv,
+                               "wz": c.wz, "a_p95": c.a_p95, "bandwidth_hz": c.bandwidth_hz}),
+                    );
+                }
+                let doc = json!({
+                    "model": info.name,
+                    "speed_kmh": speed,
+                    "weighting": weighting.name(),
+                    "method": at_outputs.first().map_or("exact", |c| c.method.name()),
+                    "track": track.describe(),
+                    "points": pts,
+                    "worst": {"body": along.body, "position_m": worst_x,
+                              "weighted_rms": worst.weighted_rms, "rms": worst.rms,
+                              "n_mv": worst.n_mv, "wz": worst.wz},
+                });
+                format!(
+                    "{}\n",
+                    serde_json::to_string_pretty(&doc).unwrap_or_default()
+                )
+            }
+            Format::Csv => {
+                let mut t = "position_m,rms_m_s2,weighted_rms_m_s2,n_mv,wz\n".to_string();
+                for (x, c) in along.positions_m.iter().zip(&along.indices) {
+                    let _ = writeln!(t, "{x},{},{},{},{}", c.rms, c.weighted_rms, c.n_mv, c.wz);
+                }
+                t
+            }
+            Format::Table => {
+                let mut t = format!(
+                    "Ride comfort of `{}` at {speed} km/h, weighting {weighting}, on {}\n",
+                    info.name,
+                    track.describe()
                 );
-            }
-            let doc = json!({
-                "model": info.name,
-                "speed_kmh": speed,
-                "weighting": weighting.name(),
-                "method": at_outputs.first().map_or("exact", |c| c.method.name()),
-                "track": track.describe(),
-                "points": pts,
-                "worst": {"body": along.body, "position_m": worst_x,
-                          "weighted_rms": worst.weighted_rms, "rms": worst.rms,
-                          "n_mv": worst.n_mv, "wz": worst.wz},
-            });
-            format!(
-                "{}\n",
-                serde_json::to_string_pretty(&doc).unwrap_or_default()
-            )
-        }
-        Format::Csv => {
-            let mut t = "position_m,rms_m_s2,weighted_rms_m_s2,n_mv,wz\n".to_string();
-            for (x, c) in along.positions_m.iter().zip(&along.indices) {
-                let _ = writeln!(t, "{x},{},{},{},{}", c.rms, c.weighted_rms, c.n_mv, c.wz);
-            }
-            t
-        }
-        Format::Table => {
-            let mut t = format!(
-                "Ride comfort of `{}` at {speed} km/h, weighting {weighting}, on {}\n",
-                info.name,
-                track.describe()
-            );
-            let _ = writeln!(
-                t,
-                "{:<12} {:>12} {:>14} {:>8} {:>8}",
-                "point", "RMS [m/s^2]", "weighted RMS", "N_MV", "Wz"
-            );
-            for (name, c) in info.outputs.iter().zip(&at_outputs) {
                 let _ = writeln!(
                     t,
-                    "{name:<12} {:>12.5} {:>14.5} {:>8.3} {:>8.3}",
-                    c.rms, c.weighted_rms, c.n_mv, c.wz
+                    "{:<12} {:>12} {:>14} {:>8} {:>8}",
+                    "point", "RMS [m/s^2]", "weighted RMS", "N_MV", "Wz"
                 );
+                for (name, c) in info.outputs.iter().zip(&at_outputs) {
+                    let _ = writeln!(
+                        t,
+                        "{name:<12} {:>12.5} {:>14.5} {:>8.3} {:>8.3}",
+                        c.rms, c.weighted_rms, c.n_mv, c.wz
+                    );
+                }
+                let _ = writeln!(
+                    t,
+                    "worst point of `{}`: {worst_x:+.3} m from its centre (positive to the front): \
+                     weighted RMS {:.5} m/s^2, N_MV {:.3}, Wz {:.3}",
+                    along.body, worst.weighted_rms, worst.n_mv, worst.wz
+                );
+                if let Some(c) = at_outputs.first() {
+                    let _ = writeln!(t, "weighted RMS by the {} method", c.method);
+                }
+                let _ = writeln!(
+                    t,
+                    "N_MV = 6 a_P95, a_P95 the 95th percentile of 5-s RMS values of a stationary \
+                     Gaussian process with the weighted RMS and its statistical bandwidth."
+                );
+                t
             }
-            let _ = writeln!(
-                t,
-                "worst point of `{}`: {worst_x:+.3} m from its centre (positive to the front): \
-                 weighted RMS {:.5} m/s^2, N_MV {:.3}, Wz {:.3}",
-                along.body, worst.weighted_rms, worst.n_mv, worst.wz
-            );
-            if let Some(c) = at_outputs.first() {
-                let _ = writeln!(t, "weighted RMS by the {} method", c.method);
-            }
-            let _ = writeln!(
-                t,
-                "N_MV = 6 a_P95, a_P95 the 95th percentile of 5-s RMS values of a stationary \
-                 Gaussian process with the weighted RMS and its statistical bandwidth."
-            );
-            t
-        }
-    };
-    print(&text)
+        };
+        print(&text)
+    }
 }

@@ -2,7 +2,9 @@
 //! `report.md`.
 
 use std::io::{IsTerminal, Write};
-use std::path::Path;
+use std::path::{Path, PathBuf};
+
+use clap::Args;
 use std::time::Instant;
 
 use super::CliError;
@@ -36,8 +38,23 @@ impl Progress {
     }
 }
 
+/// Regenerate the paper's Figures 2 to 10, two comfort figures (SVG and CSV) and report.md.
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    /// Output directory.
+    #[arg(long, default_value = "results")]
+    pub out: PathBuf,
+}
+
+impl ReproduceArgs {
+    /// Runs the study and writes everything into `--out`.
+    pub fn run(&self) -> Result<(), CliError> {
+        write_all(&self.out)
+    }
+}
+
 /// Runs the study and writes everything into `out`.
-pub fn run(out: &Path) -> Result<(), CliError> {
+fn write_all(out: &Path) -> Result<(), CliError> {
     std::fs::create_dir_all(out).map_err(|source| CliError::Write {
         what: format!("cannot create `{}`", out.display()),
         source,

@@ -1,153 +1,166 @@
 //! `railvib simulate`: a time-domain run on a seeded track realisation.
 
 use std::fmt::Write as _;
-use std::path::Path;
+use std::path::PathBuf;
+
+use clap::Args;
 
 use model_runtime::kmh;
 use model_runtime::timedomain::{history_comfort, SimulationOptions};
 use serde_json::json;
 
-use super::commands::print;
+use super::args::{Format, ModelArgs, TrackArgs};
 use super::error::CliError;
+use super::loaded::print;
 use super::spec;
-use super::{Format, ModelArgs, TrackArgs};
 use crate::output::emit;
 
-/// The arguments of `railvib simulate`.
-pub struct Request<'a> {
-    /// Model and overrides.
-    pub model: &'a ModelArgs,
-    /// km/h.
+/// Time-domain simulation on a seeded random track: RMS summary and time histories (CSV).
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Speed in km/h.
+    #[arg(long, allow_negative_numbers = true)]
     pub speed: f64,
-    /// Recorded track length (m).
+    /// Length of track recorded (m), after a 20 s run-in.
+    #[arg(long, allow_negative_numbers = true)]
     pub length: f64,
-    /// Seed of the realisation.
+    /// Seed of the track realisation.
+    #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Track spectrum.
-    pub track: &'a TrackArgs,
-    /// Integration step (s).
+    #[command(flatten)]
+    pub track: TrackArgs,
+    /// Time step (s) of the Newmark integration.
+    #[arg(long, default_value_t = 1e-3)]
     pub dt: f64,
-    /// Samples per second in the CSV.
+    /// Samples per second written to --out (the integration step is kept for the RMS).
+    #[arg(long, default_value_t = 200.0)]
     pub sample_rate: f64,
-    /// CSV destination.
-    pub out: Option<&'a Path>,
-    /// Summary format.
+    /// Write the time histories (t, track under each input, output accelerations) here.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Output format of the summary.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
 }
 
-/// Runs `railvib simulate`.
-pub fn run(r: &Request) -> Result<(), CliError> {
-    let speed = spec::speed_kmh(r.speed)?;
-    if !(r.length.is_finite() && r.length > 0.0 && r.length <= 1e7) {
-        return Err(CliError::usage(format!(
-            "--length {}: a positive track length in metres, at most 1e7",
-            r.length
-        )));
-    }
-    if !(r.dt.is_finite() && r.dt > 0.0 && r.dt <= 0.01) {
-        return Err(CliError::usage(format!(
-            "--dt {}: a time step in seconds, 0 < dt <= 0.01",
-            r.dt
-        )));
-    }
-    if !(r.sample_rate.is_finite() && r.sample_rate > 0.0 && r.sample_rate <= 1.0 / r.dt) {
-        return Err(CliError::usage(format!(
-            "--sample-rate {}: between 0 and 1/dt = {} per second",
-            r.sample_rate,
-            1.0 / r.dt
-        )));
-    }
-    let set: Vec<(String, f64)> = r
-        .model
-        .set
-        .iter()
-        .map(|s| spec::assignment(s))
-        .collect::<Result<_, _>>()?;
-    let overrides: Vec<(&str, f64)> = set.iter().map(|(n, v)| (n.as_str(), *v)).collect();
-    let track = r.track.spectrum()?;
-    let mut opts = SimulationOptions {
-        dt: r.dt,
-        ..Default::default()
-    };
-    opts.profile.seed = r.seed;
-    let model = spec::model(&r.model.model)?;
-    let v = kmh(speed);
-    let sim = model
-        .get()
-        .simulate(&overrides, track.as_ref(), v, r.length, &opts)?;
-    let info = model.get().info().clone();
-    if let Some(path) = r.out {
-        let every = ((1.0 / r.sample_rate) / r.dt).round().max(1.0) as usize;
-        let mut t = "time_s".to_string();
-        for i in &info.inputs {
-            let _ = write!(t, ",{i}_m");
+impl SimulateArgs {
+    /// Runs the command.
+    pub fn run(&self) -> Result<(), CliError> {
+        let r = self;
+        let speed = spec::speed_kmh(r.speed)?;
+        if !(r.length.is_finite() && r.length > 0.0 && r.length <= 1e7) {
+            return Err(CliError::usage(format!(
+                "--length {}: a positive track length in metres, at most 1e7",
+                r.length
+            )));
         }
-        for o in &info.outputs {
-            let _ = write!(t, ",{o}_m_s2");
+        if !(r.dt.is_finite() && r.dt > 0.0 && r.dt <= 0.01) {
+            return Err(CliError::usage(format!(
+                "--dt {}: a time step in seconds, 0 < dt <= 0.01",
+                r.dt
+            )));
         }
-        t.push('\n');
-        let steps = sim.acceleration.first().map_or(0, Vec::len);
-        for k in (0..steps).step_by(every) {
-            let _ = write!(t, "{}", (k as f64 * sim.dt * 1e9).round() / 1e9);
-            for series in sim.inputs.iter().chain(&sim.acceleration) {
-                let _ = write!(t, ",{:e}", series[k]);
+        if !(r.sample_rate.is_finite() && r.sample_rate > 0.0 && r.sample_rate <= 1.0 / r.dt) {
+            return Err(CliError::usage(format!(
+                "--sample-rate {}: between 0 and 1/dt = {} per second",
+                r.sample_rate,
+                1.0 / r.dt
+            )));
+        }
+        let set: Vec<(String, f64)> = r
+            .model
+            .set
+            .iter()
+            .map(|s| spec::assignment(s))
+            .collect::<Result<_, _>>()?;
+        let overrides: Vec<(&str, f64)> = set.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        let track = r.track.spectrum()?;
+        let mut opts = SimulationOptions {
+            dt: r.dt,
+            ..Default::default()
+        };
+        opts.profile.seed = r.seed;
+        let model = spec::model(&r.model.model)?;
+        let v = kmh(speed);
+        let sim = model
+            .get()
+            .simulate(&overrides, track.as_ref(), v, r.length, &opts)?;
+        let info = model.get().info().clone();
+        if let Some(path) = &r.out {
+            let every = ((1.0 / r.sample_rate) / r.dt).round().max(1.0) as usize;
+            let mut t = "time_s".to_string();
+            for i in &info.inputs {
+                let _ = write!(t, ",{i}_m");
+            }
+            for o in &info.outputs {
+                let _ = write!(t, ",{o}_m_s2");
             }
             t.push('\n');
+            let steps = sim.acceleration.first().map_or(0, Vec::len);
+            for k in (0..steps).step_by(every) {
+                let _ = write!(t, "{}", (k as f64 * sim.dt * 1e9).round() / 1e9);
+                for series in sim.inputs.iter().chain(&sim.acceleration) {
+                    let _ = write!(t, ",{:e}", series[k]);
+                }
+                t.push('\n');
+            }
+            emit(Some(path.as_path()), &t)?;
         }
-        emit(Some(path), &t)?;
+        let comfort = history_comfort(&sim.acceleration, sim.dt);
+        let text = match r.format {
+            Format::Json => {
+                let (mut m, mut wm, mut nm) = (
+                    serde_json::Map::new(),
+                    serde_json::Map::new(),
+                    serde_json::Map::new(),
+                );
+                for (o, c) in info.outputs.iter().zip(&comfort) {
+                    let (v, w, n) = (c.rms, c.weighted_rms, c.n_mv);
+                    m.insert(o.clone(), json!(v));
+                    wm.insert(o.clone(), json!(w));
+                    nm.insert(o.clone(), json!(n));
+                }
+                let doc = json!({"model": info.name, "speed_kmh": speed, "rms": m, "seed": r.seed,
+                                 "length_m": r.length, "dt_s": r.dt, "track": track.describe(),
+                                 "weighted_rms": wm, "n_mv": nm});
+                format!(
+                    "{}\n",
+                    serde_json::to_string_pretty(&doc).unwrap_or_default()
+                )
+            }
+            Format::Csv => {
+                let mut t = "output,rms_m_s2,weighted_rms_m_s2,n_mv\n".to_string();
+                for (o, c) in info.outputs.iter().zip(&comfort) {
+                    let (v, w, n) = (c.rms, c.weighted_rms, c.n_mv);
+                    let n = n.map_or(String::new(), |n| n.to_string());
+                    let _ = writeln!(t, "{o},{v},{w},{n}");
+                }
+                t
+            }
+            Format::Table => {
+                let mut t = format!(
+                    "Simulated RMS acceleration of `{}` at {speed} km/h over {} m (seed {}, dt {} s) on {}\n",
+                    info.name, r.length, r.seed, r.dt, track.describe()
+                );
+                let _ = writeln!(
+                    t,
+                    "{:<12} {:>12} {:>14} {:>8}",
+                    "output", "RMS [m/s^2]", "Wb RMS", "N_MV"
+                );
+                for (o, c) in info.outputs.iter().zip(&comfort) {
+                    let (v, w, n) = (c.rms, c.weighted_rms, c.n_mv);
+                    let n = n.map_or("-".to_string(), |n| format!("{n:.3}"));
+                    let _ = writeln!(t, "{o:<12} {v:>12.6} {w:>14.6} {n:>8}");
+                }
+                let _ = writeln!(
+                    t,
+                    "N_MV = 6 x the 95th percentile of the 5-s RMS values of the Wb-weighted acceleration (EN 12299)."
+                );
+                t
+            }
+        };
+        print(&text)
     }
-    let comfort = history_comfort(&sim.acceleration, sim.dt);
-    let text = match r.format {
-        Format::Json => {
-            let (mut m, mut wm, mut nm) = (
-                serde_json::Map::new(),
-                serde_json::Map::new(),
-                serde_json::Map::new(),
-            );
-            for (o, c) in info.outputs.iter().zip(&comfort) {
-                let (v, w, n) = (c.rms, c.weighted_rms, c.n_mv);
-                m.insert(o.clone(), json!(v));
-                wm.insert(o.clone(), json!(w));
-                nm.insert(o.clone(), json!(n));
-            }
-            let doc = json!({"model": info.name, "speed_kmh": speed, "rms": m, "seed": r.seed,
-                             "length_m": r.length, "dt_s": r.dt, "track": track.describe(),
-                             "weighted_rms": wm, "n_mv": nm});
-            format!(
-                "{}\n",
-                serde_json::to_string_pretty(&doc).unwrap_or_default()
-            )
-        }
-        Format::Csv => {
-            let mut t = "output,rms_m_s2,weighted_rms_m_s2,n_mv\n".to_string();
-            for (o, c) in info.outputs.iter().zip(&comfort) {
-                let (v, w, n) = (c.rms, c.weighted_rms, c.n_mv);
-                let n = n.map_or(String::new(), |n| n.to_string());
-                let _ = writeln!(t, "{o},{v},{w},{n}");
-            }
-            t
-        }
-        Format::Table => {
-            let mut t = format!(
-                "Simulated RMS acceleration of `{}` at {speed} km/h over {} m (seed {}, dt {} s) on {}\n",
-                info.name, r.length, r.seed, r.dt, track.describe()
-            );
-            let _ = writeln!(
-                t,
-                "{:<12} {:>12} {:>14} {:>8}",
-                "output", "RMS [m/s^2]", "Wb RMS", "N_MV"
-            );
-            for (o, c) in info.outputs.iter().zip(&comfort) {
-                let (v, w, n) = (c.rms, c.weighted_rms, c.n_mv);
-                let n = n.map_or("-".to_string(), |n| format!("{n:.3}"));
-                let _ = writeln!(t, "{o:<12} {v:>12.6} {w:>14.6} {n:>8}");
-            }
-            let _ = writeln!(
-                t,
-                "N_MV = 6 x the 95th percentile of the 5-s RMS values of the Wb-weighted acceleration (EN 12299)."
-            );
-            t
-        }
-    };
-    print(&text)
 }

@@ -1,0 +1,121 @@
+//! The argument groups the subcommands share: the model and its parameters, the track, the RMS
+//! method, the output format and the comfort weighting.
+
+use std::path::PathBuf;
+
+use clap::{Args, ValueEnum};
+
+use super::error::CliError;
+use super::spec;
+
+/// Output formats of the tabular commands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// Aligned text for reading.
+    Table,
+    /// JSON (field names are a stable contract).
+    Json,
+    /// Comma-separated values with a header row.
+    Csv,
+}
+
+/// The model and its parameters.
+#[derive(Debug, Args)]
+pub struct ModelArgs {
+    /// A compiled model (rigid, flexible) or the path of a vehicle file (.rv).
+    #[arg(long)]
+    pub model: String,
+    /// Set a primary parameter, NAME=VALUE (SI units); repeatable. Derived ones follow.
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+}
+
+/// The track spectrum.
+#[derive(Debug, Args)]
+pub struct TrackArgs {
+    /// Track spectrum: ore-b176-high (default, A = 1.080e-6 m rad), ore-b176-low, fra-1 ..
+    /// fra-6 (US FRA classes), china-hsr (TB/T 3352-2014), or A=<m rad> (ORE B176 form).
+    #[arg(long, default_value = "ore-b176-high")]
+    pub track: String,
+    /// A tabulated spectrum instead: header `wavelength [m]` or `wavenumber [rad/m]` or
+    /// `wavenumber [1/m]`, then `psd [L^2/(rad/m)]` or `psd [L^2/(1/m)]` (L: m, cm, mm).
+    #[arg(long, value_name = "FILE", conflicts_with = "track")]
+    pub track_file: Option<PathBuf>,
+}
+
+impl TrackArgs {
+    /// The spectrum these arguments name.
+    pub fn spectrum(&self) -> Result<Box<dyn model_runtime::TrackSpectrum>, CliError> {
+        match &self.track_file {
+            Some(path) => spec::track_file(path),
+            None => spec::track(&self.track),
+        }
+    }
+}
+
+/// The model, the track and the RMS method: what `rms`, `sweep` and `optimize` share.
+#[derive(Debug, Args)]
+pub struct AnalysisArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub track: TrackArgs,
+    /// RMS method.
+    #[arg(long, value_enum, default_value_t = Method::Auto)]
+    pub method: Method,
+}
+
+/// How the RMS is computed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Method {
+    /// Exact residues on ORE B176 tracks (the default).
+    Auto,
+    /// Exact residues.
+    Exact,
+    /// Adaptive quadrature to 1e-6 relative (the reference).
+    Quadrature,
+}
+
+impl Method {
+    /// The runtime's RMS options for this method.
+    pub fn options(self) -> model_runtime::RmsOptions {
+        use model_runtime::RmsMethod;
+        let method = match self {
+            Method::Auto => RmsMethod::Auto,
+            Method::Exact => RmsMethod::Exact,
+            Method::Quadrature => RmsMethod::Quadrature,
+        };
+        model_runtime::RmsOptions {
+            method,
+            ..Default::default()
+        }
+    }
+}
+
+/// Comfort weightings on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum WeightingArg {
+    /// Wb of EN 12299 (railway comfort index N_MV).
+    #[value(name = "wb-en12299")]
+    WbEn12299,
+    /// Wb of ISO 2631-4 / ISO 8041 (about 10 % lower at 10-16 Hz).
+    #[value(name = "wb-iso8041")]
+    WbIso8041,
+    /// Wk of ISO 2631-1.
+    Wk,
+    /// Wd of ISO 2631-1.
+    Wd,
+}
+
+impl WeightingArg {
+    /// The runtime's weighting.
+    pub fn weighting(self) -> model_runtime::Weighting {
+        use model_runtime::Weighting as W;
+        match self {
+            WeightingArg::WbEn12299 => W::WbEn12299,
+            WeightingArg::WbIso8041 => W::WbIso8041,
+            WeightingArg::Wk => W::Wk,
+            WeightingArg::Wd => W::Wd,
+        }
+    }
+}

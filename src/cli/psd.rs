@@ -1,0 +1,74 @@
+//! `railvib psd`: the acceleration PSD at every output as CSV.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use clap::Args;
+use model_runtime::{kmh, Quantity};
+
+use super::args::{ModelArgs, TrackArgs};
+use super::error::CliError;
+use super::loaded::Loaded;
+use super::spec::{self, show};
+use crate::output::emit;
+
+/// CSV of the acceleration PSD at every output: one-sided, (m/s^2)^2/Hz, over Hz.
+#[derive(Debug, Args)]
+pub struct PsdArgs {
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Speed in km/h.
+    #[arg(long, allow_negative_numbers = true)]
+    pub speed: f64,
+    /// Highest frequency (Hz).
+    #[arg(long, default_value_t = 20.0)]
+    pub fmax: f64,
+    /// Frequency step (Hz).
+    #[arg(long, default_value_t = 0.01)]
+    pub df: f64,
+    #[command(flatten)]
+    pub track: TrackArgs,
+    /// Write to this file (atomically) instead of standard output.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+impl PsdArgs {
+    /// Runs the command.
+    pub fn run(&self) -> Result<(), CliError> {
+        let (args, speed, fmax, df, track, out) = (
+            &self.model,
+            self.speed,
+            self.fmax,
+            self.df,
+            &self.track,
+            self.out.as_deref(),
+        );
+        let speed = spec::speed_kmh(speed)?;
+        let track = track.spectrum()?;
+        let top = model_runtime::rms::MAX_BAND_HZ;
+        if !(fmax > 0.0 && fmax <= top && df >= 1e-6 && df <= fmax && fmax / df <= 1e6) {
+            return Err(CliError::usage(format!(
+                "--fmax {} --df {}: need 0 < fmax <= {top} Hz, 1e-6 Hz <= df <= fmax, \
+                 at most 1e6 points",
+                show(fmax),
+                show(df)
+            )));
+        }
+        let l = Loaded::new(args)?;
+        let p = l.prepared()?;
+        let n = (fmax / df + 1e-9).floor() as usize;
+        let freqs: Vec<f64> = (0..=n).map(|i| i as f64 * df).collect();
+        let q = p.psd(track.as_ref(), kmh(speed), &freqs, Quantity::Acceleration)?;
+        let info = l.get().info();
+        let mut t = format!("frequency_hz,{}\n", info.outputs.join(","));
+        for (k, f) in freqs.iter().enumerate() {
+            let _ = write!(t, "{f}");
+            for row in &q {
+                let _ = write!(t, ",{:e}", row[k]);
+            }
+            t.push('\n');
+        }
+        Ok(emit(out, &t)?)
+    }
+}

@@ -1,0 +1,134 @@
+//! `railvib sweep`: the RMS at every output over a speed or a parameter range.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use clap::Args;
+use model_runtime::kmh;
+use model_runtime::sweep::{sweep as run_sweep, Axis};
+use serde_json::json;
+
+use super::args::{AnalysisArgs, Format};
+use super::error::CliError;
+use super::loaded::Loaded;
+use super::spec;
+use crate::output::emit;
+
+/// CSV of the RMS at every output over a speed range or a parameter range.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    #[command(flatten)]
+    pub setup: AnalysisArgs,
+    /// Speeds A:B:STEP in km/h, or with --param a single speed in km/h.
+    #[arg(long, allow_negative_numbers = true)]
+    pub speed: Option<String>,
+    /// Parameter range NAME=A:B:STEP.
+    #[arg(long)]
+    pub param: Option<String>,
+    /// Output format (csv by default; table is csv).
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
+    /// Write to this file (atomically) instead of standard output.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+impl SweepArgs {
+    /// Runs the command.
+    pub fn run(&self) -> Result<(), CliError> {
+        let (args, speed, param, track, method, format, out) = (
+            &self.setup.model,
+            self.speed.as_deref(),
+            self.param.as_deref(),
+            &self.setup.track,
+            self.setup.method,
+            self.format,
+            self.out.as_deref(),
+        );
+        let track = track.spectrum()?;
+        let (axis, header, fixed_speed) = match (param, speed) {
+            (Some(p), speed) => {
+                let (name, range) = p.split_once('=').ok_or_else(|| {
+                    CliError::usage(format!(
+                        "--param `{p}`: expected NAME=A:B:STEP, e.g. zeta_c=0.05:0.6:0.01"
+                    ))
+                })?;
+                let values = spec::steps(range)?;
+                let v = speed.ok_or_else(|| CliError::usage("--param needs --speed KMH"))?;
+                let v = spec::speed_kmh(spec::number(v, "--speed")?)?;
+                (
+                    Axis::Param(name.trim().to_string(), values),
+                    name.trim().to_string(),
+                    Some(kmh(v)),
+                )
+            }
+            (None, Some(s)) => {
+                let speeds = spec::steps(s)?;
+                for v in &speeds {
+                    spec::speed_kmh(*v)?;
+                }
+                (
+                    Axis::Speed(speeds.iter().map(|v| kmh(*v)).collect()),
+                    "speed_kmh".to_string(),
+                    None,
+                )
+            }
+            (None, None) => {
+                return Err(CliError::usage(
+                    "sweep needs --speed A:B:STEP, or --param NAME=A:B:STEP with --speed KMH",
+                ))
+            }
+        };
+        let l = Loaded::new(args)?;
+        let points = run_sweep(
+            l.get(),
+            &l.overrides(),
+            &[axis],
+            fixed_speed,
+            track.as_ref(),
+            &method.options(),
+        )?;
+        let info = l.get().info();
+        let x = |p: &model_runtime::sweep::SweepPoint| {
+            let x = if header == "speed_kmh" {
+                p.speed * 3.6
+            } else {
+                p.coords[0]
+            };
+            (x * 1e9).round() / 1e9
+        };
+        let t = match format {
+            Format::Json => {
+                let rows: Vec<_> = points
+                    .iter()
+                    .map(|p| {
+                        let rms: serde_json::Map<String, serde_json::Value> = info
+                            .outputs
+                            .iter()
+                            .zip(&p.result.rms)
+                            .map(|(n, r)| (n.clone(), json!(r)))
+                            .collect();
+                        json!({header.as_str(): x(p), "method": p.result.method.name(), "rms": rms})
+                    })
+                    .collect();
+                let doc = json!({"model": info.name, "rows": rows});
+                format!(
+                    "{}\n",
+                    serde_json::to_string_pretty(&doc).unwrap_or_default()
+                )
+            }
+            _ => {
+                let mut t = format!("{header},{},method\n", info.outputs.join(","));
+                for p in &points {
+                    let _ = write!(t, "{}", x(p));
+                    for r in &p.result.rms {
+                        let _ = write!(t, ",{r}");
+                    }
+                    let _ = writeln!(t, ",{}", p.result.method);
+                }
+                t
+            }
+        };
+        Ok(emit(out, &t)?)
+    }
+}
