@@ -2,22 +2,27 @@
 
 use super::*;
 
+/// What an element can attach to, resolved before the elements.
+pub(super) struct Scene<'a> {
+    /// Bodies and inputs by name.
+    pub nodes: &'a HashMap<String, Node>,
+    /// The bodies.
+    pub bodies: &'a [Body],
+    /// The bending modes.
+    pub modes: &'a [BendingMode],
+    /// The inputs.
+    pub inputs: &'a [Input],
+    /// Number of coordinates.
+    pub n: usize,
+}
+
 impl Resolver<'_> {
     /// The elements, and every body attached to one.
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn elements(
-        &mut self,
-        items: &Items,
-        nodes: &HashMap<String, Node>,
-        bodies: &[Body],
-        modes: &[BendingMode],
-        inputs: &[Input],
-        n: usize,
-    ) -> Vec<Element> {
-        let mut attached = vec![false; bodies.len()];
+    pub(super) fn elements(&mut self, items: &Items, scene: &Scene) -> Vec<Element> {
+        let mut attached = vec![false; scene.bodies.len()];
         let mut elements = Vec::new();
         for e in &items.elements {
-            if let Some(el) = self.element(e, nodes, bodies, modes, inputs, &mut attached, n) {
+            if let Some(el) = self.element(e, scene, &mut attached) {
                 elements.push(el);
             }
         }
@@ -33,22 +38,40 @@ impl Resolver<'_> {
         elements
     }
 
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn element(
+    /// One element: its position and coefficients, its ends, its deflection rows.
+    fn element(
         &mut self,
         e: &ast::ElementDecl,
-        nodes: &HashMap<String, Node>,
-        bodies: &[Body],
-        modes: &[BendingMode],
-        inputs: &[Input],
+        scene: &Scene,
         attached: &mut [bool],
-        n: usize,
     ) -> Option<Element> {
-        let kind_name = match e.kind {
-            ElementKind::Vertical => "vertical",
-            ElementKind::Longitudinal => "longitudinal",
-            ElementKind::Rotational => "rotational",
+        let (at, k, c) = self.element_coefficients(e);
+        let ends = self.element_ends(e, scene, attached)?;
+        let Some(between) = &e.between else {
+            return None;
         };
+        let (ea, eb) = &between.value;
+        let heights: Vec<Option<Poly>> = [ea, eb]
+            .iter()
+            .map(|end| end.height.as_ref().and_then(|h| self.poly(h)))
+            .collect();
+        let (at, k, c) = (at?, k?, c?);
+        let (a, b) = self.element_rows(e, scene, &ends, &heights, &at)?;
+        Some(Element {
+            name: e.name.text.clone(),
+            kind: e.kind,
+            a,
+            b,
+            stiffness: k,
+            damping: c,
+        })
+    }
+
+    /// Position, stiffness and damping, with their sign checks.
+    fn element_coefficients(
+        &mut self,
+        e: &ast::ElementDecl,
+    ) -> (Option<Poly>, Option<Poly>, Option<Poly>) {
         let (k_unit, c_unit) = match e.kind {
             ElementKind::Rotational => ("N m/rad", "N m s/rad"),
             _ => ("N/m", "N s/m"),
@@ -90,6 +113,22 @@ impl Resolver<'_> {
             }
             None => Some(Poly::zero()),
         };
+        (at, k, c)
+    }
+
+    /// The two ends: each a body or (for a vertical element) an input, never the same twice,
+    /// never two inputs. Marks the bodies named as attached.
+    fn element_ends(
+        &mut self,
+        e: &ast::ElementDecl,
+        scene: &Scene,
+        attached: &mut [bool],
+    ) -> Option<Vec<Option<Node>>> {
+        let kind_name = match e.kind {
+            ElementKind::Vertical => "vertical",
+            ElementKind::Longitudinal => "longitudinal",
+            ElementKind::Rotational => "rotational",
+        };
         let Some(between) = &e.between else {
             self.err(
                 e.name.span,
@@ -100,23 +139,24 @@ impl Resolver<'_> {
         };
         let (ea, eb) = &between.value;
         let valid = || {
-            let names: Vec<&String> = bodies
+            let names: Vec<&String> = scene
+                .bodies
                 .iter()
                 .map(|b| &b.name)
-                .chain(inputs.iter().map(|i| &i.name))
+                .chain(scene.inputs.iter().map(|i| &i.name))
                 .collect();
             format!("bodies and inputs are: {}", list(names))
         };
         for end in [ea, eb] {
             // A body named by an element is not reported as unattached, even if the element
             // is rejected: the element's own error is the one to fix.
-            if let Some(Node::Body(i)) = nodes.get(&end.name.text) {
+            if let Some(Node::Body(i)) = scene.nodes.get(&end.name.text) {
                 attached[*i] = true;
             }
         }
         let mut ends = Vec::new();
         for end in [ea, eb] {
-            match nodes.get(&end.name.text) {
+            match scene.nodes.get(&end.name.text) {
                 Some(Node::Body(i)) => ends.push(Some(Node::Body(*i))),
                 Some(Node::Input(i)) => {
                     if e.kind != ElementKind::Vertical {
@@ -164,31 +204,40 @@ impl Resolver<'_> {
             );
             return None;
         }
-        let heights: Vec<Option<Poly>> = [ea, eb]
-            .iter()
-            .map(|end| end.height.as_ref().and_then(|h| self.poly(h)))
-            .collect();
-        let (at, k, c) = (at?, k?, c?);
-        let mut a = vec![Poly::zero(); n];
-        let mut b = vec![Poly::zero(); inputs.len()];
+        Some(ends)
+    }
+
+    /// The deflection rows: `a` over the coordinates, `b` over the inputs.
+    fn element_rows(
+        &mut self,
+        e: &ast::ElementDecl,
+        scene: &Scene,
+        ends: &[Option<Node>],
+        heights: &[Option<Poly>],
+        at: &Poly,
+    ) -> Option<(Vec<Poly>, Vec<Poly>)> {
+        let mut a = vec![Poly::zero(); scene.n];
+        let mut b = vec![Poly::zero(); scene.inputs.len()];
         for (side, node) in ends.iter().enumerate() {
             let sign = if side == 0 { 1.0 } else { -1.0 };
             match node {
                 Some(Node::Body(bi)) => {
-                    let body = &bodies[*bi];
+                    let body = &scene.bodies[*bi];
                     let local = at.sub(&body.at);
                     if body.length.is_some() {
                         let span = e.at.as_ref().map_or(e.name.span, |k| k.value.span);
                         self.beam_points.push((*bi, local.clone(), span));
                     }
                     match e.kind {
-                        ElementKind::Vertical => add_vertical(&mut a, body, modes, &local, sign),
+                        ElementKind::Vertical => {
+                            add_vertical(&mut a, body, scene.modes, &local, sign)
+                        }
                         ElementKind::Longitudinal => {
                             let h = heights[side].clone().unwrap_or_default();
-                            add_slope(&mut a, body, modes, &local, &h.scale(-sign));
+                            add_slope(&mut a, body, scene.modes, &local, &h.scale(-sign));
                         }
                         ElementKind::Rotational => {
-                            add_slope(&mut a, body, modes, &local, &Poly::constant(sign))
+                            add_slope(&mut a, body, scene.modes, &local, &Poly::constant(sign))
                         }
                     }
                 }
@@ -196,13 +245,6 @@ impl Resolver<'_> {
                 None => return None,
             }
         }
-        Some(Element {
-            name: e.name.text.clone(),
-            kind: e.kind,
-            a,
-            b,
-            stiffness: k,
-            damping: c,
-        })
+        Some((a, b))
     }
 }

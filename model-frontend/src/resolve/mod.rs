@@ -27,6 +27,7 @@ mod bodies;
 mod checks;
 mod elements;
 mod exprs;
+mod modes;
 mod names;
 mod order;
 mod points;
@@ -127,7 +128,14 @@ impl Resolver<'_> {
         }
         let inputs = self.inputs(&items);
         let outputs = self.outputs(&items, &nodes, &bodies, &modes, dofs.len());
-        let elements = self.elements(&items, &nodes, &bodies, &modes, &inputs, dofs.len());
+        let scene = elements::Scene {
+            nodes: &nodes,
+            bodies: &bodies,
+            modes: &modes,
+            inputs: &inputs,
+            n: dofs.len(),
+        };
+        let elements = self.elements(&items, &scene);
         let order = self.order_params(&params);
         if self.errors.len() > start_errors {
             return None;

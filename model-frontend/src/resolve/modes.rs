@@ -1,0 +1,227 @@
+//! The bending modes of a beam: orders, modal mass and stiffness (from the free beam's
+//! frequency or its EI), modal damping, and their coordinates.
+
+use super::*;
+
+impl Resolver<'_> {
+    /// Checks that only beams bend and that a beam has a mode, then resolves each mode.
+    pub(super) fn body_modes(
+        &mut self,
+        bi: usize,
+        b: &ast::BodyDecl,
+        body: &mut Body,
+        dofs: &mut Vec<Dof>,
+        modes: &mut Vec<BendingMode>,
+        params: &mut Vec<Param>,
+    ) {
+        let name = &b.name.text;
+        if b.kind == BodyKind::Rigid && !b.modes.is_empty() {
+            let m = &b.modes[0];
+            self.err(
+                m.dof.span,
+                format!("rigid body `{name}` has a bending mode"),
+                format!("only beams bend: write `body {name}: beam {{ .. }}`"),
+            );
+        }
+        if b.kind == BodyKind::Beam && b.modes.is_empty() {
+            self.err(
+                b.name.span,
+                format!("beam `{name}` has no bending mode"),
+                "add `mode NAME { order = 1 frequency = EXPR damping = EXPR }`, or make it `rigid`",
+            );
+        }
+        let mut orders_seen: HashMap<u32, Span> = HashMap::new();
+        for (k, m) in b.modes.iter().enumerate() {
+            if b.kind != BodyKind::Beam {
+                break;
+            }
+            let (order, order_span) = m
+                .order
+                .as_ref()
+                .map_or((k as u32 + 1, m.dof.span), |o| o.value);
+            if let Some(&first) = orders_seen.get(&order) {
+                let line = self.line_of(first);
+                self.err(
+                    order_span,
+                    format!("mode order {order} of `{name}` given twice"),
+                    format!("already used on line {line}; each mode of a beam has its own order"),
+                );
+            }
+            orders_seen.insert(order, order_span);
+            let Some(shape) = FreeFreeMode::new(order) else {
+                self.err(
+                    order_span,
+                    format!("mode order {order} is not supported"),
+                    "orders 1 to 30 are supported",
+                );
+                continue;
+            };
+            let target = ModeTarget {
+                body: bi,
+                mass: &body.mass,
+                length: body.length.clone().unwrap_or_default(),
+            };
+            let (mode, new_params) = self.mode(m, shape, &target, dofs.len());
+            body.modes.push(modes.len());
+            dofs.push(Dof {
+                name: m.dof.text.clone(),
+                body: bi,
+                kind: DofKind::Mode(modes.len()),
+            });
+            modes.push(mode);
+            params.extend(new_params);
+        }
+    }
+
+    /// One mode: its modal mass and stiffness as derived parameters, its damping.
+    fn mode(
+        &mut self,
+        m: &ast::ModeDecl,
+        shape: FreeFreeMode,
+        target: &ModeTarget,
+        coordinate: usize,
+    ) -> (BendingMode, [Param; 2]) {
+        let l = target.length.clone();
+        let mm_name = m
+            .modal_mass
+            .as_ref()
+            .map_or(format!("m_{}", m.dof.text), |n| n.text.clone());
+        let km_name = m
+            .modal_stiffness
+            .as_ref()
+            .map_or(format!("k_{}", m.dof.text), |n| n.text.clone());
+        let mm = target.mass.scale(shape.mass_ratio);
+        let km = self.mode_stiffness(m, &shape, &l, &mm_name);
+        let damping = self.mode_damping(m, &km_name, &mm_name);
+        let doc_dof = &m.dof.text;
+        let params = [
+            Param {
+                name: mm_name.clone(),
+                unit: "kg".into(),
+                doc: format!("modal mass of `{doc_dof}` (rho int X^2 dx)"),
+                value: ParamValue::Derived(mm),
+                span: m.modal_mass.as_ref().map_or(m.dof.span, |n| n.span),
+            },
+            Param {
+                name: km_name.clone(),
+                unit: "N/m".into(),
+                doc: format!("modal stiffness of `{doc_dof}`"),
+                value: ParamValue::Derived(km.unwrap_or_default()),
+                span: m.modal_stiffness.as_ref().map_or(m.dof.span, |n| n.span),
+            },
+        ];
+        let mode = BendingMode {
+            dof: m.dof.text.clone(),
+            coordinate,
+            body: target.body,
+            shape,
+            length: l,
+            modal_mass: mm_name,
+            modal_stiffness: km_name,
+            damping: damping.unwrap_or_default(),
+        };
+        (mode, params)
+    }
+
+    /// The modal stiffness `(2 pi f)^2 m_r` from the free beam's frequency, or
+    /// `lambda^4 EI / L^3` times the mass ratio from its bending stiffness.
+    fn mode_stiffness(
+        &mut self,
+        m: &ast::ModeDecl,
+        shape: &FreeFreeMode,
+        l: &Poly,
+        mm_name: &str,
+    ) -> Option<Poly> {
+        match (&m.frequency, &m.ei) {
+            (Some(f), None) => {
+                let f = self.poly(&f.value);
+                if let (Some(fp), Some(k)) = (&f, &m.frequency) {
+                    self.positive(
+                        fp,
+                        k.value.span,
+                        format!("frequency of mode `{}`", m.dof.text),
+                        "Hz",
+                    );
+                }
+                f.map(|f| {
+                    f.powi(2)
+                        .mul(&Poly::param(mm_name))
+                        .scale((2.0 * std::f64::consts::PI).powi(2))
+                })
+            }
+            (None, Some(ei)) => {
+                let e = self.poly(&ei.value);
+                if let Some(e) = &e {
+                    self.positive(
+                        e,
+                        ei.value.span,
+                        format!("EI of mode `{}`", m.dof.text),
+                        "N m^2",
+                    );
+                }
+                e.map(|e| {
+                    e.mul(&l.powi(-3))
+                        .scale(shape.lambda.powi(4) * shape.mass_ratio)
+                })
+            }
+            (Some(_), Some(ei)) => {
+                self.err(ei.key, format!("mode `{}` has both `frequency` and `ei`", m.dof.text), "give one: the free beam's bending frequency (Hz) or its bending stiffness EI (N m^2)");
+                None
+            }
+            (None, None) => {
+                self.err(
+                    m.dof.span,
+                    format!("mode `{}` has no `frequency` or `ei`", m.dof.text),
+                    "write `frequency = EXPR` (Hz) or `ei = EXPR` (N m^2)",
+                );
+                None
+            }
+        }
+    }
+
+    /// The modal damping, given or from the ratio `2 zeta sqrt(k_r m_r)`.
+    fn mode_damping(&mut self, m: &ast::ModeDecl, km_name: &str, mm_name: &str) -> Option<Poly> {
+        match (&m.damping, &m.zeta) {
+            (Some(c), None) => {
+                let c = self.poly(&c.value);
+                if let (Some(cp), Some(k)) = (&c, &m.damping) {
+                    self.checks.push(Check {
+                        poly: cp.clone(),
+                        span: k.value.span,
+                        what: format!("damping of mode `{}`", m.dof.text),
+                        unit: "N s/m",
+                        allow_zero: true,
+                    });
+                }
+                c
+            }
+            (None, Some(z)) => self.poly(&z.value).map(|z| {
+                let root = Poly::func(Func::Sqrt, &Poly::param(km_name).mul(&Poly::param(mm_name)));
+                z.mul(&root).scale(2.0)
+            }),
+            (Some(_), Some(z)) => {
+                self.err(
+                    z.key,
+                    format!("mode `{}` has both `damping` and `zeta`", m.dof.text),
+                    "give one: the modal damping (N s/m) or the modal damping ratio",
+                );
+                None
+            }
+            (None, None) => {
+                self.err(
+                    m.dof.span,
+                    format!("mode `{}` has no `damping` or `zeta`", m.dof.text),
+                    "write `damping = EXPR` (N s/m) or `zeta = EXPR`",
+                );
+                None
+            }
+        }
+    }
+}
+
+/// The beam a mode belongs to.
+struct ModeTarget<'a> {
+    body: usize,
+    mass: &'a Poly,
+    length: Poly,
+}
