@@ -85,10 +85,21 @@ fn per_point_panels(
 
 /// All nine figures.
 pub fn figures(s: &Study) -> Vec<Figure> {
-    let all: Vec<usize> = (0..VARIANTS.len()).collect();
-    let mut out = Vec::new();
+    vec![
+        fig02(s),
+        fig03(s),
+        fig04(s),
+        fig05(s),
+        fig06(s),
+        fig07(s),
+        fig08(s),
+        fig09(s),
+        fig10(s),
+    ]
+}
 
-    // Figure 2: PSD at the three points for several speeds, flexible 8 Hz.
+/// Figure 2: PSD at the three points for several speeds, flexible 8 Hz.
+fn fig02(s: &Study) -> Figure {
     let mut columns = Vec::new();
     let panels = (0..3)
         .map(|p| {
@@ -109,15 +120,18 @@ pub fn figures(s: &Study) -> Vec<Figure> {
             Panel::new(POINT_TITLES[p], "frequency [Hz]", PSD_Y, series).log_y()
         })
         .collect();
-    out.push(Figure {
+    Figure {
         name: "fig02_psd_vs_speed",
         title: "Figure 2: acceleration PSD of the flexible carbody (fvb = 8 Hz) at several speeds"
             .into(),
         panels,
         csv: csv("frequency_hz", &s.freqs, &columns),
-    });
+    }
+}
 
-    // Figure 3: PSD at 180 km/h, rigid against the four flexibilities.
+/// Figure 3: PSD at 180 km/h, rigid against the four flexibilities.
+fn fig03(s: &Study) -> Figure {
+    let all: Vec<usize> = (0..VARIANTS.len()).collect();
     let fig3: Vec<Vec<Vec<f64>>> = s
         .fig3
         .iter()
@@ -129,25 +143,30 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         .collect();
     let (panels, columns) = per_point_panels(&s.freqs, &fig3, "frequency [Hz]", PSD_Y, &all);
     let panels = panels.into_iter().map(Panel::log_y).collect();
-    out.push(Figure {
+    Figure {
         name: "fig03_psd_flexibility",
         title:
             "Figure 3: acceleration PSD at 180 km/h, rigid carbody against four bending frequencies"
                 .into(),
         panels,
         csv: csv("frequency_hz", &s.freqs, &columns),
-    });
+    }
+}
 
-    // Figure 4: RMS vs speed.
+/// Figure 4: RMS vs speed.
+fn fig04(s: &Study) -> Figure {
+    let all: Vec<usize> = (0..VARIANTS.len()).collect();
     let (panels, columns) = per_point_panels(&s.speeds, &s.by_speed, "speed [km/h]", RMS_Y, &all);
-    out.push(Figure {
+    Figure {
         name: "fig04_rms_vs_speed",
         title: "Figure 4: RMS acceleration against speed, rigid carbody against four bending frequencies".into(),
         panels,
         csv: csv("speed_kmh", &s.speeds, &columns),
-    });
+    }
+}
 
-    // Figure 5: increase at the centre.
+/// Figure 5: increase at the centre.
+fn fig05(s: &Study) -> Figure {
     let inc = s.increase();
     let mut columns = Vec::new();
     let series = (1..VARIANTS.len())
@@ -162,7 +181,7 @@ pub fn figures(s: &Study) -> Vec<Figure> {
             }
         })
         .collect();
-    out.push(Figure {
+    Figure {
         name: "fig05_increase_centre",
         title: "Figure 5: increase of the RMS acceleration at the carbody centre due to bending"
             .into(),
@@ -173,9 +192,11 @@ pub fn figures(s: &Study) -> Vec<Figure> {
             series,
         )],
         csv: csv("speed_kmh", &s.speeds, &columns),
-    });
+    }
+}
 
-    // Figure 6: the three points, rigid and 6 Hz: the critical point.
+/// Figure 6: the three points, rigid and 6 Hz: the critical point.
+fn fig06(s: &Study) -> Figure {
     let mut columns = Vec::new();
     let panels = [
         (0usize, "(a) rigid carbody"),
@@ -205,14 +226,17 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         ])
     })
     .collect();
-    out.push(Figure {
+    Figure {
         name: "fig06_critical_point",
         title: "Figure 6: RMS acceleration at the three points: the critical point".into(),
         panels,
         csv: csv("speed_kmh", &s.speeds, &columns),
-    });
+    }
+}
 
-    // Figure 7: RMS vs zeta_c.
+/// Figure 7: RMS vs zeta_c.
+fn fig07(s: &Study) -> Figure {
+    let all: Vec<usize> = (0..VARIANTS.len()).collect();
     let (panels, columns) = per_point_panels(
         &s.zeta_c,
         &s.by_zeta_c,
@@ -220,16 +244,18 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         RMS_Y,
         &all,
     );
-    out.push(Figure {
+    Figure {
         name: "fig07_rms_vs_zeta_c",
         title:
             "Figure 7: RMS acceleration at 200 km/h against the secondary suspension damping ratio"
                 .into(),
         panels,
         csv: csv("zeta_c", &s.zeta_c, &columns),
-    });
+    }
+}
 
-    // Figure 8: optimal zeta_c against the bending frequency; rigid as dashed reference.
+/// Figure 8: optimal zeta_c against the bending frequency; rigid as dashed reference.
+fn fig08(s: &Study) -> Figure {
     let fvbs: Vec<f64> = VARIANTS[1..].iter().filter_map(|v| v.fvb).collect();
     let published: [&[(f64, f64)]; 3] =
         [&[(6.0, 0.10), (12.0, 0.18)], &[(6.0, 0.30)], &[(6.0, 0.40)]];
@@ -267,7 +293,7 @@ pub fn figures(s: &Study) -> Vec<Figure> {
     series.push(key("flexible carbody", Style::Line));
     series.push(key("rigid carbody", Style::Dashed));
     series.push(key("paper's reading (rigid at 12.5)", Style::Markers));
-    out.push(Figure {
+    Figure {
         name: "fig08_optimal_zeta_c",
         title: "Figure 8: secondary damping ratio minimising the RMS acceleration at 200 km/h"
             .into(),
@@ -279,9 +305,12 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         )
         .legend_low()],
         csv: csv("fvb_hz", &fvbs, &columns),
-    });
+    }
+}
 
-    // Figure 9: RMS vs zeta_b.
+/// Figure 9: RMS vs zeta_b.
+fn fig09(s: &Study) -> Figure {
+    let all: Vec<usize> = (0..VARIANTS.len()).collect();
     let (panels, columns) = per_point_panels(
         &s.zeta_b,
         &s.by_zeta_b,
@@ -289,16 +318,19 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         RMS_Y,
         &all,
     );
-    out.push(Figure {
+    Figure {
         name: "fig09_rms_vs_zeta_b",
         title:
             "Figure 9: RMS acceleration at 200 km/h against the primary suspension damping ratio"
                 .into(),
         panels,
         csv: csv("zeta_b", &s.zeta_b, &columns),
-    });
+    }
+}
 
-    // Figure 10: rate of decrease with zeta_b, relative to zeta_b = 0.1.
+/// Figure 10: rate of decrease with zeta_b, relative to zeta_b = 0.1.
+fn fig10(s: &Study) -> Figure {
+    let all: Vec<usize> = (0..VARIANTS.len()).collect();
     let rate: Vec<Vec<Vec<f64>>> = s
         .by_zeta_b
         .iter()
@@ -320,11 +352,10 @@ pub fn figures(s: &Study) -> Vec<Figure> {
         "decrease from ζb = 0.1 [%]",
         &all,
     );
-    out.push(Figure {
+    Figure {
         name: "fig10_decrease_vs_zeta_b",
         title: "Figure 10: decrease of the RMS acceleration with the primary damping ratio (from ζb = 0.1)".into(),
         panels,
         csv: csv("zeta_b", &s.zeta_b, &columns),
-    });
-    out
+    }
 }

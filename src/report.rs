@@ -65,6 +65,19 @@ fn reading(value: f64, published: f64) -> Status {
 /// Every claim of docs/model.md section 9, evaluated on the study.
 pub fn claims(s: &Study) -> Vec<Claim> {
     let mut out = Vec::new();
+    mode_claims(s, &mut out);
+    flexibility_claims(s, &mut out);
+    damping_claims(s, &mut out);
+    primary_damping_claims(s, &mut out);
+    out
+}
+
+/// The published optimal secondary damping ratios of the rigid carbody at the centre and
+/// above the front and rear bogies.
+const PUBLISHED_RIGID_OPTIMA: [f64; 3] = [0.20, 0.32, 0.43];
+
+/// The natural frequencies of the carbody.
+fn mode_claims(s: &Study, out: &mut Vec<Claim>) {
     let (fb, fbd) = mode(s, 2, "zc");
     out.push(Claim {
         id: "bounce",
@@ -101,6 +114,10 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         note: "The suspension adds stiffness to the free beam's mode, raising it by about 1 %."
             .into(),
     });
+}
+
+/// How the carbody's flexibility raises the RMS at the centre and above the bogies.
+fn flexibility_claims(s: &Study, out: &mut Vec<Claim>) {
     let inc = s.increase();
     let at200 = s.speed_index(200.0);
     let i6 = inc[0][at200][0];
@@ -145,6 +162,10 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         }),
         note: String::new(),
     });
+}
+
+/// The critical point and the optimal secondary damping.
+fn damping_claims(s: &Study, out: &mut Vec<Claim>) {
     for (v, label) in [(0usize, "rigid"), (1, "fvb = 6 Hz")] {
         let crit = s.critical(v);
         let never_centre = crit.iter().all(|c| *c != 0);
@@ -169,7 +190,6 @@ pub fn claims(s: &Study) -> Vec<Claim> {
             note: "Sweep in 1 km/h steps; an independent implementation finds 92-94 to 190-193 km/h.".into(),
         });
     }
-    let published_rigid = [0.20, 0.32, 0.43];
     let optima_claims: [(usize, &str, [&'static str; 3], [f64; 3]); 2] = [
         (
             0,
@@ -179,7 +199,7 @@ pub fn claims(s: &Study) -> Vec<Claim> {
                 "zeta-c-rigid-front",
                 "zeta-c-rigid-rear",
             ],
-            published_rigid,
+            PUBLISHED_RIGID_OPTIMA,
         ),
         (
             1,
@@ -222,8 +242,13 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         },
         note: String::new(),
     });
-    let as_rigid = (2..5)
-        .all(|v| (1..3).all(|p| reading(s.optima[v][p], published_rigid[p]) == Status::Agrees));
+}
+
+/// Flexibility against the secondary optimum, and the primary damping.
+fn primary_damping_claims(s: &Study, out: &mut Vec<Claim>) {
+    let as_rigid = (2..5).all(|v| {
+        (1..3).all(|p| reading(s.optima[v][p], PUBLISHED_RIGID_OPTIMA[p]) == Status::Agrees)
+    });
     out.push(Claim {
         id: "zeta-c-bogies-as-rigid",
         claim: "above the bogies the minimising zeta_c is as for the rigid carbody, fvb = 8-12 Hz"
@@ -294,7 +319,6 @@ pub fn claims(s: &Study) -> Vec<Claim> {
         status: check(failing.is_empty(), || format!("does not hold at {}", failing.join(", "))),
         note: "An independent implementation of docs/model.md also finds the centre falling slower than the bogie points at 12 Hz.".into(),
     });
-    out
 }
 
 /// `report.md`: the claims table, the known gaps, and the figures.

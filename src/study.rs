@@ -114,51 +114,12 @@ impl Study {
         let mut evaluations = 0;
 
         progress(0);
-        let mut modes = Vec::new();
-        for v in VARIANTS {
-            let p = Prepared::new(v.model(), &v.set())?;
-            let dofs = &v.model().info().dofs;
-            modes.push(
-                p.modes()
-                    .iter()
-                    .map(|m| (m.frequency_hz, m.damped_hz, dofs[m.dominant].clone()))
-                    .collect(),
-            );
-        }
-        let flex = crate::models::find("flexible").expect("compiled");
-        let nolink = Prepared::new(flex, &[("kxc", 0.0), ("cxc", 0.0)])?;
-        let thc = flex
-            .info()
-            .dofs
-            .iter()
-            .position(|d| d == "thc")
-            .unwrap_or(1);
-        let pitch = nolink
-            .modes()
-            .iter()
-            .find(|m| m.dominant == thc)
-            .map_or((f64::NAN, f64::NAN), |m| (m.frequency_hz, m.damped_hz));
+        let (modes, pitch) = variant_modes()?;
 
         progress(1);
         let freqs: Vec<f64> = (0..=1000).map(|i| i as f64 * 0.02).collect();
         let fig2_speeds = vec![80.0, 120.0, 160.0, 200.0];
-        let p8 = Prepared::new(flex, &[("fvb", 8.0)])?;
-        let table = model_runtime::ReceptanceTable::new(p8.system(), &freqs)?;
-        let fig2 = fig2_speeds
-            .iter()
-            .map(|v| table.psd(&track, kmh(*v), Quantity::Acceleration))
-            .collect::<Result<_, _>>()?;
-        let fig3 = VARIANTS
-            .iter()
-            .map(|v| {
-                Prepared::new(v.model(), &v.set())?.psd(
-                    &track,
-                    kmh(180.0),
-                    &freqs,
-                    Quantity::Acceleration,
-                )
-            })
-            .collect::<Result<_, _>>()?;
+        let (fig2, fig3) = psd_figures(&freqs, &fig2_speeds, &track)?;
 
         progress(2);
         let speeds: Vec<f64> = (20..=220).map(f64::from).collect();
@@ -177,56 +138,17 @@ impl Study {
 
         progress(3);
         let zeta_c: Vec<f64> = (0..=55).map(|i| 0.05 + 0.01 * i as f64).collect();
-        let mut by_zeta_c = Vec::new();
-        for v in VARIANTS {
-            by_zeta_c.push(per_point(param_sweep(
-                v.model(),
-                &v.set(),
-                "zeta_c",
-                &zeta_c,
-                kmh(200.0),
-                &track,
-                &opts,
-            )?));
-            evaluations += zeta_c.len();
-        }
+        let by_zeta_c = damping_sweep("zeta_c", &zeta_c, &track, &opts)?;
+        evaluations += VARIANTS.len() * zeta_c.len();
 
         progress(4);
-        let mut optima = Vec::new();
-        for v in VARIANTS {
-            let mut row = Vec::new();
-            for point in POINTS {
-                let o = minimise(
-                    v.model(),
-                    &v.set(),
-                    "zeta_c",
-                    (0.02, 0.8),
-                    point,
-                    kmh(200.0),
-                    &track,
-                    &opts,
-                )?;
-                evaluations += o.evaluations;
-                row.push(o.value);
-            }
-            optima.push(row);
-        }
+        let (optima, optimum_evaluations) = optimal_secondary_damping(&track, &opts)?;
+        evaluations += optimum_evaluations;
 
         progress(5);
         let zeta_b: Vec<f64> = (0..=40).map(|i| 0.1 + 0.01 * i as f64).collect();
-        let mut by_zeta_b = Vec::new();
-        for v in VARIANTS {
-            by_zeta_b.push(per_point(param_sweep(
-                v.model(),
-                &v.set(),
-                "zeta_b",
-                &zeta_b,
-                kmh(200.0),
-                &track,
-                &opts,
-            )?));
-            evaluations += zeta_b.len();
-        }
+        let by_zeta_b = damping_sweep("zeta_b", &zeta_b, &track, &opts)?;
+        evaluations += VARIANTS.len() * zeta_b.len();
         progress(6);
         Ok(Study {
             fig2_speeds,
@@ -321,4 +243,112 @@ impl Study {
             })
             .collect()
     }
+}
+
+/// Modes of every variant as (natural Hz, damped Hz, dominant coordinate), and the flexible
+/// carbody's pitch (natural, damped Hz) without the traction links.
+type VariantModes = (Vec<Vec<(f64, f64, String)>>, (f64, f64));
+
+fn variant_modes() -> Result<VariantModes, AnalysisError> {
+    let mut modes = Vec::new();
+    for v in VARIANTS {
+        let p = Prepared::new(v.model(), &v.set())?;
+        let dofs = &v.model().info().dofs;
+        modes.push(
+            p.modes()
+                .iter()
+                .map(|m| (m.frequency_hz, m.damped_hz, dofs[m.dominant].clone()))
+                .collect(),
+        );
+    }
+    let flex = crate::models::find("flexible").expect("compiled");
+    let nolink = Prepared::new(flex, &[("kxc", 0.0), ("cxc", 0.0)])?;
+    let thc = flex
+        .info()
+        .dofs
+        .iter()
+        .position(|d| d == "thc")
+        .unwrap_or(1);
+    let pitch = nolink
+        .modes()
+        .iter()
+        .find(|m| m.dominant == thc)
+        .map_or((f64::NAN, f64::NAN), |m| (m.frequency_hz, m.damped_hz));
+    Ok((modes, pitch))
+}
+
+/// PSD over `freqs` of Figure 2 (flexible 8 Hz at `speeds`) and Figure 3 (every variant at
+/// 180 km/h), `[curve][point][frequency]`.
+type PsdFigures = (Vec<Vec<Vec<f64>>>, Vec<Vec<Vec<f64>>>);
+
+fn psd_figures(
+    freqs: &[f64],
+    speeds: &[f64],
+    track: &OreB176,
+) -> Result<PsdFigures, AnalysisError> {
+    let flex = crate::models::find("flexible").expect("compiled");
+    let p8 = Prepared::new(flex, &[("fvb", 8.0)])?;
+    let table = model_runtime::ReceptanceTable::new(p8.system(), freqs)?;
+    let fig2 = speeds
+        .iter()
+        .map(|v| table.psd(track, kmh(*v), Quantity::Acceleration))
+        .collect::<Result<_, _>>()?;
+    let fig3 = VARIANTS
+        .iter()
+        .map(|v| {
+            Prepared::new(v.model(), &v.set())?.psd(
+                track,
+                kmh(180.0),
+                freqs,
+                Quantity::Acceleration,
+            )
+        })
+        .collect::<Result<_, _>>()?;
+    Ok((fig2, fig3))
+}
+
+/// RMS at the points of every variant against a damping ratio at 200 km/h,
+/// `[variant][value][point]`.
+fn damping_sweep(
+    param: &str,
+    values: &[f64],
+    track: &OreB176,
+    opts: &RmsOptions,
+) -> Result<Vec<Vec<Vec<f64>>>, AnalysisError> {
+    VARIANTS
+        .iter()
+        .map(|v| {
+            let r = param_sweep(v.model(), &v.set(), param, values, kmh(200.0), track, opts)?;
+            Ok(per_point(r))
+        })
+        .collect()
+}
+
+/// The secondary damping ratio minimising the RMS at each point of every variant at
+/// 200 km/h, `[variant][point]`, and the RMS evaluations it took.
+fn optimal_secondary_damping(
+    track: &OreB176,
+    opts: &RmsOptions,
+) -> Result<(Vec<Vec<f64>>, usize), AnalysisError> {
+    let mut evaluations = 0;
+    let mut optima = Vec::new();
+    for v in VARIANTS {
+        let mut row = Vec::new();
+        for point in POINTS {
+            let o = minimise(
+                v.model(),
+                &v.set(),
+                "zeta_c",
+                (0.02, 0.8),
+                point,
+                kmh(200.0),
+                track,
+                opts,
+            )?;
+            evaluations += o.evaluations;
+            row.push(o.value);
+        }
+        optima.push(row);
+    }
+    Ok((optima, evaluations))
 }

@@ -56,12 +56,11 @@ fn the_corpus_covers_every_diagnostic_of_the_compiler() {
     // Every place the compiler raises an error has a file here: count the raising sites in
     // the compiler's source (the file-size limit, tested below, needs no file).
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("model-frontend/src");
-    let mut files: Vec<std::path::PathBuf> = ["lexer.rs", "parser.rs"]
-        .iter()
-        .map(|f| src.join(f))
-        .collect();
-    for e in std::fs::read_dir(src.join("resolve")).unwrap() {
-        files.push(e.unwrap().path());
+    let mut files: Vec<std::path::PathBuf> = vec![src.join("lexer.rs")];
+    for dir in ["parser", "resolve"] {
+        for e in std::fs::read_dir(src.join(dir)).unwrap() {
+            files.push(e.unwrap().path());
+        }
     }
     let mut sites = 0;
     for f in &files {

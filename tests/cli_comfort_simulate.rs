@@ -302,156 +302,158 @@ fn simulate_usage_errors_exit_2() {
     assert!(e.contains("bogus"), "{e}");
 }
 
+/// Arguments that must fail, with their exit status.
+const ADVERSARIAL: &[(&[&str], i32)] = &[
+    (&["rms", "--model", "flexible", "--speed", "1e-300"], 2),
+    (&["rms", "--model", "flexible", "--speed", "1e300"], 2),
+    (&["rms", "--model", "flexible", "--speed", "nan"], 2),
+    (
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "mc=0",
+        ],
+        2,
+    ),
+    (
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "mc=-1",
+        ],
+        2,
+    ),
+    (
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "mc=inf",
+        ],
+        2,
+    ),
+    (
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "kzc=-1e6",
+        ],
+        2,
+    ),
+    (
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "kzb=0",
+        ],
+        1,
+    ),
+    (
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "Lc=0",
+        ],
+        2,
+    ),
+    (
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "fvb=-8",
+        ],
+        2,
+    ),
+    (
+        &[
+            "rms",
+            "--model",
+            "flexible",
+            "--speed",
+            "200",
+            "--set",
+            "zeta_c=-0.5",
+        ],
+        2,
+    ),
+    (
+        &[
+            "rms",
+            "--model",
+            "flexible",
+            "--speed",
+            "200",
+            "--set",
+            "zeta_b=1e200",
+        ],
+        1,
+    ),
+    (
+        &[
+            "rms",
+            "--model",
+            "flexible",
+            "--speed",
+            "200",
+            "--set",
+            "mb=1e-300",
+        ],
+        1,
+    ),
+    (
+        &[
+            "rms", "--model", "flexible", "--speed", "200", "--set", "hc=1e200",
+        ],
+        1,
+    ),
+    (
+        &["modes", "--model", "flexible", "--set", "zeta_b=1e200"],
+        1,
+    ),
+    (
+        &[
+            "psd", "--model", "flexible", "--speed", "200", "--fmax", "1e-300", "--df", "1e-301",
+        ],
+        2,
+    ),
+    (
+        &[
+            "psd", "--model", "flexible", "--speed", "200", "--fmax", "1e300", "--df", "1e299",
+        ],
+        2,
+    ),
+    (&["sweep", "--model", "rigid", "--speed", "100:1e9:1e8"], 2),
+    (
+        &[
+            "comfort",
+            "--model",
+            "flexible",
+            "--speed",
+            "200",
+            "--set",
+            "zeta_b=1e200",
+        ],
+        1,
+    ),
+    (
+        &[
+            "simulate", "--model", "flexible", "--speed", "200", "--length", "1e300",
+        ],
+        2,
+    ),
+    (
+        &[
+            "simulate",
+            "--model",
+            "flexible",
+            "--speed",
+            "200",
+            "--length",
+            "100",
+            "--set",
+            "mb=1e-300",
+        ],
+        1,
+    ),
+    (
+        &[
+            "optimize", "--model", "rigid", "--param", "zeta_c", "--range", "-1:0.5", "--output",
+            "centre", "--speed", "200",
+        ],
+        2,
+    ),
+];
+
 #[test]
 fn adversarial_numbers_are_errors_never_nan() {
     // Each must fail with a message and its status (2: a bad argument; 1: a model that cannot
     // be analysed, named), and nothing may print NaN or inf.
-    let cases: &[(&[&str], i32)] = &[
-        (&["rms", "--model", "flexible", "--speed", "1e-300"], 2),
-        (&["rms", "--model", "flexible", "--speed", "1e300"], 2),
-        (&["rms", "--model", "flexible", "--speed", "nan"], 2),
-        (
-            &[
-                "rms", "--model", "flexible", "--speed", "200", "--set", "mc=0",
-            ],
-            2,
-        ),
-        (
-            &[
-                "rms", "--model", "flexible", "--speed", "200", "--set", "mc=-1",
-            ],
-            2,
-        ),
-        (
-            &[
-                "rms", "--model", "flexible", "--speed", "200", "--set", "mc=inf",
-            ],
-            2,
-        ),
-        (
-            &[
-                "rms", "--model", "flexible", "--speed", "200", "--set", "kzc=-1e6",
-            ],
-            2,
-        ),
-        (
-            &[
-                "rms", "--model", "flexible", "--speed", "200", "--set", "kzb=0",
-            ],
-            1,
-        ),
-        (
-            &[
-                "rms", "--model", "flexible", "--speed", "200", "--set", "Lc=0",
-            ],
-            2,
-        ),
-        (
-            &[
-                "rms", "--model", "flexible", "--speed", "200", "--set", "fvb=-8",
-            ],
-            2,
-        ),
-        (
-            &[
-                "rms",
-                "--model",
-                "flexible",
-                "--speed",
-                "200",
-                "--set",
-                "zeta_c=-0.5",
-            ],
-            2,
-        ),
-        (
-            &[
-                "rms",
-                "--model",
-                "flexible",
-                "--speed",
-                "200",
-                "--set",
-                "zeta_b=1e200",
-            ],
-            1,
-        ),
-        (
-            &[
-                "rms",
-                "--model",
-                "flexible",
-                "--speed",
-                "200",
-                "--set",
-                "mb=1e-300",
-            ],
-            1,
-        ),
-        (
-            &[
-                "rms", "--model", "flexible", "--speed", "200", "--set", "hc=1e200",
-            ],
-            1,
-        ),
-        (
-            &["modes", "--model", "flexible", "--set", "zeta_b=1e200"],
-            1,
-        ),
-        (
-            &[
-                "psd", "--model", "flexible", "--speed", "200", "--fmax", "1e-300", "--df",
-                "1e-301",
-            ],
-            2,
-        ),
-        (
-            &[
-                "psd", "--model", "flexible", "--speed", "200", "--fmax", "1e300", "--df", "1e299",
-            ],
-            2,
-        ),
-        (&["sweep", "--model", "rigid", "--speed", "100:1e9:1e8"], 2),
-        (
-            &[
-                "comfort",
-                "--model",
-                "flexible",
-                "--speed",
-                "200",
-                "--set",
-                "zeta_b=1e200",
-            ],
-            1,
-        ),
-        (
-            &[
-                "simulate", "--model", "flexible", "--speed", "200", "--length", "1e300",
-            ],
-            2,
-        ),
-        (
-            &[
-                "simulate",
-                "--model",
-                "flexible",
-                "--speed",
-                "200",
-                "--length",
-                "100",
-                "--set",
-                "mb=1e-300",
-            ],
-            1,
-        ),
-        (
-            &[
-                "optimize", "--model", "rigid", "--param", "zeta_c", "--range", "-1:0.5",
-                "--output", "centre", "--speed", "200",
-            ],
-            2,
-        ),
-    ];
+    let cases = ADVERSARIAL;
     for &(args, code) in cases {
         let out = railvib(args);
         let (stdout, stderr) = (

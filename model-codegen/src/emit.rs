@@ -35,20 +35,6 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
     let defaults = Values::defaults(v);
 
     let primary: Vec<_> = v.params.iter().filter(|p| !p.is_derived()).collect();
-    let fields = primary.iter().map(|p| {
-        let id = ident(&p.name);
-        let doc = field_doc(&p.doc, &p.unit);
-        quote! { #[doc = #doc] pub #id: f64, }
-    });
-    let field_defaults = primary.iter().map(|p| {
-        let id = ident(&p.name);
-        let ParamValue::Primary(x) = p.value else {
-            unreachable!("primary")
-        };
-        let lit = literal(x);
-        quote! { #id: #lit, }
-    });
-
     let specs = v.params.iter().map(|p| {
         let name = &p.name;
         let unit = &p.unit;
@@ -107,38 +93,6 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
         }
     }
 
-    let primary_names: Vec<String> = primary.iter().map(|p| p.name.clone()).collect();
-    let get_arms = v.params.iter().enumerate().map(|(i, p)| {
-        let name = &p.name;
-        if p.is_derived() {
-            let i = usize_lit(i);
-            quote! { #name => Ok(self.all_values()[#i]), }
-        } else {
-            let id = ident(&p.name);
-            quote! { #name => Ok(self.#id), }
-        }
-    });
-    let set_arms = v.params.iter().map(|p| {
-        let name = &p.name;
-        match &p.value {
-            ParamValue::Primary(_) => {
-                let id = ident(&p.name);
-                quote! { #name => &mut self.#id, }
-            }
-            ParamValue::Derived(e) => {
-                let from = e.params();
-                quote! {
-                    #name => return Err(::model_runtime::ParamError::Derived {
-                        name: name.to_string(),
-                        from: [#(#from),*].iter().map(|s| s.to_string()).collect(),
-                    }),
-                }
-            }
-        }
-    });
-    let all_idents = v.params.iter().map(|p| ident(&p.name));
-    let np = usize_lit(v.params.len());
-
     let dof_names = v.dofs.iter().map(|d| &d.name);
     let input_names = v.inputs.iter().map(|d| &d.name);
     let output_names = v.outputs.iter().map(|d| &d.name);
@@ -147,20 +101,19 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
     let symbolic = model.symbolic_text();
     let source = &opts.source;
     let type_doc = format!("{vdoc}\n\nCompiled from the vehicle file `{vname}`: {n} coordinates, {ni} inputs, {no} outputs.");
-    let params_doc =
-        format!("Primary parameters of [`{ty}`]; `Default` gives the model file's values.");
     let shape_fns = shapes.functions();
     let layout = crate::emit_layout::layout_tokens(v, &shapes);
     let solver = crate::emit_solver::output_receptance_body(s);
 
-    let all_names: Vec<&str> = v.params.iter().map(|p| p.name.as_str()).collect();
-    let all_values: Vec<Ident> = v.params.iter().map(|p| ident(&p.name)).collect();
-    let n_constraints = usize_lit(v.constraints.len());
-    let constraints = v.constraints.iter().map(|c| {
-        let code = poly_tokens(&c.poly, &shapes);
-        let (what, unit, allow_zero) = (&c.what, &c.unit, c.allow_zero);
-        let roots = defaults.primaries(&c.poly.params());
-        quote! { (#code, #what, #unit, #allow_zero, &[#(#roots),*]), }
+    let params_items = crate::emit_params::params_items(&Params {
+        vehicle: v,
+        shapes: &shapes,
+        defaults: &defaults,
+        vis,
+        ty,
+        params_ty: &params_ty,
+        unpack: &unpack,
+        derive: &derive,
     });
 
     quote! {
@@ -168,68 +121,7 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
         #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
         #vis struct #ty;
 
-        #[doc = #params_doc]
-        #[derive(Debug, Clone, PartialEq)]
-        #[allow(non_snake_case)]
-        #vis struct #params_ty {
-            #(#fields)*
-        }
-
-        impl ::core::default::Default for #params_ty {
-            fn default() -> Self {
-                Self { #(#field_defaults)* }
-            }
-        }
-
-        impl #params_ty {
-            /// Every parameter's value, primary and derived, in the order of the model's `info().params`.
-            #[allow(non_snake_case, unused_variables, clippy::all)]
-            pub fn all_values(&self) -> [f64; #np] {
-                let params = self;
-                #(#unpack)*
-                #(#derive)*
-                [#(#all_idents),*]
-            }
-        }
-
-        impl ::model_runtime::ParamSet for #params_ty {
-            fn get(&self, name: &str) -> ::core::result::Result<f64, ::model_runtime::ParamError> {
-                match name {
-                    #(#get_arms)*
-                    _ => Err(::model_runtime::ParamError::Unknown {
-                        name: name.to_string(),
-                        valid: [#(#primary_names),*].iter().map(|s| s.to_string()).collect(),
-                    }),
-                }
-            }
-
-            fn set(&mut self, name: &str, value: f64) -> ::core::result::Result<(), ::model_runtime::ParamError> {
-                let slot = match name {
-                    #(#set_arms)*
-                    _ => return Err(::model_runtime::ParamError::Unknown {
-                        name: name.to_string(),
-                        valid: [#(#primary_names),*].iter().map(|s| s.to_string()).collect(),
-                    }),
-                };
-                if !value.is_finite() {
-                    return Err(::model_runtime::ParamError::NotFinite { name: name.to_string(), value });
-                }
-                *slot = value;
-                Ok(())
-            }
-
-            #[allow(non_snake_case, unused_variables, clippy::all)]
-            fn check(&self) -> ::core::result::Result<(), ::model_runtime::ParamError> {
-                let params = self;
-                #(#unpack)*
-                #(#derive)*
-                let constraints: [::model_runtime::model::Constraint; #n_constraints] = [#(#constraints)*];
-                ::model_runtime::model::check_constraints(
-                    &[#((#all_names, #all_values)),*],
-                    &constraints,
-                )
-            }
-        }
+        #params_items
 
         impl #ty {
             #(#shape_fns)*
@@ -306,6 +198,20 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
             }
         }
     }
+}
+
+/// What the parameter struct's code is made from.
+pub(crate) struct Params<'a> {
+    pub vehicle: &'a Vehicle,
+    pub shapes: &'a ShapeNames<'a>,
+    pub defaults: &'a Values<'a>,
+    pub vis: &'a TokenStream,
+    pub ty: &'a Ident,
+    pub params_ty: &'a Ident,
+    /// `let NAME = params.NAME;` for each primary parameter.
+    pub unpack: &'a [TokenStream],
+    /// `let NAME = EXPR;` for each derived parameter, in dependency order.
+    pub derive: &'a [TokenStream],
 }
 
 /// The mode-shape values used by the matrices, bound once to local variables.
@@ -393,7 +299,7 @@ fn shape_fn(mode: &str, deriv: u8) -> Ident {
     }
 }
 
-fn field_doc(doc: &str, unit: &str) -> String {
+pub(crate) fn field_doc(doc: &str, unit: &str) -> String {
     if unit.is_empty() {
         doc.to_string()
     } else {
@@ -401,7 +307,7 @@ fn field_doc(doc: &str, unit: &str) -> String {
     }
 }
 
-fn ident(name: &str) -> Ident {
+pub(crate) fn ident(name: &str) -> Ident {
     Ident::new(name, PmSpan::call_site())
 }
 
@@ -409,7 +315,7 @@ pub(crate) fn usize_lit(x: usize) -> Literal {
     Literal::usize_unsuffixed(x)
 }
 
-fn literal(x: f64) -> Literal {
+pub(crate) fn literal(x: f64) -> Literal {
     Literal::f64_unsuffixed(x)
 }
 

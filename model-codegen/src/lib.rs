@@ -5,6 +5,7 @@
 
 pub mod emit;
 mod emit_layout;
+mod emit_params;
 pub mod emit_solver;
 
 pub use emit::{emit, EmitOptions};

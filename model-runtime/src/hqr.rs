@@ -144,9 +144,8 @@ fn hqr(m: &mut Mat) -> Option<Vec<Complex64>> {
     }
     let mut nn = n;
     let mut t = 0.0;
-    let (mut p, mut q, mut r, mut s, mut w, mut x, mut y, mut z) = (
-        0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64,
-    );
+    let (mut p, mut q, mut s, mut w, mut x, mut y, mut z) =
+        (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
     while nn >= 1 {
         let mut its = 0;
         loop {
@@ -213,90 +212,109 @@ fn hqr(m: &mut Mat) -> Option<Vec<Complex64>> {
             }
             its += 1;
             // Form the shift and look for two consecutive small subdiagonal elements.
-            let mut mm = nn - 2;
-            loop {
-                z = m.at(mm, mm);
-                r = x - z;
-                s = y - z;
-                p = (r * s - w) / m.at(mm + 1, mm) + m.at(mm, mm + 1);
-                q = m.at(mm + 1, mm + 1) - z - r - s;
-                r = m.at(mm + 2, mm + 1);
-                s = p.abs() + q.abs() + r.abs();
-                p /= s;
-                q /= s;
-                r /= s;
-                if mm == l {
-                    break;
-                }
-                let u = m.at(mm, mm - 1).abs() * (q.abs() + r.abs());
-                let v =
-                    p.abs() * (m.at(mm - 1, mm - 1).abs() + z.abs() + m.at(mm + 1, mm + 1).abs());
-                if u + v == v {
-                    break;
-                }
-                mm -= 1;
-            }
+            let (mm, p0, q0, r0) = shift_start(m, l, nn, x, y, w);
             for i in (mm + 2)..=nn {
                 m.set(i, i - 2, 0.0);
                 if i != mm + 2 {
                     m.set(i, i - 3, 0.0);
                 }
             }
-            // Double QR step on rows l..nn and columns mm..nn.
-            for k in mm..nn {
-                if k != mm {
-                    p = m.at(k, k - 1);
-                    q = m.at(k + 1, k - 1);
-                    r = if k != nn - 1 { m.at(k + 2, k - 1) } else { 0.0 };
-                    x = p.abs() + q.abs() + r.abs();
-                    if x != 0.0 {
-                        p /= x;
-                        q /= x;
-                        r /= x;
-                    }
-                }
-                s = sign((p * p + q * q + r * r).sqrt(), p);
-                if s != 0.0 {
-                    if k == mm {
-                        if l != mm {
-                            m.set(k, k - 1, -m.at(k, k - 1));
-                        }
-                    } else {
-                        m.set(k, k - 1, -s * x);
-                    }
-                    p += s;
-                    x = p / s;
-                    y = q / s;
-                    z = r / s;
-                    q /= p;
-                    r /= p;
-                    for j in k..=nn {
-                        p = m.at(k, j) + q * m.at(k + 1, j);
-                        if k != nn - 1 {
-                            p += r * m.at(k + 2, j);
-                            m.set(k + 2, j, m.at(k + 2, j) - p * z);
-                        }
-                        m.set(k + 1, j, m.at(k + 1, j) - p * y);
-                        m.set(k, j, m.at(k, j) - p * x);
-                    }
-                    let mmin = nn.min(k + 3);
-                    for i in l..=mmin {
-                        p = x * m.at(i, k) + y * m.at(i, k + 1);
-                        if k != nn - 1 {
-                            p += z * m.at(i, k + 2);
-                            m.set(i, k + 2, m.at(i, k + 2) - p * r);
-                        }
-                        m.set(i, k + 1, m.at(i, k + 1) - p * q);
-                        m.set(i, k, m.at(i, k) - p);
-                    }
-                }
-            }
+            double_qr_step(m, l, mm, nn, (p0, q0, r0));
             if l + 1 >= nn {
                 break;
             }
         }
     }
     Some((1..=n).map(|i| Complex64::new(wr[i], wi[i])).collect())
+}
+
+/// The start `mm` of the double-shift QR sweep on rows `l..=nn`: the lowest row above which
+/// two consecutive subdiagonal entries are negligible, with the first column `(p, q, r)` of
+/// the shifted matrix there (shifts from `x`, `y`, `w`).
+fn shift_start(m: &Mat, l: usize, nn: usize, x: f64, y: f64, w: f64) -> (usize, f64, f64, f64) {
+    let (mut p, mut q, mut r);
+    let mut mm = nn - 2;
+    loop {
+        let z = m.at(mm, mm);
+        r = x - z;
+        let s = y - z;
+        p = (r * s - w) / m.at(mm + 1, mm) + m.at(mm, mm + 1);
+        q = m.at(mm + 1, mm + 1) - z - r - s;
+        r = m.at(mm + 2, mm + 1);
+        let s = p.abs() + q.abs() + r.abs();
+        p /= s;
+        q /= s;
+        r /= s;
+        if mm == l {
+            break;
+        }
+        let u = m.at(mm, mm - 1).abs() * (q.abs() + r.abs());
+        let v = p.abs() * (m.at(mm - 1, mm - 1).abs() + z.abs() + m.at(mm + 1, mm + 1).abs());
+        if u + v == v {
+            break;
+        }
+        mm -= 1;
+    }
+    (mm, p, q, r)
+}
+
+/// One Francis double-shift QR step on rows `l..=nn` and columns `mm..=nn`, starting from the
+/// first column `(p, q, r)`; restores the Hessenberg form by Householder reflections.
+fn double_qr_step(
+    m: &mut Mat,
+    l: usize,
+    mm: usize,
+    nn: usize,
+    (mut p, mut q, mut r): (f64, f64, f64),
+) {
+    let mut x = 0.0f64;
+    for k in mm..nn {
+        if k != mm {
+            p = m.at(k, k - 1);
+            q = m.at(k + 1, k - 1);
+            r = if k != nn - 1 { m.at(k + 2, k - 1) } else { 0.0 };
+            x = p.abs() + q.abs() + r.abs();
+            if x != 0.0 {
+                p /= x;
+                q /= x;
+                r /= x;
+            }
+        }
+        let s = sign((p * p + q * q + r * r).sqrt(), p);
+        if s != 0.0 {
+            if k == mm {
+                if l != mm {
+                    m.set(k, k - 1, -m.at(k, k - 1));
+                }
+            } else {
+                m.set(k, k - 1, -s * x);
+            }
+            p += s;
+            x = p / s;
+            let (y, z) = (q / s, r / s);
+            q /= p;
+            r /= p;
+            for j in k..=nn {
+                p = m.at(k, j) + q * m.at(k + 1, j);
+                if k != nn - 1 {
+                    p += r * m.at(k + 2, j);
+                    m.set(k + 2, j, m.at(k + 2, j) - p * z);
+                }
+                m.set(k + 1, j, m.at(k + 1, j) - p * y);
+                m.set(k, j, m.at(k, j) - p * x);
+            }
+            let mmin = nn.min(k + 3);
+            for i in l..=mmin {
+                p = x * m.at(i, k) + y * m.at(i, k + 1);
+                if k != nn - 1 {
+                    p += z * m.at(i, k + 2);
+                    m.set(i, k + 2, m.at(i, k + 2) - p * r);
+                }
+                m.set(i, k + 1, m.at(i, k + 1) - p * q);
+                m.set(i, k, m.at(i, k) - p);
+            }
+        }
+    }
 }
 
 #[cfg(test)]

@@ -104,22 +104,8 @@ where
     positions: &'a [f64],
 }
 
-fn integrate<N: Dim, NI: Dim, NO: Dim>(
-    sys: &Matrices<N, NI, NO>,
-    track: &dyn TrackSpectrum,
-    v: f64,
-    length: f64,
-    opts: &SimulationOptions,
-) -> Result<Simulation, AnalysisError>
-where
-    DefaultAllocator: Allocator<N, N>
-        + Allocator<N, NI>
-        + Allocator<NO, N>
-        + Allocator<N>
-        + Allocator<NI>
-        + Allocator<NO>,
-{
-    let v = check_speed(v)?;
+/// Checks the step, the run-in and the track length.
+fn check_options(opts: &SimulationOptions, length: f64) -> Result<(), AnalysisError> {
     let h = opts.dt;
     if !(h.is_finite() && h > 0.0 && h <= 0.1) {
         return Err(AnalysisError::out_of_range(
@@ -142,6 +128,27 @@ where
             "a positive length",
         ));
     }
+    Ok(())
+}
+
+fn integrate<N: Dim, NI: Dim, NO: Dim>(
+    sys: &Matrices<N, NI, NO>,
+    track: &dyn TrackSpectrum,
+    v: f64,
+    length: f64,
+    opts: &SimulationOptions,
+) -> Result<Simulation, AnalysisError>
+where
+    DefaultAllocator: Allocator<N, N>
+        + Allocator<N, NI>
+        + Allocator<NO, N>
+        + Allocator<N>
+        + Allocator<NI>
+        + Allocator<NO>,
+{
+    let v = check_speed(v)?;
+    let h = opts.dt;
+    check_options(opts, length)?;
     let (n_dim, ni_dim) = sys.ku.shape_generic();
     let no = sys.out.nrows();
     let ni = ni_dim.value();
