@@ -25,6 +25,18 @@ pub struct Prepared<'m> {
     check: ModalCheck,
 }
 
+impl std::fmt::Debug for Prepared<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Prepared")
+            .field("model", &self.info.name)
+            .field("overrides", &self.overrides)
+            .field("outputs", &self.info.outputs)
+            .field("modes", &self.modes.len())
+            .field("modal_check_passed", &self.check.passed())
+            .finish_non_exhaustive()
+    }
+}
+
 impl<'m> Prepared<'m> {
     /// Builds `model` at the defaults with `overrides`, checks it and decomposes it.
     pub fn new(model: &'m dyn Model, overrides: &[(&str, f64)]) -> Result<Self, AnalysisError> {
