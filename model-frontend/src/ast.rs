@@ -65,13 +65,13 @@ pub enum Item {
     /// `param` or `let`.
     Param(ParamDecl),
     /// `body NAME: rigid|beam { .. }`.
-    Body(BodyDecl),
+    Body(Box<BodyDecl>),
     /// `input NAME at EXPR`.
     Input(InputDecl),
     /// `output NAME on BODY at EXPR`.
     Output(OutputDecl),
     /// `vertical|longitudinal|rotational NAME { .. }`.
-    Element(ElementDecl),
+    Element(Box<ElementDecl>),
 }
 
 /// `param NAME = EXPR [unit] "doc"` (primary) or `let ...` (derived).
@@ -191,6 +191,8 @@ pub enum ElementKind {
 pub struct End {
     /// Body or input name.
     pub name: Name,
+    /// `at EXPR`: the end's own longitudinal position (m); the element's `at` otherwise.
+    pub at: Option<Expr>,
     /// `height EXPR`: elevation above the body's reference line.
     pub height: Option<Expr>,
 }

@@ -116,12 +116,9 @@ fn cycles_are_named() {
 fn element_joining_a_body_to_itself() {
     let r = single(
         &with("between bog and car", "between bog and bog"),
-        "element `s1` joins `bog` to itself",
+        "element `s1` joins rigid body `bog` to itself",
     );
-    assert!(
-        r.contains("help: an element connects two different bodies"),
-        "{r}"
-    );
+    assert!(r.contains("help: a rigid body does not deform"), "{r}");
 }
 
 #[test]
@@ -168,7 +165,7 @@ fn all_errors_are_reported_at_once_in_order() {
     let msgs: Vec<&str> = d.errors.iter().map(|e| e.message.as_str()).collect();
     assert_eq!(msgs.len(), 2, "{msgs:?}");
     assert!(msgs[0].contains("unknown parameter `kk`"));
-    assert!(msgs[1].contains("joins `bog` to itself"));
+    assert!(msgs[1].contains("joins rigid body `bog` to itself"));
     // Numeric checks (the beam point) run once names and structure are sound.
     let shown = d.to_string();
     assert!(shown.ends_with("2 errors in test.rv"), "{shown}");

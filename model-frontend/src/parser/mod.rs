@@ -82,6 +82,13 @@ impl Parser<'_> {
         }
     }
 
+    /// Whether the token after the next one is the punctuation `c`.
+    fn next_is_punct(&self, c: char) -> bool {
+        self.toks
+            .get(self.pos + 1)
+            .is_some_and(|t| t.tok == Tok::Punct(c))
+    }
+
     fn is_punct(&self, c: char) -> bool {
         self.peek().tok == Tok::Punct(c)
     }
@@ -227,7 +234,7 @@ impl Parser<'_> {
             "body" => {
                 self.bump();
                 let body = self.body()?;
-                file.items.push(Item::Body(body));
+                file.items.push(Item::Body(Box::new(body)));
             }
             "input" => {
                 self.bump();
@@ -260,7 +267,7 @@ impl Parser<'_> {
                     _ => ElementKind::Rotational,
                 };
                 let el = self.element(kind)?;
-                file.items.push(Item::Element(el));
+                file.items.push(Item::Element(Box::new(el)));
             }
             _ => return self.fail_item(),
         }
@@ -475,15 +482,37 @@ impl Parser<'_> {
         Ok(e)
     }
 
+    /// `NAME [at EXPR] [height EXPR]`, the two in either order, each at most once.
     fn end(&mut self) -> PResult<End> {
         let name = self.name("a body or input name")?;
-        let height = if self.peek_ident() == Some("height") {
-            self.bump();
-            Some(self.expr()?)
-        } else {
-            None
+        let mut end = End {
+            name,
+            at: None,
+            height: None,
         };
-        Ok(End { name, height })
+        // `at = EXPR` after the last end is the element's own key, not the end's.
+        while let Some(key) = self
+            .peek_ident()
+            .filter(|k| matches!(*k, "at" | "height"))
+            .filter(|_| !self.next_is_punct('='))
+        {
+            let key = key.to_string();
+            let span = self.bump().span;
+            let value = self.expr()?;
+            let slot = if key == "at" {
+                &mut end.at
+            } else {
+                &mut end.height
+            };
+            if slot.is_some() {
+                self.errors.push(
+                    Diagnostic::error(span, format!("`{key}` given twice for `{}`", end.name.text))
+                        .with_help("give each end one `at` and one `height` at most"),
+                );
+            }
+            *slot = Some(value);
+        }
+        Ok(end)
     }
 
     /// Counts a node of the current expression; too many is an error.

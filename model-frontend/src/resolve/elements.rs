@@ -45,7 +45,7 @@ impl Resolver<'_> {
         scene: &Scene,
         attached: &mut [bool],
     ) -> Option<Element> {
-        let (at, k, c) = self.element_coefficients(e);
+        let (k, c) = self.element_coefficients(e);
         let ends = self.element_ends(e, scene, attached)?;
         let Some(between) = &e.between else {
             return None;
@@ -55,8 +55,17 @@ impl Resolver<'_> {
             .iter()
             .map(|end| end.height.as_ref().and_then(|h| self.poly(h)))
             .collect();
-        let (at, k, c) = (at?, k?, c?);
-        let (a, b) = self.element_rows(e, scene, &ends, &heights, &at)?;
+        let positions = self.end_positions(e, &ends);
+        let (positions, k, c) = (positions?, k?, c?);
+        let (a, b) = self.element_rows(e, scene, &ends, &heights, &positions)?;
+        if a.iter().all(Poly::is_zero) && b.iter().all(Poly::is_zero) {
+            self.err(
+                e.name.span,
+                format!("element `{}` sees no deflection", e.name.text),
+                "its two ends move together (the same point of one body): give them different `at`",
+            );
+            return None;
+        }
         Some(Element {
             name: e.name.text.clone(),
             kind: e.kind,
@@ -67,21 +76,52 @@ impl Resolver<'_> {
         })
     }
 
-    /// Position, stiffness and damping, with their sign checks.
-    fn element_coefficients(
-        &mut self,
-        e: &ast::ElementDecl,
-    ) -> (Option<Poly>, Option<Poly>, Option<Poly>) {
+    /// The longitudinal position of each end (m): a body end's own `at`, else the element's;
+    /// an input end sits at its input (its row does not depend on a position).
+    fn end_positions(&mut self, e: &ast::ElementDecl, ends: &[Option<Node>]) -> Option<Vec<Poly>> {
+        let between = e.between.as_ref()?;
+        let (ea, eb) = &between.value;
+        let default = e.at.as_ref().map(|k| self.poly(&k.value));
+        let mut positions = Vec::new();
+        let mut missing = false;
+        for (end, node) in [ea, eb].into_iter().zip(ends) {
+            let position = match (node, &end.at) {
+                (Some(Node::Input(_)), Some(x)) => {
+                    self.err(
+                        x.span,
+                        format!("input `{}` sits at its own position", end.name.text),
+                        "remove this `at`: an input end takes the input's position",
+                    );
+                    None
+                }
+                (Some(Node::Input(_)), None) => Some(Poly::zero()),
+                (_, Some(x)) => self.poly(x),
+                (_, None) => match &default {
+                    Some(p) => p.clone(),
+                    None => {
+                        missing = true;
+                        None
+                    }
+                },
+            };
+            positions.push(position);
+        }
+        if missing {
+            self.err(
+                e.name.span,
+                format!("`{}` has no `at`", e.name.text),
+                "write `at = EXPR` (m), or give each body end its own: `between A at EXPR and B at EXPR`",
+            );
+        }
+        positions.into_iter().collect()
+    }
+
+    /// Stiffness and damping, with their sign checks.
+    fn element_coefficients(&mut self, e: &ast::ElementDecl) -> (Option<Poly>, Option<Poly>) {
         let (k_unit, c_unit) = match e.kind {
             ElementKind::Rotational => ("N m/rad", "N m s/rad"),
             _ => ("N/m", "N s/m"),
         };
-        let at = self.required(
-            &e.at,
-            &e.name,
-            "at",
-            "write `at = EXPR`: the element's longitudinal position (m)",
-        );
         let k = self.required(
             &e.stiffness,
             &e.name,
@@ -113,11 +153,11 @@ impl Resolver<'_> {
             }
             None => Some(Poly::zero()),
         };
-        (at, k, c)
+        (k, c)
     }
 
-    /// The two ends: each a body or (for a vertical element) an input, never the same twice,
-    /// never two inputs. Marks the bodies named as attached.
+    /// The two ends: each a body or (for a vertical element) an input; one body twice only
+    /// if it bends; never two inputs. Marks the bodies named as attached.
     fn element_ends(
         &mut self,
         e: &ast::ElementDecl,
@@ -185,16 +225,18 @@ impl Resolver<'_> {
                 }
             }
         }
-        if ea.name.text == eb.name.text {
-            self.err(
-                eb.name.span,
-                format!(
-                    "element `{}` joins `{}` to itself",
-                    e.name.text, ea.name.text
-                ),
-                "an element connects two different bodies, or a body and an input",
-            );
-            return None;
+        if let (Some(Node::Body(i)), Some(Node::Body(j))) = (&ends[0], &ends[1]) {
+            if i == j && scene.bodies[*i].modes.is_empty() {
+                self.err(
+                    eb.name.span,
+                    format!(
+                        "element `{}` joins rigid body `{}` to itself",
+                        e.name.text, ea.name.text
+                    ),
+                    "a rigid body does not deform: connect two different bodies, a body and an input, or two points of a beam",
+                );
+                return None;
+            }
         }
         if let (Some(Node::Input(_)), Some(Node::Input(_))) = (&ends[0], &ends[1]) {
             self.err(
@@ -214,8 +256,16 @@ impl Resolver<'_> {
         scene: &Scene,
         ends: &[Option<Node>],
         heights: &[Option<Poly>],
-        at: &Poly,
+        positions: &[Poly],
     ) -> Option<(Vec<Poly>, Vec<Poly>)> {
+        let (ea, eb) = &e.between.as_ref()?.value;
+        let at_spans = [ea, eb].map(|end| {
+            end.at
+                .as_ref()
+                .map(|x| x.span)
+                .or(e.at.as_ref().map(|k| k.value.span))
+                .unwrap_or(e.name.span)
+        });
         let mut a = vec![Poly::zero(); scene.n];
         let mut b = vec![Poly::zero(); scene.inputs.len()];
         for (side, node) in ends.iter().enumerate() {
@@ -223,10 +273,9 @@ impl Resolver<'_> {
             match node {
                 Some(Node::Body(bi)) => {
                     let body = &scene.bodies[*bi];
-                    let local = at.sub(&body.at);
+                    let local = positions[side].sub(&body.at);
                     if body.length.is_some() {
-                        let span = e.at.as_ref().map_or(e.name.span, |k| k.value.span);
-                        self.beam_points.push((*bi, local.clone(), span));
+                        self.beam_points.push((*bi, local.clone(), at_spans[side]));
                     }
                     match e.kind {
                         ElementKind::Vertical => {
