@@ -79,7 +79,7 @@ fn check_reports_ok_and_diagnostics() {
     std::fs::write(&bad, text).unwrap();
     let e = fails(&["check", bad.to_str().unwrap()], 1);
     assert!(e.contains("unknown parameter `kzcc`"), "{e}");
-    assert!(e.contains("joins `bogie2` to itself"), "{e}");
+    assert!(e.contains("joins rigid body `bogie2` to itself"), "{e}");
     assert!(e.contains("bad.rv:") && e.contains('^'), "{e}");
     assert!(e.contains("errors in"), "{e}");
     // Not UTF-8: an invalid file (exit 1), located at the first bad byte.

@@ -80,8 +80,10 @@ impl SymbolicSystem {
     }
 }
 
-/// Assembles the symbolic matrices: each element adds `k a a^T` to K, `c a a^T` to C,
-/// `k a b^T` to Ku and `c a b^T` to Cu (docs/model.md section 3).
+/// Assembles the symbolic matrices: each element adds `k a a^T` to K, `k a b^T` to Ku and,
+/// without a series stiffness, `c a a^T` to C and `c a b^T` to Cu; a damper in series with a
+/// spring `ks` acts through its internal coordinate e instead: `ks [a; -1][a; -1]^T` to K,
+/// `ks [a; -1] b^T` to Ku and `c` to `C_ee` (docs/model.md section 3).
 pub fn assemble(v: &Vehicle) -> SymbolicSystem {
     let n = v.dofs.len();
     let ni = v.inputs.len();
@@ -101,23 +103,19 @@ pub fn assemble(v: &Vehicle) -> SymbolicSystem {
                 c.add_to(i, i, &mode.damping);
                 Poly::param(&mode.modal_mass)
             }
+            DofKind::Internal(_) => continue,
         };
         m.add_to(i, i, &mass);
     }
     for e in &v.elements {
-        for i in 0..n {
-            if e.a[i].is_zero() {
-                continue;
-            }
-            for j in 0..n {
-                let aa = e.a[i].mul(&e.a[j]);
-                k.add_to(i, j, &e.stiffness.mul(&aa));
-                c.add_to(i, j, &e.damping.mul(&aa));
-            }
-            for j in 0..ni {
-                let ab = e.a[i].mul(&e.b[j]);
-                ku.add_to(i, j, &e.stiffness.mul(&ab));
-                cu.add_to(i, j, &e.damping.mul(&ab));
+        add_rank_one(&mut k, &mut ku, &e.stiffness, &e.a, &e.b);
+        match &e.series {
+            None => add_rank_one(&mut c, &mut cu, &e.damping, &e.a, &e.b),
+            Some((ks, ie)) => {
+                let mut a = e.a.clone();
+                a[*ie] = a[*ie].sub(&Poly::constant(1.0));
+                add_rank_one(&mut k, &mut ku, ks, &a, &e.b);
+                c.add_to(*ie, *ie, &e.damping);
             }
         }
     }
@@ -227,4 +225,22 @@ pub fn numeric_text(s: &SymbolicSystem, env: &dyn Env) -> String {
         .collect();
     let _ = writeln!(t, "input positions: {}", pos.join(" "));
     t
+}
+
+/// Adds `x a a^T` to `sq` and `x a b^T` to `inputs`, skipping the zeros of `a`.
+fn add_rank_one(sq: &mut SymMatrix, inputs: &mut SymMatrix, x: &Poly, a: &[Poly], b: &[Poly]) {
+    if x.is_zero() {
+        return;
+    }
+    for (i, ai) in a.iter().enumerate() {
+        if ai.is_zero() {
+            continue;
+        }
+        for (j, aj) in a.iter().enumerate() {
+            sq.add_to(i, j, &x.mul(&ai.mul(aj)));
+        }
+        for (j, bj) in b.iter().enumerate() {
+            inputs.add_to(i, j, &x.mul(&ai.mul(bj)));
+        }
+    }
 }

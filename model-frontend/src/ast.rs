@@ -212,4 +212,6 @@ pub struct ElementDecl {
     pub stiffness: Option<Keyed<Expr>>,
     /// `damping = EXPR`.
     pub damping: Option<Keyed<Expr>>,
+    /// `series_stiffness = EXPR`: a spring in series with the damper.
+    pub series_stiffness: Option<Keyed<Expr>>,
 }

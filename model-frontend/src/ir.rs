@@ -116,6 +116,10 @@ pub enum DofKind {
     Pitch,
     /// Modal coordinate of a bending mode (index into [`Vehicle::modes`]).
     Mode(usize),
+    /// Elongation of the damper of an element with a series stiffness (index into
+    /// [`Vehicle::elements`]): a massless internal coordinate (m, or rad on a rotational
+    /// element).
+    Internal(usize),
 }
 
 /// A generalised coordinate.
@@ -123,7 +127,7 @@ pub enum DofKind {
 pub struct Dof {
     /// Name.
     pub name: String,
-    /// Owning body.
+    /// Owning body (for an internal coordinate: its element's first body end).
     pub body: usize,
     /// What it measures.
     pub kind: DofKind,
@@ -136,7 +140,7 @@ pub struct BendingMode {
     pub dof: String,
     /// Index of its coordinate in [`Vehicle::dofs`].
     pub coordinate: usize,
-    /// Owning body.
+    /// Owning body (for an internal coordinate: its element's first body end).
     pub body: usize,
     /// Eigenvalue data and eigenfunction.
     pub shape: FreeFreeMode,
@@ -191,6 +195,9 @@ pub struct Element {
     pub stiffness: Poly,
     /// Damping.
     pub damping: Poly,
+    /// The stiffness in series with the damper, with the index of the internal coordinate
+    /// (the damper's elongation) it adds.
+    pub series: Option<(Poly, usize)>,
 }
 
 impl Vehicle {

@@ -15,6 +15,8 @@
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
+use crate::state::StateForm;
+
 /// Eigenvalues closer than this (relative) are one cluster.
 pub const MERGE_REL: f64 = 1e-6;
 /// Eigenvalues this close (relative) with state vectors at an angle below [`PARALLEL_SIN`]
@@ -160,15 +162,11 @@ fn widen(values: &[C], members: &mut Vec<usize>) {
     }
 }
 
-/// The blocks of `groups` (from [`clusters`]) for the state matrix `a` (2N x 2N) of the state
-/// `[q; q' / w0]`, with `force(v)` = `M^-1 v / w0` for the left bases; `None` when an
-/// invariant subspace does not converge.
-pub fn blocks(
-    a: &DMatrix<f64>,
-    values: &[C],
-    groups: &[Vec<usize>],
-    force: &dyn Fn(&DMatrix<C>) -> DMatrix<C>,
-) -> Option<Vec<Block>> {
+/// The blocks of `groups` (from [`clusters`]) for the state form `form` (its `output` maps the
+/// right bases to coordinates, its `input` the coordinate forces to the left bases); `None`
+/// when an invariant subspace does not converge.
+pub fn blocks(form: &StateForm, values: &[C], groups: &[Vec<usize>]) -> Option<Vec<Block>> {
+    let a = &form.a;
     let ac = a.map(|x| C::new(x, 0.0));
     let norm = a.norm().max(f64::MIN_POSITIVE);
     let centres: Vec<C> = groups.iter().map(|g| centre(values, g)).collect();
@@ -190,7 +188,7 @@ pub fn blocks(
                 .find(|b| (b.centre - mu.conj()).norm() <= tol)?;
             mirror.conjugate(members.clone())
         } else {
-            block(&ac, norm, mu, members.clone(), g as u64, force)?
+            block(&ac, form, norm, mu, members.clone(), g as u64)?
         };
         out[g] = Some(block);
     }
@@ -199,15 +197,14 @@ pub fn blocks(
 
 fn block(
     a: &DMatrix<C>,
+    form: &StateForm,
     norm: f64,
     mu: C,
     members: Vec<usize>,
     seed: u64,
-    force: &dyn Fn(&DMatrix<C>) -> DMatrix<C>,
 ) -> Option<Block> {
     let m = members.len();
     let dim = a.nrows();
-    let n = dim / 2;
     // A shift just off the centre keeps A - sigma I invertible for an exact repeat.
     let sigma = mu + C::new(0.6, 0.8) * (1e-9 * mu.norm().max(norm * 1e-12));
     let mut shifted = a.clone();
@@ -220,8 +217,7 @@ fn block(
     let t = x.adjoint() * a * &x;
     let zx = z.adjoint() * &x;
     let y_h = zx.try_inverse()? * z.adjoint();
-    // y_f = Y^H[:, N..] M^-1 / w0 = (M^-1 Y^H[:, N..]^T / w0)^T, M symmetric.
-    let y_f = force(&y_h.columns(n, n).transpose()).transpose();
+    let y_f = &y_h * form.input.map(|v| C::new(v, 0.0));
     // The strictly upper part of T's Schur form has Frobenius norm sqrt(||T||^2 - sum |l|^2);
     // with the centre removed this is the departure from normality.
     let values = eigenvalues_small(&t);
@@ -231,7 +227,7 @@ fn block(
     Some(Block {
         members,
         centre: mu,
-        x: x.rows(0, n).into_owned(),
+        x: form.output.map(|v| C::new(v, 0.0)) * &x,
         y_f,
         defective: departure > DEFECTIVE_REL * mu.norm().max(f64::MIN_POSITIVE),
         t,

@@ -17,6 +17,7 @@ pub mod quadrature;
 pub mod response;
 pub mod rms;
 pub mod shapes;
+pub mod state;
 pub mod sweep;
 pub mod system;
 pub mod timedomain;

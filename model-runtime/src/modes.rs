@@ -7,6 +7,7 @@ use num_complex::Complex64;
 
 use crate::cluster::Block;
 use crate::error::{AnalysisError, IllCondition};
+use crate::state::{Degenerate, StateForm};
 use crate::system::DynSystem;
 
 /// One mode of vibration.
@@ -20,9 +21,10 @@ pub struct Mode {
     pub damped_hz: f64,
     /// Damping ratio `-Re s / |s|`; 1 for an overdamped (real) root.
     pub damping_ratio: f64,
-    /// Index of the coordinate with the largest share of kinetic energy.
+    /// Index of the coordinate with the largest share of energy.
     pub dominant: usize,
-    /// Kinetic-energy share of each coordinate (sums to 1).
+    /// Energy share of each coordinate (sums to 1): kinetic, `phi_i^* (M phi)_i`, and on a
+    /// massless coordinate `C_ii |phi_i|^2 / |s|` (its damper's, at the mode's rate).
     pub energy: Vec<f64>,
     /// Mode shape, scaled so that its largest component is 1.
     pub shape: Vec<Complex64>,
@@ -34,7 +36,8 @@ pub struct Mode {
     pub defective: bool,
 }
 
-/// Checks that every matrix is finite, M is positive definite and K is not singular.
+/// Checks that every matrix is finite, M is positive definite on the coordinates with mass
+/// and C on the massless ones ([`StateForm`]), and K is not singular.
 pub fn check(
     sys: &DynSystem,
     dofs: &[String],
@@ -54,14 +57,14 @@ pub fn check(
             }
         }
     }
-    if sys.m.clone().cholesky().is_none() {
-        let eig = sys.m.clone().symmetric_eigen();
+    if let Err(d) = StateForm::new(sys) {
+        let (matrix, i) = match d {
+            Degenerate::Mass(i) => (MatrixKind::M, i),
+            Degenerate::Damping(i) => (MatrixKind::C, i),
+        };
         return Err(AnalysisError::Singular {
-            matrix: MatrixKind::M,
-            dof: label(
-                dofs,
-                dominant_of_smallest(&eig.eigenvalues, &eig.eigenvectors),
-            ),
+            matrix,
+            dof: label(dofs, i),
             zero_stiffness: Vec::new(),
         });
     }
@@ -99,9 +102,22 @@ pub const MAX_RATE: f64 = 2.0 * std::f64::consts::PI * 1e5;
 pub const MIN_RATE: f64 = 2.0 * std::f64::consts::PI * 1e-6;
 
 /// Refuses coordinates whose stiffness or damping per unit mass is beyond [`MAX_RATE`], or
-/// whose stiffness per unit mass is below [`MIN_RATE`].
+/// whose stiffness per unit mass is below [`MIN_RATE`]; on a massless coordinate, whose
+/// stiffness per unit damping (the rate of its relaxation) is beyond [`MAX_RATE`].
 fn check_rates(sys: &DynSystem, dofs: &[String]) -> Result<(), AnalysisError> {
-    for i in 0..sys.m.nrows() {
+    let massless = StateForm::massless_coordinates(sys);
+    for &i in &massless {
+        let rate = (sys.k[(i, i)] / sys.c[(i, i)]).abs();
+        if rate > MAX_RATE {
+            return Err(AnalysisError::IllConditioned(IllCondition::Rate {
+                dof: label(dofs, i),
+                what: "stiffness / damping",
+                rate,
+                bound: format!("beyond {MAX_RATE:.3e} (100 kHz)"),
+            }));
+        }
+    }
+    for i in (0..sys.m.nrows()).filter(|i| !massless.contains(i)) {
         let (m, k, c) = (sys.m[(i, i)], sys.k[(i, i)], sys.c[(i, i)]);
         let (wk, wc) = ((k / m).abs().sqrt(), (c / m).abs());
         if k > 0.0 && wk < MIN_RATE {
@@ -177,42 +193,33 @@ impl Eigen {
     }
 }
 
-/// Eigenvalues of the first-order form `[[0, I], [-M^-1 K, -M^-1 C]]` (double-shift QR,
-/// [`crate::hqr`]; nalgebra's real Schur if that does not converge), each
-/// refined by a Newton step on `phi^T P(s) phi`, with null vectors of `P(s) = s^2 M + s C + K`;
-/// then clusters ([`crate::cluster::clusters`]) become blocks.
+/// Eigenvalues of the first-order form ([`StateForm`]: `[[0, I], [-M^-1 K, -M^-1 C]]` with
+/// the massless coordinates eliminated to first order) by double-shift QR ([`crate::hqr`];
+/// nalgebra's real Schur if that does not converge), each refined by a Newton step on
+/// `phi^T P(s) phi`, with null vectors of `P(s) = s^2 M + s C + K`; then clusters
+/// ([`crate::cluster::clusters`]) become blocks.
 pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
-    let n = sys.m.nrows();
-    let chol = sys.m.clone().cholesky().ok_or(AnalysisError::Singular {
-        matrix: MatrixKind::M,
-        dof: label(dofs, 0),
-        zero_stiffness: Vec::new(),
-    })?;
-    let mk = chol.solve(&sys.k);
-    let mc = chol.solve(&sys.c);
-    // State [q; q'/w0] with w0 the root of the largest diagonal of M^-1 K: the similar
-    // matrix [[0, w0 I], [-M^-1 K / w0, -M^-1 C]] is better balanced for the QR iteration.
-    let w0 = (0..n)
-        .map(|i| mk[(i, i)].abs())
-        .fold(0.0, f64::max)
-        .sqrt()
-        .max(1.0);
-    let mut a = DMatrix::<f64>::zeros(2 * n, 2 * n);
-    for i in 0..n {
-        a[(i, n + i)] = w0;
-        for j in 0..n {
-            a[(n + i, j)] = -mk[(i, j)] / w0;
-            a[(n + i, n + j)] = -mc[(i, j)];
+    let form = StateForm::new(sys).map_err(|d| {
+        let (matrix, i) = match d {
+            Degenerate::Mass(i) => (MatrixKind::M, i),
+            Degenerate::Damping(i) => (MatrixKind::C, i),
+        };
+        AnalysisError::Singular {
+            matrix,
+            dof: label(dofs, i),
+            zero_stiffness: Vec::new(),
         }
-    }
+    })?;
+    let dim = form.dim();
+    let a = &form.a;
     let mut null = crate::nullvec::NullVectors::new(sys);
-    let mut values = Vec::with_capacity(2 * n);
-    let mut vectors = Vec::with_capacity(2 * n);
-    let rows: Vec<f64> = (0..2 * n)
-        .flat_map(|i| (0..2 * n).map(move |j| (i, j)))
+    let mut values = Vec::with_capacity(dim);
+    let mut vectors = Vec::with_capacity(dim);
+    let rows: Vec<f64> = (0..dim)
+        .flat_map(|i| (0..dim).map(move |j| (i, j)))
         .map(|(i, j)| a[(i, j)])
         .collect();
-    let roots = crate::hqr::eigenvalues(2 * n, &rows)
+    let roots = crate::hqr::eigenvalues(dim, &rows)
         .unwrap_or_else(|| a.complex_eigenvalues().iter().copied().collect());
     for &s0 in &roots {
         // Complex roots come in conjugate pairs (real Schur form): refine the upper one and
@@ -228,25 +235,12 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
         values.push(s);
         vectors.push(phi);
     }
-    let state = |r: usize| -> Vec<Complex64> {
-        let (s, phi) = (values[r], &vectors[r]);
-        phi.iter()
-            .copied()
-            .chain(phi.iter().map(|x| x * s / w0))
-            .collect()
-    };
+    let state = |r: usize| form.state_of(values[r], &vectors[r]);
     let groups = crate::cluster::clusters(&values, &state);
     let (blocks, unresolved) = if groups.is_empty() {
         (Vec::new(), Vec::new())
     } else {
-        let minv = |v: &DMatrix<Complex64>| {
-            let re = chol.solve(&v.map(|z| z.re));
-            let im = chol.solve(&v.map(|z| z.im));
-            DMatrix::from_fn(v.nrows(), v.ncols(), |i, j| {
-                Complex64::new(re[(i, j)], im[(i, j)]) / w0
-            })
-        };
-        match crate::cluster::blocks(&a, &values, &groups, &minv) {
+        match crate::cluster::blocks(&form, &values, &groups) {
             Some(b) => (b, Vec::new()),
             None => (Vec::new(), groups),
         }
@@ -274,7 +268,7 @@ pub fn modes(sys: &DynSystem, eig: &Eigen, dofs: &[String]) -> Result<Vec<Mode>,
         if mu.im < -1e-9 * mu.norm() {
             continue;
         }
-        for (s, shape) in crate::shapes::block_shapes(block, &sys.m) {
+        for (s, shape) in crate::shapes::block_shapes(block, &inner_product(sys, mu)) {
             out.push(mode(sys, s, shape, block.size(), block.defective));
         }
     }
@@ -306,7 +300,19 @@ pub fn modes(sys: &DynSystem, eig: &Eigen, dofs: &[String]) -> Result<Vec<Mode>,
     Ok(out)
 }
 
-/// A mode from its eigenvalue and shape: frequencies, damping and kinetic-energy shares.
+/// The weight that makes shapes of a cluster at `mu` orthogonal: M, and on the massless
+/// coordinates `C / |mu|` (their damping at the cluster's rate).
+fn inner_product(sys: &DynSystem, mu: Complex64) -> DMatrix<f64> {
+    let mut w = sys.m.clone();
+    let rate = mu.norm().max(f64::MIN_POSITIVE);
+    for i in StateForm::massless_coordinates(sys) {
+        w[(i, i)] = sys.c[(i, i)] / rate;
+    }
+    w
+}
+
+/// A mode from its eigenvalue and shape: frequencies, damping and energy shares (kinetic, and
+/// on massless coordinates their damping at the mode's rate, [`inner_product`]).
 fn mode(
     sys: &DynSystem,
     s: Complex64,
@@ -315,11 +321,12 @@ fn mode(
     defective: bool,
 ) -> Mode {
     let n = sys.m.nrows();
-    let mphi: Vec<Complex64> = (0..n)
-        .map(|i| (0..n).map(|j| shape[j] * sys.m[(i, j)]).sum())
+    let weight = inner_product(sys, s);
+    let wphi: Vec<Complex64> = (0..n)
+        .map(|i| (0..n).map(|j| shape[j] * weight[(i, j)]).sum())
         .collect();
     let raw: Vec<f64> = (0..n)
-        .map(|i| (shape[i].conj() * mphi[i]).re.max(0.0))
+        .map(|i| (shape[i].conj() * wphi[i]).re.max(0.0))
         .collect();
     let total: f64 = raw.iter().sum();
     let energy: Vec<f64> = raw.iter().map(|e| e / total).collect();

@@ -26,7 +26,7 @@ const MODE_KEYS: &[&str] = &[
     "modal_mass",
     "modal_stiffness",
 ];
-const ELEMENT_KEYS: &[&str] = &["between", "at", "stiffness", "damping"];
+const ELEMENT_KEYS: &[&str] = &["between", "at", "stiffness", "damping", "series_stiffness"];
 
 /// Parses a vehicle file; syntax errors are appended to `errors`.
 pub fn parse(text: &str, errors: &mut Vec<Diagnostic>) -> File {
@@ -466,6 +466,7 @@ impl Parser<'_> {
             at: None,
             stiffness: None,
             damping: None,
+            series_stiffness: None,
         };
         self.block(ELEMENT_KEYS, "element", |p, key, span| match key {
             "between" => {
@@ -477,6 +478,7 @@ impl Parser<'_> {
             }
             "at" => p.keyed_expr(&mut e.at, key, span),
             "stiffness" => p.keyed_expr(&mut e.stiffness, key, span),
+            "series_stiffness" => p.keyed_expr(&mut e.series_stiffness, key, span),
             _ => p.keyed_expr(&mut e.damping, key, span),
         })?;
         Ok(e)

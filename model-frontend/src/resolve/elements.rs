@@ -46,6 +46,7 @@ impl Resolver<'_> {
         attached: &mut [bool],
     ) -> Option<Element> {
         let (k, c) = self.element_coefficients(e);
+        let series = self.series_stiffness(e);
         let ends = self.element_ends(e, scene, attached)?;
         let Some(between) = &e.between else {
             return None;
@@ -56,7 +57,7 @@ impl Resolver<'_> {
             .map(|end| end.height.as_ref().and_then(|h| self.poly(h)))
             .collect();
         let positions = self.end_positions(e, &ends);
-        let (positions, k, c) = (positions?, k?, c?);
+        let (positions, k, c, series) = (positions?, k?, c?, series?);
         let (a, b) = self.element_rows(e, scene, &ends, &heights, &positions)?;
         if a.iter().all(Poly::is_zero) && b.iter().all(Poly::is_zero) {
             self.err(
@@ -73,7 +74,54 @@ impl Resolver<'_> {
             b,
             stiffness: k,
             damping: c,
+            series: series.map(|ks| (ks, usize::MAX)),
         })
+    }
+
+    /// `series_stiffness`, positive, with a positive damping to be in series with; `Some(None)`
+    /// without one.
+    fn series_stiffness(&mut self, e: &ast::ElementDecl) -> Option<Option<Poly>> {
+        let Some(key) = &e.series_stiffness else {
+            return Some(None);
+        };
+        let unit = match e.kind {
+            ElementKind::Rotational => "N m/rad",
+            _ => "N/m",
+        };
+        let ks = self.poly(&key.value)?;
+        self.positive(
+            &ks,
+            key.value.span,
+            format!("series stiffness of `{}`", e.name.text),
+            unit,
+        );
+        match &e.damping {
+            Some(d) => {
+                let c = self.poly(&d.value)?;
+                let unit = match e.kind {
+                    ElementKind::Rotational => "N m s/rad",
+                    _ => "N s/m",
+                };
+                self.positive(
+                    &c,
+                    d.value.span,
+                    format!("damping of `{}`", e.name.text),
+                    unit,
+                );
+            }
+            None => {
+                self.err(
+                    key.key,
+                    format!(
+                        "`{}` has a `series_stiffness` but no `damping`",
+                        e.name.text
+                    ),
+                    "the series stiffness is in series with the damper: write `damping = EXPR`",
+                );
+                return None;
+            }
+        }
+        Some(Some(ks))
     }
 
     /// The longitudinal position of each end (m): a body end's own `at`, else the element's;

@@ -135,7 +135,12 @@ impl Resolver<'_> {
             inputs: &inputs,
             n: dofs.len(),
         };
-        let elements = self.elements(&items, &scene);
+        let mut elements = self.elements(&items, &scene);
+        internal_coordinates(&mut elements, &mut dofs);
+        let mut outputs = outputs;
+        for o in &mut outputs {
+            o.row.resize(dofs.len(), Poly::zero());
+        }
         let order = self.order_params(&params);
         if self.errors.len() > start_errors {
             return None;
@@ -179,5 +184,27 @@ impl Resolver<'_> {
                 (String::new(), String::new())
             }
         }
+    }
+}
+
+/// Appends the internal coordinate of every element with a series stiffness (the damper's
+/// elongation, named after the element) after the bodies' coordinates, and widens every
+/// element row to the new number of coordinates.
+fn internal_coordinates(elements: &mut [Element], dofs: &mut Vec<Dof>) {
+    for (ei, e) in elements.iter_mut().enumerate() {
+        if let Some((_, coordinate)) = &mut e.series {
+            *coordinate = dofs.len();
+            let body = (0..e.a.len())
+                .find(|&i| !e.a[i].is_zero())
+                .map_or(0, |i| dofs[i].body);
+            dofs.push(Dof {
+                name: e.name.clone(),
+                body,
+                kind: DofKind::Internal(ei),
+            });
+        }
+    }
+    for e in elements.iter_mut() {
+        e.a.resize(dofs.len(), Poly::zero());
     }
 }

@@ -110,6 +110,10 @@ impl Resolver<'_> {
         let mut element_names = HashMap::new();
         for e in &items.elements {
             self.declare(&mut element_names, &e.name, "element");
+            // A damper in series with a spring adds a coordinate named after its element.
+            if e.series_stiffness.is_some() {
+                self.declare(&mut dof_names, &e.name, "coordinate");
+            }
         }
         nodes
     }

@@ -200,7 +200,15 @@ where
         .ok_or_else(|| singular("K"))?
         .solve(&(-(sys.ku * &u)));
     let mut qd = zeros_n();
-    let mut qdd = Lu::new(sys.m.clone())
+    // A massless coordinate has no acceleration of its own (its row of M is zero and the
+    // average-acceleration step never reads it): start it at 0.
+    let mut m0 = sys.m.clone();
+    for i in 0..n_dim.value() {
+        if (0..n_dim.value()).all(|j| m0[(i, j)] == 0.0) {
+            m0[(i, i)] = 1.0;
+        }
+    }
+    let mut qdd = Lu::new(m0)
         .ok_or_else(|| singular("M"))?
         .solve(&(force(&u, &du) - sys.k * &q));
 
