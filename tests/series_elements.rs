@@ -132,3 +132,38 @@ fn compiled_and_interpreted_give_the_same_rms() {
     let rb = b.rms(&OreB176::default(), kmh(160.0), &opts).unwrap();
     assert!((ra.rms[0] / rb.rms[0] - 1.0).abs() < 1e-12);
 }
+
+#[test]
+fn the_time_domain_agrees_with_the_frequency_domain() {
+    // As tests/time_domain.rs: 8 seeds of 10 km at 120 km/h against the frequency-domain RMS
+    // on the realised band, within 4.5 standard errors of the mean (estimated from the seeds'
+    // spread) and 3 %. The internal coordinate has no mass: its rows are first order.
+    use railvib::model_runtime::timedomain::{rms, simulate, BandLimited, SimulationOptions};
+    let v = kmh(120.0);
+    let sys = ThreeElement::assemble(&Default::default());
+    let runs: Vec<f64> = (1..=8)
+        .map(|seed| {
+            let mut opts = SimulationOptions::default();
+            opts.profile.seed = seed;
+            let sim = simulate(&sys, &OreB176::default(), v, 10_000.0, &opts).unwrap();
+            rms(&sim.acceleration[0])
+        })
+        .collect();
+    let n = runs.len() as f64;
+    let mean = runs.iter().sum::<f64>() / n;
+    let se = (runs.iter().map(|r| (r - mean).powi(2)).sum::<f64>() / (n - 1.0) / n).sqrt();
+    let opts = SimulationOptions::default();
+    let band = BandLimited {
+        inner: &OreB176::default(),
+        lambda_min: opts.profile.lambda_min,
+        lambda_max: opts.profile.lambda_max,
+    };
+    let file = file();
+    let quadrature = RmsOptions {
+        method: RmsMethod::Quadrature,
+        ..Default::default()
+    };
+    let fd = Prepared::new(&file, &[]).unwrap().rms(&band, v, &quadrature).unwrap().rms[0];
+    let gap = (mean - fd).abs();
+    assert!(gap <= 4.5 * se && gap <= 0.03 * fd, "{mean} +- {se} vs {fd}");
+}
