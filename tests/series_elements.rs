@@ -163,7 +163,14 @@ fn the_time_domain_agrees_with_the_frequency_domain() {
         method: RmsMethod::Quadrature,
         ..Default::default()
     };
-    let fd = Prepared::new(&file, &[]).unwrap().rms(&band, v, &quadrature).unwrap().rms[0];
+    let fd = Prepared::new(&file, &[])
+        .unwrap()
+        .rms(&band, v, &quadrature)
+        .unwrap()
+        .rms[0];
     let gap = (mean - fd).abs();
-    assert!(gap <= 4.5 * se && gap <= 0.03 * fd, "{mean} +- {se} vs {fd}");
+    assert!(
+        gap <= 4.5 * se && gap <= 0.03 * fd,
+        "{mean} +- {se} vs {fd}"
+    );
 }

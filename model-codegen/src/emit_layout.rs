@@ -75,7 +75,13 @@ pub(crate) fn layout_tokens(v: &Vehicle, shapes: &ShapeNames) -> TokenStream {
     let elements = v.elements.iter().map(|e| {
         let name = &e.name;
         let stiffness = poly_tokens(&e.stiffness, shapes);
-        quote! { ::model_runtime::ElementLayout { name: #name.into(), stiffness: #stiffness }, }
+        let inertance = poly_tokens(&e.inertance, shapes);
+        let to_track = e.b.iter().any(|b| !b.is_zero());
+        quote! {
+            ::model_runtime::ElementLayout {
+                name: #name.into(), stiffness: #stiffness, inertance: #inertance, to_track: #to_track,
+            },
+        }
     });
     let dofs = usize_lit(v.dofs.len());
     quote! {

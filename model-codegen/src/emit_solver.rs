@@ -30,8 +30,8 @@ struct Plan {
     d0: Vec<Vec<bool>>,
     /// Which of K, M, C are non-zero at each entry.
     kmc: Vec<Vec<[bool; 3]>>,
-    /// Which of Ku, Cu are non-zero at each entry.
-    kucu: Vec<Vec<[bool; 2]>>,
+    /// Which of Ku, Cu, Mu are non-zero at each entry.
+    kucu: Vec<Vec<[bool; 3]>>,
     b0: Vec<Vec<bool>>,
     /// Pattern of O.
     o: Vec<Vec<bool>>,
@@ -55,7 +55,11 @@ impl Plan {
         let b0: Vec<Vec<bool>> = (0..n)
             .map(|i| {
                 (0..ni)
-                    .map(|j| !(s.ku.get(i, j).is_zero() && s.cu.get(i, j).is_zero()))
+                    .map(|j| {
+                        !(s.ku.get(i, j).is_zero()
+                            && s.cu.get(i, j).is_zero()
+                            && s.mu.get(i, j).is_zero())
+                    })
                     .collect()
             })
             .collect();
@@ -78,7 +82,13 @@ impl Plan {
         let kucu = (0..n)
             .map(|i| {
                 (0..ni)
-                    .map(|j| [!s.ku.get(i, j).is_zero(), !s.cu.get(i, j).is_zero()])
+                    .map(|j| {
+                        [
+                            !s.ku.get(i, j).is_zero(),
+                            !s.cu.get(i, j).is_zero(),
+                            !s.mu.get(i, j).is_zero(),
+                        ]
+                    })
                     .collect()
             })
             .collect();
@@ -221,11 +231,12 @@ pub fn output_receptance_body(s: &SymbolicSystem) -> TokenStream {
                 let id = x(i, r);
                 let (li, lr) = (lit(i), lit(r));
                 code.extend(if p.b0[i][r] {
-                    let [k, c] = p.kucu[i][r];
-                    let re = if k {
-                        quote! { -sys.ku[(#li, #lr)] }
-                    } else {
-                        quote! { 0.0 }
+                    let [k, c, m] = p.kucu[i][r];
+                    let re = match (k, m) {
+                        (true, true) => quote! { w2 * sys.mu[(#li, #lr)] - sys.ku[(#li, #lr)] },
+                        (true, false) => quote! { -sys.ku[(#li, #lr)] },
+                        (false, true) => quote! { w2 * sys.mu[(#li, #lr)] },
+                        (false, false) => quote! { 0.0 },
                     };
                     let im = if c {
                         quote! { -w * sys.cu[(#li, #lr)] }

@@ -42,7 +42,7 @@ impl SymMatrix {
     }
 }
 
-/// The symbolic equations of motion `M q'' + C q' + K q = -(Cu u' + Ku u)`, `y = O q`.
+/// The symbolic equations of motion `M q'' + C q' + K q = -(Mu u'' + Cu u' + Ku u)`, `y = O q`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SymbolicSystem {
     /// Mass matrix.
@@ -55,6 +55,8 @@ pub struct SymbolicSystem {
     pub ku: SymMatrix,
     /// Damping coupling to the inputs.
     pub cu: SymMatrix,
+    /// Inertance coupling to the inputs.
+    pub mu: SymMatrix,
     /// Output rows: vertical displacement of each output point.
     pub out: SymMatrix,
     /// Longitudinal positions of the inputs.
@@ -70,17 +72,19 @@ impl SymbolicSystem {
             MatrixKind::K => &self.k,
             MatrixKind::Ku => &self.ku,
             MatrixKind::Cu => &self.cu,
+            MatrixKind::Mu => &self.mu,
             MatrixKind::O => &self.out,
         }
     }
 
     /// The matrices in the order of [`MatrixKind::ALL`].
-    pub fn named(&self) -> [(MatrixKind, &SymMatrix); 6] {
+    pub fn named(&self) -> [(MatrixKind, &SymMatrix); 7] {
         MatrixKind::ALL.map(|kind| (kind, self.get(kind)))
     }
 }
 
-/// Assembles the symbolic matrices: each element adds `k a a^T` to K, `k a b^T` to Ku and,
+/// Assembles the symbolic matrices: each element adds `k a a^T` to K, `k a b^T` to Ku, its
+/// inertance `b a a^T` to M and `b a b^T` to Mu, and,
 /// without a series stiffness, `c a a^T` to C and `c a b^T` to Cu; a damper in series with a
 /// spring `ks` acts through its internal coordinate e instead: `ks [a; -1][a; -1]^T` to K,
 /// `ks [a; -1] b^T` to Ku and `c` to `C_ee` (docs/model.md section 3).
@@ -92,6 +96,7 @@ pub fn assemble(v: &Vehicle) -> SymbolicSystem {
     let mut k = SymMatrix::zeros(n, n);
     let mut ku = SymMatrix::zeros(n, ni);
     let mut cu = SymMatrix::zeros(n, ni);
+    let mut mu = SymMatrix::zeros(n, ni);
     for (i, dof) in v.dofs.iter().enumerate() {
         let body = &v.bodies[dof.body];
         let mass = match dof.kind {
@@ -109,6 +114,7 @@ pub fn assemble(v: &Vehicle) -> SymbolicSystem {
     }
     for e in &v.elements {
         add_rank_one(&mut k, &mut ku, &e.stiffness, &e.a, &e.b);
+        add_rank_one(&mut m, &mut mu, &e.inertance, &e.a, &e.b);
         match &e.series {
             None => add_rank_one(&mut c, &mut cu, &e.damping, &e.a, &e.b),
             Some((ks, ie)) => {
@@ -131,6 +137,7 @@ pub fn assemble(v: &Vehicle) -> SymbolicSystem {
         k,
         ku,
         cu,
+        mu,
         out,
         input_positions: v.inputs.iter().map(|i| i.at.clone()).collect(),
     }
@@ -145,7 +152,7 @@ pub fn symbolic_text(v: &Vehicle, s: &SymbolicSystem) -> String {
     let outputs: Vec<&str> = v.outputs.iter().map(|d| d.name.as_str()).collect();
     let _ = writeln!(
         t,
-        "vehicle {}: M q'' + C q' + K q = -(Cu u' + Ku u), y = O q",
+        "vehicle {}: M q'' + C q' + K q = -(Mu u'' + Cu u' + Ku u), y = O q",
         v.name
     );
     let _ = writeln!(t, "q = [{}]", dofs.join(", "));

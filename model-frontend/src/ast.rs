@@ -214,4 +214,6 @@ pub struct ElementDecl {
     pub damping: Option<Keyed<Expr>>,
     /// `series_stiffness = EXPR`: a spring in series with the damper.
     pub series_stiffness: Option<Keyed<Expr>>,
+    /// `inertance = EXPR`: an inerter in parallel.
+    pub inertance: Option<Keyed<Expr>>,
 }

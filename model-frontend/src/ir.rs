@@ -198,6 +198,9 @@ pub struct Element {
     /// The stiffness in series with the damper, with the index of the internal coordinate
     /// (the damper's elongation) it adds.
     pub series: Option<(Poly, usize)>,
+    /// Inertance of an inerter in parallel (kg; kg m^2 on a rotational element), force
+    /// `b d''`.
+    pub inertance: Poly,
 }
 
 impl Vehicle {

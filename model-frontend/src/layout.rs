@@ -58,13 +58,17 @@ pub struct ModeLayout {
     pub length: f64,
 }
 
-/// One element and its stiffness.
+/// One element: its stiffness and inertance.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ElementLayout {
     /// Name, as in the file.
     pub name: String,
-    /// Its stiffness at the parameter set (N/m).
+    /// Its stiffness at the parameter set (N/m; N m/rad on a rotational element).
     pub stiffness: f64,
+    /// Its inertance (kg; kg m^2 on a rotational element).
+    pub inertance: f64,
+    /// Whether an end is a track input.
+    pub to_track: bool,
 }
 
 /// Where a body can be observed: its centre and the ends of its observable extent (global
@@ -126,6 +130,15 @@ impl Layout {
         })
     }
 
+    /// The inerters with a track end (they pass the track's acceleration on).
+    pub fn inerters_to_track(&self) -> Vec<String> {
+        self.elements
+            .iter()
+            .filter(|e| e.to_track && e.inertance != 0.0)
+            .map(|e| e.name.clone())
+            .collect()
+    }
+
     /// The elements whose stiffness is zero.
     pub fn zero_stiffness(&self) -> Vec<String> {
         self.elements
@@ -173,6 +186,8 @@ impl Vehicle {
             .map(|e| ElementLayout {
                 name: e.name.clone(),
                 stiffness: e.stiffness.eval(values),
+                inertance: e.inertance.eval(values),
+                to_track: e.b.iter().any(|b| !b.is_zero()),
             })
             .collect();
         let outputs = self

@@ -1,5 +1,5 @@
-//! The six matrices of `M q'' + C q' + K q = -(Cu u' + Ku u)`, `y = O q`: their names, order
-//! and what their rows and columns are, defined once for every crate.
+//! The seven matrices of `M q'' + C q' + K q = -(Mu u'' + Cu u' + Ku u)`, `y = O q`: their
+//! names, order and what their rows and columns are, defined once for every crate.
 
 /// One of the system matrices.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -14,6 +14,8 @@ pub enum MatrixKind {
     Ku,
     /// Damping coupling to the inputs (coordinates x inputs).
     Cu,
+    /// Inertance coupling to the inputs (coordinates x inputs): inerters with a track end.
+    Mu,
     /// Output rows (outputs x coordinates).
     O,
 }
@@ -30,17 +32,18 @@ pub enum Axis {
 }
 
 impl MatrixKind {
-    /// Every matrix, in the order M, C, K, Ku, Cu, O.
-    pub const ALL: [MatrixKind; 6] = [
+    /// Every matrix, in the order M, C, K, Ku, Cu, Mu, O.
+    pub const ALL: [MatrixKind; 7] = [
         MatrixKind::M,
         MatrixKind::C,
         MatrixKind::K,
         MatrixKind::Ku,
         MatrixKind::Cu,
+        MatrixKind::Mu,
         MatrixKind::O,
     ];
 
-    /// Its name as printed: `M`, `C`, `K`, `Ku`, `Cu`, `O`.
+    /// Its name as printed: `M`, `C`, `K`, `Ku`, `Cu`, `Mu`, `O`.
     pub fn name(self) -> &'static str {
         match self {
             MatrixKind::M => "M",
@@ -48,16 +51,18 @@ impl MatrixKind {
             MatrixKind::K => "K",
             MatrixKind::Ku => "Ku",
             MatrixKind::Cu => "Cu",
+            MatrixKind::Mu => "Mu",
             MatrixKind::O => "O",
         }
     }
 
-    /// The name of its field in the system structs: `m`, `c`, `k`, `ku`, `cu`, `out`.
+    /// The name of its field in the system structs: `m`, `c`, `k`, `ku`, `cu`, `mu`, `out`.
     pub fn field(self) -> &'static str {
         match self {
             MatrixKind::O => "out",
             MatrixKind::Ku => "ku",
             MatrixKind::Cu => "cu",
+            MatrixKind::Mu => "mu",
             MatrixKind::M => "m",
             MatrixKind::C => "c",
             MatrixKind::K => "k",
@@ -68,7 +73,7 @@ impl MatrixKind {
     pub fn axes(self) -> (Axis, Axis) {
         match self {
             MatrixKind::M | MatrixKind::C | MatrixKind::K => (Axis::Coordinates, Axis::Coordinates),
-            MatrixKind::Ku | MatrixKind::Cu => (Axis::Coordinates, Axis::Inputs),
+            MatrixKind::Ku | MatrixKind::Cu | MatrixKind::Mu => (Axis::Coordinates, Axis::Inputs),
             MatrixKind::O => (Axis::Outputs, Axis::Coordinates),
         }
     }

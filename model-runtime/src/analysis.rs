@@ -163,6 +163,11 @@ impl<'m> Prepared<'m> {
             .collect();
         let reason = match reason {
             Some(r) => r.to_string(),
+            None if self.modal.direct_term() => {
+                "an inerter with a track end passes the track's acceleration on: the \
+                 receptances have a direct term the poles do not carry"
+                    .to_string()
+            }
             None if !self.check.complete => {
                 "the invariant subspace of a cluster of poles did not converge".to_string()
             }
@@ -199,6 +204,15 @@ impl<'m> Prepared<'m> {
         opts: &RmsOptions,
     ) -> Result<RmsResult, AnalysisError> {
         opts.validate()?;
+        if opts.quantity == Quantity::Acceleration
+            && opts.weighting.is_none()
+            && opts.band().is_none()
+            && self.modal.direct_term()
+        {
+            return Err(AnalysisError::Unbounded {
+                elements: self.layout()?.inerters_to_track(),
+            });
+        }
         let result = match opts.method {
             RmsMethod::Quadrature => rms(self.system.as_ref(), &self.modes, track, v, opts)?,
             RmsMethod::Modal => {

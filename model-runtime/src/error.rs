@@ -75,6 +75,18 @@ pub enum AnalysisError {
     /// A body without a length observed at fewer than two points has no extent.
     #[error("body `{0}` has no length: give it outputs at two points or make it a beam")]
     NoExtent(String),
+    /// The acceleration RMS over the whole frequency axis does not exist: an inerter with a
+    /// track end passes on the track's acceleration, whose spectrum does not decay.
+    #[error(
+        "the acceleration RMS is unbounded: the inerter of {} passes the track's acceleration \
+         on, whose spectrum tends to a constant (G(w) w^4 -> A Oc^2 V^3); the RMS over a band, \
+         or of displacement or velocity, is finite",
+        .elements.join(", ")
+    )]
+    Unbounded {
+        /// The inerters with a track end.
+        elements: Vec<String>,
+    },
     /// The model has no output (to find the body of an analysis along a body).
     #[error("the model has no output to find its body")]
     NoOutputs,
@@ -174,6 +186,7 @@ impl AnalysisError {
             | E::Unstable { .. }
             | E::IllConditioned(_)
             | E::Simulation(_)
+            | E::Unbounded { .. }
             | E::NotExact { .. } => ErrorKind::Analysis,
         }
     }
@@ -276,6 +289,12 @@ pub enum SimulationFailure {
     /// The response grew without bound.
     #[error("it diverged (non-finite acceleration)")]
     Diverged,
+    /// An inerter with a track end needs the track's acceleration.
+    #[error(
+        "an inerter with a track end needs the track's acceleration, which does not exist for \
+         these spectra; simulate with the inerter between bodies"
+    )]
+    TrackAcceleration,
 }
 
 /// Checks that every value of a result is finite: an ill-conditioned system (parameters many

@@ -97,6 +97,7 @@ impl Interpreted {
             k: dense(&s.k),
             ku: dense(&s.ku),
             cu: dense(&s.cu),
+            mu: dense(&s.mu),
             out: dense(&s.out),
             input_positions: nalgebra::DVector::from_vec(positions),
         })

@@ -191,6 +191,7 @@ mod tests {
             k: DMatrix::from_row_slice(2, 2, &[k + ks, -ks, -ks, ks]),
             ku: DMatrix::from_row_slice(2, 1, &[-(k + ks), ks]),
             cu: DMatrix::zeros(2, 1),
+            mu: DMatrix::zeros(2, 1),
             out: DMatrix::from_row_slice(1, 2, &[1.0, 0.0]),
             input_positions: DVector::from_vec(vec![0.0]),
         }

@@ -1,4 +1,5 @@
-//! System matrices `M q'' + C q' + K q = -(Cu u' + Ku u)`, `y = O q`: fixed-size and dynamic.
+//! System matrices `M q'' + C q' + K q = -(Mu u'' + Cu u' + Ku u)`, `y = O q`: fixed-size and
+//! dynamic.
 
 use model_frontend::MatrixKind;
 use nalgebra::allocator::Allocator;
@@ -18,7 +19,7 @@ pub trait LinearSystem: Send + Sync {
     /// Longitudinal positions of the inputs (m).
     fn input_positions(&self) -> &[f64];
     /// Receptance of every coordinate to each input at `w` (rad/s),
-    /// `(K - w^2 M + i w C)^-1 (-(Ku + i w Cu))`, written row-major (N x NI) into `out`.
+    /// `(K - w^2 M + i w C)^-1 (-(Ku + i w Cu - w^2 Mu))`, written row-major (N x NI) into `out`.
     /// Returns false when the dynamic stiffness is singular at `w`.
     fn dof_receptance(&self, w: f64, out: &mut [Complex64]) -> bool;
     /// Receptance of every output to each input, `O` times the above, row-major (NO x NI).
@@ -55,6 +56,8 @@ where
     pub ku: OMatrix<f64, N, NI>,
     /// Damping coupling to the inputs.
     pub cu: OMatrix<f64, N, NI>,
+    /// Inertance coupling to the inputs (inerters with a track end).
+    pub mu: OMatrix<f64, N, NI>,
     /// Output rows: vertical displacement at each output point.
     pub out: OMatrix<f64, NO, N>,
     /// Longitudinal positions of the inputs (m, positive to the front).
@@ -83,6 +86,7 @@ where
             k: dynamic(n, n, self.k.as_slice()),
             ku: dynamic(n, ni, self.ku.as_slice()),
             cu: dynamic(n, ni, self.cu.as_slice()),
+            mu: dynamic(n, ni, self.mu.as_slice()),
             out: dynamic(no, n, self.out.as_slice()),
             input_positions: DVector::from_column_slice(self.input_positions.as_slice()),
         }
@@ -98,6 +102,7 @@ impl<const N: usize, const NI: usize, const NO: usize> FixedSystem<N, NI, NO> {
             k: SMatrix::zeros(),
             ku: SMatrix::zeros(),
             cu: SMatrix::zeros(),
+            mu: SMatrix::zeros(),
             out: SMatrix::zeros(),
             input_positions: SVector::zeros(),
         }
@@ -143,7 +148,10 @@ impl<const N: usize, const NI: usize, const NO: usize> FixedSystem<N, NI, NO> {
         let mut x = [[Complex64::new(0.0, 0.0); NI]; N];
         for (i, row) in x.iter_mut().enumerate() {
             for (j, slot) in row.iter_mut().enumerate() {
-                *slot = Complex64::new(-self.ku[(i, j)], -w * self.cu[(i, j)]);
+                *slot = Complex64::new(
+                    w * w * self.mu[(i, j)] - self.ku[(i, j)],
+                    -w * self.cu[(i, j)],
+                );
             }
         }
         eliminate(&mut d, &mut x).then_some(x)
@@ -242,14 +250,14 @@ impl<const N: usize, const NI: usize, const NO: usize> LinearSystem for FixedSys
             return false;
         }
         out[..NO * NI].fill(Complex64::new(0.0, 0.0));
-        let (ku, cu) = (self.ku.as_slice(), self.cu.as_slice());
+        let (ku, cu, mu) = (self.ku.as_slice(), self.cu.as_slice(), self.mu.as_slice());
         for j in 0..NI {
             for i in 0..N {
-                let (kk, cc) = (ku[j * N + i], cu[j * N + i]);
-                if kk == 0.0 && cc == 0.0 {
+                let (kk, cc, mm) = (ku[j * N + i], cu[j * N + i], mu[j * N + i]);
+                if kk == 0.0 && cc == 0.0 && mm == 0.0 {
                     continue;
                 }
-                let b = Complex64::new(-kk, -w * cc);
+                let b = Complex64::new(w * w * mm - kk, -w * cc);
                 for (o, zz) in z[i].iter().enumerate() {
                     out[o * NI + j] += zz * b;
                 }
@@ -288,12 +296,13 @@ impl DynSystem {
             MatrixKind::K => &self.k,
             MatrixKind::Ku => &self.ku,
             MatrixKind::Cu => &self.cu,
+            MatrixKind::Mu => &self.mu,
             MatrixKind::O => &self.out,
         }
     }
 
     /// The matrices in the order of [`MatrixKind::ALL`].
-    pub fn named(&self) -> [(MatrixKind, &DMatrix<f64>); 6] {
+    pub fn named(&self) -> [(MatrixKind, &DMatrix<f64>); 7] {
         MatrixKind::ALL.map(|kind| (kind, self.get(kind)))
     }
 }
@@ -307,7 +316,10 @@ impl DynSystem {
             Complex64::new(self.k[(i, j)] - w * w * self.m[(i, j)], w * self.c[(i, j)])
         });
         let rhs = DMatrix::<Complex64>::from_fn(n, ni, |i, j| {
-            Complex64::new(-self.ku[(i, j)], -w * self.cu[(i, j)])
+            Complex64::new(
+                w * w * self.mu[(i, j)] - self.ku[(i, j)],
+                -w * self.cu[(i, j)],
+            )
         });
         d.lu().solve(&rhs)
     }

@@ -26,7 +26,14 @@ const MODE_KEYS: &[&str] = &[
     "modal_mass",
     "modal_stiffness",
 ];
-const ELEMENT_KEYS: &[&str] = &["between", "at", "stiffness", "damping", "series_stiffness"];
+const ELEMENT_KEYS: &[&str] = &[
+    "between",
+    "at",
+    "stiffness",
+    "damping",
+    "series_stiffness",
+    "inertance",
+];
 
 /// Parses a vehicle file; syntax errors are appended to `errors`.
 pub fn parse(text: &str, errors: &mut Vec<Diagnostic>) -> File {
@@ -467,6 +474,7 @@ impl Parser<'_> {
             stiffness: None,
             damping: None,
             series_stiffness: None,
+            inertance: None,
         };
         self.block(ELEMENT_KEYS, "element", |p, key, span| match key {
             "between" => {
@@ -479,6 +487,7 @@ impl Parser<'_> {
             "at" => p.keyed_expr(&mut e.at, key, span),
             "stiffness" => p.keyed_expr(&mut e.stiffness, key, span),
             "series_stiffness" => p.keyed_expr(&mut e.series_stiffness, key, span),
+            "inertance" => p.keyed_expr(&mut e.inertance, key, span),
             _ => p.keyed_expr(&mut e.damping, key, span),
         })?;
         Ok(e)

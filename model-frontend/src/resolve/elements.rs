@@ -47,6 +47,7 @@ impl Resolver<'_> {
     ) -> Option<Element> {
         let (k, c) = self.element_coefficients(e);
         let series = self.series_stiffness(e);
+        let inertance = self.inertance(e);
         let ends = self.element_ends(e, scene, attached)?;
         let Some(between) = &e.between else {
             return None;
@@ -57,7 +58,7 @@ impl Resolver<'_> {
             .map(|end| end.height.as_ref().and_then(|h| self.poly(h)))
             .collect();
         let positions = self.end_positions(e, &ends);
-        let (positions, k, c, series) = (positions?, k?, c?, series?);
+        let (positions, k, c, series, inertance) = (positions?, k?, c?, series?, inertance?);
         let (a, b) = self.element_rows(e, scene, &ends, &heights, &positions)?;
         if a.iter().all(Poly::is_zero) && b.iter().all(Poly::is_zero) {
             self.err(
@@ -75,7 +76,28 @@ impl Resolver<'_> {
             stiffness: k,
             damping: c,
             series: series.map(|ks| (ks, usize::MAX)),
+            inertance,
         })
+    }
+
+    /// `inertance`, not negative; zero without one.
+    fn inertance(&mut self, e: &ast::ElementDecl) -> Option<Poly> {
+        let Some(key) = &e.inertance else {
+            return Some(Poly::zero());
+        };
+        let b = self.poly(&key.value)?;
+        let unit = match e.kind {
+            ElementKind::Rotational => "kg m^2",
+            _ => "kg",
+        };
+        self.checks.push(Check {
+            poly: b.clone(),
+            span: key.value.span,
+            what: format!("inertance of `{}`", e.name.text),
+            unit,
+            allow_zero: true,
+        });
+        Some(b)
     }
 
     /// `series_stiffness`, positive, with a positive damping to be in series with; `Some(None)`

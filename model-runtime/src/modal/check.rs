@@ -29,7 +29,8 @@ pub struct ModalCheck {
     pub at_hz: f64,
     /// Frequencies compared.
     pub points: usize,
-    /// False when a cluster could not be resolved into a block: the form is incomplete.
+    /// False when a cluster could not be resolved into a block, or an inerter with a track end
+    /// gives the receptances a direct term: the form is incomplete.
     pub complete: bool,
     /// The largest backward error where the difference exceeded the tolerance (0 if nowhere).
     pub backward_error: f64,
@@ -92,7 +93,7 @@ impl ModalForm {
             max_error: 0.0,
             at_hz: 0.0,
             points: 0,
-            complete: self.unresolved.is_empty(),
+            complete: self.unresolved.is_empty() && !self.direct_term(),
             backward_error: 0.0,
             explained: true,
         };

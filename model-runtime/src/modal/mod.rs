@@ -142,6 +142,12 @@ pub struct ModalForm {
 }
 
 impl ModalForm {
+    /// True when the system has an input inertance (Mu, an inerter with a track end): the
+    /// receptances then have a direct term `Y(inf) != 0` that the poles do not carry.
+    pub fn direct_term(&self) -> bool {
+        self.full.mu.iter().any(|&x| x != 0.0)
+    }
+
     /// The pole-residue form of `sys` from its eigenpairs.
     pub fn new(sys: &DynSystem, eig: &Eigen) -> Self {
         let n = sys.m.nrows();

@@ -58,6 +58,7 @@ pub fn simulate<const N: usize, const NI: usize, const NO: usize>(
     length: f64,
     opts: &SimulationOptions,
 ) -> Result<Simulation, AnalysisError> {
+    refuse_track_inertance(sys.mu.as_slice())?;
     let m = Matrices {
         m: &sys.m,
         c: &sys.c,
@@ -78,6 +79,7 @@ pub fn simulate_dyn(
     length: f64,
     opts: &SimulationOptions,
 ) -> Result<Simulation, AnalysisError> {
+    refuse_track_inertance(sys.mu.as_slice())?;
     let m: Matrices<Dyn, Dyn, Dyn> = Matrices {
         m: &sys.m,
         c: &sys.c,
@@ -102,6 +104,18 @@ where
     cu: &'a OMatrix<f64, N, NI>,
     out: &'a OMatrix<f64, NO, N>,
     positions: &'a [f64],
+}
+
+/// An inerter with a track end needs the track's acceleration, which a realisation on a
+/// grid does not have (its spectrum does not decay): refused.
+fn refuse_track_inertance(mu: &[f64]) -> Result<(), AnalysisError> {
+    if mu.iter().any(|&x| x != 0.0) {
+        Err(AnalysisError::Simulation(
+            SimulationFailure::TrackAcceleration,
+        ))
+    } else {
+        Ok(())
+    }
 }
 
 /// Checks the step, the run-in and the track length.
