@@ -22,15 +22,29 @@ pub mod models {
 
     vehicle!(pub Rigid = "models/rigid.rv");
     vehicle!(pub Flexible = "models/flexible.rv");
+    vehicle!(pub SeriesDampers = "models/series_dampers.rv");
+    vehicle!(pub Inerter = "models/inerter.rv");
+    vehicle!(pub AntiBendingBars = "models/anti_bending_bars.rv");
+    vehicle!(pub Equipment = "models/equipment.rv");
+    vehicle!(pub Articulated = "models/articulated.rv");
 
-    static REGISTRY: [&'static dyn Model; 2] = [&Rigid, &Flexible];
+    static REGISTRY: [&'static dyn Model; 7] = [
+        &Rigid,
+        &Flexible,
+        &SeriesDampers,
+        &Inerter,
+        &AntiBendingBars,
+        &Equipment,
+        &Articulated,
+    ];
 
     /// Every compiled vehicle.
     pub fn registry() -> &'static [&'static dyn Model] {
         &REGISTRY
     }
 
-    /// A compiled vehicle by its file's `vehicle` name (`rigid`, `flexible`).
+    /// A compiled vehicle by its file's `vehicle` name (`rigid`, `flexible`, `series_dampers`,
+    /// `inerter`, `anti_bending_bars`, `equipment`, `articulated`).
     pub fn find(name: &str) -> Option<&'static dyn Model> {
         REGISTRY.iter().copied().find(|m| m.info().name == name)
     }

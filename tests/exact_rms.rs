@@ -10,6 +10,12 @@ use railvib::model_runtime::{
 mod common;
 use common::Rng;
 
+/// The paper's two vehicles, whose parameters [`random_set`] knows (the element library's
+/// vehicles are checked in `tests/element_library.rs`).
+fn paper_models() -> [&'static dyn Model; 2] {
+    ["rigid", "flexible"].map(|n| railvib::models::find(n).unwrap())
+}
+
 /// A random parameter set: every primary parameter scaled by a factor in [0.6, 1.6), the
 /// bending frequency in 5-13 Hz, the half wheelbase inside the carbody.
 fn random_set(model: &dyn Model, rng: &mut Rng) -> Vec<(String, f64)> {
@@ -47,7 +53,7 @@ fn exact_equals_quadrature_on_random_cases() {
         ..Default::default()
     };
     let mut worst: f64 = 0.0;
-    for model in railvib::models::registry() {
+    for model in &paper_models() {
         for case in 0..8 {
             let set = random_set(*model, &mut rng);
             let set: Vec<(&str, f64)> = set.iter().map(|(n, v)| (n.as_str(), *v)).collect();
@@ -56,7 +62,7 @@ fn exact_equals_quadrature_on_random_cases() {
                 let v = kmh(20.0 + 200.0 * rng.next());
                 let e = p.rms(&track, v, &exact).unwrap();
                 let q = p.rms(&track, v, &quadrature(1e-10)).unwrap();
-                assert!(q.converged, "case {case}");
+                assert!(q.converged, "{} case {case}", model.info().name);
                 for o in 0..e.rms.len() {
                     let rel = (e.rms[o] / q.rms[o] - 1.0).abs();
                     worst = worst.max(rel);
@@ -114,7 +120,7 @@ fn exact_displacement_rms_equals_quadrature() {
 #[test]
 fn pole_residue_receptances_equal_the_direct_solve() {
     let mut rng = Rng(7);
-    for model in railvib::models::registry() {
+    for model in &paper_models() {
         for _ in 0..10 {
             let set = random_set(*model, &mut rng);
             let set: Vec<(&str, f64)> = set.iter().map(|(n, v)| (n.as_str(), *v)).collect();

@@ -1,7 +1,10 @@
-//! Structure of the assembled matrices: M symmetric positive definite, C and K symmetric
-//! positive semidefinite, at the defaults and for seeded random parameter sets.
+//! Structure of the assembled matrices: M symmetric, positive definite on the coordinates with
+//! mass and zero on the massless ones (dampers' internal coordinates, whose damping is then
+//! positive), C and K symmetric positive semidefinite, at the defaults and for seeded random
+//! parameter sets.
 
 use nalgebra::DMatrix;
+use railvib::model_runtime::state::StateForm;
 use railvib::model_runtime::Model;
 
 mod common;
@@ -22,10 +25,23 @@ fn check(sys: &railvib::model_runtime::DynSystem, label: &str) {
     for (name, m) in [("M", &sys.m), ("C", &sys.c), ("K", &sys.k)] {
         symmetric(&format!("{label} {name}"), m);
     }
+    let massless = StateForm::massless_coordinates(sys);
+    let massive: Vec<usize> = (0..sys.m.nrows())
+        .filter(|i| !massless.contains(i))
+        .collect();
+    let pick = |m: &DMatrix<f64>, idx: &[usize]| {
+        DMatrix::from_fn(idx.len(), idx.len(), |i, j| m[(idx[i], idx[j])])
+    };
     assert!(
-        sys.m.clone().cholesky().is_some(),
-        "{label}: M not positive definite"
+        pick(&sys.m, &massive).cholesky().is_some(),
+        "{label}: M not positive definite on the coordinates with mass"
     );
+    if !massless.is_empty() {
+        assert!(
+            pick(&sys.c, &massless).cholesky().is_some(),
+            "{label}: C not positive definite on the massless coordinates"
+        );
+    }
     for (name, m) in [("C", &sys.c), ("K", &sys.k)] {
         let e = min_relative_eigenvalue(m);
         assert!(

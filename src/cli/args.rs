@@ -22,7 +22,7 @@ pub enum Format {
 /// The model and its parameters.
 #[derive(Debug, Args)]
 pub struct ModelArgs {
-    /// A compiled model (rigid, flexible) or the path of a vehicle file (.rv).
+    /// A compiled model (`railvib models` lists them) or the path of a vehicle file (.rv).
     #[arg(long)]
     pub model: String,
     /// Set a primary parameter, NAME=VALUE (SI units); repeatable. Derived ones follow.

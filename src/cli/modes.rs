@@ -64,7 +64,7 @@ impl ModesArgs {
                     "frequency [Hz]",
                     "damped [Hz]",
                     "damping ratio",
-                    "dominant (kinetic energy share)"
+                    "dominant (energy share)"
                 );
                 for (i, m) in p.modes().iter().enumerate() {
                     let cluster = match (m.multiplicity, m.defective) {
