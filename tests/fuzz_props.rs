@@ -9,14 +9,19 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
 use railvib::model_runtime::{Interpreted, OreB176, Prepared, RmsOptions};
 
-const SOURCES: [&str; 3] = [
+const SOURCES: [&str; 8] = [
     include_str!("../models/rigid.rv"),
     include_str!("../models/flexible.rv"),
     include_str!("../examples/two_bending_modes.rv"),
+    include_str!("../models/series_dampers.rv"),
+    include_str!("../models/inerter.rv"),
+    include_str!("../models/anti_bending_bars.rv"),
+    include_str!("../models/equipment.rv"),
+    include_str!("../models/articulated.rv"),
 ];
 
 /// Tokens a mutation may insert: keywords, punctuation, names of the files, awkward numbers.
-const VOCABULARY: [&str; 40] = [
+const VOCABULARY: [&str; 42] = [
     "vehicle",
     "param",
     "let",
@@ -36,6 +41,8 @@ const VOCABULARY: [&str; 40] = [
     "height",
     "stiffness",
     "damping",
+    "series_stiffness",
+    "inertance",
     "{",
     "}",
     "(",
