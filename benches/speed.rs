@@ -12,6 +12,8 @@ use railvib::model_runtime::{
     kmh, Interpreted, LinearSystem, Model, OreB176, Prepared, RmsMethod, RmsOptions,
 };
 
+model_macro::vehicle!(SixSeries = "benches/six_series.rv");
+
 fn main() {
     divan::main();
 }
@@ -247,5 +249,68 @@ mod weighted_rms {
         let p = Prepared::new(flexible(), &[]).unwrap();
         let o = weighted(RmsMethod::Quadrature);
         b.bench_local(|| p.rms(&OreB176::default(), kmh(200.0), &o).unwrap());
+    }
+}
+
+/// The flexible vehicle with its six vertical dampers on end mounts: six massless internal
+/// coordinates (13 coordinates, 20 states).
+mod six_internal_coordinates {
+    use super::*;
+
+    const W: f64 = 2.0 * std::f64::consts::PI * 8.0;
+
+    #[divan::bench]
+    fn frequency_point_generated(b: divan::Bencher) {
+        let sys = SixSeries::assemble(&Default::default());
+        let mut y = [Complex64::new(0.0, 0.0); 12];
+        b.bench_local(|| SixSeries::output_receptance(&sys, black_box(W), &mut y));
+    }
+
+    #[divan::bench]
+    fn frequency_point_interpreted(b: divan::Bencher) {
+        let model = Interpreted::from_file(std::path::Path::new("benches/six_series.rv")).unwrap();
+        let sys = model.build(&[]).unwrap();
+        let mut y = [Complex64::new(0.0, 0.0); 12];
+        b.bench_local(|| sys.output_receptance(black_box(W), &mut y));
+    }
+
+    #[divan::bench]
+    fn rms_exact(b: divan::Bencher) {
+        let p = Prepared::new(&SixSeries, &[]).unwrap();
+        b.bench_local(|| {
+            p.rms(
+                &OreB176::default(),
+                black_box(kmh(200.0)),
+                &options(RmsMethod::Exact),
+            )
+            .unwrap()
+        });
+    }
+
+    #[divan::bench]
+    fn rms_quadrature_1e6(b: divan::Bencher) {
+        let p = Prepared::new(&SixSeries, &[]).unwrap();
+        b.bench_local(|| {
+            p.rms(
+                &OreB176::default(),
+                black_box(kmh(200.0)),
+                &options(RmsMethod::Quadrature),
+            )
+            .unwrap()
+        });
+    }
+
+    #[divan::bench]
+    fn rms_exact_from_parameters(b: divan::Bencher) {
+        b.bench_local(|| {
+            Prepared::new(&SixSeries, &[])
+                .unwrap()
+                .rms(
+                    &OreB176::default(),
+                    black_box(kmh(200.0)),
+                    &options(RmsMethod::Exact),
+                )
+                .unwrap()
+        });
     }
 }
