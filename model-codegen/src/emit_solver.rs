@@ -257,9 +257,13 @@ pub fn output_receptance_body(s: &SymbolicSystem) -> TokenStream {
             .collect();
         let dkk = d(k, k);
         let inv = format_ident!("inv{}", k);
+        // Threshold pivoting on the symmetrically scaled matrix (|d_ik| / sqrt|d_ii d_kk| at
+        // most 10), so that the check does not depend on the coordinates' units: the growth of
+        // any entry stays within 100 times the geometric mean of its row's and column's
+        // diagonals.
         let checks = below.iter().map(|&i| {
-            let dik = d(i, k);
-            quote! { || pivot < 0.01 * #dik.norm_sqr() }
+            let (dik, dii) = (d(i, k), d(i, i));
+            quote! { || pivot * #dii.norm_sqr() < 1e-4 * #dik.norm_sqr() * #dik.norm_sqr() }
         });
         code.extend(quote! {
             let pivot = #dkk.norm_sqr();
