@@ -573,3 +573,33 @@ fn repeated_eigenvalues_say_how_they_were_solved() {
     assert_eq!(rows[1]["speed_kmh"], 120.0);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+#[test]
+fn an_inerter_to_the_track_is_an_unbounded_acceleration_rms_naming_it() {
+    // Exit 1 (the model cannot give that number), the element named, no number printed.
+    let model = "tests/models/inerter_to_track.rv";
+    for args in [
+        vec!["rms", "--model", model, "--speed", "100"],
+        vec!["sweep", "--model", model, "--speed", "80:120:20"],
+        vec!["comfort", "--model", model, "--speed", "100"],
+    ] {
+        let out = railvib(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
+        assert!(stderr.contains("unbounded") && stderr.contains("mount"), "{stderr}");
+        assert!(out.stdout.is_empty(), "{args:?} printed a number");
+    }
+    // Its PSD exists.
+    let psd = ok(&["psd", "--model", model, "--speed", "100", "--fmax", "5", "--df", "1"]);
+    assert_eq!(psd.lines().count(), 7);
+}
+
+#[test]
+fn the_element_library_is_compiled_in() {
+    let listed = ok(&["models"]);
+    for name in ["series_dampers", "inerter", "anti_bending_bars", "equipment", "articulated"] {
+        assert!(listed.contains(&format!("{name}: ")), "{name}");
+        let rms = json(&["rms", "--model", name, "--speed", "160", "--format", "json"]);
+        assert_eq!(rms["method"], "exact", "{name}");
+    }
+}

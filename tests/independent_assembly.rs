@@ -1,9 +1,10 @@
-//! Independent check: the generated M, C, K, Ku, Cu, O of the paper's models equal a
-//! per-element assembly written here directly from docs/model.md section 3, and the beam values
-//! equal those of section 4.
+//! Independent check: the generated M, C, K, Ku, Cu, Mu, O of the paper's models, and of the
+//! element library's variants of the secondary suspension (dampers in series with end mounts,
+//! inerters), equal a per-element assembly written here directly from docs/model.md section 3,
+//! and the beam values equal those of section 4.
 
 use nalgebra::{DMatrix, DVector};
-use railvib::model_runtime::{DynSystem, ParamSet};
+use railvib::model_runtime::{DynSystem, Model, ParamSet};
 use railvib::{Flexible, FlexibleParams, Rigid, RigidParams};
 
 /// Free-free mode 1, written out as docs/model.md section 4 states it (plain form, no rewriting).
@@ -40,10 +41,20 @@ struct Reference {
     out: DMatrix<f64>,
 }
 
+/// The secondary vertical element of each bogie: its damper in series with `series` (per
+/// bogie), an inerter of `inertance` beside it.
+#[derive(Clone, Copy, Default)]
+struct Secondary {
+    series: Option<f64>,
+    inertance: f64,
+}
+
 /// Assembles element by element: `k a a^T`, `c a a^T`, `k a b^T`, `c a b^T`.
-fn reference(get: &dyn Fn(&str) -> f64, flexible: bool) -> Reference {
+fn reference(get: &dyn Fn(&str) -> f64, flexible: bool, secondary: Secondary) -> Reference {
     let p = |n: &str| get(n);
-    let n = if flexible { 7 } else { 6 };
+    let bodies = if flexible { 7 } else { 6 };
+    // Internal coordinates (the dampers' elongations) follow the bodies' coordinates.
+    let n = bodies + if secondary.series.is_some() { 2 } else { 0 };
     // Coordinate indices: zc thc [Tc] zb1 thb1 zb2 thb2.
     let (zc, thc) = (0, 1);
     let tc = if flexible { Some(2) } else { None };
@@ -61,12 +72,12 @@ fn reference(get: &dyn Fn(&str) -> f64, flexible: bool) -> Reference {
         cu: DMatrix::zeros(n, 4),
         out: DMatrix::zeros(3, n),
     };
-    let mut element = |a: DVector<f64>, b: DVector<f64>, k: f64, c: f64| {
+    fn add(r: &mut Reference, a: DVector<f64>, b: DVector<f64>, k: f64, c: f64) {
         r.k += k * &a * a.transpose();
         r.c += c * &a * a.transpose();
         r.ku += k * &a * b.transpose();
         r.cu += c * &a * b.transpose();
-    };
+    }
     let beam_x = |xi: f64| x_shape(xi + lc / 2.0, lc);
     let beam_dx = |xi: f64| x_slope(xi + lc / 2.0, lc);
     for (i, xi_i) in [ac, -ac].into_iter().enumerate() {
@@ -77,7 +88,7 @@ fn reference(get: &dyn Fn(&str) -> f64, flexible: bool) -> Reference {
             a[thb[i]] = s;
             let mut b = DVector::zeros(4);
             b[j] = -1.0;
-            element(a, b, 2.0 * p("kzb"), 2.0 * czb);
+            add(&mut r, a, b, 2.0 * p("kzb"), 2.0 * czb);
         }
         // Secondary vertical: zb_i - w(xi_i).
         let mut a = DVector::zeros(n);
@@ -87,7 +98,18 @@ fn reference(get: &dyn Fn(&str) -> f64, flexible: bool) -> Reference {
         if let Some(t) = tc {
             a[t] = -beam_x(xi_i);
         }
-        element(a, DVector::zeros(4), 2.0 * p("kzc"), 2.0 * czc);
+        match secondary.series {
+            None => add(&mut r, a.clone(), DVector::zeros(4), 2.0 * p("kzc"), 2.0 * czc),
+            Some(ks) => {
+                // F = c e' = ks (d - e): the spring ks on [a; -1], the damper on e alone.
+                add(&mut r, a.clone(), DVector::zeros(4), 2.0 * p("kzc"), 0.0);
+                let mut ae = a.clone();
+                ae[bodies + i] = -1.0;
+                add(&mut r, ae, DVector::zeros(4), ks, 0.0);
+                r.c[(bodies + i, bodies + i)] += 2.0 * czc;
+            }
+        }
+        r.m += secondary.inertance * &a * a.transpose();
         // Longitudinal: hc phi(xi_i) + hb thb_i.
         let mut a = DVector::zeros(n);
         a[thc] = hc;
@@ -95,7 +117,7 @@ fn reference(get: &dyn Fn(&str) -> f64, flexible: bool) -> Reference {
             a[t] = hc * beam_dx(xi_i);
         }
         a[thb[i]] = hb;
-        element(a, DVector::zeros(4), 2.0 * p("kxc"), 2.0 * p("cxc"));
+        add(&mut r, a, DVector::zeros(4), 2.0 * p("kxc"), 2.0 * p("cxc"));
         // Rotational: thb_i - phi(xi_i).
         let mut a = DVector::zeros(n);
         a[thb[i]] = 1.0;
@@ -103,18 +125,18 @@ fn reference(get: &dyn Fn(&str) -> f64, flexible: bool) -> Reference {
         if let Some(t) = tc {
             a[t] = -beam_dx(xi_i);
         }
-        element(a, DVector::zeros(4), 2.0 * p("kthc"), 2.0 * p("cthc"));
+        add(&mut r, a, DVector::zeros(4), 2.0 * p("kthc"), 2.0 * p("cthc"));
     }
-    r.m[(zc, zc)] = p("mc");
-    r.m[(thc, thc)] = p("Jc");
+    r.m[(zc, zc)] += p("mc");
+    r.m[(thc, thc)] += p("Jc");
     for i in 0..2 {
-        r.m[(zb[i], zb[i])] = p("mb");
-        r.m[(thb[i], thb[i])] = p("Jb");
+        r.m[(zb[i], zb[i])] += p("mb");
+        r.m[(thb[i], thb[i])] += p("Jb");
     }
     if let Some(t) = tc {
         let mmc = p("mc") / lc * simpson(|x| x_shape(x, lc).powi(2), 0.0, lc, 20_000);
         let kmc = (2.0 * std::f64::consts::PI * p("fvb")).powi(2) * mmc;
-        r.m[(t, t)] = mmc;
+        r.m[(t, t)] += mmc;
         r.k[(t, t)] += kmc;
         r.c[(t, t)] += p("cmc");
     }
@@ -148,20 +170,21 @@ fn compare(sys: &DynSystem, r: &Reference) {
     assert_close("Ku", &sys.ku, &r.ku, 1e-12);
     assert_close("Cu", &sys.cu, &r.cu, 1e-12);
     assert_close("O", &sys.out, &r.out, 1e-12);
+    assert!(sys.mu.iter().all(|&x| x == 0.0), "Mu");
 }
 
 #[test]
 fn rigid_matches_per_element_assembly() {
     let p = RigidParams::default();
     let sys: DynSystem = Rigid::assemble(&p).into();
-    compare(&sys, &reference(&|n| p.get(n).unwrap(), false));
+    compare(&sys, &reference(&|n| p.get(n).unwrap(), false, Secondary::default()));
 }
 
 #[test]
 fn flexible_matches_per_element_assembly() {
     let p = FlexibleParams::default();
     let sys: DynSystem = Flexible::assemble(&p).into();
-    compare(&sys, &reference(&|n| p.get(n).unwrap(), true));
+    compare(&sys, &reference(&|n| p.get(n).unwrap(), true, Secondary::default()));
 }
 
 #[test]
@@ -178,7 +201,7 @@ fn matches_after_changing_primary_parameters() {
         p.set(name, value).unwrap();
     }
     let sys: DynSystem = Flexible::assemble(&p).into();
-    compare(&sys, &reference(&|n| p.get(n).unwrap(), true));
+    compare(&sys, &reference(&|n| p.get(n).unwrap(), true, Secondary::default()));
     // Derived values follow: czc from zeta_c, mmc from mc, kmc from fvb.
     assert!((p.get("czc").unwrap() - 0.3 * (4.0 * 0.6e6 * 40_000.0f64).sqrt() / 2.0).abs() < 1e-9);
     assert!((p.get("mmc").unwrap() / 40_000.0 - 1.035_936).abs() < 5e-7);
@@ -209,4 +232,48 @@ fn beam_values_of_model_md_section_4() {
     let ei = (2.0 * std::f64::consts::PI * p.fvb).powi(2) * (p.mc / p.Lc)
         / (4.730_040_744_862_704f64 / p.Lc).powi(4);
     assert!((ei / 3.158e9 - 1.0).abs() < 1e-3, "EI = {ei}");
+}
+
+/// The element library's variants of the flexible vehicle, from their files.
+fn library(name: &str, set: &[(&str, f64)]) -> (DynSystem, Box<dyn Fn(&str) -> f64>) {
+    let file = railvib::model_runtime::Interpreted::from_file(
+        format!("models/{name}.rv").as_ref(),
+    )
+    .unwrap();
+    let sys = file.system(set).unwrap();
+    let values = file.values(set).unwrap();
+    let all: Vec<(String, f64)> = file
+        .info()
+        .params
+        .iter()
+        .map(|p| (p.name.clone(), values.get(&p.name).unwrap()))
+        .collect();
+    (
+        sys,
+        Box::new(move |n: &str| all.iter().find(|(m, _)| m == n).unwrap().1),
+    )
+}
+
+#[test]
+fn series_dampers_match_per_element_assembly() {
+    for ksd in [5e6, 3e7] {
+        let (sys, get) = library("series_dampers", &[("ksd", ksd)]);
+        let secondary = Secondary {
+            series: Some(2.0 * ksd),
+            inertance: 0.0,
+        };
+        compare(&sys, &reference(&*get, true, secondary));
+    }
+}
+
+#[test]
+fn an_inerter_matches_per_element_assembly() {
+    for bc in [500.0, 2000.0] {
+        let (sys, get) = library("inerter", &[("bc", bc)]);
+        let secondary = Secondary {
+            series: None,
+            inertance: 2.0 * bc,
+        };
+        compare(&sys, &reference(&*get, true, secondary));
+    }
 }
