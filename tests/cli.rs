@@ -586,18 +586,29 @@ fn an_inerter_to_the_track_is_an_unbounded_acceleration_rms_naming_it() {
         let out = railvib(&args);
         let stderr = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
-        assert!(stderr.contains("unbounded") && stderr.contains("mount"), "{stderr}");
+        assert!(
+            stderr.contains("unbounded") && stderr.contains("mount"),
+            "{stderr}"
+        );
         assert!(out.stdout.is_empty(), "{args:?} printed a number");
     }
     // Its PSD exists.
-    let psd = ok(&["psd", "--model", model, "--speed", "100", "--fmax", "5", "--df", "1"]);
+    let psd = ok(&[
+        "psd", "--model", model, "--speed", "100", "--fmax", "5", "--df", "1",
+    ]);
     assert_eq!(psd.lines().count(), 7);
 }
 
 #[test]
 fn the_element_library_is_compiled_in() {
     let listed = ok(&["models"]);
-    for name in ["series_dampers", "inerter", "anti_bending_bars", "equipment", "articulated"] {
+    for name in [
+        "series_dampers",
+        "inerter",
+        "anti_bending_bars",
+        "equipment",
+        "articulated",
+    ] {
         assert!(listed.contains(&format!("{name}: ")), "{name}");
         let rms = json(&["rms", "--model", name, "--speed", "160", "--format", "json"]);
         assert_eq!(rms["method"], "exact", "{name}");

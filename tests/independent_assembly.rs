@@ -99,7 +99,13 @@ fn reference(get: &dyn Fn(&str) -> f64, flexible: bool, secondary: Secondary) ->
             a[t] = -beam_x(xi_i);
         }
         match secondary.series {
-            None => add(&mut r, a.clone(), DVector::zeros(4), 2.0 * p("kzc"), 2.0 * czc),
+            None => add(
+                &mut r,
+                a.clone(),
+                DVector::zeros(4),
+                2.0 * p("kzc"),
+                2.0 * czc,
+            ),
             Some(ks) => {
                 // F = c e' = ks (d - e): the spring ks on [a; -1], the damper on e alone.
                 add(&mut r, a.clone(), DVector::zeros(4), 2.0 * p("kzc"), 0.0);
@@ -125,7 +131,13 @@ fn reference(get: &dyn Fn(&str) -> f64, flexible: bool, secondary: Secondary) ->
         if let Some(t) = tc {
             a[t] = -beam_dx(xi_i);
         }
-        add(&mut r, a, DVector::zeros(4), 2.0 * p("kthc"), 2.0 * p("cthc"));
+        add(
+            &mut r,
+            a,
+            DVector::zeros(4),
+            2.0 * p("kthc"),
+            2.0 * p("cthc"),
+        );
     }
     r.m[(zc, zc)] += p("mc");
     r.m[(thc, thc)] += p("Jc");
@@ -177,14 +189,20 @@ fn compare(sys: &DynSystem, r: &Reference) {
 fn rigid_matches_per_element_assembly() {
     let p = RigidParams::default();
     let sys: DynSystem = Rigid::assemble(&p).into();
-    compare(&sys, &reference(&|n| p.get(n).unwrap(), false, Secondary::default()));
+    compare(
+        &sys,
+        &reference(&|n| p.get(n).unwrap(), false, Secondary::default()),
+    );
 }
 
 #[test]
 fn flexible_matches_per_element_assembly() {
     let p = FlexibleParams::default();
     let sys: DynSystem = Flexible::assemble(&p).into();
-    compare(&sys, &reference(&|n| p.get(n).unwrap(), true, Secondary::default()));
+    compare(
+        &sys,
+        &reference(&|n| p.get(n).unwrap(), true, Secondary::default()),
+    );
 }
 
 #[test]
@@ -201,7 +219,10 @@ fn matches_after_changing_primary_parameters() {
         p.set(name, value).unwrap();
     }
     let sys: DynSystem = Flexible::assemble(&p).into();
-    compare(&sys, &reference(&|n| p.get(n).unwrap(), true, Secondary::default()));
+    compare(
+        &sys,
+        &reference(&|n| p.get(n).unwrap(), true, Secondary::default()),
+    );
     // Derived values follow: czc from zeta_c, mmc from mc, kmc from fvb.
     assert!((p.get("czc").unwrap() - 0.3 * (4.0 * 0.6e6 * 40_000.0f64).sqrt() / 2.0).abs() < 1e-9);
     assert!((p.get("mmc").unwrap() / 40_000.0 - 1.035_936).abs() < 5e-7);
@@ -236,10 +257,8 @@ fn beam_values_of_model_md_section_4() {
 
 /// The element library's variants of the flexible vehicle, from their files.
 fn library(name: &str, set: &[(&str, f64)]) -> (DynSystem, Box<dyn Fn(&str) -> f64>) {
-    let file = railvib::model_runtime::Interpreted::from_file(
-        format!("models/{name}.rv").as_ref(),
-    )
-    .unwrap();
+    let file = railvib::model_runtime::Interpreted::from_file(format!("models/{name}.rv").as_ref())
+        .unwrap();
     let sys = file.system(set).unwrap();
     let values = file.values(set).unwrap();
     let all: Vec<(String, f64)> = file

@@ -252,8 +252,12 @@ fn a_duplicated_eigenvector_fails_the_self_check() {
 }
 
 /// A generated vehicle: a rigid or beam carbody (0-3 bending modes), 2-3 bogies of 2-3
-/// axles, random traction and rotational links, outputs on the carbody and every bogie.
-fn generated(seed: u64) -> (String, bool) {
+/// axles, random traction and rotational links, outputs on the carbody and every bogie; and,
+/// by seed, the element library's parts: secondary dampers in series with end mounts (an
+/// internal coordinate each), inerters beside them, an anti-bending bar under a beam, ends at
+/// their own positions. Returns the file, whether it is symmetric, and its number of internal
+/// coordinates.
+fn generated(seed: u64) -> (String, bool, usize) {
     let mut rng = Rng(seed.wrapping_mul(0x5851_f42d_4c95_7f2d));
     let symmetric = seed % 3 == 0;
     let vary = |x: f64, rng: &mut Rng| {
@@ -271,6 +275,9 @@ fn generated(seed: u64) -> (String, bool) {
     let ac = 8.0 + 3.0 * rng.next();
     let ab = 1.1 + 0.4 * rng.next();
     let lc = 2.0 * (ac + ab) + 1.0;
+    let series = (seed / 2) % 2 == 1;
+    let inerter = seed % 12 == 1;
+    let bar = modes > 0 && seed % 4 == 2;
     let mut t = String::from("vehicle generated \"a generated vehicle\"\n");
     t += &format!(
         "body carbody: {} {{\n",
@@ -303,8 +310,20 @@ fn generated(seed: u64) -> (String, bool) {
             );
         }
         let (kzc, czc) = (vary(1.2e6, &mut rng), vary(3.4e4, &mut rng));
+        let spread = if symmetric {
+            1.0
+        } else {
+            1.0 + 0.15 * b as f64
+        };
+        let mut extra = String::new();
+        if series {
+            extra += &format!(" series_stiffness = {}", 8e6 * spread);
+        }
+        if inerter {
+            extra += &format!(" inertance = {}", 300.0 * spread);
+        }
         t += &format!(
-            "vertical secondary{b} {{ between bogie{b} and carbody at = {xb} stiffness = {kzc} damping = {czc} }}\n"
+            "vertical secondary{b} {{ between bogie{b} at {xb} and carbody at {xb} stiffness = {kzc} damping = {czc}{extra} }}\n"
         );
         if traction {
             let kx = vary(4e6, &mut rng);
@@ -320,8 +339,15 @@ fn generated(seed: u64) -> (String, bool) {
         }
         t += &format!("output bogie{b}_lead on bogie{b} at {}\n", xb + ab);
     }
+    if bar {
+        let xbar = 0.4 * ac;
+        t += &format!(
+            "longitudinal bar {{ between carbody at {} height -1 and carbody at {xbar} height -1 stiffness = 5e7 }}\n",
+            -xbar
+        );
+    }
     t += &format!("output centre on carbody at 0\noutput front on carbody at {ac}\noutput rear on carbody at {}\n", -ac);
-    (t, symmetric)
+    (t, symmetric, if series { bogies } else { 0 })
 }
 
 #[test]
@@ -330,7 +356,7 @@ fn generated_vehicles_default_method_matches_the_quadrature() {
     let track = OreB176::default();
     let (mut symmetric_cases, mut clustered) = (0, 0);
     for seed in 0..36 {
-        let (text, symmetric) = generated(seed);
+        let (text, symmetric, internal) = generated(seed);
         let model = load(&text);
         let p = Prepared::new(&model, &[]).unwrap();
         assert!(
@@ -376,14 +402,15 @@ fn generated_vehicles_default_method_matches_the_quadrature() {
                 );
             }
         }
-        // Every coordinate is counted once: a complex mode stands for a pair, a real one for
-        // one root; a cluster's modes have distinct dominant coordinates.
+        // Every root is counted once: a complex mode stands for a pair, a real one for one
+        // root; a cluster's modes have distinct dominant coordinates.
         let roots: usize = p
             .modes()
             .iter()
             .map(|m| if m.damped_hz > 0.0 { 2 } else { 1 })
             .sum();
-        assert_eq!(roots, 2 * p.info().dofs.len(), "seed {seed}");
+        // A massless internal coordinate has one root (its relaxation), not two.
+        assert_eq!(roots, 2 * p.info().dofs.len() - internal, "seed {seed}");
         let modes = p.modes();
         for (i, a) in modes.iter().enumerate() {
             for b in &modes[i + 1..] {
@@ -448,7 +475,7 @@ fn generated_vehicles_bogie_accelerations_match_the_quadrature() {
     // mean something. Two vehicles (seed 0 symmetric, 4 not): each costs seconds.
     let track = OreB176::default();
     for seed in [0, 4] {
-        let (text, _) = generated(seed);
+        let (text, _, _) = generated(seed);
         let model = load(&text);
         let p = Prepared::new(&model, &[]).unwrap();
         let v = kmh(60.0 + 150.0 * ((seed % 5) as f64 / 4.0));
