@@ -255,8 +255,11 @@ fn beam_values_of_model_md_section_4() {
     assert!((ei / 3.158e9 - 1.0).abs() < 1e-3, "EI = {ei}");
 }
 
+/// Every parameter's value by name.
+type Lookup = Box<dyn Fn(&str) -> f64>;
+
 /// The element library's variants of the flexible vehicle, from their files.
-fn library(name: &str, set: &[(&str, f64)]) -> (DynSystem, Box<dyn Fn(&str) -> f64>) {
+fn library(name: &str, set: &[(&str, f64)]) -> (DynSystem, Lookup) {
     let file = railvib::model_runtime::Interpreted::from_file(format!("models/{name}.rv").as_ref())
         .unwrap();
     let sys = file.system(set).unwrap();
