@@ -45,6 +45,24 @@ fn symbolic_matrices() {
     }
 }
 
+/// The element library's parts in the symbolic form: internal coordinates (series dampers,
+/// equipment mounts), inertances in M (and Mu to the track), per-end positions (couplers, bars).
+#[test]
+fn symbolic_matrices_of_the_element_library() {
+    for name in [
+        "series_dampers",
+        "inerter",
+        "anti_bending_bars",
+        "equipment",
+        "articulated",
+    ] {
+        let path = format!("models/{name}.rv");
+        insta::assert_snapshot!(format!("{name}_symbolic"), compile(&path).symbolic_text());
+    }
+    let path = "tests/models/inerter_to_track.rv";
+    insta::assert_snapshot!("inerter_to_track_symbolic", compile(path).symbolic_text());
+}
+
 #[test]
 fn numeric_matrices_at_defaults() {
     let systems: [(&str, DynSystem); 3] = [
