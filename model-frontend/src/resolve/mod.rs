@@ -1,9 +1,10 @@
 //! Name resolution and checks: the syntax tree becomes a [`Vehicle`], or diagnostics.
 //!
-//! In passes: the namespaces ([`names`]), the parameters' expressions ([`exprs`]), bodies
-//! and their coordinates ([`bodies`]), inputs and outputs ([`points`]), elements
-//! ([`elements`]), the parameters' order ([`order`]) and the numeric checks at the defaults
-//! ([`checks`]); [`rows`] builds the deflection rows they share.
+//! In passes, one module each: the namespaces (`names`), the parameters' expressions
+//! (`exprs`), bodies and their coordinates (`bodies`, with their bending modes in `modes`),
+//! inputs and outputs (`points`), elements (`elements`; the internal coordinates of dampers in
+//! series with springs follow), the parameters' order (`order`) and the numeric checks at the
+//! defaults (`checks`); `rows` builds the deflection rows they share.
 
 use std::collections::{HashMap, HashSet};
 

@@ -263,7 +263,7 @@ impl ModalForm {
         self.residues().exact_variance(track, v, power)
     }
 
-    /// Exact variance of the frequency-weighted acceleration (see [`weighted`]); `None` for a
+    /// Exact variance of the frequency-weighted acceleration (the `weighted` module); `None` for a
     /// weighting without a filter form or with a repeated pole, or a series that does not
     /// converge.
     pub fn exact_weighted_variance(
