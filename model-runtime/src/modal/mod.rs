@@ -110,6 +110,9 @@ struct Residues<'a> {
     out: &'a [Complex64],
     at_poles: &'a [Complex64],
     blocks: &'a [BlockPart],
+    /// The speed-independent series of each block, computed once on first use (`None`: a
+    /// form built for one call, such as the weighted one).
+    series: Option<&'a [std::sync::OnceLock<variance::BlockSeries>]>,
     positions: &'a [f64],
     ni: usize,
     no: usize,
@@ -136,6 +139,8 @@ pub struct ModalForm {
     /// `[r][o][j]`: `Y_oj(-s_r)`, independent of the speed.
     at_poles: Vec<Complex64>,
     positions: Vec<f64>,
+    /// The speed-independent Taylor series of each output block (`variance::BlockSeries`).
+    block_series: Vec<std::sync::OnceLock<variance::BlockSeries>>,
     /// Clusters without a block (indices of their eigenvalues): the form is incomplete.
     unresolved: Vec<Vec<usize>>,
     full: DynSystem,
@@ -224,6 +229,10 @@ impl ModalForm {
             .map(|b| BlockPart::new(b, &identity, &sys.ku, &sys.cu))
             .collect();
         let at_poles = at_poles(&simple, &out_residues, &out_blocks, no * ni);
+        let block_series = out_blocks
+            .iter()
+            .map(|_| std::sync::OnceLock::new())
+            .collect();
         ModalForm {
             n,
             ni,
@@ -235,6 +244,7 @@ impl ModalForm {
             out_blocks,
             dof_blocks,
             at_poles,
+            block_series,
             positions: sys.input_positions.as_slice().to_vec(),
             unresolved: eig.unresolved.clone(),
             full: sys.clone(),
@@ -281,6 +291,7 @@ impl ModalForm {
             out: &self.out_residues,
             at_poles: &self.at_poles,
             blocks: &self.out_blocks,
+            series: Some(&self.block_series),
             positions: &self.positions,
             ni: self.ni,
             no: self.no,

@@ -14,6 +14,18 @@ const I: Complex64 = Complex64 { re: 0.0, im: 1.0 };
 /// block's series must fall; they are added to the error bound.
 const SERIES_TOL: f64 = 1e-12;
 
+/// The largest degree of a block's series (beyond its size).
+const MAX_EXTRA: usize = 60;
+
+/// What a block's series needs that does not depend on the speed: the Taylor coefficients of
+/// the receptances at the mirrored point, `Y(-(mu + e))` (`[d]`, outputs x inputs), and the
+/// moments `c E^d b`, to the largest degree the series may use.
+#[derive(Debug, Clone)]
+pub(super) struct BlockSeries {
+    y: Vec<DMatrix<Complex64>>,
+    moments: Vec<DMatrix<Complex64>>,
+}
+
 /// One input pair, oriented so that its delay difference is non-negative.
 struct Pair {
     p: usize,
@@ -117,9 +129,9 @@ impl Residues<'_> {
         }
         let max_delta = pairs.iter().map(|p| p.delta).fold(0.0, f64::max);
         let mut tails = vec![0.0; no];
-        for bp in self.blocks {
+        for (index, bp) in self.blocks.iter().enumerate() {
             let sums = (&mut var[..], &mut magnitude[..], &mut tails[..]);
-            self.block_terms(bp, &pairs, (a, b, k0, power), max_delta, sums)?;
+            self.block_terms(index, bp, &pairs, (a, b, k0, power), max_delta, sums)?;
         }
         // A cluster's series must have converged; its last terms bound what it left out.
         if tails
@@ -142,16 +154,17 @@ impl Residues<'_> {
     /// `h(s) = Y_op(-s) i g(s) exp(s delta)` summed as a Taylor series in `E = T - mu I`,
     /// with the size of its last two terms in `tails`; `None` when `h` is not analytic far
     /// enough around the cluster.
+    #[allow(clippy::too_many_arguments)]
     fn block_terms(
         &self,
+        index: usize,
         bp: &BlockPart,
         pairs: &[Pair],
         (a, b, k0, power): (f64, f64, f64, i32),
         max_delta: f64,
         (var, magnitude, tails): (&mut [f64], &mut [f64], &mut [f64]),
     ) -> Option<()> {
-        let (no, ni) = (self.no, self.ni);
-        let block = no * ni;
+        let no = self.no;
         let mu = bp.centre;
         // h is analytic within the distance to the mirrored poles and the spectrum's poles.
         let mirrored = self
@@ -172,23 +185,18 @@ impl Residues<'_> {
         } else {
             0
         };
-        let degree = bp.size() - 1 + extra.clamp(2, 60);
-        let moments = bp.moments(degree);
-        // Taylor coefficients of Y_op(-(mu + e)), [d][o * ni + p].
-        let mut y_series: Vec<DMatrix<Complex64>> = vec![DMatrix::zeros(no, ni); degree + 1];
-        for (r, &s) in self.poles.iter().enumerate() {
-            let pole = Jet::pole(-(mu + s), degree);
-            for (d, c) in pole.0.iter().enumerate() {
-                for x in 0..block {
-                    y_series[d][(x / ni, x % ni)] += self.out[r * block + x] * c;
-                }
+        let degree = bp.size() - 1 + extra.clamp(2, MAX_EXTRA);
+        let computed;
+        let series = match self.series {
+            Some(cache) => {
+                cache[index].get_or_init(|| self.block_series(bp, bp.size() - 1 + MAX_EXTRA))
             }
-        }
-        for other in self.blocks {
-            for (d, m) in other.resolvent_series(-mu, degree).into_iter().enumerate() {
-                y_series[d] += m;
+            None => {
+                computed = self.block_series(bp, degree);
+                &computed
             }
-        }
+        };
+        let (y_series, moments) = (&series.y, &series.moments);
         // i g(s) = i k0 (i s)^p / ((a^2 - s^2)(b^2 - s^2)) at s = mu + e.
         let s = Jet::variable(mu, degree);
         let s2 = s.mul(&s);
@@ -216,5 +224,31 @@ impl Residues<'_> {
             }
         }
         Some(())
+    }
+
+    /// The speed-independent part of block `bp`'s series, to `degree`.
+    fn block_series(&self, bp: &BlockPart, degree: usize) -> BlockSeries {
+        let (no, ni) = (self.no, self.ni);
+        let block = no * ni;
+        let mu = bp.centre;
+        // Taylor coefficients of Y_op(-(mu + e)), [d][o * ni + p].
+        let mut y: Vec<DMatrix<Complex64>> = vec![DMatrix::zeros(no, ni); degree + 1];
+        for (r, &s) in self.poles.iter().enumerate() {
+            let pole = Jet::pole(-(mu + s), degree);
+            for (d, c) in pole.0.iter().enumerate() {
+                for x in 0..block {
+                    y[d][(x / ni, x % ni)] += self.out[r * block + x] * c;
+                }
+            }
+        }
+        for other in self.blocks {
+            for (d, m) in other.resolvent_series(-mu, degree).into_iter().enumerate() {
+                y[d] += m;
+            }
+        }
+        BlockSeries {
+            y,
+            moments: bp.moments(degree),
+        }
     }
 }

@@ -92,6 +92,7 @@ pub(super) fn exact_weighted_variance(
         out: &residues,
         at_poles: &at,
         blocks: &blocks,
+        series: None,
         positions: &form.positions,
         ni: form.ni,
         no: form.no,
