@@ -14,7 +14,7 @@ const I: Complex64 = Complex64 { re: 0.0, im: 1.0 };
 /// block's series must fall; they are added to the error bound.
 const SERIES_TOL: f64 = 1e-12;
 
-/// The largest degree of a block's series (beyond its size).
+/// The largest degree of a block's series (beyond its size minus one).
 const MAX_EXTRA: usize = 60;
 
 /// What a block's series needs that does not depend on the speed: the Taylor coefficients of
@@ -186,12 +186,18 @@ impl Residues<'_> {
             0
         };
         let degree = bp.size() - 1 + extra.clamp(2, MAX_EXTRA);
+        // Cached with headroom for other speeds (whose delays change the degree); a call that
+        // needs more than the cache holds computes its own.
         let computed;
-        let series = match self.series {
-            Some(cache) => {
-                cache[index].get_or_init(|| self.block_series(bp, bp.size() - 1 + MAX_EXTRA))
-            }
-            None => {
+        let cached = self.series.map(|cache| {
+            cache[index].get_or_init(|| {
+                let headroom = (2 * degree + 4).min(bp.size() - 1 + MAX_EXTRA);
+                self.block_series(bp, headroom)
+            })
+        });
+        let series = match cached {
+            Some(s) if s.y.len() > degree => s,
+            _ => {
                 computed = self.block_series(bp, degree);
                 &computed
             }
