@@ -102,6 +102,8 @@ fn its_acceleration_rms_is_unbounded_and_says_which_element() {
 #[test]
 fn an_inerter_between_bodies_is_mass_in_m() {
     let sys = quarter().system(&[]).unwrap();
+    assert_eq!(quarter().info().dofs, ["zs", "zu", "suspension"]);
+    assert_eq!(sys.m[(2, 2)], 0.0);
     assert_eq!(sys.m[(0, 0)], 4300.0);
     assert_eq!(sys.m[(1, 1)], 800.0);
     assert_eq!(sys.m[(0, 1)], -300.0);
@@ -109,7 +111,7 @@ fn an_inerter_between_bodies_is_mass_in_m() {
 }
 
 #[test]
-fn an_inerter_between_bodies_keeps_the_exact_rms_and_the_time_domain() {
+fn an_inerter_and_a_series_damper_keep_the_exact_rms_and_the_time_domain() {
     let file = quarter();
     let p = Prepared::new(&file, &[]).unwrap();
     let compiled = Prepared::new(&InerterQuarter, &[]).unwrap();
