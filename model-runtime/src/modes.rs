@@ -57,17 +57,7 @@ pub fn check(
             }
         }
     }
-    if let Err(d) = StateForm::new(sys) {
-        let (matrix, i) = match d {
-            Degenerate::Mass(i) => (MatrixKind::M, i),
-            Degenerate::Damping(i) => (MatrixKind::C, i),
-        };
-        return Err(AnalysisError::Singular {
-            matrix,
-            dof: label(dofs, i),
-            zero_stiffness: Vec::new(),
-        });
-    }
+    StateForm::check(sys).map_err(|d| degenerate(d, dofs))?;
     check_rates(sys, dofs)?;
     // A positive definite K (every grounded vehicle) is not singular; otherwise look closer.
     if sys.k.clone().cholesky().is_some() {
@@ -145,6 +135,20 @@ fn check_rates(sys: &DynSystem, dofs: &[String]) -> Result<(), AnalysisError> {
     Ok(())
 }
 
+/// The error of a system without a state form: M singular on the coordinates with mass, or C
+/// on the massless ones.
+fn degenerate(d: Degenerate, dofs: &[String]) -> AnalysisError {
+    let (matrix, i) = match d {
+        Degenerate::Mass(i) => (MatrixKind::M, i),
+        Degenerate::Damping(i) => (MatrixKind::C, i),
+    };
+    AnalysisError::Singular {
+        matrix,
+        dof: label(dofs, i),
+        zero_stiffness: Vec::new(),
+    }
+}
+
 fn label(names: &[String], i: usize) -> String {
     names.get(i).cloned().unwrap_or_else(|| i.to_string())
 }
@@ -199,17 +203,7 @@ impl Eigen {
 /// `phi^T P(s) phi`, with null vectors of `P(s) = s^2 M + s C + K`; then clusters
 /// ([`crate::cluster::clusters`]) become blocks.
 pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
-    let form = StateForm::new(sys).map_err(|d| {
-        let (matrix, i) = match d {
-            Degenerate::Mass(i) => (MatrixKind::M, i),
-            Degenerate::Damping(i) => (MatrixKind::C, i),
-        };
-        AnalysisError::Singular {
-            matrix,
-            dof: label(dofs, i),
-            zero_stiffness: Vec::new(),
-        }
-    })?;
+    let form = StateForm::new(sys).map_err(|d| degenerate(d, dofs))?;
     let dim = form.dim();
     let a = &form.a;
     let mut null = crate::nullvec::NullVectors::new(sys);
@@ -258,9 +252,12 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
 pub fn modes(sys: &DynSystem, eig: &Eigen, dofs: &[String]) -> Result<Vec<Mode>, AnalysisError> {
     let mut out = Vec::new();
     let block_of = eig.block_of();
+    let massless = StateForm::massless_coordinates(sys);
+    let mode =
+        |s, shape, multiplicity, defective| mode(sys, &massless, s, shape, multiplicity, defective);
     for (r, (&s, shape)) in eig.values.iter().zip(&eig.vectors).enumerate() {
         if s.im >= 0.0 && block_of[r].is_none() {
-            out.push(mode(sys, s, shape.clone(), 1, false));
+            out.push(mode(s, shape.clone(), 1, false));
         }
     }
     for block in &eig.blocks {
@@ -268,15 +265,14 @@ pub fn modes(sys: &DynSystem, eig: &Eigen, dofs: &[String]) -> Result<Vec<Mode>,
         if mu.im < -1e-9 * mu.norm() {
             continue;
         }
-        for (s, shape) in crate::shapes::block_shapes(block, &inner_product(sys, mu)) {
-            out.push(mode(sys, s, shape, block.size(), block.defective));
+        for (s, shape) in crate::shapes::block_shapes(block, &inner_product(sys, &massless, mu)) {
+            out.push(mode(s, shape, block.size(), block.defective));
         }
     }
     for group in &eig.unresolved {
         for &r in group {
             if eig.values[r].im >= 0.0 {
                 out.push(mode(
-                    sys,
                     eig.values[r],
                     eig.vectors[r].clone(),
                     group.len(),
@@ -302,10 +298,10 @@ pub fn modes(sys: &DynSystem, eig: &Eigen, dofs: &[String]) -> Result<Vec<Mode>,
 
 /// The weight that makes shapes of a cluster at `mu` orthogonal: M, and on the massless
 /// coordinates `C / |mu|` (their damping at the cluster's rate).
-fn inner_product(sys: &DynSystem, mu: Complex64) -> DMatrix<f64> {
+fn inner_product(sys: &DynSystem, massless: &[usize], mu: Complex64) -> DMatrix<f64> {
     let mut w = sys.m.clone();
     let rate = mu.norm().max(f64::MIN_POSITIVE);
-    for i in StateForm::massless_coordinates(sys) {
+    for &i in massless {
         w[(i, i)] = sys.c[(i, i)] / rate;
     }
     w
@@ -315,16 +311,21 @@ fn inner_product(sys: &DynSystem, mu: Complex64) -> DMatrix<f64> {
 /// on massless coordinates their damping at the mode's rate, [`inner_product`]).
 fn mode(
     sys: &DynSystem,
+    massless: &[usize],
     s: Complex64,
     shape: Vec<Complex64>,
     multiplicity: usize,
     defective: bool,
 ) -> Mode {
     let n = sys.m.nrows();
-    let weight = inner_product(sys, s);
-    let wphi: Vec<Complex64> = (0..n)
-        .map(|i| (0..n).map(|j| shape[j] * weight[(i, j)]).sum())
+    // M phi, and on the massless coordinates (zero rows of M) their damping at the mode's rate.
+    let mut wphi: Vec<Complex64> = (0..n)
+        .map(|i| (0..n).map(|j| shape[j] * sys.m[(i, j)]).sum())
         .collect();
+    let rate = s.norm().max(f64::MIN_POSITIVE);
+    for &i in massless {
+        wphi[i] = shape[i] * (sys.c[(i, i)] / rate);
+    }
     let raw: Vec<f64> = (0..n)
         .map(|i| (shape[i].conj() * wphi[i]).re.max(0.0))
         .collect();

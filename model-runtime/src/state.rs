@@ -57,27 +57,23 @@ impl StateForm {
             .collect()
     }
 
+    /// Whether `sys` has a state form: the factorisations of [`StateForm::new`] without the
+    /// state matrix.
+    pub fn check(sys: &DynSystem) -> Result<(), Degenerate> {
+        Factors::new(sys).map(|_| ())
+    }
+
     /// The state form of `sys`, or the coordinate that makes it singular.
     pub fn new(sys: &DynSystem) -> Result<StateForm, Degenerate> {
         let n = sys.m.nrows();
-        let massless = Self::massless_coordinates(sys);
-        let massive: Vec<usize> = (0..n).filter(|i| !massless.contains(i)).collect();
+        let Factors {
+            massive,
+            massless,
+            chol,
+            g,
+        } = Factors::new(sys)?;
         let (nm, ne) = (massive.len(), massless.len());
-        let pick = |m: &DMatrix<f64>, rows: &[usize], cols: &[usize]| {
-            DMatrix::from_fn(rows.len(), cols.len(), |i, j| m[(rows[i], cols[j])])
-        };
         let (mm, e) = (&massive, &massless);
-        let chol = pick(&sys.m, mm, mm)
-            .cholesky()
-            .ok_or_else(|| Degenerate::Mass(weakest(&pick(&sys.m, mm, mm), mm)))?;
-        let cee = pick(&sys.c, e, e);
-        let g = if ne == 0 {
-            DMatrix::zeros(0, 0)
-        } else {
-            cee.clone()
-                .try_inverse()
-                .ok_or_else(|| Degenerate::Damping(weakest(&cee, e)))?
-        };
         let (k_em, k_ee, c_em) = (pick(&sys.k, e, mm), pick(&sys.k, e, e), pick(&sys.c, e, mm));
         let (k_me, c_me) = (pick(&sys.k, mm, e), pick(&sys.c, mm, e));
         let c_me_g = &c_me * &g;
@@ -153,6 +149,48 @@ impl StateForm {
         let e = self.massless.iter().map(|&i| phi[i]);
         m.chain(v).chain(e).collect()
     }
+}
+
+/// The partition into coordinates with and without mass, `M_mm`'s Cholesky factor and
+/// `G = C_EE^-1`.
+struct Factors {
+    massive: Vec<usize>,
+    massless: Vec<usize>,
+    chol: nalgebra::Cholesky<f64, nalgebra::Dyn>,
+    g: DMatrix<f64>,
+}
+
+impl Factors {
+    fn new(sys: &DynSystem) -> Result<Factors, Degenerate> {
+        let n = sys.m.nrows();
+        let massless = StateForm::massless_coordinates(sys);
+        let massive: Vec<usize> = (0..n).filter(|i| !massless.contains(i)).collect();
+        let (mm, e) = (&massive, &massless);
+        let m_mm = pick(&sys.m, mm, mm);
+        let chol = m_mm
+            .clone()
+            .cholesky()
+            .ok_or_else(|| Degenerate::Mass(weakest(&m_mm, mm)))?;
+        let cee = pick(&sys.c, e, e);
+        let g = if e.is_empty() {
+            DMatrix::zeros(0, 0)
+        } else {
+            cee.clone()
+                .try_inverse()
+                .ok_or_else(|| Degenerate::Damping(weakest(&cee, e)))?
+        };
+        Ok(Factors {
+            massive,
+            massless,
+            chol,
+            g,
+        })
+    }
+}
+
+/// The submatrix of `m` on `rows` and `cols`.
+fn pick(m: &DMatrix<f64>, rows: &[usize], cols: &[usize]) -> DMatrix<f64> {
+    DMatrix::from_fn(rows.len(), cols.len(), |i, j| m[(rows[i], cols[j])])
 }
 
 /// The coordinate (of `labels`) that dominates the eigenvector of the smallest eigenvalue of
