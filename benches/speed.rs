@@ -182,8 +182,7 @@ mod simulate_10km_200kmh {
     /// The same integrator on the file's dynamically sized matrices.
     #[divan::bench(sample_count = 5)]
     fn interpreted(b: divan::Bencher) {
-        let file =
-            Interpreted::from_source("flexible.rv", include_str!("../models/flexible.rv")).unwrap();
+        let file = Interpreted::from_file(std::path::Path::new("models/flexible.rv")).unwrap();
         let sys = file.system(&[]).unwrap();
         let opts = SimulationOptions::default();
         b.bench_local(|| {

@@ -71,7 +71,7 @@ fn wrong_signs_are_named_before_what_they_break() {
     for (set, what, value, allow_zero, params) in [
         (
             ("kzc", -1.0),
-            "stiffness of `secondary1`",
+            "stiffness of `bogie1.secondary`",
             -2.0,
             true,
             &["kzc"][..],
@@ -102,11 +102,9 @@ fn wrong_signs_are_named_before_what_they_break() {
         "{e}"
     );
     // The interpreted file gives the same messages as the generated code.
-    let file = railvib::model_runtime::Interpreted::from_source(
-        "flexible.rv",
-        include_str!("../models/flexible.rv"),
-    )
-    .unwrap();
+    let file =
+        railvib::model_runtime::Interpreted::from_file(std::path::Path::new("models/flexible.rv"))
+            .unwrap();
     for set in [
         ("kzc", -1.0),
         ("mc", -1.0),
@@ -149,8 +147,8 @@ fn non_finite_matrices_are_named() {
 #[test]
 fn extreme_parameters_are_refused_by_coordinate() {
     for (set, dof) in [
-        (("zeta_b", 1e200), "zb1"),
-        (("mb", 1e-300), "zb1"),
+        (("zeta_b", 1e200), "bogie1.z"),
+        (("mb", 1e-300), "bogie1.z"),
         (("kzc", 1e300), "zc"),
     ] {
         let e = err(Prepared::new(flexible(), &[set]));
@@ -216,12 +214,11 @@ fn a_zero_stiffness_is_named_with_the_singular_coordinate() {
         AnalysisError::Singular {
             matrix: MatrixKind::K,
             dof: "zc".into(),
-            zero_stiffness: vec!["secondary1".into(), "secondary2".into()],
+            zero_stiffness: vec!["bogie1.secondary".into(), "bogie2.secondary".into()],
         }
     );
     // A file names the same elements from its own layout.
-    let file =
-        Interpreted::from_source("flexible.rv", include_str!("../models/flexible.rv")).unwrap();
+    let file = Interpreted::from_file(std::path::Path::new("models/flexible.rv")).unwrap();
     assert_eq!(err(Prepared::new(&file, &[("kzc", 0.0)])), e);
 }
 

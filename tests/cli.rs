@@ -73,13 +73,15 @@ fn check_reports_ok_and_diagnostics() {
         .unwrap()
         .replace("stiffness = 2 * kzc", "stiffness = 2 * kzcc")
         .replace(
-            "between bogie2 and carbody  at = -ac  stiffness = 2 * kthc",
-            "between bogie2 and bogie2  at = -ac  stiffness = 2 * kthc",
+            "between frame and car  at = x  stiffness = 2 * kthc",
+            "between frame and frame  at = x  stiffness = 2 * kthc",
         );
     std::fs::write(&bad, text).unwrap();
     let e = fails(&["check", bad.to_str().unwrap()], 1);
     assert!(e.contains("unknown parameter `kzcc`"), "{e}");
-    assert!(e.contains("joins rigid body `bogie2` to itself"), "{e}");
+    assert!(e.contains("joins rigid body `bogie2.frame` to itself"), "{e}");
+    // Inside the bogie assembly: the instance each error was reached by.
+    assert!(e.contains("= note: in instance bogie1 of bogie, at "), "{e}");
     assert!(e.contains("bad.rv:") && e.contains('^'), "{e}");
     assert!(e.contains("errors in"), "{e}");
     // Not UTF-8: an invalid file (exit 1), located at the first bad byte.

@@ -9,19 +9,35 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, RngAlgorithm, TestCaseError, TestRng, TestRunner};
 use railvib::model_runtime::{Interpreted, OreB176, Prepared, RmsOptions};
 
-const SOURCES: [&str; 8] = [
-    include_str!("../models/rigid.rv"),
-    include_str!("../models/flexible.rv"),
-    include_str!("../examples/two_bending_modes.rv"),
-    include_str!("../models/series_dampers.rv"),
-    include_str!("../models/inerter.rv"),
-    include_str!("../models/anti_bending_bars.rv"),
-    include_str!("../models/equipment.rv"),
-    include_str!("../models/articulated.rv"),
+/// The files mutated, named by their paths so that `extends` finds their bases.
+const SOURCES: [(&str, &str); 8] = [
+    ("models/rigid.rv", include_str!("../models/rigid.rv")),
+    ("models/flexible.rv", include_str!("../models/flexible.rv")),
+    (
+        "examples/two_bending_modes.rv",
+        include_str!("../examples/two_bending_modes.rv"),
+    ),
+    (
+        "models/series_dampers.rv",
+        include_str!("../models/series_dampers.rv"),
+    ),
+    ("models/inerter.rv", include_str!("../models/inerter.rv")),
+    (
+        "models/anti_bending_bars.rv",
+        include_str!("../models/anti_bending_bars.rv"),
+    ),
+    (
+        "models/equipment.rv",
+        include_str!("../models/equipment.rv"),
+    ),
+    (
+        "models/articulated.rv",
+        include_str!("../models/articulated.rv"),
+    ),
 ];
 
 /// Tokens a mutation may insert: keywords, punctuation, names of the files, awkward numbers.
-const VOCABULARY: [&str; 42] = [
+const VOCABULARY: [&str; 50] = [
     "vehicle",
     "param",
     "let",
@@ -64,6 +80,14 @@ const VOCABULARY: [&str; 42] = [
     "sqrt(",
     "mc",
     "carbody",
+    "extends",
+    "\"rigid.rv\"",
+    "without",
+    "assembly",
+    "use",
+    "bogie",
+    "bogie1.frame",
+    "car1.front",
 ];
 
 fn runner(cases: u32) -> TestRunner {
@@ -77,14 +101,14 @@ fn runner(cases: u32) -> TestRunner {
 
 /// Compiles `text` and, when it compiles, loads it, prepares it and takes an RMS: every step
 /// may fail, none may panic, and what succeeds is finite.
-fn pipeline(text: &str) -> Result<(), TestCaseError> {
+fn pipeline(name: &str, text: &str) -> Result<(), TestCaseError> {
     reached(0);
-    let Ok(model) = model_frontend::check("prop.rv", text) else {
+    let Ok(model) = model_frontend::check(name, text) else {
         return Ok(());
     };
     reached(1);
     let _ = model.numeric_text(&model.defaults());
-    let Ok(interpreted) = Interpreted::from_source("prop.rv", text) else {
+    let Ok(interpreted) = Interpreted::from_source(name, text) else {
         return Err(TestCaseError::fail("compiled but did not load"));
     };
     let Ok(p) = Prepared::new(&interpreted, &[]) else {
@@ -170,18 +194,18 @@ fn mutate(source: &str, edits: &[Edit]) -> String {
 #[test]
 fn random_text_never_panics() {
     runner(1000)
-        .run(&any::<String>(), |text| pipeline(&text))
+        .run(&any::<String>(), |text| pipeline("prop.rv", &text))
         .unwrap();
     // Raw bytes, as a file of any encoding would be read (invalid UTF-8 replaced).
     runner(1000)
         .run(&proptest::collection::vec(any::<u8>(), 0..2000), |bytes| {
-            pipeline(&String::from_utf8_lossy(&bytes))
+            pipeline("prop.rv", &String::from_utf8_lossy(&bytes))
         })
         .unwrap();
     // Text made of the DSL's own characters reaches further into the parser.
     runner(1000)
         .run(&"[a-z0-9_ {}()=+*/^,.\\[\\]\"#\n-]{0,400}", |text| {
-            pipeline(&text)
+            pipeline("prop.rv", &text)
         })
         .unwrap();
     // Random text reaches the compiler and no further: this test is about the front end.
@@ -193,7 +217,8 @@ fn mutated_model_files_never_panic() {
     let strategy = (0..SOURCES.len(), proptest::collection::vec(edit(), 1..6));
     runner(5000)
         .run(&strategy, |(which, edits)| {
-            pipeline(&mutate(SOURCES[which], &edits))
+            let (name, text) = SOURCES[which];
+            pipeline(name, &mutate(text, &edits))
         })
         .unwrap();
     // Not vacuous: some mutants still compile and are analysed.
@@ -217,7 +242,7 @@ fn mutated_numbers_never_panic_or_give_nan() {
     let strategy = (0..SOURCES.len(), any::<usize>(), 0..numbers.len());
     runner(2000)
         .run(&strategy, |(which, k, v)| {
-            let src = SOURCES[which];
+            let (name, src) = SOURCES[which];
             let spots: Vec<(usize, usize)> = src
                 .match_indices(|c: char| c.is_ascii_digit())
                 .map(|(i, _)| i)
@@ -235,7 +260,7 @@ fn mutated_numbers_never_panic_or_give_nan() {
                 .collect();
             let (a, b) = spots[k % spots.len()];
             let text = format!("{}{}{}", &src[..a], numbers[v], &src[b..]);
-            pipeline(&text)
+            pipeline(name, &text)
         })
         .unwrap();
     // Most of these compile; many then fail a check by name, the rest are analysed.

@@ -61,9 +61,11 @@ fn uniform_track_offset_moves_the_vehicle_rigidly() {
         let (n, ni, _) = sys.dims();
         let mut h = vec![Complex64::new(0.0, 0.0); n * ni];
         assert!(sys.dof_receptance(1e-6, &mut h));
+        let layout = m.layout(&[]).unwrap();
+        let bounce: Vec<usize> = layout.bodies.iter().filter_map(|b| b.bounce).collect();
         for (i, dof) in m.info().dofs.iter().enumerate() {
             let total: Complex64 = (0..ni).map(|j| h[i * ni + j]).sum();
-            let expected = if dof.starts_with('z') { 1.0 } else { 0.0 };
+            let expected = if bounce.contains(&i) { 1.0 } else { 0.0 };
             assert!(
                 (total - expected).norm() < 1e-9,
                 "{}: {dof} moves {total}",

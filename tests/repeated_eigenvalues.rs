@@ -155,11 +155,14 @@ fn decoupled_bogies() -> String {
     let base = std::fs::read_to_string("models/rigid.rv").unwrap();
     let mut text: String = base
         .lines()
-        .filter(|l| !l.starts_with("longitudinal") && !l.starts_with("rotational"))
+        .filter(|l| {
+            let l = l.trim_start();
+            !l.starts_with("longitudinal") && !l.starts_with("rotational")
+        })
         .map(|l| format!("{l}\n"))
         .collect();
-    text.push_str("output bogie1_front on bogie1 at ac + ab\n");
-    text.push_str("output bogie2_rear on bogie2 at -ac - ab\n");
+    text.push_str("output bogie1_front on bogie1.frame at ac + ab\n");
+    text.push_str("output bogie2_rear on bogie2.frame at -ac - ab\n");
     text
 }
 
@@ -184,7 +187,7 @@ fn decoupled_bogies_match_the_quadrature_and_name_both_pitches() {
         .collect();
     assert_eq!(pitch.len(), 2);
     assert!(
-        pitch.contains(&"thb1") && pitch.contains(&"thb2"),
+        pitch.contains(&"bogie1.th") && pitch.contains(&"bogie2.th"),
         "{pitch:?}"
     );
     assert_eq!(p.modes().len(), 6);

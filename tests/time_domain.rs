@@ -123,8 +123,7 @@ fn the_generated_and_the_dynamic_paths_agree() {
     // vehicle file loaded at run time (assembled independently): the same histories.
     use railvib::model_runtime::timedomain::simulate_dyn;
     use railvib::model_runtime::Interpreted;
-    let file =
-        Interpreted::from_source("flexible.rv", include_str!("../models/flexible.rv")).unwrap();
+    let file = Interpreted::from_file(std::path::Path::new("models/flexible.rv")).unwrap();
     let set = [("fvb", 10.0), ("zeta_c", 0.2)];
     let mut params = railvib::FlexibleParams::default();
     for (n, x) in set {

@@ -72,6 +72,84 @@ pub enum Item {
     Output(OutputDecl),
     /// `vertical|longitudinal|rotational NAME { .. }`.
     Element(Box<ElementDecl>),
+    /// `extends "PATH"`: every item of that file.
+    Extends(Extends),
+    /// `without NAME, NAME, ..`: items of the base removed by name.
+    Without(Vec<Name>),
+    /// `assembly NAME(ARG, ..) { ITEMS }`: a template.
+    Assembly(Box<AssemblyDecl>),
+    /// `use ASSEMBLY INSTANCE(ARG = EXPR, ..)`: an instance of a template.
+    Use(UseDecl),
+}
+
+impl Item {
+    /// The name an item declares (`None` for `extends`, `without` and `use`).
+    pub fn name(&self) -> Option<&Name> {
+        match self {
+            Item::Param(p) => Some(&p.name),
+            Item::Body(b) => Some(&b.name),
+            Item::Input(i) => Some(&i.name),
+            Item::Output(o) => Some(&o.name),
+            Item::Element(e) => Some(&e.name),
+            Item::Assembly(a) => Some(&a.name),
+            Item::Extends(_) | Item::Without(_) | Item::Use(_) => None,
+        }
+    }
+
+    /// The keyword that starts the item.
+    pub fn keyword(&self) -> &'static str {
+        match self {
+            Item::Param(p) if p.derived => "let",
+            Item::Param(_) => "param",
+            Item::Body(_) => "body",
+            Item::Input(_) => "input",
+            Item::Output(_) => "output",
+            Item::Element(e) => match e.kind {
+                ElementKind::Vertical => "vertical",
+                ElementKind::Longitudinal => "longitudinal",
+                ElementKind::Rotational => "rotational",
+            },
+            Item::Extends(_) => "extends",
+            Item::Without(_) => "without",
+            Item::Assembly(_) => "assembly",
+            Item::Use(_) => "use",
+        }
+    }
+}
+
+/// `extends "PATH"`.
+#[derive(Debug, Clone)]
+pub struct Extends {
+    /// The path as written, relative to the file that names it.
+    pub path: String,
+    /// The whole line.
+    pub span: Span,
+}
+
+/// `assembly NAME(ARG, ..) { ITEMS }`.
+#[derive(Debug, Clone)]
+pub struct AssemblyDecl {
+    /// Its name.
+    pub name: Name,
+    /// The arguments' names, in order.
+    pub args: Vec<Name>,
+    /// Bodies, inputs, elements, outputs and nested `use`s.
+    pub items: Vec<Item>,
+    /// From `assembly` to the closing `}`.
+    pub span: Span,
+}
+
+/// `use ASSEMBLY INSTANCE(ARG = EXPR, ..)`.
+#[derive(Debug, Clone)]
+pub struct UseDecl {
+    /// The assembly instantiated.
+    pub assembly: Name,
+    /// The instance's name: the prefix of its items.
+    pub instance: Name,
+    /// The arguments, as written.
+    pub args: Vec<(Name, Expr)>,
+    /// From `use` to the closing `)`.
+    pub span: Span,
 }
 
 /// `param NAME = EXPR [unit] "doc"` (primary) or `let ...` (derived).

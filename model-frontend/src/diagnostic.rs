@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use crate::source::SourceMap;
+
 /// A byte range in a source file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Span {
@@ -51,15 +53,6 @@ impl Diagnostic {
     }
 }
 
-/// A source file: its name (as the user gave it) and text.
-#[derive(Debug, Clone)]
-pub struct Source<'a> {
-    /// File name used in messages.
-    pub name: &'a str,
-    /// File contents.
-    pub text: &'a str,
-}
-
 /// 1-based line and column (in characters) of a byte offset.
 pub fn line_col(text: &str, offset: usize) -> (usize, usize) {
     let offset = floor_char_boundary(text, offset.min(text.len()));
@@ -77,20 +70,32 @@ fn floor_char_boundary(text: &str, mut offset: usize) -> usize {
     offset
 }
 
-/// All errors of one file, rendered together.
+/// All errors of one model (its file and every file it extends), rendered together.
 #[derive(Debug, Clone)]
 pub struct Diagnostics {
-    /// File name used in messages.
-    pub file: String,
-    /// File contents, to quote the offending lines.
-    pub text: String,
+    /// The files read, to quote the offending lines.
+    pub sources: SourceMap,
     /// The errors, in source order.
     pub errors: Vec<Diagnostic>,
 }
 
 impl Diagnostics {
-    /// `file:line:col: message`, then the offending line with a caret and the help: the form
-    /// used inside `compile_error!`, where the compiler adds its own `error:` prefix.
+    /// The errors of one file.
+    pub fn single(file: &str, text: &str, errors: Vec<Diagnostic>) -> Self {
+        Diagnostics {
+            sources: SourceMap::single(file, text),
+            errors,
+        }
+    }
+
+    /// The name of the file checked.
+    pub fn file(&self) -> &str {
+        self.sources.files().first().map_or("", |f| f.name.as_str())
+    }
+
+    /// `file:line:col: message`, then the offending line with a caret, the help and the chain
+    /// of instances: the form used inside `compile_error!`, where the compiler adds its own
+    /// `error:` prefix.
     pub fn render_short(&self, d: &Diagnostic) -> String {
         let full = self.render(d);
         let snippet: Vec<&str> = full.lines().skip(2).collect();
@@ -102,34 +107,46 @@ impl Diagnostics {
         )
     }
 
-    /// Renders one diagnostic: message, `file:line:col`, the line with a caret, help.
+    /// Renders one diagnostic: message, `file:line:col`, the line with a caret, help, and for
+    /// an item of an assembly the instances it was reached by, innermost first.
     pub fn render(&self, d: &Diagnostic) -> String {
-        let (line, col) = line_col(&self.text, d.span.start);
-        let line_text = self.text.lines().nth(line - 1).unwrap_or("");
+        let Some(at) = self.sources.locate(d.span.start) else {
+            return format!("error: {}\n", d.message);
+        };
+        let text = at.file.text.as_str();
+        let (line, col) = line_col(text, at.offset);
+        let line_text = text.lines().nth(line - 1).unwrap_or("");
         let gutter = line.to_string().len();
         let pad = " ".repeat(gutter);
-        let span_chars = self
-            .text
-            .get(d.span.start..d.span.end.min(self.text.len()))
+        let len = d.span.end.saturating_sub(d.span.start);
+        let span_chars = text
+            .get(at.offset..(at.offset + len).min(text.len()))
             .map_or(1, |s| s.lines().next().unwrap_or("").chars().count())
             .max(1);
         let mut out = format!(
             "error: {}\n{pad}--> {}:{line}:{col}\n{pad} |\n{line} | {line_text}\n{pad} | {}{}\n",
             d.message,
-            self.file,
+            at.file.name,
             " ".repeat(col - 1),
             "^".repeat(span_chars),
         );
         if let Some(help) = &d.help {
             out.push_str(&format!("{pad} = help: {help}\n"));
         }
+        for frame in at.chain.iter().rev() {
+            out.push_str(&format!(
+                "{pad} = note: in instance {} of {}, at {}\n",
+                frame.instance,
+                frame.assembly,
+                self.sources.position(frame.at.start)
+            ));
+        }
         out
     }
 
     /// `file:line:col` of a diagnostic.
     pub fn location(&self, d: &Diagnostic) -> String {
-        let (line, col) = line_col(&self.text, d.span.start);
-        format!("{}:{line}:{col}", self.file)
+        self.sources.position(d.span.start)
     }
 }
 
@@ -146,7 +163,7 @@ impl fmt::Display for Diagnostics {
             f,
             "\n{n} error{} in {}",
             if n == 1 { "" } else { "s" },
-            self.file
+            self.file()
         )
     }
 }
@@ -166,14 +183,14 @@ mod tests {
 
     #[test]
     fn render_shows_caret_under_span() {
-        let d = Diagnostics {
-            file: "x.rv".into(),
-            text: "param a = 1\nlet b = zz\n".into(),
-            errors: vec![
+        let d = Diagnostics::single(
+            "x.rv",
+            "param a = 1\nlet b = zz\n",
+            vec![
                 Diagnostic::error(Span::new(20, 22), "unknown parameter `zz`")
                     .with_help("known parameters: a"),
             ],
-        };
+        );
         let r = d.render(&d.errors[0]);
         assert!(r.contains("--> x.rv:2:9"), "{r}");
         assert!(r.contains("2 | let b = zz\n  |         ^^\n"), "{r}");

@@ -215,7 +215,7 @@ mod tests {
 
     #[test]
     fn point_rows_equal_the_output_rows_at_the_outputs() {
-        let model = crate::check("flexible.rv", SRC).unwrap();
+        let model = crate::check("../models/flexible.rv", SRC).unwrap();
         let values = model.defaults();
         let v = &model.vehicle;
         let layout = v.layout(&values);
@@ -233,7 +233,7 @@ mod tests {
 
     #[test]
     fn a_beam_extends_over_its_length() {
-        let model = crate::check("flexible.rv", SRC).unwrap();
+        let model = crate::check("../models/flexible.rv", SRC).unwrap();
         let layout = model.vehicle.layout(&model.defaults());
         let e = layout.extent(0).unwrap();
         assert_eq!((e.rear, e.centre, e.front), (-13.2, 0.0, 13.2));

@@ -28,8 +28,21 @@ pub struct Token {
     pub span: Span,
 }
 
-/// Splits `text` into tokens; unlexable characters become diagnostics and are skipped.
-pub fn lex(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
+/// Splits `text` into tokens; unlexable characters become diagnostics and are skipped. Spans
+/// start at `base` (the file's place in the [`crate::source::SourceMap`]).
+pub fn lex(text: &str, base: usize, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
+    let first_error = errors.len();
+    let mut out = lex_from_zero(text, errors);
+    for t in &mut out {
+        t.span = Span::new(t.span.start + base, t.span.end + base);
+    }
+    for d in &mut errors[first_error..] {
+        d.span = Span::new(d.span.start + base, d.span.end + base);
+    }
+    out
+}
+
+fn lex_from_zero(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
     let bytes = text.as_bytes();
     let mut out = Vec::new();
     let mut i = 0;
@@ -41,7 +54,18 @@ pub fn lex(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
         } else if c == '#' || text[i..].starts_with("//") {
             i = text[i..].find('\n').map_or(text.len(), |n| i + n);
         } else if c.is_ascii_alphabetic() || c == '_' {
-            while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
+            // A dotted name (`front.frame`) names an item of an instance.
+            loop {
+                while i < bytes.len() && (bytes[i].is_ascii_alphanumeric() || bytes[i] == b'_') {
+                    i += 1;
+                }
+                let dotted = bytes.get(i) == Some(&b'.')
+                    && bytes
+                        .get(i + 1)
+                        .is_some_and(|b| b.is_ascii_alphabetic() || *b == b'_');
+                if !dotted {
+                    break;
+                }
                 i += 1;
             }
             out.push(tok(Tok::Ident(text[start..i].to_string()), start, i));
@@ -137,7 +161,7 @@ mod tests {
 
     fn toks(s: &str) -> Vec<Tok> {
         let mut e = Vec::new();
-        let t = lex(s, &mut e);
+        let t = lex(s, 0, &mut e);
         assert!(e.is_empty(), "{e:?}");
         t.into_iter().map(|t| t.tok).collect()
     }
@@ -159,9 +183,23 @@ mod tests {
     }
 
     #[test]
+    fn dotted_names_are_one_token_and_numbers_stay_numbers() {
+        assert_eq!(
+            toks("train.car3.front.z 1.5 a.5"),
+            vec![
+                Tok::Ident("train.car3.front.z".into()),
+                Tok::Number(1.5),
+                Tok::Ident("a".into()),
+                Tok::Number(0.5),
+                Tok::Eof
+            ]
+        );
+    }
+
+    #[test]
     fn reports_bad_characters_and_unterminated_strings() {
         let mut e = Vec::new();
-        lex("param a = 1 $\nparam b = 2 \"oops\n", &mut e);
+        lex("param a = 1 $\nparam b = 2 \"oops\n", 0, &mut e);
         assert_eq!(e.len(), 2);
         assert!(e[0].message.contains('$'));
         assert!(e[1].message.contains("unterminated string"));

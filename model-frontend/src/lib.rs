@@ -20,6 +20,7 @@
 pub mod assemble;
 pub mod ast;
 pub mod beam;
+pub mod compose;
 pub mod diagnostic;
 pub mod ir;
 pub mod layout;
@@ -28,13 +29,16 @@ pub mod matrices;
 pub mod parser;
 pub mod poly;
 pub mod resolve;
+pub mod source;
 pub mod values;
 
 pub use assemble::{SymMatrix, SymbolicSystem};
+pub use compose::{Composed, FsLoader, Loader, MemoryLoader};
 pub use diagnostic::{Diagnostic, Diagnostics, Span};
 pub use ir::Vehicle;
 pub use layout::{Extent, Layout};
 pub use matrices::{Axis, MatrixKind};
+pub use source::SourceMap;
 pub use values::{ValueError, Values};
 
 /// A checked vehicle and its symbolic equations of motion.
@@ -79,41 +83,73 @@ pub fn decode<'b>(file_name: &str, bytes: &'b [u8]) -> Result<&'b str, Diagnosti
             format!("invalid UTF-8 (byte 0x{:02X})", bytes[at]),
         )
         .with_help("vehicle files are UTF-8 text: save the file as UTF-8");
-        Diagnostics {
-            file: file_name.to_string(),
-            text: String::from_utf8_lossy(&bytes[..at]).into_owned()
-                + &String::from_utf8_lossy(&bytes[at..]),
-            errors: vec![error],
-        }
+        let text = String::from_utf8_lossy(&bytes[..at]).into_owned()
+            + &String::from_utf8_lossy(&bytes[at..]);
+        Diagnostics::single(file_name, &text, vec![error])
     })
 }
 
-/// Parses and checks a vehicle file; `file_name` is used in messages. All errors of the file
-/// are returned together.
+/// Parses and checks a vehicle file; `file_name` is used in messages, and the files it
+/// extends are read relative to it. All errors of the model are returned together.
 pub fn check(file_name: &str, text: &str) -> Result<CheckedModel, Diagnostics> {
-    let mut errors = Vec::new();
+    check_with(file_name, text, &mut FsLoader::new(""))
+}
+
+/// [`check`] with the base files read by `loader`.
+pub fn check_with(
+    file_name: &str,
+    text: &str,
+    loader: &mut dyn Loader,
+) -> Result<CheckedModel, Diagnostics> {
+    let (composed, errors) = composed(file_name, text, loader)?;
+    finish(composed, errors)
+}
+
+/// The model flattened into plain declarations (`railvib expand`), as text that checks and
+/// computes exactly like the original; the model is checked first.
+pub fn expand(file_name: &str, text: &str, loader: &mut dyn Loader) -> Result<String, Diagnostics> {
+    let (composed, errors) = composed(file_name, text, loader)?;
+    let header = format!(
+        "{file_name}, expanded by `railvib expand`: no `extends`, `assembly` or `use` left.\nFiles: {}",
+        composed
+            .sources
+            .files()
+            .iter()
+            .map(|f| f.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let text = compose::print(&composed.file, &header);
+    finish(composed, errors).map(|_| text)
+}
+
+/// Composes a model; the size limit and syntax errors end the check here.
+fn composed(
+    file_name: &str,
+    text: &str,
+    loader: &mut dyn Loader,
+) -> Result<(Composed, Vec<Diagnostic>), Diagnostics> {
     if text.len() > MAX_FILE_BYTES {
-        errors.push(
-            Diagnostic::error(
-                Span { start: 0, end: 0 },
-                format!(
-                    "the file is {} bytes; vehicle files may be at most {MAX_FILE_BYTES}",
-                    text.len()
-                ),
-            )
-            .with_help("a vehicle file is a few kilobytes: is this the right file?"),
-        );
-        return Err(Diagnostics {
-            file: file_name.to_string(),
-            text: String::new(),
-            errors,
-        });
+        let error = Diagnostic::error(
+            Span { start: 0, end: 0 },
+            format!(
+                "the file is {} bytes; vehicle files may be at most {MAX_FILE_BYTES}",
+                text.len()
+            ),
+        )
+        .with_help("a vehicle file is a few kilobytes: is this the right file?");
+        return Err(Diagnostics::single(file_name, "", vec![error]));
     }
-    let file = parser::parse(text, &mut errors);
-    // Names are resolved only in a syntactically valid file, so that a declaration that failed
-    // to parse does not cascade into "unknown name" errors.
+    let mut errors = Vec::new();
+    let composed = compose::compose(file_name, text, loader, &mut errors);
+    Ok((composed, errors))
+}
+
+/// Resolves a composed model. Names are resolved only when composition found no error, so
+/// that a declaration that failed to parse does not cascade into "unknown name" errors.
+fn finish(composed: Composed, mut errors: Vec<Diagnostic>) -> Result<CheckedModel, Diagnostics> {
     let vehicle = if errors.is_empty() {
-        resolve::resolve(text, &file, &mut errors)
+        resolve::resolve(&composed.sources, &composed.file, &mut errors)
     } else {
         None
     };
@@ -125,8 +161,7 @@ pub fn check(file_name: &str, text: &str) -> Result<CheckedModel, Diagnostics> {
         _ => {
             errors.sort_by_key(|d| d.span.start);
             Err(Diagnostics {
-                file: file_name.to_string(),
-                text: text.to_string(),
+                sources: composed.sources,
                 errors,
             })
         }

@@ -11,8 +11,10 @@ use syn::{Ident, LitStr, Token, Visibility};
 
 /// `vehicle!(pub Rigid = "models/rigid.rv");`
 ///
-/// Reads the file (relative to the crate's `CARGO_MANIFEST_DIR`; absolute paths are refused),
-/// checks it and generates `Rigid` (implementing `model_runtime::Model`) and `RigidParams`.
+/// Reads the file (relative to the crate's `CARGO_MANIFEST_DIR`; absolute paths are refused)
+/// and the files it extends (relative to it), checks it and generates `Rigid` (implementing
+/// `model_runtime::Model`) and `RigidParams`; every file read is an `include_str!`, so cargo
+/// rebuilds when any changes.
 /// Every error of the file becomes a `compile_error!` quoting `file:line:col`.
 #[proc_macro]
 pub fn vehicle(input: TokenStream) -> TokenStream {
@@ -63,7 +65,8 @@ fn expand(call: &Call) -> proc_macro2::TokenStream {
         Ok(t) => t,
         Err(e) => return fail(format!("cannot read model file `{}`: {e}", full.display())),
     };
-    match model_frontend::check(&rel, &text) {
+    let mut loader = model_frontend::FsLoader::new(manifest_dir());
+    match model_frontend::check_with(&rel, &text, &mut loader) {
         Ok(model) => {
             let abs = full.to_string_lossy().into_owned();
             let opts = model_codegen::EmitOptions {
@@ -71,7 +74,13 @@ fn expand(call: &Call) -> proc_macro2::TokenStream {
                 type_name: name.clone(),
                 source: quote! { ::core::include_str!(#abs) },
             };
-            model_codegen::emit(&model, &opts)
+            let code = model_codegen::emit(&model, &opts);
+            // Every base file too, so that cargo rebuilds when any of them changes.
+            let bases = loader.read().iter().map(|p| {
+                let p = p.to_string_lossy().into_owned();
+                quote! { const _: &str = ::core::include_str!(#p); }
+            });
+            quote! { #code #(#bases)* }
         }
         Err(diags) => {
             let errors = diags.errors.iter().map(|d| {

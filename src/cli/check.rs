@@ -1,9 +1,11 @@
-//! `railvib models` and `railvib check`: what is compiled in, and whether a file is valid.
+//! `railvib models`, `railvib check` and `railvib expand`: what is compiled in, whether a file
+//! is valid, and the file flattened.
 
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
+use model_frontend::FsLoader;
 
 use super::error::CliError;
 use super::loaded::print;
@@ -15,15 +17,37 @@ pub struct CheckArgs {
     pub file: PathBuf,
 }
 
+/// Reads a vehicle file given on the command line: its name as shown and its text.
+fn read(file: &Path) -> Result<(String, String), CliError> {
+    let shown = file.display().to_string();
+    let bytes =
+        std::fs::read(file).map_err(|e| CliError::usage(format!("cannot read `{shown}`: {e}")))?;
+    let text = model_frontend::decode(&shown, &bytes)?.to_string();
+    Ok((shown, text))
+}
+
+/// Print a vehicle file flattened: no `extends`, `assembly` or `use` left, every item of an
+/// instance under its dotted name. The output checks and computes exactly like the file.
+#[derive(Debug, Args)]
+pub struct ExpandArgs {
+    /// The vehicle file.
+    pub file: PathBuf,
+}
+
+impl ExpandArgs {
+    /// Runs the command.
+    pub fn run(&self) -> Result<(), CliError> {
+        let (shown, text) = read(&self.file)?;
+        let flat = model_frontend::expand(&shown, &text, &mut FsLoader::new(""))?;
+        print(&flat)
+    }
+}
+
 impl CheckArgs {
     /// Runs the command.
     pub fn run(&self) -> Result<(), CliError> {
-        let file = &self.file;
-        let shown = file.display().to_string();
-        let bytes = std::fs::read(file)
-            .map_err(|e| CliError::usage(format!("cannot read `{shown}`: {e}")))?;
-        let text = model_frontend::decode(&shown, &bytes)?;
-        match model_frontend::check(&shown, text) {
+        let (shown, text) = read(&self.file)?;
+        match model_frontend::check(&shown, &text) {
             Ok(m) => {
                 let v = &m.vehicle;
                 print(&format!(

@@ -37,6 +37,8 @@ pub enum Command {
     Models,
     /// Parse and check a vehicle file; print every diagnostic (exit 1 on errors).
     Check(check::CheckArgs),
+    /// Print a vehicle file flattened: no `extends`, `assembly` or `use` left.
+    Expand(check::ExpandArgs),
     /// Print M, C, K, Ku, Cu and the output matrix O.
     Matrices(matrices::MatricesArgs),
     /// Natural frequencies, damping ratios and dominant coordinates of the modes.
@@ -62,6 +64,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
         Command::Models => check::models(),
         Command::Check(a) => a.run(),
+        Command::Expand(a) => a.run(),
         Command::Matrices(a) => a.run(),
         Command::Modes(a) => a.run(),
         Command::Rms(a) => a.run(),

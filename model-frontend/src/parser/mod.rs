@@ -15,6 +15,20 @@ pub const ITEMS: &[&str] = &[
     "vertical",
     "longitudinal",
     "rotational",
+    "extends",
+    "without",
+    "assembly",
+    "use",
+];
+/// The declarations an assembly may hold.
+pub const ASSEMBLY_ITEMS: &[&str] = &[
+    "body",
+    "input",
+    "output",
+    "vertical",
+    "longitudinal",
+    "rotational",
+    "use",
 ];
 const BODY_KEYS: &[&str] = &["mass", "inertia", "at", "length", "bounce", "pitch", "mode"];
 const MODE_KEYS: &[&str] = &[
@@ -35,9 +49,10 @@ const ELEMENT_KEYS: &[&str] = &[
     "inertance",
 ];
 
-/// Parses a vehicle file; syntax errors are appended to `errors`.
-pub fn parse(text: &str, errors: &mut Vec<Diagnostic>) -> File {
-    let toks = lex(text, errors);
+/// Parses a vehicle file whose first byte is at offset `base` of the model's
+/// [`crate::source::SourceMap`]; syntax errors are appended to `errors`.
+pub fn parse(text: &str, base: usize, errors: &mut Vec<Diagnostic>) -> File {
+    let toks = lex(text, base, errors);
     let mut p = Parser {
         toks,
         pos: 0,
@@ -206,89 +221,220 @@ impl Parser<'_> {
     }
 
     fn item(&mut self, file: &mut File) -> PResult<()> {
-        let Some(kw) = self.peek_ident().map(str::to_string) else {
-            return self.fail_item();
-        };
-        match kw.as_str() {
-            "vehicle" => {
-                let kw_span = self.bump().span;
-                let name = self.name("the vehicle's name")?;
-                let doc = self.opt_str();
-                if file.vehicle.is_some() {
+        if self.peek_ident() != Some("vehicle") {
+            let item = self.declaration(ITEMS)?;
+            if let Item::Extends(x) = &item {
+                if file.vehicle.is_none() {
                     self.errors.push(
-                        Diagnostic::error(kw_span, "a second `vehicle` line")
-                            .with_help("one file declares one vehicle"),
+                        Diagnostic::error(x.span, "`extends` before the `vehicle` line")
+                            .with_help("write `extends \"PATH\"` after `vehicle NAME \"doc\"`"),
                     );
-                } else {
-                    file.vehicle = Some((name, doc));
+                }
+                if file.items.iter().any(|i| matches!(i, Item::Extends(_))) {
+                    self.errors.push(
+                        Diagnostic::error(x.span, "a second `extends`")
+                            .with_help("a file extends one base; the base may extend another"),
+                    );
                 }
             }
+            file.items.push(item);
+            return Ok(());
+        }
+        let kw_span = self.bump().span;
+        let name = self.name("the vehicle's name")?;
+        let doc = self.opt_str();
+        if file.vehicle.is_some() {
+            self.errors.push(
+                Diagnostic::error(kw_span, "a second `vehicle` line")
+                    .with_help("one file declares one vehicle"),
+            );
+        } else {
+            file.vehicle = Some((name, doc));
+        }
+        Ok(())
+    }
+
+    /// One declaration of the kinds `allowed` (the top level's, or an assembly's).
+    fn declaration(&mut self, allowed: &[&str]) -> PResult<Item> {
+        let Some(kw) = self.peek_ident().map(str::to_string) else {
+            return self.fail_item(allowed);
+        };
+        if !allowed.contains(&kw.as_str()) {
+            if ITEMS.contains(&kw.as_str()) {
+                let span = self.bump().span;
+                self.errors.push(
+                    Diagnostic::error(span, format!("`{kw}` cannot appear in an assembly"))
+                        .with_help(format!(
+                            "an assembly holds {}; it uses the vehicle's parameters and takes values as arguments",
+                            ASSEMBLY_ITEMS.join(", ")
+                        )),
+                );
+                return Err(Failed);
+            }
+            return self.fail_item(allowed);
+        }
+        let kw_span = self.bump().span;
+        Ok(match kw.as_str() {
             "param" | "let" => {
-                self.bump();
                 let name = self.name("a parameter name")?;
                 self.expect_punct('=')?;
                 let value = self.expr()?;
                 let unit = self.opt_unit();
                 let doc = self.opt_str();
-                file.items.push(Item::Param(ParamDecl {
+                Item::Param(ParamDecl {
                     name,
                     value,
                     derived: kw == "let",
                     unit,
                     doc,
-                }));
+                })
             }
-            "body" => {
-                self.bump();
-                let body = self.body()?;
-                file.items.push(Item::Body(Box::new(body)));
-            }
+            "body" => Item::Body(Box::new(self.body()?)),
             "input" => {
-                self.bump();
                 let name = self.name("an input name")?;
                 self.expect_keyword("at")?;
                 let at = self.expr()?;
                 let doc = self.opt_str();
-                file.items.push(Item::Input(InputDecl { name, at, doc }));
+                Item::Input(InputDecl { name, at, doc })
             }
             "output" => {
-                self.bump();
                 let name = self.name("an output name")?;
                 self.expect_keyword("on")?;
                 let body = self.name("a body name")?;
                 self.expect_keyword("at")?;
                 let at = self.expr()?;
                 let doc = self.opt_str();
-                file.items.push(Item::Output(OutputDecl {
+                Item::Output(OutputDecl {
                     name,
                     body,
                     at,
                     doc,
-                }));
+                })
             }
-            "vertical" | "longitudinal" | "rotational" => {
-                self.bump();
+            "extends" => match self.peek().tok.clone() {
+                Tok::Str(path) => {
+                    let end = self.bump().span;
+                    Item::Extends(Extends {
+                        path,
+                        span: kw_span.to(end),
+                    })
+                }
+                _ => return self.fail("the base file's path in quotes (`\"rigid.rv\"`)"),
+            },
+            "without" => {
+                let mut names = vec![self.name("the name of an item of the base")?];
+                while self.eat_punct(',') {
+                    names.push(self.name("the name of an item of the base")?);
+                }
+                Item::Without(names)
+            }
+            "assembly" => Item::Assembly(Box::new(self.assembly(kw_span)?)),
+            "use" => Item::Use(self.use_decl(kw_span)?),
+            _ => {
                 let kind = match kw.as_str() {
                     "vertical" => ElementKind::Vertical,
                     "longitudinal" => ElementKind::Longitudinal,
                     _ => ElementKind::Rotational,
                 };
-                let el = self.element(kind)?;
-                file.items.push(Item::Element(Box::new(el)));
+                Item::Element(Box::new(self.element(kind)?))
             }
-            _ => return self.fail_item(),
-        }
-        Ok(())
+        })
     }
 
-    fn fail_item<T>(&mut self) -> PResult<T> {
+    /// `assembly NAME(ARG, ..) { ITEMS }` after its keyword.
+    fn assembly(&mut self, kw_span: Span) -> PResult<AssemblyDecl> {
+        let name = self.name("the assembly's name")?;
+        self.expect_punct('(')?;
+        let mut args = Vec::new();
+        if !self.is_punct(')') {
+            args.push(self.name("an argument's name")?);
+            while self.eat_punct(',') {
+                args.push(self.name("an argument's name")?);
+            }
+        }
+        self.expect_punct(')')?;
+        self.expect_punct('{')?;
+        let mut items = Vec::new();
+        loop {
+            match &self.peek().tok {
+                Tok::Punct('}') => break,
+                Tok::Eof => return self.fail("`}` closing the assembly"),
+                _ => {}
+            }
+            let start = self.pos;
+            match self.declaration(ASSEMBLY_ITEMS) {
+                Ok(item) => items.push(item),
+                Err(Failed) => self.recover_in_assembly(start),
+            }
+        }
+        let end = self.bump().span;
+        Ok(AssemblyDecl {
+            name,
+            args,
+            items,
+            span: kw_span.to(end),
+        })
+    }
+
+    /// Skips to the next declaration of an assembly, or to its closing `}`.
+    fn recover_in_assembly(&mut self, start: usize) {
+        if self.pos == start {
+            self.bump();
+        }
+        let mut depth = 0usize;
+        loop {
+            match &self.peek().tok {
+                Tok::Eof => return,
+                Tok::Punct('{') => depth += 1,
+                Tok::Punct('}') if depth == 0 => return,
+                Tok::Punct('}') => {
+                    depth -= 1;
+                    if depth == 0 {
+                        self.bump();
+                        return;
+                    }
+                }
+                Tok::Ident(s) if depth == 0 && ITEMS.contains(&s.as_str()) => return,
+                _ => {}
+            }
+            self.bump();
+        }
+    }
+
+    /// `use ASSEMBLY INSTANCE(ARG = EXPR, ..)` after its keyword.
+    fn use_decl(&mut self, kw_span: Span) -> PResult<UseDecl> {
+        let assembly = self.name("the assembly's name")?;
+        let instance = self.name("the instance's name")?;
+        self.expect_punct('(')?;
+        let mut args = Vec::new();
+        if !self.is_punct(')') {
+            loop {
+                let name = self.name("an argument's name")?;
+                self.expect_punct('=')?;
+                let value = self.expr()?;
+                args.push((name, value));
+                if !self.eat_punct(',') {
+                    break;
+                }
+            }
+        }
+        let end = self.expect_punct(')')?;
+        Ok(UseDecl {
+            assembly,
+            instance,
+            args,
+            span: kw_span.to(end),
+        })
+    }
+
+    fn fail_item<T>(&mut self, allowed: &[&str]) -> PResult<T> {
         let t = self.peek().clone();
         self.errors.push(
             Diagnostic::error(
                 t.span,
                 format!("expected a declaration, found {}", describe(&t.tok)),
             )
-            .with_help(format!("a line starts with one of: {}", ITEMS.join(", "))),
+            .with_help(format!("a line starts with one of: {}", allowed.join(", "))),
         );
         Err(Failed)
     }
@@ -561,14 +707,14 @@ mod tests {
 
     fn ok(text: &str) -> File {
         let mut e = Vec::new();
-        let f = parse(text, &mut e);
+        let f = parse(text, 0, &mut e);
         assert!(e.is_empty(), "{e:?}");
         f
     }
 
     fn errs(text: &str) -> Vec<Diagnostic> {
         let mut e = Vec::new();
-        parse(text, &mut e);
+        parse(text, 0, &mut e);
         e
     }
 

@@ -10,9 +10,10 @@ use std::collections::{HashMap, HashSet};
 
 use crate::ast::{self, BinOp, BodyKind, ElementKind, Expr, ExprKind, Item, Name};
 use crate::beam::FreeFreeMode;
-use crate::diagnostic::{line_col, Diagnostic, Span};
+use crate::diagnostic::{Diagnostic, Span};
 use crate::ir::*;
 use crate::poly::{Atom, Func, Poly};
+use crate::source::SourceMap;
 use crate::values::Values;
 
 /// Names that a parameter may not take: they are constants, or the generated Rust uses them.
@@ -39,9 +40,13 @@ use rows::add_slope;
 pub(crate) use rows::add_vertical;
 
 /// Checks a parsed file; all problems found are appended to `errors`.
-pub fn resolve(text: &str, file: &ast::File, errors: &mut Vec<Diagnostic>) -> Option<Vehicle> {
+pub fn resolve(
+    sources: &SourceMap,
+    file: &ast::File,
+    errors: &mut Vec<Diagnostic>,
+) -> Option<Vehicle> {
     let mut r = Resolver {
-        text,
+        sources,
         errors,
         param_names: HashMap::new(),
         checks: Vec::new(),
@@ -60,7 +65,7 @@ struct Check {
 }
 
 struct Resolver<'a> {
-    text: &'a str,
+    sources: &'a SourceMap,
     errors: &'a mut Vec<Diagnostic>,
     param_names: HashMap<String, Span>,
     checks: Vec<Check>,
@@ -97,6 +102,8 @@ impl<'f> Items<'f> {
                 Item::Input(i) => items.inputs.push(i),
                 Item::Output(o) => items.outputs.push(o),
                 Item::Element(e) => items.elements.push(e),
+                // Composition has replaced these by the items they stand for.
+                Item::Extends(_) | Item::Without(_) | Item::Assembly(_) | Item::Use(_) => {}
             }
         }
         items
@@ -109,8 +116,14 @@ impl Resolver<'_> {
             .push(Diagnostic::error(span, msg).with_help(help));
     }
 
-    fn line_of(&self, span: Span) -> usize {
-        line_col(self.text, span.start).0
+    /// Where an earlier declaration is, seen from `from`: `line N` in the same file,
+    /// `FILE:LINE:COL` in another file or another instance.
+    fn place_of(&self, first: Span, from: Span) -> String {
+        if self.sources.same_place(first.start, from.start) {
+            format!("line {}", self.sources.line(first.start))
+        } else {
+            self.sources.position(first.start)
+        }
     }
 
     /// The passes, in order; `None` when any reported an error.
@@ -185,6 +198,15 @@ impl Resolver<'_> {
                 (String::new(), String::new())
             }
         }
+    }
+}
+
+/// The default name of a mode's modal mass (`m_`) or stiffness (`k_`): the prefix before
+/// the coordinate's own name, after any instance's (`front.m_T` for `front.T`).
+pub(crate) fn modal_name(prefix: &str, dof: &str) -> String {
+    match dof.rsplit_once('.') {
+        Some((instance, own)) => format!("{instance}.{prefix}{own}"),
+        None => format!("{prefix}{dof}"),
     }
 }
 

@@ -40,11 +40,11 @@ impl Resolver<'_> {
                 .as_ref()
                 .map_or((k as u32 + 1, m.dof.span), |o| o.value);
             if let Some(&first) = orders_seen.get(&order) {
-                let line = self.line_of(first);
+                let place = self.place_of(first, order_span);
                 self.err(
                     order_span,
                     format!("mode order {order} of `{name}` given twice"),
-                    format!("already used on line {line}; each mode of a beam has its own order"),
+                    format!("already used on {place}; each mode of a beam has its own order"),
                 );
             }
             orders_seen.insert(order, order_span);
@@ -85,11 +85,11 @@ impl Resolver<'_> {
         let mm_name = m
             .modal_mass
             .as_ref()
-            .map_or(format!("m_{}", m.dof.text), |n| n.text.clone());
+            .map_or_else(|| modal_name("m_", &m.dof.text), |n| n.text.clone());
         let km_name = m
             .modal_stiffness
             .as_ref()
-            .map_or(format!("k_{}", m.dof.text), |n| n.text.clone());
+            .map_or_else(|| modal_name("k_", &m.dof.text), |n| n.text.clone());
         let mm = target.mass.scale(shape.mass_ratio);
         let km = self.mode_stiffness(m, &shape, &l, &mm_name);
         let damping = self.mode_damping(m, &km_name, &mm_name);

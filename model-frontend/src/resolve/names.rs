@@ -11,12 +11,12 @@ impl Resolver<'_> {
         what: &str,
     ) -> bool {
         if let Some(&first) = names.get(&name.text) {
-            let line = self.line_of(first);
+            let place = self.place_of(first, name.span);
             self.err(
                 name.span,
                 format!("duplicate {what} `{}`", name.text),
                 format!(
-                    "`{}` is already declared on line {line}; choose another name",
+                    "`{}` is already declared on {place}; choose another name",
                     name.text
                 ),
             );
@@ -72,7 +72,7 @@ impl Resolver<'_> {
                 for (slot, prefix) in [(&m.modal_mass, "m_"), (&m.modal_stiffness, "k_")] {
                     if slot.is_none() {
                         let n = Name {
-                            text: format!("{prefix}{}", m.dof.text),
+                            text: modal_name(prefix, &m.dof.text),
                             span: m.dof.span,
                         };
                         self.declare_param(&mut param_names, &n);

@@ -1,0 +1,267 @@
+//! A composed file printed back as DSL text (`railvib expand`): plain declarations that
+//! parse to the same declarations, expressions parenthesised only where the grammar needs.
+
+use std::fmt::Write as _;
+
+use crate::ast::*;
+
+/// The file as text; `header` becomes its first comment lines.
+pub fn print(file: &File, header: &str) -> String {
+    let mut out = String::new();
+    for line in header.lines() {
+        let _ = writeln!(out, "# {line}");
+    }
+    if let Some((name, doc)) = &file.vehicle {
+        let _ = writeln!(out, "vehicle {}{}", name.text, doc_text(doc));
+    }
+    let mut last = "";
+    for item in &file.items {
+        let kw = item.keyword();
+        let group = match kw {
+            "let" => "param",
+            "longitudinal" | "rotational" => "vertical",
+            k => k,
+        };
+        if group != last || matches!(item, Item::Body(_)) {
+            out.push('\n');
+        }
+        last = group;
+        item_text(&mut out, item);
+    }
+    out
+}
+
+fn doc_text(doc: &Option<String>) -> String {
+    doc.as_ref().map_or(String::new(), |d| format!(" \"{d}\""))
+}
+
+fn item_text(out: &mut String, item: &Item) {
+    let kw = item.keyword();
+    match item {
+        Item::Param(p) => {
+            let unit = p.unit.as_ref().map_or(String::new(), |u| format!(" [{u}]"));
+            let _ = writeln!(
+                out,
+                "{kw} {} = {}{unit}{}",
+                p.name.text,
+                expr(&p.value),
+                doc_text(&p.doc)
+            );
+        }
+        Item::Body(b) => body_text(out, b),
+        Item::Input(i) => {
+            let _ = writeln!(
+                out,
+                "input {} at {}{}",
+                i.name.text,
+                expr(&i.at),
+                doc_text(&i.doc)
+            );
+        }
+        Item::Output(o) => {
+            let _ = writeln!(
+                out,
+                "output {} on {} at {}{}",
+                o.name.text,
+                o.body.text,
+                expr(&o.at),
+                doc_text(&o.doc)
+            );
+        }
+        Item::Element(e) => element_text(out, kw, e),
+        // Composition leaves none of these; printed for completeness.
+        Item::Extends(x) => {
+            let _ = writeln!(out, "extends \"{}\"", x.path);
+        }
+        Item::Without(names) => {
+            let names: Vec<&str> = names.iter().map(|n| n.text.as_str()).collect();
+            let _ = writeln!(out, "without {}", names.join(", "));
+        }
+        Item::Assembly(a) => {
+            let args: Vec<&str> = a.args.iter().map(|n| n.text.as_str()).collect();
+            let _ = writeln!(out, "assembly {}({}) {{", a.name.text, args.join(", "));
+            for i in &a.items {
+                item_text(out, i);
+            }
+            out.push_str("}\n");
+        }
+        Item::Use(u) => {
+            let args: Vec<String> = u
+                .args
+                .iter()
+                .map(|(n, e)| format!("{} = {}", n.text, expr(e)))
+                .collect();
+            let _ = writeln!(
+                out,
+                "use {} {}({})",
+                u.assembly.text,
+                u.instance.text,
+                args.join(", ")
+            );
+        }
+    }
+}
+
+fn keyed(out: &mut String, key: &str, k: &Option<Keyed<Expr>>) {
+    if let Some(k) = k {
+        let _ = write!(out, " {key} = {}", expr(&k.value));
+    }
+}
+
+fn body_text(out: &mut String, b: &BodyDecl) {
+    let kind = match b.kind {
+        BodyKind::Rigid => "rigid",
+        BodyKind::Beam => "beam",
+    };
+    let _ = write!(out, "body {}: {kind} {{", b.name.text);
+    keyed(out, "mass", &b.mass);
+    keyed(out, "inertia", &b.inertia);
+    keyed(out, "length", &b.length);
+    keyed(out, "at", &b.at);
+    if let Some(n) = &b.bounce {
+        let _ = write!(out, " bounce {}", n.text);
+    }
+    if let Some(n) = &b.pitch {
+        let _ = write!(out, " pitch {}", n.text);
+    }
+    for m in &b.modes {
+        let _ = write!(out, "\n    mode {} {{", m.dof.text);
+        if let Some(o) = &m.order {
+            let _ = write!(out, " order = {}", o.value.0);
+        }
+        keyed(out, "frequency", &m.frequency);
+        keyed(out, "ei", &m.ei);
+        keyed(out, "damping", &m.damping);
+        keyed(out, "zeta", &m.zeta);
+        if let Some(n) = &m.modal_mass {
+            let _ = write!(out, " modal_mass as {}", n.text);
+        }
+        if let Some(n) = &m.modal_stiffness {
+            let _ = write!(out, " modal_stiffness as {}", n.text);
+        }
+        out.push_str(" }");
+    }
+    if b.modes.is_empty() {
+        out.push_str(" }\n");
+    } else {
+        out.push_str("\n}\n");
+    }
+}
+
+fn element_text(out: &mut String, kw: &str, e: &ElementDecl) {
+    let _ = write!(out, "{kw} {} {{", e.name.text);
+    if let Some(between) = &e.between {
+        let (a, b) = &between.value;
+        let _ = write!(out, " between {} and {}", end_text(a), end_text(b));
+    }
+    keyed(out, "at", &e.at);
+    keyed(out, "stiffness", &e.stiffness);
+    keyed(out, "damping", &e.damping);
+    keyed(out, "series_stiffness", &e.series_stiffness);
+    keyed(out, "inertance", &e.inertance);
+    out.push_str(" }\n");
+}
+
+fn end_text(end: &End) -> String {
+    let mut s = end.name.text.clone();
+    if let Some(at) = &end.at {
+        let _ = write!(s, " at {}", expr(at));
+    }
+    if let Some(h) = &end.height {
+        let _ = write!(s, " height {}", expr(h));
+    }
+    s
+}
+
+/// Binding strength, loosest first: sums, products, unary minus, powers' bases and atoms.
+const SUM: u8 = 1;
+const PRODUCT: u8 = 2;
+const UNARY: u8 = 3;
+const ATOM: u8 = 4;
+
+/// An expression as text that parses back to the same tree.
+pub fn expr(e: &Expr) -> String {
+    at_least(e, SUM)
+}
+
+fn at_least(e: &Expr, min: u8) -> String {
+    let (text, strength) = match &e.kind {
+        ExprKind::Num(v) => (number(*v), if *v < 0.0 { UNARY } else { ATOM }),
+        ExprKind::Name(n) => (n.clone(), ATOM),
+        ExprKind::Call(f, args) => {
+            let args: Vec<String> = args.iter().map(expr).collect();
+            (format!("{}({})", f.text, args.join(", ")), ATOM)
+        }
+        ExprKind::Neg(a) => (format!("-{}", at_least(a, UNARY)), UNARY),
+        ExprKind::Bin(op, a, b) => {
+            let (sym, strength, left, right) = match op {
+                BinOp::Add => ("+", SUM, SUM, PRODUCT),
+                BinOp::Sub => ("-", SUM, SUM, PRODUCT),
+                BinOp::Mul => ("*", PRODUCT, PRODUCT, UNARY),
+                BinOp::Div => ("/", PRODUCT, PRODUCT, UNARY),
+                // The base of a power is an atom; its exponent may carry a sign.
+                BinOp::Pow => ("^", UNARY, ATOM, UNARY),
+            };
+            let text = if *op == BinOp::Pow {
+                format!("{}^{}", at_least(a, left), at_least(b, right))
+            } else {
+                format!("{} {sym} {}", at_least(a, left), at_least(b, right))
+            };
+            (text, strength)
+        }
+    };
+    if strength < min {
+        format!("({text})")
+    } else {
+        text
+    }
+}
+
+/// The shortest text that reads back as `v`.
+fn number(v: f64) -> String {
+    if v.is_infinite() {
+        return if v > 0.0 { "1e999" } else { "-1e999" }.to_string();
+    }
+    let a = v.abs();
+    if a != 0.0 && !(1e-5..1e15).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::parser::parse;
+
+    fn reparsed(text: &str) -> String {
+        let mut e = Vec::new();
+        let f = parse(&format!("let x = {text}"), 0, &mut e);
+        assert!(e.is_empty(), "{e:?}");
+        let Item::Param(p) = &f.items[0] else {
+            panic!()
+        };
+        expr(&p.value)
+    }
+
+    #[test]
+    fn expressions_print_with_the_parentheses_the_grammar_needs() {
+        for (src, printed) in [
+            ("a - (b + c)", "a - (b + c)"),
+            ("(a - b) + c", "a - b + c"),
+            ("2 * -x", "2 * -x"),
+            ("(-a)^2", "(-a)^2"),
+            ("-a^2", "-a^2"),
+            ("a^-b^c", "a^-b^c"),
+            ("(a*b)^(1/2)", "(a * b)^(1 / 2)"),
+            ("a / (b * c)", "a / (b * c)"),
+            ("sqrt(4 * kzc * mc) / 2", "sqrt(4 * kzc * mc) / 2"),
+            ("1e-300 + 0.6e6 + 2e20", "1e-300 + 600000 + 2e20"),
+        ] {
+            let once = reparsed(src);
+            assert_eq!(once, printed, "{src}");
+            assert_eq!(reparsed(&once), once, "{src}");
+        }
+    }
+}
