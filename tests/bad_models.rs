@@ -4,8 +4,12 @@
 
 use std::path::Path;
 
+fn corpus_dir() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_models")
+}
+
 fn corpus() -> Vec<(String, String)> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/bad_models");
+    let dir = corpus_dir();
     let mut files: Vec<(String, String)> = std::fs::read_dir(&dir)
         .unwrap()
         .map(|e| e.unwrap().path())
@@ -29,7 +33,9 @@ fn every_bad_file_fails_with_its_diagnostic() {
             .and_then(|l| l.strip_prefix("# expect: "))
             .unwrap_or_else(|| panic!("{name}: first line must be `# expect: TEXT`"));
         let file = format!("{name}.rv");
-        let diagnostics = match model_frontend::check(&file, &text) {
+        // Base files are read relative to the corpus (`bases/`).
+        let mut loader = model_frontend::FsLoader::new(corpus_dir());
+        let diagnostics = match model_frontend::check_with(&file, &text, &mut loader) {
             Ok(_) => {
                 problems.push(format!("{name} compiled"));
                 continue;
@@ -57,7 +63,7 @@ fn the_corpus_covers_every_diagnostic_of_the_compiler() {
     // the compiler's source (the file-size limit, tested below, needs no file).
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("model-frontend/src");
     let mut files: Vec<std::path::PathBuf> = vec![src.join("lexer.rs")];
-    for dir in ["parser", "resolve"] {
+    for dir in ["parser", "resolve", "compose"] {
         for e in std::fs::read_dir(src.join(dir)).unwrap() {
             files.push(e.unwrap().path());
         }
@@ -68,8 +74,10 @@ fn the_corpus_covers_every_diagnostic_of_the_compiler() {
         sites += text.matches("self.err(").count() + text.matches("Diagnostic::error(").count();
     }
     assert!(files.len() > 8, "{files:?}");
-    // `fail` is one site for every "expected X, found Y"; `err` and `declare` are helpers.
-    let helpers = 2;
+    // `fail` is one site for every "expected X, found Y"; `err` and `declare` are helpers;
+    // the depth limit of `extends` needs 33 base files and is tested in
+    // `model-frontend/tests/composition.rs` instead.
+    let helpers = 3;
     let corpus = corpus().len();
     assert!(
         corpus >= sites - helpers,

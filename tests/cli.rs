@@ -79,9 +79,15 @@ fn check_reports_ok_and_diagnostics() {
     std::fs::write(&bad, text).unwrap();
     let e = fails(&["check", bad.to_str().unwrap()], 1);
     assert!(e.contains("unknown parameter `kzcc`"), "{e}");
-    assert!(e.contains("joins rigid body `bogie2.frame` to itself"), "{e}");
+    assert!(
+        e.contains("joins rigid body `bogie2.frame` to itself"),
+        "{e}"
+    );
     // Inside the bogie assembly: the instance each error was reached by.
-    assert!(e.contains("= note: in instance bogie1 of bogie, at "), "{e}");
+    assert!(
+        e.contains("= note: in instance bogie1 of bogie, at "),
+        "{e}"
+    );
     assert!(e.contains("bad.rv:") && e.contains('^'), "{e}");
     assert!(e.contains("errors in"), "{e}");
     // Not UTF-8: an invalid file (exit 1), located at the first bad byte.
@@ -615,4 +621,34 @@ fn the_element_library_is_compiled_in() {
         let rms = json(&["rms", "--model", name, "--speed", "160", "--format", "json"]);
         assert_eq!(rms["method"], "exact", "{name}");
     }
+}
+
+#[test]
+fn expand_prints_a_flat_file_that_computes_like_the_original() {
+    let flat = ok(&["expand", "models/flexible.rv"]);
+    assert!(flat.contains("body bogie1.frame: rigid"), "{flat}");
+    assert!(
+        !flat.contains("\nextends") && !flat.contains("\nuse "),
+        "{flat}"
+    );
+    let dir = temp_dir("expand");
+    let file = dir.join("flat.rv");
+    std::fs::write(&file, &flat).unwrap();
+    let path = file.to_str().unwrap();
+    for args in [
+        vec!["matrices", "--format", "json"],
+        vec!["rms", "--speed", "160", "--format", "json"],
+    ] {
+        let mut original = args.clone();
+        original.extend(["--model", "models/flexible.rv"]);
+        let mut flattened = args.clone();
+        flattened.extend(["--model", path]);
+        assert_eq!(ok(&flattened), ok(&original), "{args:?}");
+    }
+    // A file with errors: its diagnostics, exit 1; no file: a usage error.
+    let bad = dir.join("bad.rv");
+    std::fs::write(&bad, "vehicle v \"\"\nextends \"nowhere.rv\"\n").unwrap();
+    let e = fails(&["expand", bad.to_str().unwrap()], 1);
+    assert!(e.contains("cannot read base file"), "{e}");
+    fails(&["expand", "no/such/file.rv"], 2);
 }

@@ -108,6 +108,12 @@ fn pipeline(name: &str, text: &str) -> Result<(), TestCaseError> {
     };
     reached(1);
     let _ = model.numeric_text(&model.defaults());
+    // Composition's oracle: the flattened file checks to the same matrices.
+    let flat = model_frontend::expand(name, text, &mut model_frontend::FsLoader::new(""))
+        .map_err(|d| TestCaseError::fail(format!("compiled but did not expand: {d}")))?;
+    let again = model_frontend::check("flat.rv", &flat)
+        .map_err(|d| TestCaseError::fail(format!("the expansion does not check: {d}\n{flat}")))?;
+    prop_assert_eq!(again.symbolic_text(), model.symbolic_text());
     let Ok(interpreted) = Interpreted::from_source(name, text) else {
         return Err(TestCaseError::fail("compiled but did not load"));
     };

@@ -104,3 +104,18 @@ fn heck(name: &str) -> String {
         .map(|w| w[..1].to_uppercase() + &w[1..])
         .collect()
 }
+
+/// The composed files flattened (`railvib expand`): the flexible vehicle as a variant of the
+/// rigid one, and the example train of nested assemblies.
+#[test]
+fn expanded_models() {
+    for (name, path) in [
+        ("flexible", "models/flexible.rv"),
+        ("train", "examples/train.rv"),
+    ] {
+        let text = std::fs::read_to_string(path).unwrap();
+        let flat = model_frontend::expand(path, &text, &mut model_frontend::FsLoader::new(""))
+            .unwrap_or_else(|d| panic!("{d}"));
+        insta::assert_snapshot!(format!("{name}_expanded"), flat);
+    }
+}

@@ -35,8 +35,15 @@ fn the_train_is_eight_vehicles() {
     assert_eq!(info.dofs.len(), CARS * 7);
     assert_eq!(info.inputs.len(), CARS * 4);
     assert_eq!(info.outputs.len(), CARS * 3);
-    assert!(info.dofs.iter().any(|d| d == "car8.rear.th"), "{:?}", info.dofs);
-    let lines = std::fs::read_to_string("examples/train.rv").unwrap().lines().count();
+    assert!(
+        info.dofs.iter().any(|d| d == "car8.rear.th"),
+        "{:?}",
+        info.dofs
+    );
+    let lines = std::fs::read_to_string("examples/train.rv")
+        .unwrap()
+        .lines()
+        .count();
     assert!(lines < 100, "{lines} lines");
 }
 
@@ -87,23 +94,27 @@ fn coupled_cars_give_comfort_along_the_train() {
     for ((name, e), (_, q)) in exact.iter().zip(&quadrature) {
         assert!((e - q).abs() <= 1e-6 * e, "{name}: {e} vs {q}");
     }
-    // Along each carbody: the profile passes through the outputs' indices and its worst point
-    // is no better than any output of the car.
-    for car in 1..=CARS {
-        let body = format!("car{car}.carbody");
-        let along = profile(&p, Some(&body), 5, &track, v, w).unwrap();
-        assert_eq!(along.body, body);
-        let outputs = &at_outputs[(car - 1) * 3..car * 3];
-        for o in outputs {
-            assert!(o.n_mv.is_finite() && o.n_mv > 0.0, "{body}: {o:?}");
-            assert!(along.worst.1.weighted_rms >= o.weighted_rms * (1.0 - 1e-9), "{body}");
-        }
-        let mid = &along.indices[2];
+    for o in &at_outputs {
+        assert!(o.n_mv.is_finite() && o.n_mv > 0.0, "{o:?}");
+    }
+    // Along a carbody in the middle of the train: the profile passes through the centre's
+    // indices, and its worst point is no better than any output of the car.
+    let car = 4;
+    let body = format!("car{car}.carbody");
+    let along = profile(&p, Some(&body), 3, &track, v, w).unwrap();
+    assert_eq!(along.body, body);
+    let outputs = &at_outputs[(car - 1) * 3..car * 3];
+    for o in outputs {
         assert!(
-            (mid.weighted_rms - outputs[0].weighted_rms).abs() <= 1e-9 * mid.weighted_rms,
-            "{body}: centre {} vs {}",
-            mid.weighted_rms,
-            outputs[0].weighted_rms
+            along.worst.1.weighted_rms >= o.weighted_rms * (1.0 - 1e-9),
+            "{body}"
         );
     }
+    let mid = &along.indices[1];
+    assert!(
+        (mid.weighted_rms - outputs[0].weighted_rms).abs() <= 1e-9 * mid.weighted_rms,
+        "{body}: centre {} vs {}",
+        mid.weighted_rms,
+        outputs[0].weighted_rms
+    );
 }

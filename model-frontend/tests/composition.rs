@@ -93,7 +93,12 @@ fn items_of_instances_are_named_by_their_dotted_names_outside() {
     );
     let m = ok("base.rv", &text, &[]);
     assert_eq!(m.vehicle.outputs[2].name, "bogie_front");
-    let bounce = m.vehicle.dofs.iter().position(|d| d.name == "front.z").unwrap();
+    let bounce = m
+        .vehicle
+        .dofs
+        .iter()
+        .position(|d| d.name == "front.z")
+        .unwrap();
     assert!(!m.symbolic.out.get(2, bounce).is_zero() && m.symbolic.out.get(2, 0).is_zero());
 }
 
@@ -130,7 +135,10 @@ fn a_variant_overrides_parameters_in_place_and_keeps_unit_and_doc() {
     let variant = "vehicle variant \"soft secondary\"\nextends \"base.rv\"\nparam ks = 3e5\nparam extra = 2 [m] \"a new parameter\"\n";
     let m = ok("variant.rv", variant, &[]);
     let ks = m.vehicle.param("ks").unwrap();
-    assert_eq!((ks.unit.as_str(), ks.doc.as_str()), ("N/m", "secondary stiffness"));
+    assert_eq!(
+        (ks.unit.as_str(), ks.doc.as_str()),
+        ("N/m", "secondary stiffness")
+    );
     assert_eq!(m.defaults().get("ks"), Some(3e5));
     // The new parameter follows the base's primary parameters, not its outputs.
     let order: Vec<&str> = m.vehicle.params.iter().map(|p| p.name.as_str()).collect();
@@ -175,7 +183,11 @@ use bogie rear(x = -8, car = carbody)
 
 #[test]
 fn an_item_still_referring_to_a_removed_name_names_both() {
-    let d = errors("variant.rv", "vehicle v \"\"\nextends \"base.rv\"\nwithout carbody\n", &[]);
+    let d = errors(
+        "variant.rv",
+        "vehicle v \"\"\nextends \"base.rv\"\nwithout carbody\n",
+        &[],
+    );
     let messages: Vec<&str> = d.errors.iter().map(|e| e.message.as_str()).collect();
     let removed = "which `without` removed (at variant.rv:3:9)";
     for who in ["front.secondary", "rear.secondary", "centre", "over_front"] {
@@ -233,7 +245,12 @@ fn a_missing_base_and_misplaced_extends_are_errors() {
         "cannot read base file `nowhere.rv`: no such file",
     );
     let d = errors("v.rv", "extends \"base.rv\"\nvehicle v \"\"\n", &[]);
-    assert!(d.errors[0].message.contains("`extends` before the `vehicle` line"), "{d}");
+    assert!(
+        d.errors[0]
+            .message
+            .contains("`extends` before the `vehicle` line"),
+        "{d}"
+    );
     let d = errors(
         "v.rv",
         "vehicle v \"\"\nextends \"base.rv\"\nextends \"base.rv\"\n",
@@ -315,16 +332,26 @@ fn instance_mistakes_are_named() {
 
 #[test]
 fn an_error_inside_an_assembly_shows_the_chain_of_instances() {
-    let d = base_with("stiffness = ks damping = cs", "stiffness = kss damping = cs");
+    let d = base_with(
+        "stiffness = ks damping = cs",
+        "stiffness = kss damping = cs",
+    );
     // One error per instance, each with its own chain.
     assert_eq!(d.errors.len(), 2, "{d}");
     let r = d.render(&d.errors[1]);
     assert!(r.contains("unknown parameter `kss`"), "{r}");
     assert!(r.contains("--> base.rv:18:"), "{r}");
-    assert!(r.contains("= note: in instance rear of bogie, at base.rv:21:1"), "{r}");
+    assert!(
+        r.contains("= note: in instance rear of bogie, at base.rv:21:1"),
+        "{r}"
+    );
 
     // Nested: the innermost instance first.
-    let bad = BASE.replacen("stiffness = ks damping = cs", "stiffness = kss damping = cs", 1);
+    let bad = BASE.replacen(
+        "stiffness = ks damping = cs",
+        "stiffness = kss damping = cs",
+        1,
+    );
     let nested = r#"vehicle n ""
 extends "bad.rv"
 without front, rear
@@ -337,7 +364,9 @@ use two pair(x = 1)
     assert_eq!(d.errors.len(), 1, "{d}");
     let r = d.render(&d.errors[0]);
     assert!(r.contains("--> bad.rv:18:"), "{r}");
-    let inner = r.find("in instance pair.one of bogie, at n.rv:5:5").unwrap();
+    let inner = r
+        .find("in instance pair.one of bogie, at n.rv:5:5")
+        .unwrap();
     let outer = r.find("in instance pair of two, at n.rv:7:1").unwrap();
     assert!(inner < outer, "{r}");
 
@@ -346,7 +375,11 @@ use two pair(x = 1)
         .replace("car = carbody", "car = carbodyy")
         .replace("bad.rv", "base.rv");
     let d = errors("n.rv", &typo, &[]);
-    let typo = d.errors.iter().find(|e| e.message.contains("carbodyy")).unwrap();
+    let typo = d
+        .errors
+        .iter()
+        .find(|e| e.message.contains("carbodyy"))
+        .unwrap();
     let r = d.render(typo);
     assert!(r.contains("unknown body or input `carbodyy`"), "{r}");
     assert!(r.contains("--> n.rv:5:32"), "{r}");
@@ -408,4 +441,26 @@ use pair extra(x = 2 * -a / 3)
     let twice = expand("flat.rv", &flat, &mut loader(&[])).unwrap();
     let body = |t: &str| t.lines().skip(2).collect::<Vec<_>>().join("\n");
     assert_eq!(body(&twice), body(&flat));
+}
+
+#[test]
+fn a_chain_of_extends_deeper_than_the_limit_is_refused() {
+    let files: Vec<(String, String)> = (0..40)
+        .map(|i| {
+            (
+                format!("f{i}.rv"),
+                format!("vehicle f{i} \"\"\nextends \"f{}.rv\"\n", i + 1),
+            )
+        })
+        .collect();
+    let mut loader = MemoryLoader::new(files.iter().map(|(n, t)| (n.as_str(), t.as_str())));
+    let d = check_with("f0.rv", &files[0].1, &mut loader).unwrap_err();
+    assert_eq!(d.errors.len(), 1, "{d}");
+    assert!(
+        d.errors[0].message.contains(&format!(
+            "more than {} files deep",
+            model_frontend::compose::MAX_EXTENDS
+        )),
+        "{d}"
+    );
 }

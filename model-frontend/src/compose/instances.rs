@@ -122,6 +122,10 @@ impl Composer<'_> {
         let Some(args) = self.arguments(&a, u) else {
             return Vec::new();
         };
+        if self.expanded > MAX_ITEMS {
+            // Reported once, where the limit was passed.
+            return Vec::new();
+        }
         self.expanded += a.items.len();
         if self.expanded > MAX_ITEMS {
             self.errors.push(
