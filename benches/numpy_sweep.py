@@ -39,7 +39,7 @@ xs = np.linspace(0.0, Lc, 200001)
 mmc = mc / Lc * np.trapezoid(X(xs - Lc / 2) ** 2, xs)
 kmc = (2 * np.pi * fvb) ** 2 * mmc
 
-# Coordinates: zc thc Tc zb1 thb1 zb2 thb2; inputs: axles 1..4.
+# Coordinates: zc thc Tc bogie1.z bogie1.th bogie2.z bogie2.th; inputs: axles 1..4.
 n, ni = 7, 4
 M = np.diag([mc, Jc, mmc, mb, Jb, mb, Jb])
 K = np.zeros((n, n)); C = np.zeros((n, n))

@@ -45,8 +45,9 @@ fn generated_equals_dense_over_frequency_and_parameters() {
 
 #[test]
 fn near_singular_static_pivot_falls_back_to_the_dense_solve() {
-    // Almost no damping on the bogie pitch: at its undamped frequency the static pivot of thb1
-    // is tiny beside its coupling to the carbody, so the planned elimination must not be used.
+    // Almost no damping on the bogie pitch: at its undamped frequency the static pivot of
+    // bogie1.th is tiny beside its coupling to the carbody, so the planned elimination must
+    // not be used.
     let mut p = FlexibleParams::default();
     for (name, value) in [("zeta_b", 1e-9), ("cxc", 0.0), ("cthc", 0.0)] {
         p.set(name, value).unwrap();

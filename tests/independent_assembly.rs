@@ -55,7 +55,7 @@ fn reference(get: &dyn Fn(&str) -> f64, flexible: bool, secondary: Secondary) ->
     let bodies = if flexible { 7 } else { 6 };
     // Internal coordinates (the dampers' elongations) follow the bodies' coordinates.
     let n = bodies + if secondary.series.is_some() { 2 } else { 0 };
-    // Coordinate indices: zc thc [Tc] zb1 thb1 zb2 thb2.
+    // Coordinate indices: zc thc [Tc] bogie1.z bogie1.th bogie2.z bogie2.th.
     let (zc, thc) = (0, 1);
     let tc = if flexible { Some(2) } else { None };
     let off = if flexible { 3 } else { 2 };
@@ -243,7 +243,7 @@ fn beam_values_of_model_md_section_4() {
     assert!((sys.out[(0, 2)] - 1.2373).abs() < 5e-5);
     assert!((sys.out[(1, 2)] - -0.7240).abs() < 5e-5);
     assert!((sys.out[(2, 2)] - -0.7240).abs() < 5e-5);
-    // |X'(l)|: K[Tc, thb1] = 2 (hb hc kxc - kthc) X'(ac).
+    // |X'(l)|: K[Tc, bogie1.th] = 2 (hb hc kxc - kthc) X'(ac).
     let dx = sys.k[(2, 4)] / (2.0 * (p.hb * p.hc * p.kxc - p.kthc));
     assert!((dx.abs() - 0.3435).abs() < 5e-5, "X'(l) = {dx}");
     // Both bogies see opposite slopes: X'(+ac) = -X'(-ac).

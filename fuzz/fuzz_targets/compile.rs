@@ -1,21 +1,27 @@
-//! Fuzz target: any bytes through the DSL compiler (lexer, parser, checks, assembly) and, for
-//! files that compile, the parameter checks, the matrices at the defaults and the geometry
-//! (the points of every body, the element stiffnesses and inertances). Nothing may panic,
-//! hang or grow without bound.
+//! Fuzz target: any bytes through the DSL compiler (lexer, parser, composition, checks,
+//! assembly) and, for files that compile, the parameter checks, the matrices at the defaults,
+//! the geometry (the points of every body, the element stiffnesses and inertances) and the
+//! flattened file (`railvib expand`), which must check to the same matrices. The input may
+//! extend `rigid.rv` (the paper's vehicle, with its bogie assembly) or itself. Nothing may
+//! panic, hang or grow without bound.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
+use model_frontend::MemoryLoader;
+
+const RIGID: &str = include_str!("../../models/rigid.rv");
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    match model_frontend::check("fuzz.rv", text) {
+    let files = || MemoryLoader::new([("rigid.rv", RIGID), ("fuzz.rv", text)]);
+    match model_frontend::check_with("fuzz.rv", text, &mut files()) {
         Ok(model) => {
             let values = model.defaults();
             let _ = values.check();
             let _ = model.numeric_text(&values);
-            let _ = model.symbolic_text();
+            let symbolic = model.symbolic_text();
             let layout = model.vehicle.layout(&values);
             for b in 0..layout.bodies.len() {
                 if let Some(e) = layout.extent(b) {
@@ -24,6 +30,10 @@ fuzz_target!(|data: &[u8]| {
             }
             let _ = layout.zero_stiffness();
             let _ = layout.inerters_to_track();
+            let flat = model_frontend::expand("fuzz.rv", text, &mut files())
+                .expect("a model that checks expands");
+            let again = model_frontend::check("flat.rv", &flat).expect("its expansion checks");
+            assert_eq!(again.symbolic_text(), symbolic);
         }
         Err(d) => {
             let _ = d.to_string();
