@@ -186,14 +186,15 @@ impl Parser<'_> {
         while self.peek().tok != Tok::Eof {
             let start = self.pos;
             if self.item(&mut file).is_err() {
-                self.recover_top_level(start);
+                self.recover(start, false);
             }
         }
         file
     }
 
-    /// Skips to the next top-level keyword outside braces.
-    fn recover_top_level(&mut self, start: usize) {
+    /// Skips to the next declaration's keyword outside braces. An unmatched `}` is skipped
+    /// at the top level and ends the skip in an assembly (it closes the assembly).
+    fn recover(&mut self, start: usize, in_assembly: bool) {
         if self.pos == start {
             self.bump();
         }
@@ -202,11 +203,12 @@ impl Parser<'_> {
             match &self.peek().tok {
                 Tok::Eof => return,
                 Tok::Punct('{') => depth += 1,
+                Tok::Punct('}') if depth == 0 && in_assembly => return,
+                Tok::Punct('}') if depth == 0 => {
+                    self.bump();
+                    continue;
+                }
                 Tok::Punct('}') => {
-                    if depth == 0 {
-                        self.bump();
-                        continue;
-                    }
                     depth -= 1;
                     if depth == 0 {
                         self.bump();
@@ -364,7 +366,7 @@ impl Parser<'_> {
             let start = self.pos;
             match self.declaration(ASSEMBLY_ITEMS) {
                 Ok(item) => items.push(item),
-                Err(Failed) => self.recover_in_assembly(start),
+                Err(Failed) => self.recover(start, true),
             }
         }
         let end = self.bump().span;
@@ -374,31 +376,6 @@ impl Parser<'_> {
             items,
             span: kw_span.to(end),
         })
-    }
-
-    /// Skips to the next declaration of an assembly, or to its closing `}`.
-    fn recover_in_assembly(&mut self, start: usize) {
-        if self.pos == start {
-            self.bump();
-        }
-        let mut depth = 0usize;
-        loop {
-            match &self.peek().tok {
-                Tok::Eof => return,
-                Tok::Punct('{') => depth += 1,
-                Tok::Punct('}') if depth == 0 => return,
-                Tok::Punct('}') => {
-                    depth -= 1;
-                    if depth == 0 {
-                        self.bump();
-                        return;
-                    }
-                }
-                Tok::Ident(s) if depth == 0 && ITEMS.contains(&s.as_str()) => return,
-                _ => {}
-            }
-            self.bump();
-        }
     }
 
     /// `use ASSEMBLY INSTANCE(ARG = EXPR, ..)` after its keyword.
@@ -773,6 +750,38 @@ mod tests {
         assert!(msgs[2].contains("unexpected `colour` in body"));
         assert!(e[2].help.as_ref().unwrap().contains("mass, inertia"));
         assert!(msgs[3].contains("body kind"));
+    }
+
+    #[test]
+    fn parses_composition_and_recovers_inside_an_assembly() {
+        let f = ok(r#"
+            vehicle v "doc"
+            extends "base.rv"
+            without a, b.c
+            assembly bogie(x, car) { body frame: rigid { mass = 1 bounce z } use inner i(y = x) }
+            use bogie front(x = 2 * a, car = carbody)
+        "#);
+        assert_eq!(f.items.len(), 4);
+        let Item::Assembly(a) = &f.items[2] else {
+            panic!()
+        };
+        assert_eq!((a.args.len(), a.items.len()), (2, 2));
+        let Item::Use(u) = &f.items[3] else { panic!() };
+        assert_eq!((u.instance.text.as_str(), u.args.len()), ("front", 2));
+        // A mistake inside an assembly: one error, the assembly's other items and the next
+        // declaration still read.
+        let e = errs("assembly q(x) { body b: squishy {} input w at x }\nparam p = 1\n");
+        assert_eq!(e.len(), 1, "{e:?}");
+        let mut errors = Vec::new();
+        let f = parse(
+            "assembly q(x) { body b: squishy {} input w at x }\nparam p = 1\n",
+            0,
+            &mut errors,
+        );
+        let Item::Assembly(a) = &f.items[0] else {
+            panic!()
+        };
+        assert_eq!((a.items.len(), f.items.len()), (1, 2));
     }
 
     #[test]
