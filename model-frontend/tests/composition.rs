@@ -161,6 +161,28 @@ body carbody: beam { mass = mc inertia = Jc length = 24 at = 0 bounce zc pitch t
 }
 
 #[test]
+fn inside_an_assembly_a_coordinate_does_not_hide_a_parameter_of_its_name() {
+    // `b` is a vehicle parameter (the half wheelbase) and, in this bogie, a pitch coordinate.
+    let text = BASE.replace("bounce z pitch th }", "bounce z pitch b }");
+    let m = ok("base.rv", &text, &[]);
+    assert_eq!(m.vehicle.dofs[3].name, "front.b");
+    assert_eq!(m.vehicle.inputs[0].at.eval(&m.defaults()), 9.0 + 1.25);
+}
+
+#[test]
+fn an_assembly_declared_before_extends_is_kept() {
+    let variant = r#"vehicle v "a third bogie"
+assembly pad(x, car) {
+    vertical pad { between car at x and front.frame at 9 stiffness = 1e3 }
+}
+extends "base.rv"
+use pad p(x = 5, car = carbody)
+"#;
+    let m = ok("v.rv", variant, &[]);
+    assert_eq!(m.vehicle.elements.last().unwrap().name, "p.pad");
+}
+
+#[test]
 fn a_study_without_an_output_is_three_lines() {
     let study = "vehicle study \"stiffer primary, no front output\"\nextends \"base.rv\"\nparam kp = 2e6\nwithout over_front\n";
     let m = ok("study.rv", study, &[]);

@@ -6,7 +6,7 @@
 use std::collections::{HashMap, HashSet};
 use std::rc::Rc;
 
-use super::visit::{declared_names, walk_expr, walk_item, Shift, VisitMut};
+use super::visit::{walk_expr, walk_item, Shift, VisitMut};
 use super::Composer;
 use crate::ast::*;
 use crate::diagnostic::Diagnostic;
@@ -15,19 +15,76 @@ use crate::source::Frame;
 /// The most declarations one model may expand to.
 pub const MAX_ITEMS: usize = 100_000;
 
-/// The names inside one instance: its prefix, its arguments' values, its own items.
+/// The names inside one instance: its prefix, its arguments' values, and what its own items
+/// declare that other items can name: bodies and inputs (by elements and outputs), modal
+/// parameters (by expressions), nested instances (by dotted names of either).
 struct Scope<'a> {
     assembly: &'a str,
     prefix: String,
     args: &'a HashMap<String, Expr>,
-    locals: HashSet<String>,
+    nodes: HashSet<String>,
+    params: HashSet<String>,
+    instances: HashSet<String>,
     errors: Vec<Diagnostic>,
 }
 
 impl Scope<'_> {
-    fn is_local(&self, name: &str) -> bool {
-        let first = name.split('.').next().unwrap_or(name);
-        self.locals.contains(first)
+    fn in_instance(&self, name: &str) -> bool {
+        name.split_once('.')
+            .is_some_and(|(first, _)| self.instances.contains(first))
+    }
+
+    fn new<'a>(
+        assembly: &'a AssemblyDecl,
+        prefix: String,
+        args: &'a HashMap<String, Expr>,
+    ) -> Scope<'a> {
+        let mut scope = Scope {
+            assembly: &assembly.name.text,
+            prefix,
+            args,
+            nodes: HashSet::new(),
+            params: HashSet::new(),
+            instances: HashSet::new(),
+            errors: Vec::new(),
+        };
+        for item in &assembly.items {
+            match item {
+                Item::Body(b) => {
+                    scope.nodes.insert(b.name.text.clone());
+                    for m in &b.modes {
+                        for (slot, kind) in [(&m.modal_mass, "m_"), (&m.modal_stiffness, "k_")] {
+                            let name = slot.as_ref().map_or_else(
+                                || crate::resolve::modal_name(kind, &m.dof.text),
+                                |n| n.text.clone(),
+                            );
+                            scope.params.insert(name);
+                        }
+                    }
+                }
+                Item::Input(i) => {
+                    scope.nodes.insert(i.name.text.clone());
+                }
+                Item::Use(u) => {
+                    scope.instances.insert(u.instance.text.clone());
+                }
+                _ => {}
+            }
+        }
+        scope
+    }
+}
+
+impl Scope<'_> {
+    /// The value of a nested `use`'s argument: a body or input of this instance (by its bare
+    /// name), or an expression.
+    fn argument(&mut self, value: &mut Expr) {
+        match &mut value.kind {
+            ExprKind::Name(n) if self.nodes.contains(n.as_str()) => {
+                *n = format!("{}{n}", self.prefix);
+            }
+            _ => self.expr(value),
+        }
     }
 }
 
@@ -54,7 +111,7 @@ impl VisitMut for Scope<'_> {
                     .with_help(format!("write `{} = BODY` with a body's or input's name", name.text)),
                 ),
             }
-        } else if self.is_local(&name.text) {
+        } else if self.nodes.contains(&name.text) || self.in_instance(&name.text) {
             self.declared(name);
         }
     }
@@ -65,7 +122,7 @@ impl VisitMut for Scope<'_> {
                 *e = value.clone();
                 return;
             }
-            if self.is_local(n) {
+            if self.params.contains(n) || self.in_instance(n) {
                 e.kind = ExprKind::Name(format!("{}{n}", self.prefix));
             }
         }
@@ -146,23 +203,7 @@ impl Composer<'_> {
                 at: u.span,
             },
         );
-        let mut locals = HashSet::new();
-        for item in &a.items {
-            let names = match item {
-                Item::Use(inner) => vec![inner.instance.text.clone()],
-                other => declared_names(other),
-            };
-            for n in names {
-                locals.insert(n.split('.').next().unwrap_or(&n).to_string());
-            }
-        }
-        let mut scope = Scope {
-            assembly: &a.name.text,
-            prefix: format!("{full}."),
-            args: &args,
-            locals,
-            errors: Vec::new(),
-        };
+        let mut scope = Scope::new(&a, format!("{full}."), &args);
         let mut inner_stack = stack.to_vec();
         inner_stack.push(a.name.text.clone());
         let mut instances = HashMap::new();
@@ -172,7 +213,7 @@ impl Composer<'_> {
             walk_item(&mut Shift(shift), &mut item);
             if let Item::Use(inner) = &mut item {
                 for (_, value) in &mut inner.args {
-                    scope.expr(value);
+                    scope.argument(value);
                 }
                 self.errors.append(&mut scope.errors);
                 if self.unique_instance(&mut instances, &inner.instance) {

@@ -104,11 +104,18 @@ impl Composer<'_> {
         let base = self.sources.add_file(name, text);
         let ast = parser::parse(text, base, self.errors);
         self.stack.push(name.to_string());
-        let mut flat = Flat::default();
+        // The base first, wherever its `extends` is (a second one is a syntax error).
+        let mut flat = match ast.items.iter().find_map(|i| match i {
+            Item::Extends(x) => Some(x),
+            _ => None,
+        }) {
+            Some(x) => self.base(name, x),
+            None => Flat::default(),
+        };
         let mut own = Vec::new();
         for item in ast.items {
             match item {
-                Item::Extends(x) => flat = self.base(name, &x),
+                Item::Extends(_) => {}
                 Item::Assembly(a) => self.declare_assembly(&mut flat.assemblies, *a),
                 other => own.push(other),
             }
