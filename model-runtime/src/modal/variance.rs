@@ -26,16 +26,89 @@ pub(super) struct BlockSeries {
     moments: Vec<DMatrix<Complex64>>,
 }
 
-/// One input pair, oriented so that its delay difference is non-negative.
+/// One input pair, oriented so that its delay difference is non-negative (for the blocks'
+/// series).
 struct Pair {
     p: usize,
     q: usize,
     weight: f64,
     delta: f64,
-    /// `i g(s_r) exp(s_r delta)` at each simple pole.
-    decay: Vec<Complex64>,
-    /// The spectrum's lower poles' factors with `exp(-c delta)`.
-    spectrum: [Complex64; 2],
+}
+
+/// Every unordered pair of inputs once, oriented `tau_p >= tau_q` (the lower index first on a
+/// tie), weighted 2 (1 for an input with itself).
+fn pairs(tau: &[f64]) -> Vec<Pair> {
+    let ni = tau.len();
+    let mut pairs = Vec::with_capacity(ni * (ni + 1) / 2);
+    for j in 0..ni {
+        for k in j..ni {
+            let (p, q) = if tau[j] >= tau[k] { (j, k) } else { (k, j) };
+            pairs.push(Pair {
+                p,
+                q,
+                weight: if j == k { 1.0 } else { 2.0 },
+                delta: tau[p] - tau[q],
+            });
+        }
+    }
+    pairs
+}
+
+/// The inputs in the pairs' orientation: delays descending, the lower index first on a tie,
+/// so that each input is the `p` of a pair with every input after it.
+fn delay_order(tau: &[f64]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..tau.len()).collect();
+    order.sort_by(|&x, &y| tau[y].total_cmp(&tau[x]).then(x.cmp(&y)));
+    order
+}
+
+/// `sum_pairs weight A_p B_q exp(s (tau_p - tau_q))` for one rate `s` in O(inputs) rather than
+/// O(inputs^2): along the inputs in [`delay_order`], the sum over the inputs ahead of each one
+/// is carried forward by the factor `exp(s (tau_prev - tau_next))`, of modulus at most 1 for
+/// `Re s <= 0` (no overflow however long the train).
+struct Chain<'a> {
+    order: &'a [usize],
+    /// Between consecutive inputs of `order`: the delay step (s, non-negative).
+    steps: Vec<f64>,
+    factors: Vec<Complex64>,
+    moduli: Vec<f64>,
+}
+
+impl<'a> Chain<'a> {
+    fn new(tau: &[f64], order: &'a [usize]) -> Self {
+        let steps: Vec<f64> = order.windows(2).map(|w| tau[w[0]] - tau[w[1]]).collect();
+        let n = steps.len();
+        Chain {
+            order,
+            steps,
+            factors: vec![ZERO; n],
+            moduli: vec![0.0; n],
+        }
+    }
+
+    fn set_rate(&mut self, s: Complex64) {
+        for ((f, m), &d) in self.factors.iter_mut().zip(&mut self.moduli).zip(&self.steps) {
+            *f = (s * d).exp();
+            *m = (s.re * d).exp();
+        }
+    }
+
+    /// The weighted pair sum of `a` (the `p` side) and `b` (the `q` side), and the sum of the
+    /// moduli of its terms.
+    fn sum(&self, a: &[Complex64], b: &[Complex64]) -> (Complex64, f64) {
+        let (mut ahead, mut ahead_size) = (ZERO, 0.0);
+        let (mut total, mut size) = (ZERO, 0.0);
+        for (m, &q) in self.order.iter().enumerate() {
+            if m > 0 {
+                let prev = self.order[m - 1];
+                ahead = (ahead + a[prev]) * self.factors[m - 1];
+                ahead_size = (ahead_size + a[prev].norm()) * self.moduli[m - 1];
+            }
+            total += b[q] * (a[q] + 2.0 * ahead);
+            size += b[q].norm() * (a[q].norm() + 2.0 * ahead_size);
+        }
+        (total, size)
+    }
 }
 
 impl Residues<'_> {
@@ -81,52 +154,33 @@ impl Residues<'_> {
                 * wp(Complex64::new(0.0, -c));
         }
         let tau = crate::response::delays(self.positions, v);
-        let mut pairs = Vec::with_capacity(ni * (ni + 1) / 2);
-        for j in 0..ni {
-            for k in j..ni {
-                let (p, q) = if tau[j] >= tau[k] { (j, k) } else { (k, j) };
-                let delta = tau[p] - tau[q];
-                let weight = if j == k { 1.0 } else { 2.0 };
-                let decay: Vec<Complex64> = self
-                    .poles
-                    .iter()
-                    .zip(&g_at)
-                    .map(|(&s, &g)| I * g * (s * delta).exp())
-                    .collect();
-                let spectrum = [g_res[0] * (-a * delta).exp(), g_res[1] * (-b * delta).exp()];
-                pairs.push(Pair {
-                    p,
-                    q,
-                    weight,
-                    delta,
-                    decay,
-                    spectrum,
-                });
-            }
-        }
+        let order = delay_order(&tau);
         let mut var = vec![0.0; no];
         let mut magnitude = vec![0.0; no];
-        for (o, (var, magnitude)) in var.iter_mut().zip(magnitude.iter_mut()).enumerate() {
-            for pair in &pairs {
-                let (p, q) = (pair.p, pair.q);
-                let mut sum = ZERO;
-                let mut size = 0.0;
-                for (r, d) in pair.decay.iter().enumerate() {
-                    let term = self.out[r * block + o * ni + q]
-                        * self.at_poles[r * block + o * ni + p]
-                        * d;
-                    size += term.l1_norm();
-                    sum += term;
-                }
-                for (ci, g) in pair.spectrum.iter().enumerate() {
-                    let term = g * ym[ci][o * ni + p] * yp[ci][o * ni + q];
-                    size += term.l1_norm();
-                    sum += term;
-                }
-                *var += pair.weight * sum.im;
-                *magnitude += pair.weight * size;
+        // Simple poles: i g(s_r) Y_op(-i s_r) R_oq exp(s_r (tau_p - tau_q)) over the input pairs.
+        let mut chain = Chain::new(&tau, &order);
+        for (r, (&s, &g)) in self.poles.iter().zip(&g_at).enumerate() {
+            chain.set_rate(s);
+            let at = &self.at_poles[r * block..(r + 1) * block];
+            let out = &self.out[r * block..(r + 1) * block];
+            for o in 0..no {
+                let row = o * ni..(o + 1) * ni;
+                let (sum, size) = chain.sum(&at[row.clone()], &out[row]);
+                var[o] += (I * g * sum).im;
+                magnitude[o] += g.norm() * size;
             }
         }
+        // The spectrum's lower poles: Res G exp(-c (tau_p - tau_q)) Y_op(-ic) Y_oq(ic).
+        for (ci, c) in [a, b].into_iter().enumerate() {
+            chain.set_rate(Complex64::new(-c, 0.0));
+            for o in 0..no {
+                let row = o * ni..(o + 1) * ni;
+                let (sum, size) = chain.sum(&ym[ci][row.clone()], &yp[ci][row]);
+                var[o] += (g_res[ci] * sum).im;
+                magnitude[o] += g_res[ci].norm() * size;
+            }
+        }
+        let pairs = pairs(&tau);
         let max_delta = pairs.iter().map(|p| p.delta).fold(0.0, f64::max);
         let mut tails = vec![0.0; no];
         for (index, bp) in self.blocks.iter().enumerate() {
