@@ -87,7 +87,12 @@ impl<'a> Chain<'a> {
     }
 
     fn set_rate(&mut self, s: Complex64) {
-        for ((f, m), &d) in self.factors.iter_mut().zip(&mut self.moduli).zip(&self.steps) {
+        for ((f, m), &d) in self
+            .factors
+            .iter_mut()
+            .zip(&mut self.moduli)
+            .zip(&self.steps)
+        {
             *f = (s * d).exp();
             *m = (s.re * d).exp();
         }
