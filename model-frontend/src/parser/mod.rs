@@ -20,16 +20,17 @@ pub const ITEMS: &[&str] = &[
     "assembly",
     "use",
 ];
-/// The declarations an assembly may hold.
-pub const ASSEMBLY_ITEMS: &[&str] = &[
-    "body",
-    "input",
-    "output",
-    "vertical",
-    "longitudinal",
-    "rotational",
-    "use",
-];
+/// The declarations of [`ITEMS`] an assembly may not hold.
+const TOP_LEVEL_ONLY: &[&str] = &["vehicle", "param", "let", "extends", "without", "assembly"];
+
+/// The declarations allowed at the top level, or in an assembly.
+fn allowed(in_assembly: bool) -> Vec<&'static str> {
+    ITEMS
+        .iter()
+        .copied()
+        .filter(|k| !in_assembly || !TOP_LEVEL_ONLY.contains(k))
+        .collect()
+}
 const BODY_KEYS: &[&str] = &["mass", "inertia", "at", "length", "bounce", "pitch", "mode"];
 const MODE_KEYS: &[&str] = &[
     "order",
@@ -224,7 +225,7 @@ impl Parser<'_> {
 
     fn item(&mut self, file: &mut File) -> PResult<()> {
         if self.peek_ident() != Some("vehicle") {
-            let item = self.declaration(ITEMS)?;
+            let item = self.declaration(false)?;
             if let Item::Extends(x) = &item {
                 if file.vehicle.is_none() {
                     self.errors.push(
@@ -256,10 +257,11 @@ impl Parser<'_> {
         Ok(())
     }
 
-    /// One declaration of the kinds `allowed` (the top level's, or an assembly's).
-    fn declaration(&mut self, allowed: &[&str]) -> PResult<Item> {
+    /// One declaration of the kinds allowed at the top level or in an assembly.
+    fn declaration(&mut self, in_assembly: bool) -> PResult<Item> {
+        let allowed = allowed(in_assembly);
         let Some(kw) = self.peek_ident().map(str::to_string) else {
-            return self.fail_item(allowed);
+            return self.fail_item(&allowed);
         };
         if !allowed.contains(&kw.as_str()) {
             if ITEMS.contains(&kw.as_str()) {
@@ -268,12 +270,12 @@ impl Parser<'_> {
                     Diagnostic::error(span, format!("`{kw}` cannot appear in an assembly"))
                         .with_help(format!(
                             "an assembly holds {}; it uses the vehicle's parameters and takes values as arguments",
-                            ASSEMBLY_ITEMS.join(", ")
+                            allowed.join(", ")
                         )),
                 );
                 return Err(Failed);
             }
-            return self.fail_item(allowed);
+            return self.fail_item(&allowed);
         }
         let kw_span = self.bump().span;
         Ok(match kw.as_str() {
@@ -364,7 +366,7 @@ impl Parser<'_> {
                 _ => {}
             }
             let start = self.pos;
-            match self.declaration(ASSEMBLY_ITEMS) {
+            match self.declaration(true) {
                 Ok(item) => items.push(item),
                 Err(Failed) => self.recover(start, true),
             }
