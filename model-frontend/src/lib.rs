@@ -1,5 +1,7 @@
-//! railvib's vehicle-model front end: the DSL's lexer, parser, resolution, IR, symbolic
-//! assembly, beam modes, parameter values and diagnostics. Shared by the code generator
+//! railvib's vehicle-model front end: the DSL's lexer, parser, composition (`extends`,
+//! assemblies and their instances, flattened before names are resolved), resolution, IR,
+//! symbolic assembly, beam modes, parameter values and diagnostics (over a source map of every
+//! file read). Shared by the code generator
 //! (`model-codegen`, behind the `vehicle!` macro) and the runtime (for files loaded at run
 //! time); it has no proc-macro dependencies.
 //!

@@ -33,7 +33,8 @@ pub enum LoadError {
 }
 
 impl Interpreted {
-    /// Checks `text` (named `file_name` in messages) and prepares it for evaluation.
+    /// Checks `text` (named `file_name` in messages; the files it extends are read relative
+    /// to `file_name`) and prepares it for evaluation.
     pub fn from_source(file_name: &str, text: &str) -> Result<Self, Diagnostics> {
         let model = model_frontend::check(file_name, text)?;
         let v = &model.vehicle;
