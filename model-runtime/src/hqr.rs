@@ -25,6 +25,51 @@ impl Mat {
 
 /// Eigenvalues of the `n x n` row-major matrix `rows`, or `None` when the iteration fails.
 pub fn eigenvalues(n: usize, rows: &[f64]) -> Option<Vec<Complex64>> {
+    reduce(n, rows).and_then(|(values, _)| values)
+}
+
+/// The reduction `A = D T H T^-1 D^-1` that the eigenvalues come from: `D` the balancing
+/// scales, `T` the elimination's interchanges and multipliers, `H` upper Hessenberg. An
+/// eigenvector `y` of `H` is one of `A` as `D T y` ([`Reduced::to_original`]).
+#[derive(Debug, Clone)]
+pub struct Reduced {
+    n: usize,
+    /// `H` (row-major, 0-based), zero below the subdiagonal.
+    pub h: Vec<f64>,
+    scale: Vec<f64>,
+    /// Step `r` (1-based, 2..n): the row swapped with `r`, and the multipliers of rows
+    /// `r+1..=n`.
+    swaps: Vec<usize>,
+    multipliers: Vec<f64>,
+}
+
+impl Reduced {
+    /// `D T y`: a vector of `H`'s space in the original matrix's.
+    pub fn to_original(&self, y: &mut [Complex64]) {
+        let n = self.n;
+        for r in (2..n).rev() {
+            // L_r: row i gains multiplier(i, r) times row r.
+            let yr = y[r - 1];
+            for i in (r + 1)..=n {
+                let l = self.multipliers[(i - 1) * n + (r - 1)];
+                if l != 0.0 {
+                    y[i - 1] += yr * l;
+                }
+            }
+            let i = self.swaps[r];
+            if i != r {
+                y.swap(i - 1, r - 1);
+            }
+        }
+        for (x, d) in y.iter_mut().zip(&self.scale) {
+            *x *= d;
+        }
+    }
+}
+
+/// The eigenvalues (`None` when the QR iteration does not converge) and the reduction they
+/// came from.
+pub fn reduce(n: usize, rows: &[f64]) -> Option<(Option<Vec<Complex64>>, Reduced)> {
     let mut m = Mat {
         n,
         a: vec![0.0; (n + 1) * (n + 1)],
@@ -34,15 +79,40 @@ pub fn eigenvalues(n: usize, rows: &[f64]) -> Option<Vec<Complex64>> {
             m.set(i + 1, j + 1, rows[i * n + j]);
         }
     }
-    balance(&mut m);
-    hessenberg(&mut m);
-    hqr(&mut m)
+    let scale = balance(&mut m);
+    let swaps = hessenberg(&mut m);
+    let mut h = vec![0.0; n * n];
+    let mut multipliers = vec![0.0; n * n];
+    for i in 1..=n {
+        for j in 1..=n {
+            let x = m.at(i, j);
+            if j + 1 >= i {
+                h[(i - 1) * n + (j - 1)] = x;
+            } else {
+                // Below the subdiagonal: the multiplier of step j + 1.
+                multipliers[(i - 1) * n + j] = x;
+            }
+        }
+    }
+    if !h.iter().all(|x| x.is_finite()) {
+        return None;
+    }
+    let reduced = Reduced {
+        n,
+        h,
+        scale,
+        swaps,
+        multipliers,
+    };
+    Some((hqr(&mut m), reduced))
 }
 
-/// Scales rows and columns by powers of two so that their norms are comparable.
-fn balance(m: &mut Mat) {
+/// Scales rows and columns by powers of two so that their norms are comparable; returns the
+/// scales `d` of `A_balanced = D^-1 A D`.
+fn balance(m: &mut Mat) -> Vec<f64> {
     const RADIX: f64 = 2.0;
     let n = m.n;
+    let mut scale = vec![1.0; n];
     let mut done = false;
     while !done {
         done = true;
@@ -69,6 +139,7 @@ fn balance(m: &mut Mat) {
                 }
                 if (c + r) / f < 0.95 * s {
                     done = false;
+                    scale[i - 1] *= f;
                     let g = 1.0 / f;
                     for j in 1..=n {
                         m.set(i, j, m.at(i, j) * g);
@@ -78,11 +149,14 @@ fn balance(m: &mut Mat) {
             }
         }
     }
+    scale
 }
 
-/// Reduces to upper Hessenberg form by elimination with pivoting (similarity transforms).
-fn hessenberg(m: &mut Mat) {
+/// Reduces to upper Hessenberg form by elimination with pivoting (similarity transforms),
+/// leaving each step's multipliers below the subdiagonal; returns the row swapped at each step.
+fn hessenberg(m: &mut Mat) -> Vec<usize> {
     let n = m.n;
+    let mut swaps: Vec<usize> = (0..=n).collect();
     for r in 2..n {
         let (mut x, mut i) = (0.0f64, r);
         for j in r..=n {
@@ -91,6 +165,7 @@ fn hessenberg(m: &mut Mat) {
                 i = j;
             }
         }
+        swaps[r] = i;
         if i != r {
             for j in (r - 1)..=n {
                 let (a, b) = (m.at(i, j), m.at(r, j));
@@ -119,6 +194,7 @@ fn hessenberg(m: &mut Mat) {
             }
         }
     }
+    swaps
 }
 
 fn sign(a: f64, b: f64) -> f64 {

@@ -7,6 +7,7 @@ pub mod comfort;
 pub mod error;
 pub mod hqr;
 pub mod interpreted;
+mod invit;
 pub mod jet;
 pub mod modal;
 pub mod model;

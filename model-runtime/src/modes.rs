@@ -198,30 +198,42 @@ impl Eigen {
 }
 
 /// Eigenvalues of the first-order form ([`StateForm`]: `[[0, I], [-M^-1 K, -M^-1 C]]` with
-/// the massless coordinates eliminated to first order) by double-shift QR ([`crate::hqr`];
-/// nalgebra's real Schur if that does not converge), each refined by a Newton step on
-/// `phi^T P(s) phi`, with null vectors of `P(s) = s^2 M + s C + K`; then clusters
-/// ([`crate::cluster::clusters`]) become blocks.
+/// the massless coordinates eliminated to first order) by double-shift QR ([`crate::hqr`]),
+/// eigenvectors by inverse iteration on its Hessenberg form ([`crate::invit`]), each
+/// eigenvalue refined by a Newton step on `phi^T P(s) phi`; if the QR iteration does not
+/// converge, nalgebra's eigenvalues with null vectors of `P(s) = s^2 M + s C + K`
+/// ([`crate::nullvec`]). Then clusters ([`crate::cluster::clusters`]) become blocks.
 pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     let form = StateForm::new(sys).map_err(|d| degenerate(d, dofs))?;
     let dim = form.dim();
     let a = &form.a;
-    let mut null = crate::nullvec::NullVectors::new(sys);
     let mut values = Vec::with_capacity(dim);
     let mut vectors = Vec::with_capacity(dim);
     let rows: Vec<f64> = (0..dim)
         .flat_map(|i| (0..dim).map(move |j| (i, j)))
         .map(|(i, j)| a[(i, j)])
         .collect();
-    let roots = crate::hqr::eigenvalues(dim, &rows)
-        .unwrap_or_else(|| a.complex_eigenvalues().iter().copied().collect());
+    let reduced = crate::hqr::reduce(dim, &rows);
+    // Inverse iteration on the Hessenberg form the roots came from (O(N^2) per root); if the
+    // QR iteration fails, nalgebra's eigenvalues with null vectors of P(s) (O(N^3) per root).
+    let (roots, mut refine): (Vec<Complex64>, Box<dyn FnMut(Complex64) -> _>) = match &reduced {
+        Some((Some(roots), reduced)) => {
+            let mut inv = crate::invit::InverseIteration::new(reduced, &form, sys);
+            (roots.clone(), Box::new(move |s0| inv.refine(s0)))
+        }
+        _ => {
+            let mut null = crate::nullvec::NullVectors::new(sys);
+            let roots = a.complex_eigenvalues().iter().copied().collect();
+            (roots, Box::new(move |s0| null.refine(s0)))
+        }
+    };
     for &s0 in &roots {
         // Complex roots come in conjugate pairs (real Schur form): refine the upper one and
         // conjugate it for its partner.
         if s0.im < 0.0 {
             continue;
         }
-        let (s, phi) = null.refine(s0);
+        let (s, phi) = refine(s0);
         if s0.im > 0.0 {
             values.push(s.conj());
             vectors.push(phi.iter().map(|x| x.conj()).collect());
