@@ -163,6 +163,12 @@ fn dominant_of_smallest(values: &nalgebra::DVector<f64>, vectors: &DMatrix<f64>)
         .unwrap_or(0)
 }
 
+/// The number of coordinates from which eigenvectors come from inverse iteration rather than
+/// null vectors of `P(s)`: the measured crossover (callgrind, whole `railvib modes` process:
+/// 7 coordinates 1.41 M instructions with null vectors, 1.58 M with inverse iteration; 28
+/// coordinates 56.5 M and 58.3 M; 70 coordinates 955 M and 877 M).
+pub const INVERSE_ITERATION_FROM: usize = 48;
+
 /// All 2N eigenpairs `(s^2 M + s C + K) phi = 0` of a checked system, with the clusters of
 /// equal or nearly equal eigenvalues as blocks ([`crate::cluster`]).
 #[derive(Debug, Clone)]
@@ -199,10 +205,10 @@ impl Eigen {
 
 /// Eigenvalues of the first-order form ([`StateForm`]: `[[0, I], [-M^-1 K, -M^-1 C]]` with
 /// the massless coordinates eliminated to first order) by double-shift QR ([`crate::hqr`]),
-/// eigenvectors by inverse iteration on its Hessenberg form ([`crate::invit`]), each
-/// eigenvalue refined by a Newton step on `phi^T P(s) phi`; if the QR iteration does not
-/// converge, nalgebra's eigenvalues with null vectors of `P(s) = s^2 M + s C + K`
-/// ([`crate::nullvec`]). Then clusters ([`crate::cluster::clusters`]) become blocks.
+/// eigenvectors by inverse iteration on its Hessenberg form ([`crate::invit`]) from
+/// [`INVERSE_ITERATION_FROM`] coordinates, null vectors of `P(s) = s^2 M + s C + K`
+/// ([`crate::nullvec`]) below or when the QR iteration does not converge (with nalgebra's
+/// eigenvalues), each eigenvalue refined by a Newton step on `phi^T P(s) phi`. Then clusters ([`crate::cluster::clusters`]) become blocks.
 pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     let form = StateForm::new(sys).map_err(|d| degenerate(d, dofs))?;
     let dim = form.dim();
@@ -214,17 +220,21 @@ pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
         .map(|(i, j)| a[(i, j)])
         .collect();
     let reduced = crate::hqr::reduce(dim, &rows);
-    // Inverse iteration on the Hessenberg form the roots came from (O(N^2) per root); if the
-    // QR iteration fails, nalgebra's eigenvalues with null vectors of P(s) (O(N^3) per root).
-    let (roots, mut refine): (Vec<Complex64>, Box<dyn FnMut(Complex64) -> _>) = match &reduced {
-        Some((Some(roots), reduced)) => {
+    let roots: Vec<Complex64> = match &reduced {
+        Some((Some(roots), _)) => roots.clone(),
+        _ => a.complex_eigenvalues().iter().copied().collect(),
+    };
+    // From INVERSE_ITERATION_FROM coordinates on, inverse iteration on the Hessenberg form the
+    // roots came from (O(N^2) per root); below, and if the QR iteration failed, null vectors
+    // of P(s) (O(N^3) per root, but fewer passes over smaller matrices).
+    let mut refine: Box<dyn FnMut(Complex64) -> (Complex64, Vec<Complex64>)> = match &reduced {
+        Some((Some(_), reduced)) if sys.m.nrows() >= INVERSE_ITERATION_FROM => {
             let mut inv = crate::invit::InverseIteration::new(reduced, &form, sys);
-            (roots.clone(), Box::new(move |s0| inv.refine(s0)))
+            Box::new(move |s0| inv.refine(s0))
         }
         _ => {
             let mut null = crate::nullvec::NullVectors::new(sys);
-            let roots = a.complex_eigenvalues().iter().copied().collect();
-            (roots, Box::new(move |s0| null.refine(s0)))
+            Box::new(move |s0| null.refine(s0))
         }
     };
     for &s0 in &roots {
