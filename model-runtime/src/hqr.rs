@@ -156,7 +156,8 @@ fn balance(m: &mut Mat) -> Vec<f64> {
 /// leaving each step's multipliers below the subdiagonal; returns the row swapped at each step.
 fn hessenberg(m: &mut Mat) -> Vec<usize> {
     let n = m.n;
-    let mut swaps: Vec<usize> = (0..=n).collect();
+    // Indexed by the step (from 2): steps 0 and 1 do not exist.
+    let mut swaps: Vec<usize> = vec![0, 1];
     for r in 2..n {
         let (mut x, mut i) = (0.0f64, r);
         for j in r..=n {
@@ -165,7 +166,7 @@ fn hessenberg(m: &mut Mat) -> Vec<usize> {
                 i = j;
             }
         }
-        swaps[r] = i;
+        swaps.push(i);
         if i != r {
             for j in (r - 1)..=n {
                 let (a, b) = (m.at(i, j), m.at(r, j));
