@@ -74,15 +74,15 @@ impl<'a> InverseIteration<'a> {
     fn newton(&self, s0: C, phi: &[C]) -> C {
         let n = self.n;
         let (mut num, mut den) = (ZERO, ZERO);
-        for i in 0..n {
+        for (i, &pi) in phi.iter().enumerate() {
             let (mut p, mut d) = (ZERO, ZERO);
-            for j in 0..n {
+            for (j, &pj) in phi.iter().enumerate() {
                 let x = i * n + j;
-                p += phi[j] * (s0 * s0 * self.m[x] + s0 * self.c[x] + self.k[x]);
-                d += phi[j] * (s0 * 2.0 * self.m[x] + self.c[x]);
+                p += pj * (s0 * s0 * self.m[x] + s0 * self.c[x] + self.k[x]);
+                d += pj * (s0 * 2.0 * self.m[x] + self.c[x]);
             }
-            num += phi[i] * p;
-            den += phi[i] * d;
+            num += pi * p;
+            den += pi * d;
         }
         if den.norm_sqr() == 0.0 {
             return s0;
@@ -141,11 +141,12 @@ impl<'a> InverseIteration<'a> {
             y[k + 1] -= l * yk;
         }
         for k in (0..dim).rev() {
-            let mut acc = y[k];
-            for j in (k + 1)..dim {
-                acc -= self.lu[k * dim + j] * y[j];
-            }
-            y[k] = acc / self.lu[k * dim + k];
+            let row = &self.lu[k * dim..(k + 1) * dim];
+            let acc: C = row[k + 1..]
+                .iter()
+                .zip(&y[k + 1..])
+                .fold(y[k], |acc, (u, x)| acc - u * x);
+            y[k] = acc / row[k];
         }
     }
 
