@@ -1,7 +1,8 @@
 //! Eigenvalues of a small real matrix: balancing, reduction to Hessenberg form by stabilised
 //! elimination, and the Francis double-shift QR iteration (the EISPACK `balanc`, `elmhes`,
 //! `hqr` sequence). Written for the 2N x 2N first-order matrices of vehicle models, where it
-//! is several times faster than a general decomposition; `None` if it does not converge.
+//! is several times faster than a general decomposition; `None` if it does not converge. The
+//! reduction is kept ([`Reduced`]) for the eigenvectors' inverse iteration ([`crate::invit`]).
 
 use num_complex::Complex64;
 

@@ -2,7 +2,8 @@
 //! elimination with complete pivoting (the last pivot is the near-zero one), then one Newton
 //! step on `phi^T P(s) phi = 0` (P symmetric) for the eigenvalue, with the vector moved to the
 //! refined eigenvalue to first order by one solve with the same factors. Flat buffers are
-//! reused across eigenvalues.
+//! reused across eigenvalues. Used below [`crate::modes::INVERSE_ITERATION_FROM`] coordinates
+//! and when the QR iteration fails; [`crate::invit`] above.
 
 use num_complex::Complex64;
 
