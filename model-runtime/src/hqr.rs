@@ -2,7 +2,7 @@
 //! elimination, and the Francis double-shift QR iteration (the EISPACK `balanc`, `elmhes`,
 //! `hqr` sequence). Written for the 2N x 2N first-order matrices of vehicle models, where it
 //! is several times faster than a general decomposition; `None` if it does not converge. The
-//! reduction is kept ([`Reduced`]) for the eigenvectors' inverse iteration ([`crate::invit`]).
+//! reduction is kept ([`Reduced`]) for the eigenvectors' inverse iteration (module `invit`).
 
 use num_complex::Complex64;
 
