@@ -205,9 +205,9 @@ impl Eigen {
 
 /// Eigenvalues of the first-order form ([`StateForm`]: `[[0, I], [-M^-1 K, -M^-1 C]]` with
 /// the massless coordinates eliminated to first order) by double-shift QR ([`crate::hqr`]),
-/// eigenvectors by inverse iteration on its Hessenberg form ([`crate::invit`]) from
+/// eigenvectors by inverse iteration on its Hessenberg form (module `invit`) from
 /// [`INVERSE_ITERATION_FROM`] coordinates, null vectors of `P(s) = s^2 M + s C + K`
-/// ([`crate::nullvec`]) below or when the QR iteration does not converge (with nalgebra's
+/// (module `nullvec`) below or when the QR iteration does not converge (with nalgebra's
 /// eigenvalues), each eigenvalue refined by a Newton step on `phi^T P(s) phi`. Then clusters ([`crate::cluster::clusters`]) become blocks.
 pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     let form = StateForm::new(sys).map_err(|d| degenerate(d, dofs))?;
