@@ -239,7 +239,7 @@ impl<'v> ShapeNames<'v> {
             if let Atom::Shape { mode, deriv, xi } = &a {
                 let k = count.entry((mode.clone(), *deriv)).or_insert(0);
                 let prefix = if *deriv == 0 { "x" } else { "dx" };
-                let local = format_ident!("{}_{}_{}", prefix, mode.to_lowercase(), *k);
+                let local = format_ident!("{}_{}_{}", prefix, rust_name(&mode.to_lowercase()), *k);
                 *k += 1;
                 let f = shape_fn(mode, *deriv);
                 let length = v.mode(mode).map_or_else(Poly::zero, |m| m.length.clone());
@@ -291,7 +291,7 @@ impl<'v> ShapeNames<'v> {
 }
 
 fn shape_fn(mode: &str, deriv: u8) -> Ident {
-    let m = mode.to_lowercase();
+    let m = rust_name(&mode.to_lowercase());
     if deriv == 0 {
         format_ident!("shape_{}", m)
     } else {
@@ -307,8 +307,15 @@ pub(crate) fn field_doc(doc: &str, unit: &str) -> String {
     }
 }
 
+/// The Rust identifier of a DSL name: an instance's dotted name (`front.m_T`) with `__` for
+/// each dot.
 pub(crate) fn ident(name: &str) -> Ident {
-    Ident::new(name, PmSpan::call_site())
+    Ident::new(&rust_name(name), PmSpan::call_site())
+}
+
+/// A DSL name as a Rust identifier's text: dots become `__`.
+pub(crate) fn rust_name(name: &str) -> String {
+    name.replace('.', "__")
 }
 
 pub(crate) fn usize_lit(x: usize) -> Literal {
