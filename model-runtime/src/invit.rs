@@ -8,6 +8,7 @@
 use num_complex::Complex64;
 
 use crate::hqr::Reduced;
+use crate::nullvec::Pencil;
 use crate::state::StateForm;
 use crate::system::DynSystem;
 
@@ -18,10 +19,7 @@ const ZERO: C = C { re: 0.0, im: 0.0 };
 pub(crate) struct InverseIteration<'a> {
     reduced: &'a Reduced,
     form: &'a StateForm,
-    n: usize,
-    m: Vec<f64>,
-    c: Vec<f64>,
-    k: Vec<f64>,
+    pencil: Pencil,
     /// `H - s I` being eliminated (row-major), and the row swaps.
     lu: Vec<C>,
     swapped: Vec<bool>,
@@ -31,19 +29,12 @@ pub(crate) struct InverseIteration<'a> {
 
 impl<'a> InverseIteration<'a> {
     pub(crate) fn new(reduced: &'a Reduced, form: &'a StateForm, sys: &DynSystem) -> Self {
-        let n = sys.m.nrows();
-        let flat = |a: &nalgebra::DMatrix<f64>| -> Vec<f64> {
-            (0..n * n).map(|x| a[(x / n, x % n)]).collect()
-        };
         let dim = form.dim();
         let norm = reduced.h.iter().fold(0.0f64, |a, x| a.max(x.abs()));
         InverseIteration {
             reduced,
             form,
-            n,
-            m: flat(&sys.m),
-            c: flat(&sys.c),
-            k: flat(&sys.k),
+            pencil: Pencil::new(sys),
             lu: vec![ZERO; dim * dim],
             swapped: vec![false; dim],
             tiny: f64::EPSILON * norm.max(f64::MIN_POSITIVE),
@@ -60,38 +51,14 @@ impl<'a> InverseIteration<'a> {
             normalise(&mut y);
         }
         let phi = self.shape(&y);
-        let s = self.newton(s0, &phi);
-        if s == s0 {
+        let Some((step, _)) = self.pencil.newton_step(s0, &phi) else {
             return (s0, phi);
-        }
+        };
+        let s = s0 - step;
         self.factor(s);
         self.solve(&mut y);
         normalise(&mut y);
         (s, self.shape(&y))
-    }
-
-    /// `s0 - phi^T P(s0) phi / phi^T P'(s0) phi` when that step is small, else `s0`.
-    fn newton(&self, s0: C, phi: &[C]) -> C {
-        let n = self.n;
-        let (mut num, mut den) = (ZERO, ZERO);
-        for (i, &pi) in phi.iter().enumerate() {
-            let (mut p, mut d) = (ZERO, ZERO);
-            for (j, &pj) in phi.iter().enumerate() {
-                let x = i * n + j;
-                p += pj * (s0 * s0 * self.m[x] + s0 * self.c[x] + self.k[x]);
-                d += pj * (s0 * 2.0 * self.m[x] + self.c[x]);
-            }
-            num += pi * p;
-            den += pi * d;
-        }
-        if den.norm_sqr() == 0.0 {
-            return s0;
-        }
-        let step = num / den;
-        if step.norm().is_nan() || step.norm() >= 1e-6 * s0.norm().max(1.0) {
-            return s0;
-        }
-        s0 - step
     }
 
     /// Eliminates `H - s I` below its subdiagonal, swapping a row with the next when that is
@@ -155,7 +122,7 @@ impl<'a> InverseIteration<'a> {
         let mut x = y.to_vec();
         self.reduced.to_original(&mut x);
         let nm = self.form.massive.len();
-        let mut phi = vec![ZERO; self.n];
+        let mut phi = vec![ZERO; self.pencil.n];
         for (k, &i) in self.form.massive.iter().enumerate() {
             phi[i] = x[k];
         }

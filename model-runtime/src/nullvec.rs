@@ -12,12 +12,59 @@ use crate::system::DynSystem;
 type C = Complex64;
 const ZERO: C = C { re: 0.0, im: 0.0 };
 
-/// The matrices, row-major, and the elimination's scratch.
-pub(crate) struct NullVectors {
-    n: usize,
+/// `P(s) = s^2 M + s C + K`: the matrices, row-major.
+pub(crate) struct Pencil {
+    pub(crate) n: usize,
     m: Vec<f64>,
     c: Vec<f64>,
     k: Vec<f64>,
+}
+
+impl Pencil {
+    pub(crate) fn new(sys: &DynSystem) -> Self {
+        let n = sys.m.nrows();
+        let flat = |a: &nalgebra::DMatrix<f64>| -> Vec<f64> {
+            (0..n * n).map(|x| a[(x / n, x % n)]).collect()
+        };
+        Pencil {
+            n,
+            m: flat(&sys.m),
+            c: flat(&sys.c),
+            k: flat(&sys.k),
+        }
+    }
+
+    /// The Newton step `-ds = phi^T P(s0) phi / phi^T P'(s0) phi` on `phi^T P(s) phi = 0` (P
+    /// symmetric) and `P'(s0) phi`; `None` when the step is not small (beyond 1e-6 of `s0`) or
+    /// not defined.
+    pub(crate) fn newton_step(&self, s0: C, phi: &[C]) -> Option<(C, Vec<C>)> {
+        let n = self.n;
+        let (mut num, mut den) = (ZERO, ZERO);
+        let mut dphi = vec![ZERO; n];
+        for (i, &pi) in phi.iter().enumerate() {
+            let mut p = ZERO;
+            for (j, &pj) in phi.iter().enumerate() {
+                let x = i * n + j;
+                p += pj * (s0 * s0 * self.m[x] + s0 * self.c[x] + self.k[x]);
+                dphi[i] += pj * (s0 * 2.0 * self.m[x] + self.c[x]);
+            }
+            num += pi * p;
+            den += pi * dphi[i];
+        }
+        if den.norm_sqr() == 0.0 {
+            return None;
+        }
+        let step = num / den;
+        if step.norm().is_nan() || step.norm() >= 1e-6 * s0.norm().max(1.0) {
+            return None;
+        }
+        Some((step, dphi))
+    }
+}
+
+/// The pencil and the elimination's scratch.
+pub(crate) struct NullVectors {
+    pencil: Pencil,
     p: Vec<C>,
     cols: Vec<usize>,
     swaps: Vec<usize>,
@@ -25,15 +72,10 @@ pub(crate) struct NullVectors {
 
 impl NullVectors {
     pub(crate) fn new(sys: &DynSystem) -> Self {
-        let n = sys.m.nrows();
-        let flat = |a: &nalgebra::DMatrix<f64>| -> Vec<f64> {
-            (0..n * n).map(|x| a[(x / n, x % n)]).collect()
-        };
+        let pencil = Pencil::new(sys);
+        let n = pencil.n;
         NullVectors {
-            n,
-            m: flat(&sys.m),
-            c: flat(&sys.c),
-            k: flat(&sys.k),
+            pencil,
             p: vec![ZERO; n * n],
             cols: Vec::with_capacity(n),
             swaps: Vec::with_capacity(n),
@@ -45,26 +87,10 @@ impl NullVectors {
     /// phi` solved on the factors of `P(s0)` (the permuted last component held).
     pub(crate) fn refine(&mut self, s0: C) -> (C, Vec<C>) {
         let phi = self.null_vector(s0);
-        let n = self.n;
-        let (mut num, mut den) = (ZERO, ZERO);
-        let mut dphi = vec![ZERO; n];
-        for i in 0..n {
-            for j in 0..n {
-                let x = i * n + j;
-                let pp = phi[i] * phi[j];
-                num += pp * (s0 * s0 * self.m[x] + s0 * self.c[x] + self.k[x]);
-                let d = s0 * 2.0 * self.m[x] + self.c[x];
-                den += pp * d;
-                dphi[i] += d * phi[j];
-            }
-        }
-        if den.norm_sqr() == 0.0 {
+        let n = self.pencil.n;
+        let Some((step, dphi)) = self.pencil.newton_step(s0, &phi) else {
             return (s0, phi);
-        }
-        let step = num / den;
-        if step.norm().is_nan() || step.norm() >= 1e-6 * s0.norm().max(1.0) {
-            return (s0, phi);
-        }
+        };
         // r = -ds P' phi = step P' phi, through the row swaps and L, then U.
         let p = &self.p;
         let mut r: Vec<C> = dphi.iter().map(|x| x * step).collect();
@@ -99,10 +125,10 @@ impl NullVectors {
 
     /// The null vector of `P(s)`, largest component 1.
     pub(crate) fn null_vector(&mut self, s: C) -> Vec<C> {
-        let n = self.n;
+        let n = self.pencil.n;
         let s2 = s * s;
         for x in 0..n * n {
-            self.p[x] = s2 * self.m[x] + s * self.c[x] + self.k[x];
+            self.p[x] = s2 * self.pencil.m[x] + s * self.pencil.c[x] + self.pencil.k[x];
         }
         self.cols.clear();
         self.cols.extend(0..n);
