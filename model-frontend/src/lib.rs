@@ -103,14 +103,14 @@ pub fn check_with(
     text: &str,
     loader: &mut dyn Loader,
 ) -> Result<CheckedModel, Diagnostics> {
-    let (composed, errors) = composed(file_name, text, loader)?;
+    let (composed, errors) = composed(file_name, text, loader);
     finish(composed, errors)
 }
 
 /// The model flattened into plain declarations (`railvib expand`), as text that checks and
 /// computes exactly like the original; the model is checked first.
 pub fn expand(file_name: &str, text: &str, loader: &mut dyn Loader) -> Result<String, Diagnostics> {
-    let (composed, errors) = composed(file_name, text, loader)?;
+    let (composed, errors) = composed(file_name, text, loader);
     let header = format!(
         "{file_name}, expanded by `railvib expand`: no `extends`, `assembly` or `use` left.\nFiles: {}",
         composed
@@ -125,26 +125,11 @@ pub fn expand(file_name: &str, text: &str, loader: &mut dyn Loader) -> Result<St
     finish(composed, errors).map(|_| text)
 }
 
-/// Composes a model; the size limit and syntax errors end the check here.
-fn composed(
-    file_name: &str,
-    text: &str,
-    loader: &mut dyn Loader,
-) -> Result<(Composed, Vec<Diagnostic>), Diagnostics> {
-    if text.len() > MAX_FILE_BYTES {
-        let error = Diagnostic::error(
-            Span { start: 0, end: 0 },
-            format!(
-                "the file is {} bytes; vehicle files may be at most {MAX_FILE_BYTES}",
-                text.len()
-            ),
-        )
-        .with_help("a vehicle file is a few kilobytes: is this the right file?");
-        return Err(Diagnostics::single(file_name, "", vec![error]));
-    }
+/// Composes a model, with the errors of composition (syntax, sizes, `extends`, instances).
+fn composed(file_name: &str, text: &str, loader: &mut dyn Loader) -> (Composed, Vec<Diagnostic>) {
     let mut errors = Vec::new();
     let composed = compose::compose(file_name, text, loader, &mut errors);
-    Ok((composed, errors))
+    (composed, errors)
 }
 
 /// Resolves a composed model. Names are resolved only when composition found no error, so

@@ -486,3 +486,14 @@ fn a_chain_of_extends_deeper_than_the_limit_is_refused() {
         "{d}"
     );
 }
+
+#[test]
+fn a_base_over_the_size_limit_is_refused_like_the_file_itself() {
+    let huge = "# padding\n".repeat(model_frontend::MAX_FILE_BYTES / 10 + 1);
+    let variant = "vehicle v \"\"\nextends \"huge.rv\"\n";
+    let d = errors("v.rv", variant, &[("huge.rv", &huge)]);
+    assert_eq!(d.errors.len(), 1, "{d}");
+    let r = d.render(&d.errors[0]);
+    assert!(r.contains("vehicle files may be at most 1048576"), "{r}");
+    assert!(r.contains("--> huge.rv:1:1"), "{r}");
+}

@@ -56,13 +56,6 @@ impl Loader for FsLoader {
     fn load(&mut self, name: &str) -> Result<String, String> {
         let path = self.root.join(name);
         let bytes = std::fs::read(&path).map_err(|e| e.to_string())?;
-        if bytes.len() > crate::MAX_FILE_BYTES {
-            return Err(format!(
-                "the file is {} bytes; vehicle files may be at most {}",
-                bytes.len(),
-                crate::MAX_FILE_BYTES
-            ));
-        }
         let text = String::from_utf8(bytes).map_err(|e| {
             format!(
                 "invalid UTF-8 (byte 0x{:02X} at offset {})",

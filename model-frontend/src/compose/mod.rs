@@ -102,6 +102,20 @@ impl Entry {
 impl Composer<'_> {
     fn file(&mut self, name: &str, text: &str) -> Flat {
         let base = self.sources.add_file(name, text);
+        if text.len() > crate::MAX_FILE_BYTES {
+            self.errors.push(
+                Diagnostic::error(
+                    Span::new(base, base),
+                    format!(
+                        "the file is {} bytes; vehicle files may be at most {}",
+                        text.len(),
+                        crate::MAX_FILE_BYTES
+                    ),
+                )
+                .with_help("a vehicle file is a few kilobytes: is this the right file?"),
+            );
+            return Flat::default();
+        }
         let ast = parser::parse(text, base, self.errors);
         self.stack.push(name.to_string());
         // The base first, wherever its `extends` is (a second one is a syntax error).
