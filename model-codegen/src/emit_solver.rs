@@ -6,182 +6,11 @@
 //! (threshold partial pivoting, tau = 0.1: growth stays bounded); if one fails, the emitted
 //! code falls back to the dense solve with partial pivoting.
 
-use std::collections::BTreeSet;
-
 use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote};
 
 use model_frontend::assemble::SymbolicSystem;
-
-/// The elimination plan: order, filled pattern, right-hand-side pattern, rows needed.
-struct Plan {
-    n: usize,
-    ni: usize,
-    no: usize,
-    /// `order[s]`: coordinate eliminated at step `s`.
-    order: Vec<usize>,
-    /// Position of each coordinate in `order`.
-    step: Vec<usize>,
-    /// Filled pattern of D (symmetric), by coordinate.
-    filled: Vec<Vec<bool>>,
-    /// Pattern of the right-hand side after forward elimination.
-    rhs: Vec<Vec<bool>>,
-    /// Original pattern of D and of the right-hand side.
-    d0: Vec<Vec<bool>>,
-    /// Which of K, M, C are non-zero at each entry.
-    kmc: Vec<Vec<[bool; 3]>>,
-    /// Which of Ku, Cu, Mu are non-zero at each entry.
-    kucu: Vec<Vec<[bool; 3]>>,
-    b0: Vec<Vec<bool>>,
-    /// Pattern of O.
-    o: Vec<Vec<bool>>,
-    /// Coordinates whose solution the outputs need.
-    needed: BTreeSet<usize>,
-    /// Pattern of the solution.
-    solved: Vec<Vec<bool>>,
-}
-
-impl Plan {
-    fn new(s: &SymbolicSystem) -> Plan {
-        let n = s.m.rows;
-        let ni = s.ku.cols;
-        let no = s.out.rows;
-        let nz = |i: usize, j: usize| {
-            !(s.k.get(i, j).is_zero() && s.m.get(i, j).is_zero() && s.c.get(i, j).is_zero())
-        };
-        let d0: Vec<Vec<bool>> = (0..n)
-            .map(|i| (0..n).map(|j| nz(i, j) || nz(j, i) || i == j).collect())
-            .collect();
-        let b0: Vec<Vec<bool>> = (0..n)
-            .map(|i| {
-                (0..ni)
-                    .map(|j| {
-                        !(s.ku.get(i, j).is_zero()
-                            && s.cu.get(i, j).is_zero()
-                            && s.mu.get(i, j).is_zero())
-                    })
-                    .collect()
-            })
-            .collect();
-        let o: Vec<Vec<bool>> = (0..no)
-            .map(|r| (0..n).map(|i| !s.out.get(r, i).is_zero()).collect())
-            .collect();
-        let kmc = (0..n)
-            .map(|i| {
-                (0..n)
-                    .map(|j| {
-                        [
-                            !s.k.get(i, j).is_zero(),
-                            !s.m.get(i, j).is_zero(),
-                            !s.c.get(i, j).is_zero(),
-                        ]
-                    })
-                    .collect()
-            })
-            .collect();
-        let kucu = (0..n)
-            .map(|i| {
-                (0..ni)
-                    .map(|j| {
-                        [
-                            !s.ku.get(i, j).is_zero(),
-                            !s.cu.get(i, j).is_zero(),
-                            !s.mu.get(i, j).is_zero(),
-                        ]
-                    })
-                    .collect()
-            })
-            .collect();
-        // Minimum degree on the elimination graph; ties by coordinate order.
-        let mut adj: Vec<BTreeSet<usize>> = (0..n)
-            .map(|i| (0..n).filter(|&j| j != i && d0[i][j]).collect())
-            .collect();
-        let mut filled = d0.clone();
-        let mut done = vec![false; n];
-        let mut order = Vec::with_capacity(n);
-        for _ in 0..n {
-            let k = (0..n)
-                .filter(|&i| !done[i])
-                .min_by_key(|&i| (adj[i].len(), i))
-                .unwrap_or(0);
-            let nb: Vec<usize> = adj[k].iter().copied().collect();
-            for &a in &nb {
-                for &b in &nb {
-                    if a != b {
-                        adj[a].insert(b);
-                        filled[a][b] = true;
-                    }
-                }
-                adj[a].remove(&k);
-            }
-            done[k] = true;
-            order.push(k);
-        }
-        let mut step = vec![0; n];
-        for (s, &k) in order.iter().enumerate() {
-            step[k] = s;
-        }
-        // Right-hand side fill: x_i -= l_ik x_k for later i.
-        let mut rhs = b0.clone();
-        for &k in &order {
-            for i in 0..n {
-                if step[i] > step[k] && filled[i][k] {
-                    let src = rhs[k].clone();
-                    merge(&mut rhs[i], &src);
-                }
-            }
-        }
-        // Rows needed by O, closed under back substitution (x_k needs every later x_j with u_kj).
-        let mut needed: BTreeSet<usize> = (0..n).filter(|&i| o.iter().any(|row| row[i])).collect();
-        loop {
-            let mut more = Vec::new();
-            for &k in &needed {
-                for j in 0..n {
-                    if step[j] > step[k] && filled[k][j] && !needed.contains(&j) {
-                        more.push(j);
-                    }
-                }
-            }
-            if more.is_empty() {
-                break;
-            }
-            needed.extend(more);
-        }
-        // Solution pattern: x_k = (b_k - sum_j u_kj x_j) / u_kk, last eliminated first.
-        let mut solved = rhs.clone();
-        for &k in order.iter().rev() {
-            for j in 0..n {
-                if step[j] > step[k] && filled[k][j] {
-                    let src = solved[j].clone();
-                    merge(&mut solved[k], &src);
-                }
-            }
-        }
-        Plan {
-            n,
-            ni,
-            no,
-            order,
-            step,
-            filled,
-            rhs,
-            d0,
-            kmc,
-            kucu,
-            b0,
-            o,
-            needed,
-            solved,
-        }
-    }
-}
-
-/// `dst |= src`, element-wise.
-fn merge(dst: &mut [bool], src: &[bool]) {
-    for (d, &s) in dst.iter_mut().zip(src) {
-        *d |= s;
-    }
-}
+use model_frontend::elimination::{Pattern, Plan};
 
 fn d(i: usize, j: usize) -> Ident {
     format_ident!("d{}_{}", i, j)
@@ -197,7 +26,7 @@ fn lit(i: usize) -> proc_macro2::Literal {
 
 /// The body of `Model::output_receptance` for this vehicle: reads `sys`, `w`, writes `out`.
 pub fn output_receptance_body(s: &SymbolicSystem) -> TokenStream {
-    let p = Plan::new(s);
+    let p = Plan::new(&Pattern::symbolic(s));
     let (n, ni, no) = (p.n, p.ni, p.no);
     let mut code = TokenStream::new();
     // Entries of D on the filled pattern; fill starts at zero.
@@ -252,9 +81,7 @@ pub fn output_receptance_body(s: &SymbolicSystem) -> TokenStream {
     }
     // Forward elimination in the planned order, each pivot checked.
     for &k in &p.order {
-        let below: Vec<usize> = (0..n)
-            .filter(|&i| p.step[i] > p.step[k] && p.filled[i][k])
-            .collect();
+        let below: Vec<usize> = p.below(k).collect();
         let dkk = d(k, k);
         let inv = format_ident!("inv{}", k);
         // Threshold pivoting on the symmetrically scaled matrix (|d_ik| / sqrt|d_ii d_kk| at
@@ -276,11 +103,9 @@ pub fn output_receptance_body(s: &SymbolicSystem) -> TokenStream {
             let f = format_ident!("f{}_{}", i, k);
             let dik = d(i, k);
             code.extend(quote! { let #f = #dik * #inv; });
-            for j in 0..n {
-                if p.step[j] > p.step[k] && p.filled[k][j] {
-                    let (dij, dkj) = (d(i, j), d(k, j));
-                    code.extend(quote! { #dij -= #f * #dkj; });
-                }
+            for j in p.later(k) {
+                let (dij, dkj) = (d(i, j), d(k, j));
+                code.extend(quote! { #dij -= #f * #dkj; });
             }
             for r in 0..ni {
                 if p.rhs[k][r] {
@@ -300,9 +125,7 @@ pub fn output_receptance_body(s: &SymbolicSystem) -> TokenStream {
             if !p.solved[k][r] {
                 continue;
             }
-            let later: Vec<usize> = (0..n)
-                .filter(|&j| p.step[j] > p.step[k] && p.filled[k][j] && p.solved[j][r])
-                .collect();
+            let later: Vec<usize> = p.later(k).filter(|&j| p.solved[j][r]).collect();
             let xkr = x(k, r);
             let start = if p.rhs[k][r] {
                 quote! { #xkr }

@@ -24,6 +24,7 @@ pub mod ast;
 pub mod beam;
 pub mod compose;
 pub mod diagnostic;
+pub mod elimination;
 pub mod ir;
 pub mod layout;
 pub mod lexer;
