@@ -1,4 +1,5 @@
-//! The per-frequency work of the generated (fixed-size) path and of the pole-residue form,
+//! The per-frequency work of the generated (fixed-size) path, of a file's planned sparse solve
+//! and of the pole-residue form,
 //! and each step of a fixed-size simulation, allocate nothing: counted by a global
 //! allocator, per thread.
 
@@ -65,6 +66,16 @@ fn generated_and_modal_hot_loops_do_not_allocate() {
     let prepared = Prepared::new(model, &[]).unwrap();
     let b = sweep_frequencies(prepared.modal().unwrap());
     assert!((a / b - 1.0).abs() < 1e-9, "{a} vs {b}");
+    // The sparse solve a file loaded at run time gets (planned at load time): its workspace
+    // is the thread's, allocated by the first solve (the warm-up below) and reused.
+    let file =
+        railvib::model_runtime::Interpreted::from_file(std::path::Path::new("models/flexible.rv"))
+            .unwrap();
+    let interpreted = railvib::model_runtime::Model::build(&file, &[]).unwrap();
+    let mut warm = [num_complex::Complex64::new(0.0, 0.0); 12];
+    assert!(interpreted.output_receptance(1.0, &mut warm));
+    let c = sweep_frequencies(interpreted.as_ref());
+    assert!((a / c - 1.0).abs() < 1e-9, "{a} vs {c}");
     // The counter works: the dynamic path allocates in each solve.
     let dynamic = fixed.to_dyn();
     let mut y = vec![num_complex::Complex64::new(0.0, 0.0); 12];

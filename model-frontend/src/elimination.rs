@@ -106,8 +106,13 @@ impl Plan {
                     .collect()
             })
             .collect();
-        let b0: Vec<Vec<bool>> = kucu.iter().map(|row| row.iter().map(any).collect()).collect();
-        let o: Vec<Vec<bool>> = (0..no).map(|r| p.out[r * n..(r + 1) * n].to_vec()).collect();
+        let b0: Vec<Vec<bool>> = kucu
+            .iter()
+            .map(|row| row.iter().map(any).collect())
+            .collect();
+        let o: Vec<Vec<bool>> = (0..no)
+            .map(|r| p.out[r * n..(r + 1) * n].to_vec())
+            .collect();
         // Minimum degree on the elimination graph; ties by coordinate order.
         let mut adj: Vec<BTreeSet<usize>> = (0..n)
             .map(|i| (0..n).filter(|&j| j != i && d0[i][j]).collect())

@@ -9,8 +9,9 @@ use crate::model::{Model, ModelInfo};
 use crate::modes::{check, eigen, modes, Eigen, Mode};
 use crate::response::{psd, Quantity};
 use crate::rms::{exact_result, exact_rms, rms, RmsMethod, RmsOptions, RmsResult};
-use crate::system::LinearSystem;
+use crate::system::{DynSystem, LinearSystem};
 use crate::track::TrackSpectrum;
+use std::sync::OnceLock;
 
 /// A checked system with its modes and its receptances in pole-residue form, computed once
 /// per parameter set and shared by every speed.
@@ -19,8 +20,17 @@ pub struct Prepared<'m> {
     info: std::borrow::Cow<'m, ModelInfo>,
     system: Box<dyn LinearSystem>,
     overrides: Vec<(String, f64)>,
+    /// The matrices with dynamic sizes, which the pole-residue form is built from.
+    dense: DynSystem,
     eig: Eigen,
     modes: Vec<Mode>,
+    /// The pole-residue form and its self-check, built on first use (the quadrature and the
+    /// modes do not need them).
+    form: OnceLock<Form>,
+}
+
+/// A pole-residue form with the result of its self-check.
+struct Form {
     modal: ModalForm,
     check: ModalCheck,
 }
@@ -32,7 +42,6 @@ impl std::fmt::Debug for Prepared<'_> {
             .field("overrides", &self.overrides)
             .field("outputs", &self.info.outputs)
             .field("modes", &self.modes.len())
-            .field("modal_check_passed", &self.check.passed())
             .finish_non_exhaustive()
     }
 }
@@ -58,17 +67,15 @@ impl<'m> Prepared<'m> {
         })?;
         let eig = eigen(&dense, &info.dofs)?;
         let modes = modes(&dense, &eig, &info.dofs)?;
-        let modal = ModalForm::new(&dense, &eig);
-        let check = modal.check(system.as_ref());
         Ok(Prepared {
             model,
             info: std::borrow::Cow::Borrowed(info),
             system,
             overrides: overrides.iter().map(|(n, v)| (n.to_string(), *v)).collect(),
+            dense,
             eig,
             modes,
-            modal,
-            check,
+            form: OnceLock::new(),
         })
     }
 
@@ -93,17 +100,15 @@ impl<'m> Prepared<'m> {
         dense.out = rows;
         let mut info = self.info.clone().into_owned();
         info.outputs = names;
-        let modal = ModalForm::new(&dense, &self.eig);
-        let check = modal.check(&dense);
         Ok(Prepared {
             model: self.model,
             info: std::borrow::Cow::Owned(info),
-            system: Box::new(dense),
+            system: Box::new(dense.clone()),
             overrides: self.overrides.clone(),
+            dense,
             eig: self.eig.clone(),
             modes: self.modes.clone(),
-            modal,
-            check,
+            form: OnceLock::new(),
         })
     }
 
@@ -140,8 +145,9 @@ impl<'m> Prepared<'m> {
     /// The receptances in pole-residue form, once they passed the self-check against the
     /// direct solve ([`ModalForm::check`]); otherwise the error naming the modes concerned.
     pub fn modal(&self) -> Result<&ModalForm, AnalysisError> {
-        if self.check.passed() {
-            Ok(&self.modal)
+        let form = self.form();
+        if form.check.passed() {
+            Ok(&form.modal)
         } else {
             Err(self.not_exact(None))
         }
@@ -149,7 +155,16 @@ impl<'m> Prepared<'m> {
 
     /// The result of the pole-residue form's self-check.
     pub fn modal_check(&self) -> &ModalCheck {
-        &self.check
+        &self.form().check
+    }
+
+    /// The pole-residue form and its self-check against this system's own solve.
+    fn form(&self) -> &Form {
+        self.form.get_or_init(|| {
+            let modal = ModalForm::new(&self.dense, &self.eig);
+            let check = modal.check(self.system.as_ref());
+            Form { modal, check }
+        })
     }
 
     /// Why the exact method cannot answer: `reason`, or the self-check's failure.
@@ -163,24 +178,24 @@ impl<'m> Prepared<'m> {
             .collect();
         let reason = match reason {
             Some(r) => r.to_string(),
-            None if self.modal.direct_term() => {
+            None if self.dense.has_track_inertance() => {
                 "an inerter with a track end passes the track's acceleration on: the \
                  receptances have a direct term the poles do not carry"
                     .to_string()
             }
-            None if !self.check.complete => {
+            None if !self.modal_check().complete => {
                 "the invariant subspace of a cluster of poles did not converge".to_string()
             }
             None => format!(
                 "its pole-residue form differs from the direct solve by {:.1e} (relative) at \
                  {:.4} Hz, beyond {:.0e}",
-                self.check.max_error,
-                self.check.at_hz,
+                self.modal_check().max_error,
+                self.modal_check().at_hz,
                 ModalCheck::TOLERANCE
             ),
         };
         if modes.is_empty() {
-            let at = self.check.at_hz;
+            let at = self.modal_check().at_hz;
             let distance = |m: &Mode| (m.damped_hz.max(0.0) - at).abs();
             if let Some(m) = self
                 .modes
@@ -207,7 +222,7 @@ impl<'m> Prepared<'m> {
         if opts.quantity == Quantity::Acceleration
             && opts.weighting.is_none()
             && opts.band().is_none()
-            && self.modal.direct_term()
+            && self.dense.has_track_inertance()
         {
             return Err(AnalysisError::Unbounded {
                 elements: self.layout()?.inerters_to_track(),
@@ -233,7 +248,7 @@ impl<'m> Prepared<'m> {
             }
             RmsMethod::Auto => {
                 let exact = match self.exact_applies(track, opts) {
-                    Ok(()) if self.check.passed() => self.exact(track, v, opts)?,
+                    Ok(()) if self.modal_check().passed() => self.exact(track, v, opts)?,
                     _ => None,
                 };
                 let within = |r: &RmsResult| {
@@ -288,10 +303,11 @@ impl<'m> Prepared<'m> {
             return Ok(None);
         };
         match opts.weighting {
-            None => exact_rms(&self.modal, &ore, v, opts.quantity),
+            None => exact_rms(&self.form().modal, &ore, v, opts.quantity),
             Some(w) => {
                 check_speed(v)?;
                 Ok(self
+                    .form()
                     .modal
                     .exact_weighted_variance(&ore, v, w)
                     .map(|(var, err)| exact_result(&var, &err)))

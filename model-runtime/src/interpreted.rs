@@ -1,11 +1,14 @@
 //! The interpreted model: a DSL file loaded at run time, matrices evaluated from the symbolic
-//! form (dynamic sizes), with the same results as the compiled model.
+//! form (dynamic sizes), with the same results as the compiled model; the output solve is
+//! the sparse one the macro would generate, planned once when the file is loaded.
 
 use std::path::Path;
+use std::sync::Arc;
 
 use model_frontend::{CheckedModel, Diagnostics, Layout, Values};
 
 use crate::model::{Model, ModelInfo, ParamSpec};
+use crate::sparse::{Pattern, Plan, Program, SparseSystem};
 use crate::system::{DynSystem, LinearSystem};
 use crate::ParamError;
 
@@ -14,6 +17,8 @@ use crate::ParamError;
 pub struct Interpreted {
     model: CheckedModel,
     info: ModelInfo,
+    /// The sparse output solve, planned once on the file's symbolic sparsity.
+    program: Arc<Program>,
 }
 
 /// Why a file could not be loaded.
@@ -63,7 +68,12 @@ impl Interpreted {
             symbolic: model.symbolic_text(),
             source: text.to_string(),
         };
-        Ok(Interpreted { model, info })
+        let program = Arc::new(Plan::new(&Pattern::symbolic(&model.symbolic)).program());
+        Ok(Interpreted {
+            model,
+            info,
+            program,
+        })
     }
 
     /// Reads and checks a file; a file that is not UTF-8 is invalid (a diagnostic at the first
@@ -81,6 +91,11 @@ impl Interpreted {
     /// The checked model (the front end's IR) and its symbolic matrices.
     pub fn checked(&self) -> &CheckedModel {
         &self.model
+    }
+
+    /// The planned sparse output solve (the front end's tables).
+    pub fn program(&self) -> &Program {
+        &self.program
     }
 
     /// The matrices at the defaults with `overrides` applied, with dynamic sizes.
@@ -120,7 +135,10 @@ impl Model for Interpreted {
     }
 
     fn build(&self, overrides: &[(&str, f64)]) -> Result<Box<dyn LinearSystem>, ParamError> {
-        Ok(Box::new(self.system(overrides)?))
+        Ok(Box::new(SparseSystem {
+            system: self.system(overrides)?,
+            program: Arc::clone(&self.program),
+        }))
     }
 
     fn layout(&self, overrides: &[(&str, f64)]) -> Result<Layout, ParamError> {

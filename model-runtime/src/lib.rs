@@ -18,6 +18,7 @@ pub mod quadrature;
 pub mod response;
 pub mod rms;
 pub mod shapes;
+pub mod sparse;
 pub mod state;
 pub mod sweep;
 pub mod system;

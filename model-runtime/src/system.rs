@@ -323,6 +323,26 @@ impl DynSystem {
         });
         d.lu().solve(&rhs)
     }
+
+    /// True when an inerter has a track end (Mu is not zero): the receptances then have a
+    /// direct term `Y(inf) != 0`.
+    pub fn has_track_inertance(&self) -> bool {
+        self.mu.iter().any(|&x| x != 0.0)
+    }
+
+    /// Coordinate receptances at the complex frequency `s` (rad/s),
+    /// `(K + s C + s^2 M)^-1 (-(Ku + s Cu + s^2 Mu))`, by the dense solve (allocates).
+    pub fn receptance_at(&self, s: Complex64) -> Option<DMatrix<Complex64>> {
+        let (n, ni) = (self.m.nrows(), self.ku.ncols());
+        let s2 = s * s;
+        let d = DMatrix::<Complex64>::from_fn(n, n, |i, j| {
+            s * self.c[(i, j)] + s2 * self.m[(i, j)] + self.k[(i, j)]
+        });
+        let rhs = DMatrix::<Complex64>::from_fn(n, ni, |i, j| {
+            -(s * self.cu[(i, j)] + s2 * self.mu[(i, j)] + self.ku[(i, j)])
+        });
+        d.lu().solve(&rhs)
+    }
 }
 
 impl LinearSystem for DynSystem {

@@ -25,6 +25,7 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use crate::modes::Eigen;
+use crate::sparse;
 use crate::system::{DynSystem, LinearSystem};
 use crate::track::OreB176;
 use crate::weighting::Weighting;
@@ -75,8 +76,16 @@ fn conjugate_previous(v: &mut [Complex64], r: usize, block: usize) {
     }
 }
 
-/// `[r][o][j]`: `Y_oj(-s_r)` at every simple pole.
+/// `[r][o][j]`: `Y_oj(-s_r)` at every pole `s_r` of `poles`, for the receptances
+/// `Y = h(s) O (K + s C + s^2 M)^-1 (-(Ku + s Cu + s^2 Mu))` whose pole-residue form
+/// `poles, residues, blocks` is: by the sparse solve of `sys` at `-s_r` (planned by `program`;
+/// a point in the right half plane, away from every pole of a stable system) times `h(-s_r)`;
+/// where that solve is singular, by the form's own sum (which is then infinite as well).
+#[allow(clippy::too_many_arguments)]
 fn at_poles(
+    sys: &DynSystem,
+    program: &sparse::Program,
+    h: impl Fn(Complex64) -> Complex64,
     poles: &[Complex64],
     residues: &[Complex64],
     blocks: &[BlockPart],
@@ -90,15 +99,15 @@ fn at_poles(
             conjugate_previous(&mut out, r, block);
             continue;
         }
+        let z = -poles[r];
         let dst = &mut out[r * block..(r + 1) * block];
-        for q in 0..nr {
-            let inv = (-poles[r] - poles[q]).inv();
-            for (x, res) in dst.iter_mut().zip(&residues[q * block..(q + 1) * block]) {
-                *x += res * inv;
+        if sparse::output_receptance_at_or_dense(program, sys, z, dst) {
+            let hz = h(z);
+            for y in dst.iter_mut() {
+                *y *= hz;
             }
-        }
-        for b in blocks {
-            b.add_at(-poles[r], dst);
+        } else {
+            eval(poles, residues, blocks, block, z, dst);
         }
     }
     out
@@ -144,13 +153,15 @@ pub struct ModalForm {
     /// Clusters without a block (indices of their eigenvalues): the form is incomplete.
     unresolved: Vec<Vec<usize>>,
     full: DynSystem,
+    /// The sparse solve planned on the numeric zeros of `full`.
+    program: sparse::Program,
 }
 
 impl ModalForm {
     /// True when the system has an input inertance (Mu, an inerter with a track end): the
     /// receptances then have a direct term `Y(inf) != 0` that the poles do not carry.
     pub fn direct_term(&self) -> bool {
-        self.full.mu.iter().any(|&x| x != 0.0)
+        self.full.has_track_inertance()
     }
 
     /// The pole-residue form of `sys` from its eigenpairs.
@@ -228,7 +239,16 @@ impl ModalForm {
             .iter()
             .map(|b| BlockPart::new(b, &identity, &sys.ku, &sys.cu))
             .collect();
-        let at_poles = at_poles(&simple, &out_residues, &out_blocks, no * ni);
+        let program = sparse::numeric_program(sys);
+        let at_poles = at_poles(
+            sys,
+            &program,
+            |_| Complex64::new(1.0, 0.0),
+            &simple,
+            &out_residues,
+            &out_blocks,
+            no * ni,
+        );
         let block_series = out_blocks
             .iter()
             .map(|_| std::sync::OnceLock::new())
@@ -248,6 +268,7 @@ impl ModalForm {
             positions: sys.input_positions.as_slice().to_vec(),
             unresolved: eig.unresolved.clone(),
             full: sys.clone(),
+            program,
         }
     }
 

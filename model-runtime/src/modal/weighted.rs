@@ -86,7 +86,15 @@ pub(super) fn exact_weighted_variance(
         }
         blocks.push(bp.weighted(&hm));
     }
-    let at = at_poles(&poles, &residues, &blocks, block);
+    let at = at_poles(
+        &form.full,
+        &form.program,
+        h,
+        &poles,
+        &residues,
+        &blocks,
+        block,
+    );
     let weighted = Residues {
         poles: &poles,
         out: &residues,
