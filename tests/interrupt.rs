@@ -25,6 +25,16 @@ fn interrupt(mut child: Child, signal: &str, after: Duration) -> Option<i32> {
     child.wait().unwrap().code()
 }
 
+/// The report with the run time it states (`in 0.37 s`) taken out.
+fn without_run_time(bytes: Vec<u8>) -> Vec<u8> {
+    let text = String::from_utf8(bytes).expect("the report is UTF-8");
+    let Some(at) = text.find(" RMS evaluations in ") else {
+        panic!("the report states its run time");
+    };
+    let end = text[at..].find(" s").expect("the run time has a unit") + at;
+    format!("{}{}", &text[..at], &text[end..]).into_bytes()
+}
+
 fn temp_dir(tag: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("railvib-int-{tag}-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -85,19 +95,25 @@ fn an_interrupted_sweep_keeps_the_previous_file() {
 fn an_interrupted_reproduce_leaves_only_complete_files() {
     let dir = temp_dir("reproduce");
     let path = dir.to_str().unwrap();
+    let began = std::time::Instant::now();
     assert!(start(&["reproduce", "--out", path])
         .wait()
         .unwrap()
         .success());
+    let whole = began.elapsed();
     let snapshot = |d: &Path| {
         let mut files: Vec<(String, Vec<u8>)> = std::fs::read_dir(d)
             .unwrap()
             .map(|e| {
                 let e = e.unwrap();
-                (
-                    e.file_name().to_string_lossy().into_owned(),
-                    std::fs::read(e.path()).unwrap(),
-                )
+                let name = e.file_name().to_string_lossy().into_owned();
+                let bytes = std::fs::read(e.path()).unwrap();
+                let bytes = if name == "report.md" {
+                    without_run_time(bytes)
+                } else {
+                    bytes
+                };
+                (name, bytes)
             })
             .collect();
         files.sort();
@@ -105,16 +121,19 @@ fn an_interrupted_reproduce_leaves_only_complete_files() {
     };
     let previous = snapshot(&dir);
     // The run is deterministic, so every file is byte-identical whether it is the old one or
-    // a new one; a partial file would differ. Interrupt at several points of the run.
+    // a new one (but for the run time the report states); a partial file would differ.
+    // Interrupt at several points of the run, as fractions of the first run's wall time.
     // A run that finished before the signal exits 0; otherwise the handler's status.
-    for (ms, signal, code) in [
-        (60, "INT", 130),
-        (150, "TERM", 143),
-        (250, "INT", 130),
-        (400, "TERM", 143),
+    for (fraction, signal, code) in [
+        (0.15, "INT", 130),
+        (0.4, "TERM", 143),
+        (0.65, "INT", 130),
+        (0.9, "TERM", 143),
     ] {
         let child = start(&["reproduce", "--out", path]);
-        let status = interrupt(child, signal, Duration::from_millis(ms));
+        let after = whole.mul_f64(fraction);
+        let ms = after.as_millis();
+        let status = interrupt(child, signal, after);
         assert!(
             status == Some(code) || status == Some(0),
             "SIG{signal} at {ms} ms: {status:?}"
