@@ -8,6 +8,8 @@ use railvib::model_runtime::{kmh, Interpreted, OreB176, Prepared, RmsMethod, Rms
 mod common;
 use common::Rng;
 
+const ZERO: num_complex::Complex64 = num_complex::Complex64 { re: 0.0, im: 0.0 };
+
 fn options(method: RmsMethod) -> RmsOptions {
     RmsOptions {
         method,
@@ -226,6 +228,29 @@ fn an_eigenvalue_split_from_zero_to_1e_3_stays_exact() {
     }
 }
 
+/// Three equal masses on springs and dampers to a fourth and each to its own input: connected,
+/// with a double eigenvalue (the modes in which the centre is at rest), which the inputs at
+/// different positions excite.
+const STAR: &str = "vehicle star \"three masses on a fourth\"\n\
+     param ms = 400 [kg] \"mass\"\n\
+     param ks = 2e4 [N/m] \"stiffness\"\n\
+     param cs = 1000 [N s/m] \"damping\"\n\
+     body c: rigid { mass = ms at = 0 bounce zc }\n\
+     body s1: rigid { mass = ms at = 0 bounce z1 }\n\
+     body s2: rigid { mass = ms at = 0 bounce z2 }\n\
+     body s3: rigid { mass = ms at = 0 bounce z3 }\n\
+     input r1 at 0\n\
+     input r2 at -1\n\
+     input r3 at -2\n\
+     vertical k1 { between s1 and c at = 0 stiffness = ks damping = cs }\n\
+     vertical k2 { between s2 and c at = 0 stiffness = ks damping = cs }\n\
+     vertical k3 { between s3 and c at = 0 stiffness = ks damping = cs }\n\
+     vertical t1 { between s1 and r1 at = 0 stiffness = ks damping = cs }\n\
+     vertical t2 { between s2 and r2 at = 0 stiffness = ks damping = cs }\n\
+     vertical t3 { between s3 and r3 at = 0 stiffness = ks damping = cs }\n\
+     output o1 on s1 at 0\n\
+     output o2 on s2 at 0\n";
+
 #[test]
 fn a_duplicated_eigenvector_fails_the_self_check() {
     // The defect this replaces: one null vector found twice. Rebuild that form by hand.
@@ -235,8 +260,10 @@ fn a_duplicated_eigenvector_fails_the_self_check() {
     let p = Prepared::new(&model, &[]).unwrap();
     let sys = p.system().to_dyn();
     let mut eig = eigen(&sys, &p.info().dofs).unwrap();
-    assert!(!eig.blocks.is_empty());
-    eig.blocks.clear();
+    // The uncoupled twins are two parts, each solved on its own: the shared eigenvalue has a
+    // vector on each, and no cluster is needed.
+    assert!(eig.blocks.is_empty());
+    assert!(eig.vectors.iter().all(|v| (v[0] == ZERO) != (v[1] == ZERO)));
     let first = eig.vectors[0].clone();
     let conj: Vec<_> = first.iter().map(|x| x.conj()).collect();
     for (s, v) in eig.values.iter().zip(eig.vectors.iter_mut()) {
@@ -252,6 +279,26 @@ fn a_duplicated_eigenvector_fails_the_self_check() {
     assert!(check.max_error > 1e3 * ModalCheck::TOLERANCE);
     assert!(p.modal_check().passed());
     assert!(p.modal_check().max_error < 1e-12);
+    // Within one connected system (a star of three equal masses on a fourth: the modes with
+    // the centre at rest share one eigenvalue): the cluster's block dropped and one member's
+    // vector standing for every member.
+    let model = load(STAR);
+    let p = Prepared::new(&model, &[]).unwrap();
+    let sys = p.system().to_dyn();
+    let mut eig = eigen(&sys, &p.info().dofs).unwrap();
+    let blocks = std::mem::take(&mut eig.blocks);
+    assert!(!blocks.is_empty());
+    for block in &blocks {
+        let first = eig.vectors[block.members[0]].clone();
+        for &r in &block.members {
+            eig.vectors[r] = first.clone();
+        }
+    }
+    let broken = ModalForm::new(&sys, &eig);
+    let check = broken.check(p.system());
+    assert!(!check.passed());
+    assert!(check.max_error > 1e3 * ModalCheck::TOLERANCE);
+    assert!(p.modal_check().passed());
 }
 
 /// A generated vehicle: a rigid or beam carbody (0-3 bending modes), 2-3 bogies of 2-3

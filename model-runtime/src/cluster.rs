@@ -60,6 +60,27 @@ impl Block {
         self.members.len()
     }
 
+    /// The block of one part of a larger system (coordinates `dofs` of `n`, its eigenvalues
+    /// from `offset` on): `x` and `y_f` zero on the other coordinates.
+    pub fn embedded(&self, offset: usize, dofs: &[usize], n: usize) -> Block {
+        let m = self.t.nrows();
+        let mut x = DMatrix::from_element(n, m, ZERO);
+        let mut y_f = DMatrix::from_element(m, n, ZERO);
+        for (k, &i) in dofs.iter().enumerate() {
+            x.row_mut(i).copy_from(&self.x.row(k));
+            y_f.column_mut(i).copy_from(&self.y_f.column(k));
+        }
+        Block {
+            members: self.members.iter().map(|r| r + offset).collect(),
+            centre: self.centre,
+            t: self.t.clone(),
+            values: self.values.clone(),
+            x,
+            y_f,
+            defective: self.defective,
+        }
+    }
+
     /// The mirror block of the conjugate cluster (the state matrix is real).
     fn conjugate(&self, members: Vec<usize>) -> Block {
         Block {

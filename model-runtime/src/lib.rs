@@ -4,6 +4,7 @@
 pub mod analysis;
 pub mod cluster;
 pub mod comfort;
+pub mod components;
 pub mod error;
 pub mod hqr;
 pub mod interpreted;

@@ -28,7 +28,8 @@ pub struct Mode {
     pub energy: Vec<f64>,
     /// Mode shape, scaled so that its largest component is 1.
     pub shape: Vec<Complex64>,
-    /// The number of eigenvalues in its cluster (1 for a simple eigenvalue): the modes of a
+    /// The number of eigenvalues in its cluster, or of independent parts of the system (such
+    /// as uncoupled vehicles) that share it (1 for a simple eigenvalue): the modes of a
     /// repeated eigenvalue have independent shapes.
     pub multiplicity: usize,
     /// True for a member of a defective (non-diagonalisable) cluster, such as a critically
@@ -203,13 +204,52 @@ impl Eigen {
     }
 }
 
+/// All 2N eigenpairs of a checked system, part by part: each connected component of the graph
+/// of M, C, K ([`crate::components`]; one for a connected vehicle) is solved on its own by
+/// [`eigen_connected`], its vectors exactly zero on the other parts; clusters are found within
+/// a part (an eigenvalue shared by two independent parts has independent vectors already).
+pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
+    let parts = crate::components::components(sys);
+    if parts.len() <= 1 {
+        return eigen_connected(sys, dofs);
+    }
+    let n = sys.m.nrows();
+    let mut all = Eigen {
+        values: Vec::with_capacity(2 * n),
+        vectors: Vec::with_capacity(2 * n),
+        blocks: Vec::new(),
+        unresolved: Vec::new(),
+    };
+    for part in &parts {
+        let names: Vec<String> = part.iter().map(|&i| label(dofs, i)).collect();
+        let e = eigen_connected(&crate::components::restrict(sys, part), &names)?;
+        let offset = all.values.len();
+        all.values.extend(e.values);
+        all.vectors.extend(e.vectors.iter().map(|v| {
+            let mut full = vec![Complex64::new(0.0, 0.0); n];
+            for (&i, &x) in part.iter().zip(v) {
+                full[i] = x;
+            }
+            full
+        }));
+        all.blocks
+            .extend(e.blocks.iter().map(|b| b.embedded(offset, part, n)));
+        all.unresolved.extend(
+            e.unresolved
+                .into_iter()
+                .map(|g| g.into_iter().map(|r| r + offset).collect()),
+        );
+    }
+    Ok(all)
+}
+
 /// Eigenvalues of the first-order form ([`StateForm`]: `[[0, I], [-M^-1 K, -M^-1 C]]` with
 /// the massless coordinates eliminated to first order) by double-shift QR ([`crate::hqr`]),
 /// eigenvectors by inverse iteration on its Hessenberg form (module `invit`) from
 /// [`INVERSE_ITERATION_FROM`] coordinates, null vectors of `P(s) = s^2 M + s C + K`
 /// (module `nullvec`) below or when the QR iteration does not converge (with nalgebra's
 /// eigenvalues), each eigenvalue refined by a Newton step on `phi^T P(s) phi`. Then clusters ([`crate::cluster::clusters`]) become blocks.
-pub fn eigen(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
+pub fn eigen_connected(sys: &DynSystem, dofs: &[String]) -> Result<Eigen, AnalysisError> {
     let form = StateForm::new(sys).map_err(|d| degenerate(d, dofs))?;
     let dim = form.dim();
     let a = &form.a;
@@ -279,7 +319,14 @@ pub fn modes(sys: &DynSystem, eig: &Eigen, dofs: &[String]) -> Result<Vec<Mode>,
         |s, shape, multiplicity, defective| mode(sys, &massless, s, shape, multiplicity, defective);
     for (r, (&s, shape)) in eig.values.iter().zip(&eig.vectors).enumerate() {
         if s.im >= 0.0 && block_of[r].is_none() {
-            out.push(mode(s, shape.clone(), 1, false));
+            // Within a part equal eigenvalues are a cluster; an eigenvalue shared by
+            // independent parts (uncoupled vehicles) is repeated all the same.
+            let shared = eig
+                .values
+                .iter()
+                .filter(|z| (*z - s).norm() <= crate::cluster::MERGE_REL * s.norm())
+                .count();
+            out.push(mode(s, shape.clone(), shared.max(1), false));
         }
     }
     for block in &eig.blocks {

@@ -32,40 +32,48 @@ use crate::weighting::Weighting;
 
 mod block;
 mod check;
+mod store;
 mod variance;
 mod weighted;
 
 pub use check::ModalCheck;
 
 use block::BlockPart;
+use store::{Nonzero, Store};
 
 const ZERO: Complex64 = Complex64 { re: 0.0, im: 0.0 };
 
-/// `sum_r R_r / (z - s_r) + sum_k c_k (z - T_k)^-1 b_k` for each of `rows` x `ni` entries at
-/// the complex point `z`.
-fn eval(
-    poles: &[Complex64],
-    residues: &[Complex64],
-    blocks: &[BlockPart],
-    block: usize,
-    z: Complex64,
-    out: &mut [Complex64],
-) {
-    out.fill(ZERO);
-    for (r, &s) in poles.iter().enumerate() {
-        let f = (z - s).inv();
-        for (slot, res) in out.iter_mut().zip(&residues[r * block..(r + 1) * block]) {
-            *slot += res * f;
+/// A pole-residue sum `sum_r R_r / (z - s_r) + sum_k c_k (z - T_k)^-1 b_k` of `rows` x `ni`
+/// entries.
+#[derive(Clone, Copy)]
+struct PoleSum<'a> {
+    poles: &'a [Complex64],
+    residues: Store<'a>,
+    /// Where each pole reaches.
+    support: &'a [Nonzero],
+    blocks: &'a [BlockPart],
+}
+
+impl PoleSum<'_> {
+    /// The sum at the complex point `z`, into `out` (`rows * ni` entries).
+    fn at(&self, z: Complex64, out: &mut [Complex64]) {
+        out.fill(ZERO);
+        for (r, &s) in self.poles.iter().enumerate() {
+            self.residues
+                .add_scaled(r, (z - s).inv(), &self.support[r], out);
         }
-    }
-    for b in blocks {
-        b.add_at(z, out);
+        for b in self.blocks {
+            b.add_at(z, out);
+        }
     }
 }
 
-/// True when pole `r` is the conjugate of pole `r - 1` (the order of [`Eigen::values`]).
+/// True when pole `r` (upper half plane) is the conjugate of pole `r - 1`: the order of
+/// [`Eigen::values`], lower then upper. A lower pole is never a copy, so that the last pole of
+/// one part and the first of the next (an equal eigenvalue of an identical part) are not
+/// taken for a pair.
 fn conjugate_of_previous(poles: &[Complex64], r: usize) -> bool {
-    r > 0 && poles[r].im != 0.0 && poles[r] == poles[r - 1].conj()
+    r > 0 && poles[r].im > 0.0 && poles[r] == poles[r - 1].conj()
 }
 
 /// Block `r` of `v` (blocks of `block` entries) as the conjugate of block `r - 1`.
@@ -76,49 +84,70 @@ fn conjugate_previous(v: &mut [Complex64], r: usize, block: usize) {
     }
 }
 
-/// `[r][o][j]`: `Y_oj(-s_r)` at every pole `s_r` of `poles`, for the receptances
-/// `Y = h(s) O (K + s C + s^2 M)^-1 (-(Ku + s Cu + s^2 Mu))` whose pole-residue form
-/// `poles, residues, blocks` is: by the sparse solve of `sys` at `-s_r` (planned by `program`;
+/// `Y_oj(-s_r)` at every pole `s_r` of `form` and every output `o` it reaches (in the order
+/// of its support's rows, `ni` entries each; `offsets[r]` where pole `r`'s rows start), for
+/// the receptances `Y = h(s) O (K + s C + s^2 M)^-1 (-(Ku + s Cu + s^2 Mu))` whose
+/// pole-residue form is `form`: by the sparse solve of `sys` at `-s_r` (planned by `program`;
 /// a point in the right half plane, away from every pole of a stable system) times `h(-s_r)`;
 /// where that solve is singular, by the form's own sum (which is then infinite as well).
-#[allow(clippy::too_many_arguments)]
 fn at_poles(
     sys: &DynSystem,
     program: &sparse::Program,
     h: impl Fn(Complex64) -> Complex64,
-    poles: &[Complex64],
-    residues: &[Complex64],
-    blocks: &[BlockPart],
-    block: usize,
-) -> Vec<Complex64> {
-    let nr = poles.len();
-    let mut out = vec![ZERO; nr * block];
-    for r in 0..nr {
-        // Y is real-rational: at the conjugate of the previous pole it is the conjugate.
-        if conjugate_of_previous(poles, r) {
-            conjugate_previous(&mut out, r, block);
+    form: PoleSum<'_>,
+) -> AtPoles {
+    let (poles, ni, no) = (form.poles, form.residues.ni, sys.out.nrows());
+    let mut offsets = Vec::with_capacity(poles.len() + 1);
+    offsets.push(0);
+    for support in form.support {
+        let reached = match support {
+            Nonzero::Everywhere => no,
+            Nonzero::Only { rows, .. } => rows.len(),
+        };
+        offsets.push(offsets.last().copied().unwrap_or(0) + reached * ni);
+    }
+    let mut values = vec![ZERO; offsets[poles.len()]];
+    let mut y = vec![ZERO; no * ni];
+    for r in 0..poles.len() {
+        let (start, end) = (offsets[r], offsets[r + 1]);
+        // Y is real-rational: at the conjugate of the previous pole it is the conjugate (and
+        // the conjugate pole reaches the same outputs).
+        if conjugate_of_previous(poles, r) && end - start == start - offsets[r - 1] {
+            let (done, dst) = values.split_at_mut(start);
+            for (x, prev) in dst[..end - start].iter_mut().zip(&done[offsets[r - 1]..]) {
+                *x = prev.conj();
+            }
             continue;
         }
         let z = -poles[r];
-        let dst = &mut out[r * block..(r + 1) * block];
-        if sparse::output_receptance_at_or_dense(program, sys, z, dst) {
+        if sparse::output_receptance_at_or_dense(program, sys, z, &mut y) {
             let hz = h(z);
-            for y in dst.iter_mut() {
-                *y *= hz;
+            for v in y.iter_mut() {
+                *v *= hz;
             }
         } else {
-            eval(poles, residues, blocks, block, z, dst);
+            form.at(z, &mut y);
+        }
+        let dst = &mut values[start..end];
+        for (k, o) in form.support[r].rows(no).into_iter().enumerate() {
+            dst[k * ni..(k + 1) * ni].copy_from_slice(&y[o * ni..(o + 1) * ni]);
         }
     }
-    out
+    AtPoles { values, offsets }
+}
+
+/// The receptances at the mirrored poles, [`at_poles`].
+#[derive(Debug, Clone)]
+struct AtPoles {
+    values: Vec<Complex64>,
+    offsets: Vec<usize>,
 }
 
 /// Output receptances as simple poles with residues and blocks: what the exact variance needs.
 struct Residues<'a> {
-    poles: &'a [Complex64],
-    out: &'a [Complex64],
-    at_poles: &'a [Complex64],
-    blocks: &'a [BlockPart],
+    /// The output receptances' poles, residues and blocks.
+    sum: PoleSum<'a>,
+    at_poles: &'a AtPoles,
     /// The speed-independent series of each block, computed once on first use (`None`: a
     /// form built for one call, such as the weighted one).
     series: Option<&'a [std::sync::OnceLock<variance::BlockSeries>]>,
@@ -137,16 +166,21 @@ pub struct ModalForm {
     simple: Vec<Complex64>,
     /// Every eigenvalue.
     poles: Vec<Complex64>,
-    /// `[r][o][j]`: output residues of the simple poles.
-    out_residues: Vec<Complex64>,
-    /// `[r][i][j]`: coordinate residues of the simple poles.
-    dof_residues: Vec<Complex64>,
+    /// `[r][o]`: `-(O phi_r)_o`, the output side of the simple poles' residues.
+    out_a: Vec<Complex64>,
+    /// `[r][i]`: `-phi_r`, the coordinate side.
+    dof_a: Vec<Complex64>,
+    /// `[r][j]`: `(phi_r^T Ku_j + s_r phi_r^T Cu_j) / a_r`, the input side.
+    forces: Vec<Complex64>,
+    /// Where each simple pole's output and coordinate residues can be non-zero.
+    out_support: Vec<Nonzero>,
+    dof_support: Vec<Nonzero>,
     /// Clusters seen at the outputs.
     out_blocks: Vec<BlockPart>,
     /// Clusters seen at the coordinates.
     dof_blocks: Vec<BlockPart>,
-    /// `[r][o][j]`: `Y_oj(-s_r)`, independent of the speed.
-    at_poles: Vec<Complex64>,
+    /// `Y_oj(-s_r)` on the outputs each simple pole reaches, independent of the speed.
+    at_poles: AtPoles,
     positions: Vec<f64>,
     /// The speed-independent Taylor series of each output block (`variance::BlockSeries`).
     block_series: Vec<std::sync::OnceLock<variance::BlockSeries>>,
@@ -174,10 +208,9 @@ impl ModalForm {
             .filter(|&r| block_of[r].is_none())
             .collect();
         let nr = simple_index.len();
-        let mut out_residues = vec![ZERO; nr * no * ni];
-        let mut dof_residues = vec![ZERO; nr * n * ni];
-        let mut force = vec![ZERO; ni];
-        let mut ophi = vec![ZERO; no];
+        let mut out_a = vec![ZERO; nr * no];
+        let mut dof_a = vec![ZERO; nr * n];
+        let mut forces = vec![ZERO; nr * ni];
         // The non-zeros of 2M, C, Ku, Cu and O, gathered once: the matrices are sparse.
         let nonzero = |rows: usize,
                        cols: usize,
@@ -199,8 +232,9 @@ impl ModalForm {
             let phi = &eig.vectors[simple_index[r]];
             // The conjugate pair of the previous pole (conjugate vector): conjugate residues.
             if conjugate_of_previous(&simple, r) {
-                conjugate_previous(&mut out_residues, r, no * ni);
-                conjugate_previous(&mut dof_residues, r, n * ni);
+                conjugate_previous(&mut out_a, r, no);
+                conjugate_previous(&mut dof_a, r, n);
+                conjugate_previous(&mut forces, r, ni);
                 continue;
             }
             // a_r = phi^T (2 s M + C) phi.
@@ -208,24 +242,22 @@ impl ModalForm {
                 .iter()
                 .map(|&(i, j, m2, c)| phi[i] * (s * m2 + c) * phi[j])
                 .sum();
-            force.fill(ZERO);
+            let force = &mut forces[r * ni..(r + 1) * ni];
             for &(i, j, k, c) in &kc {
                 force[j] += phi[i] * (s * c + k);
             }
             for f in force.iter_mut() {
                 *f /= a;
             }
-            ophi.fill(ZERO);
+            let ophi = &mut out_a[r * no..(r + 1) * no];
             for &(k, i, o, _) in &ob {
                 ophi[k] += phi[i] * o;
             }
-            for j in 0..ni {
-                for k in 0..no {
-                    out_residues[(r * no + k) * ni + j] = -ophi[k] * force[j];
-                }
-                for i in 0..n {
-                    dof_residues[(r * n + i) * ni + j] = -phi[i] * force[j];
-                }
+            for x in ophi.iter_mut() {
+                *x = -*x;
+            }
+            for (x, p) in dof_a[r * n..(r + 1) * n].iter_mut().zip(phi) {
+                *x = -p;
             }
         }
         let identity = DMatrix::<f64>::identity(n, n);
@@ -239,16 +271,30 @@ impl ModalForm {
             .iter()
             .map(|b| BlockPart::new(b, &identity, &sys.ku, &sys.cu))
             .collect();
+        let out_store = Store {
+            rows: no,
+            ni,
+            a: &out_a,
+            b: &forces,
+            scale: None,
+            full: &[],
+            ranked: nr,
+        };
+        let out_support = out_store.supports();
+        let dof_support = Store {
+            rows: n,
+            a: &dof_a,
+            ..out_store
+        }
+        .supports();
         let program = sparse::numeric_program(sys);
-        let at_poles = at_poles(
-            sys,
-            &program,
-            |_| Complex64::new(1.0, 0.0),
-            &simple,
-            &out_residues,
-            &out_blocks,
-            no * ni,
-        );
+        let sum = PoleSum {
+            poles: &simple,
+            residues: out_store,
+            support: &out_support,
+            blocks: &out_blocks,
+        };
+        let at_poles = at_poles(sys, &program, |_| Complex64::new(1.0, 0.0), sum);
         let block_series = out_blocks
             .iter()
             .map(|_| std::sync::OnceLock::new())
@@ -259,8 +305,11 @@ impl ModalForm {
             no,
             simple,
             poles: eig.values.clone(),
-            out_residues,
-            dof_residues,
+            out_a,
+            dof_a,
+            forces,
+            out_support,
+            dof_support,
             out_blocks,
             dof_blocks,
             at_poles,
@@ -306,12 +355,33 @@ impl ModalForm {
         weighted::exact_weighted_variance(self, track, v, weighting)
     }
 
+    /// The output receptances as a pole-residue sum.
+    fn out_sum(&self) -> PoleSum<'_> {
+        PoleSum {
+            poles: &self.simple,
+            residues: self.out_store(),
+            support: &self.out_support,
+            blocks: &self.out_blocks,
+        }
+    }
+
+    /// The output residues of the simple poles.
+    fn out_store(&self) -> Store<'_> {
+        Store {
+            rows: self.no,
+            ni: self.ni,
+            a: &self.out_a,
+            b: &self.forces,
+            scale: None,
+            full: &[],
+            ranked: self.simple.len(),
+        }
+    }
+
     fn residues(&self) -> Residues<'_> {
         Residues {
-            poles: &self.simple,
-            out: &self.out_residues,
+            sum: self.out_sum(),
             at_poles: &self.at_poles,
-            blocks: &self.out_blocks,
             series: Some(&self.block_series),
             positions: &self.positions,
             ni: self.ni,
@@ -330,26 +400,23 @@ impl LinearSystem for ModalForm {
     }
 
     fn dof_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
-        eval(
-            &self.simple,
-            &self.dof_residues,
-            &self.dof_blocks,
-            self.n * self.ni,
-            Complex64::new(0.0, w),
-            out,
-        );
+        let sum = PoleSum {
+            poles: &self.simple,
+            residues: Store {
+                rows: self.n,
+                a: &self.dof_a,
+                ..self.out_store()
+            },
+            support: &self.dof_support,
+            blocks: &self.dof_blocks,
+        };
+        sum.at(Complex64::new(0.0, w), &mut out[..self.n * self.ni]);
         true
     }
 
     fn output_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
-        eval(
-            &self.simple,
-            &self.out_residues,
-            &self.out_blocks,
-            self.no * self.ni,
-            Complex64::new(0.0, w),
-            out,
-        );
+        self.out_sum()
+            .at(Complex64::new(0.0, w), &mut out[..self.no * self.ni]);
         true
     }
 

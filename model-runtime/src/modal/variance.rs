@@ -4,7 +4,7 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use super::block::BlockPart;
-use super::{eval, Residues, ZERO};
+use super::{Residues, ZERO};
 use crate::jet::Jet;
 use crate::track::OreB176;
 
@@ -137,6 +137,7 @@ impl Residues<'_> {
         };
         // Spectrum times w^p at the poles w = i s_r of Y(-w).
         let g_at: Vec<Complex64> = self
+            .sum
             .poles
             .iter()
             .map(|&s| {
@@ -150,10 +151,9 @@ impl Residues<'_> {
         let mut g_res = [ZERO; 2];
         for (ci, (c, other)) in [(a, b), (b, a)].into_iter().enumerate() {
             // Y(w) at w = -ic is sum_r R / (i(-ic) - s) = sum_r R / (c - s).
-            let (p, o, bl) = (self.poles, self.out, self.blocks);
-            eval(p, o, bl, block, Complex64::new(c, 0.0), &mut ym[ci]);
+            self.sum.at(Complex64::new(c, 0.0), &mut ym[ci]);
             // Y(w) at w = +ic: sum_r R / (-c - s).
-            eval(p, o, bl, block, Complex64::new(-c, 0.0), &mut yp[ci]);
+            self.sum.at(Complex64::new(-c, 0.0), &mut yp[ci]);
             g_res[ci] = Complex64::new(k0, 0.0)
                 / (Complex64::new(0.0, -2.0 * c) * (other * other - c * c))
                 * wp(Complex64::new(0.0, -c));
@@ -164,15 +164,16 @@ impl Residues<'_> {
         let mut magnitude = vec![0.0; no];
         // Simple poles: i g(s_r) Y_op(-i s_r) R_oq exp(s_r (tau_p - tau_q)) over the input pairs.
         let mut chain = Chain::new(&tau, &order);
-        for (r, (&s, &g)) in self.poles.iter().zip(&g_at).enumerate() {
+        for (r, (&s, &g)) in self.sum.poles.iter().zip(&g_at).enumerate() {
             chain.set_rate(s);
-            let at = &self.at_poles[r * block..(r + 1) * block];
-            let out = &self.out[r * block..(r + 1) * block];
-            for o in 0..no {
-                let row = o * ni..(o + 1) * ni;
-                let (sum, size) = chain.sum(&at[row.clone()], &out[row]);
-                var[o] += (I * g * sum).im;
-                magnitude[o] += g.norm() * size;
+            let at = &self.at_poles.values[self.at_poles.offsets[r]..];
+            // The outputs the pole reaches (on the others its residues, so its terms, are 0);
+            // its residue row is `c v`, and the pair sum is linear in it.
+            for (k, o) in self.sum.support[r].rows(no).into_iter().enumerate() {
+                let (c, row) = self.sum.residues.row(r, o);
+                let (sum, size) = chain.sum(&at[k * ni..(k + 1) * ni], row);
+                var[o] += (I * g * c * sum).im;
+                magnitude[o] += g.norm() * c.norm() * size;
             }
         }
         // The spectrum's lower poles: Res G exp(-c (tau_p - tau_q)) Y_op(-ic) Y_oq(ic).
@@ -188,7 +189,7 @@ impl Residues<'_> {
         let pairs = pairs(&tau);
         let max_delta = pairs.iter().map(|p| p.delta).fold(0.0, f64::max);
         let mut tails = vec![0.0; no];
-        for (index, bp) in self.blocks.iter().enumerate() {
+        for (index, bp) in self.sum.blocks.iter().enumerate() {
             let sums = (&mut var[..], &mut magnitude[..], &mut tails[..]);
             self.block_terms(index, bp, &pairs, (a, b, k0, power), max_delta, sums)?;
         }
@@ -227,10 +228,16 @@ impl Residues<'_> {
         let mu = bp.centre;
         // h is analytic within the distance to the mirrored poles and the spectrum's poles.
         let mirrored = self
+            .sum
             .poles
             .iter()
             .copied()
-            .chain(self.blocks.iter().flat_map(|b| b.values.iter().copied()))
+            .chain(
+                self.sum
+                    .blocks
+                    .iter()
+                    .flat_map(|b| b.values.iter().copied()),
+            )
             .map(|s| (mu + s).norm());
         let spectral = [a, -a, b, -b].map(|c| (mu - c).norm());
         let radius = mirrored.chain(spectral).fold(f64::INFINITY, f64::min);
@@ -298,15 +305,15 @@ impl Residues<'_> {
         let mu = bp.centre;
         // Taylor coefficients of Y_op(-(mu + e)), [d][o * ni + p].
         let mut y: Vec<DMatrix<Complex64>> = vec![DMatrix::zeros(no, ni); degree + 1];
-        for (r, &s) in self.poles.iter().enumerate() {
+        for (r, &s) in self.sum.poles.iter().enumerate() {
             let pole = Jet::pole(-(mu + s), degree);
             for (d, c) in pole.0.iter().enumerate() {
                 for x in 0..block {
-                    y[d][(x / ni, x % ni)] += self.out[r * block + x] * c;
+                    y[d][(x / ni, x % ni)] += self.sum.residues.entry(r, x / ni, x % ni) * c;
                 }
             }
         }
-        for other in self.blocks {
+        for other in self.sum.blocks {
             for (d, m) in other.resolvent_series(-mu, degree).into_iter().enumerate() {
                 y[d] += m;
             }

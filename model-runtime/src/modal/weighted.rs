@@ -9,7 +9,7 @@
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
-use super::{at_poles, eval, ModalForm, Residues, ZERO};
+use super::{at_poles, ModalForm, PoleSum, Residues, Store, ZERO};
 use crate::track::OreB176;
 use crate::weighting::Weighting;
 
@@ -49,28 +49,22 @@ pub(super) fn exact_weighted_variance(
     }
     let block = form.no * form.ni;
     let mut poles = form.simple.clone();
-    let mut residues: Vec<Complex64> = Vec::with_capacity((poles.len() + filter.len()) * block);
-    for (r, &s) in form.simple.iter().enumerate() {
-        let hs = h(s);
-        residues.extend(
-            form.out_residues[r * block..(r + 1) * block]
-                .iter()
-                .map(|x| x * hs),
-        );
-    }
+    // The vehicle's poles keep their factored residues, scaled by H(s_r); the filter's get
+    // the weighted receptances' residues in full, `c_m Y(p_m)`.
+    let scale: Vec<Complex64> = form.simple.iter().map(|&s| h(s)).collect();
+    let mut full: Vec<Complex64> = Vec::with_capacity(filter.len() * block);
     let mut y = vec![ZERO; block];
     for &(p, c) in &filter {
-        eval(
-            &form.simple,
-            &form.out_residues,
-            &form.out_blocks,
-            block,
-            p,
-            &mut y,
-        );
-        residues.extend(y.iter().map(|x| x * c));
+        form.out_sum().at(p, &mut y);
+        full.extend(y.iter().map(|x| x * c));
         poles.push(p);
     }
+    let store = Store {
+        scale: Some(&scale),
+        full: &full,
+        ..form.out_store()
+    };
+    let support = store.supports();
     let mut blocks = Vec::with_capacity(form.out_blocks.len());
     for bp in &form.out_blocks {
         let t = &bp.t;
@@ -86,20 +80,16 @@ pub(super) fn exact_weighted_variance(
         }
         blocks.push(bp.weighted(&hm));
     }
-    let at = at_poles(
-        &form.full,
-        &form.program,
-        h,
-        &poles,
-        &residues,
-        &blocks,
-        block,
-    );
-    let weighted = Residues {
+    let sum = PoleSum {
         poles: &poles,
-        out: &residues,
-        at_poles: &at,
+        residues: store,
+        support: &support,
         blocks: &blocks,
+    };
+    let at = at_poles(&form.full, &form.program, h, sum);
+    let weighted = Residues {
+        sum,
+        at_poles: &at,
         series: None,
         positions: &form.positions,
         ni: form.ni,
