@@ -50,10 +50,33 @@ mod frequency_point {
         b.bench_local(|| sys.output_receptance(black_box(W), &mut y));
     }
 
+    /// The same plan as tables (what the generator emits for large vehicles), run on the same
+    /// fixed-size matrices.
+    #[divan::bench]
+    fn tables(b: divan::Bencher) {
+        use railvib::model_runtime::sparse::{output_receptance, Matrices};
+        let model = Interpreted::from_file(std::path::Path::new("models/flexible.rv")).unwrap();
+        let sys = railvib::Flexible::assemble(&Default::default());
+        let mut y = [Complex64::new(0.0, 0.0); 12];
+        b.bench_local(|| {
+            output_receptance(model.program(), &Matrices::of(&sys), black_box(W), &mut y)
+        });
+    }
+
+    /// The file loaded at run time: the tables planned at load time, on dynamic matrices.
     #[divan::bench]
     fn interpreted(b: divan::Bencher) {
         let model = Interpreted::from_file(std::path::Path::new("models/flexible.rv")).unwrap();
         let sys = model.build(&[]).unwrap();
+        let mut y = [Complex64::new(0.0, 0.0); 12];
+        b.bench_local(|| sys.output_receptance(black_box(W), &mut y));
+    }
+
+    /// The dense solve with partial pivoting on dynamic matrices (allocates).
+    #[divan::bench]
+    fn dynamic_dense(b: divan::Bencher) {
+        let model = Interpreted::from_file(std::path::Path::new("models/flexible.rv")).unwrap();
+        let sys = model.system(&[]).unwrap();
         let mut y = [Complex64::new(0.0, 0.0); 12];
         b.bench_local(|| sys.output_receptance(black_box(W), &mut y));
     }

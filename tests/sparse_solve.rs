@@ -12,6 +12,8 @@ use railvib::model_runtime::sparse::{self, Matrices};
 use railvib::model_runtime::{DynSystem, Interpreted, LinearSystem, Model, ParamSet};
 use railvib::{Flexible, FlexibleParams, Rigid, RigidParams};
 
+model_macro::vehicle!(Train10 = "benches/trains/vehicles_10.rv");
+
 const ZERO: Complex64 = Complex64 { re: 0.0, im: 0.0 };
 
 const FILES: [&str; 10] = [
@@ -143,7 +145,7 @@ fn a_failed_static_pivot_falls_back_to_the_dense_solve() {
 }
 
 #[test]
-fn tables_run_the_generated_straight_line_code_bit_for_bit() {
+fn tables_run_as_the_generated_solver_bit_for_bit() {
     fn compare<const N: usize, const NI: usize, const NO: usize>(
         path: &str,
         compiled: &railvib::model_runtime::CompiledSystem<N, NI, NO>,
@@ -162,4 +164,39 @@ fn tables_run_the_generated_straight_line_code_bit_for_bit() {
     p.set("zeta_c", 0.3).unwrap();
     compare("models/flexible.rv", &Flexible::system(&p));
     compare("models/rigid.rv", &Rigid::system(&RigidParams::default()));
+    // Ten vehicles (1820 operations): the generator emitted tables, which run as the
+    // interpreted model's and agree with the dense solve.
+    let train = Train10::system(&Default::default());
+    compare("benches/trains/vehicles_10.rv", &train);
+    let dense = train.to_dyn();
+    let (mut a, mut b) = (vec![ZERO; 40 * 30], vec![ZERO; 40 * 30]);
+    for k in 0..100 {
+        let w = 0.1 * 1.08f64.powi(k);
+        assert!(train.output_receptance(w, &mut a));
+        assert!(dense.output_receptance(w, &mut b));
+        assert_close(&a, &b, &format!("ten vehicles at {w} rad/s"));
+    }
+}
+
+#[test]
+fn large_vehicles_get_tables_and_single_ones_straight_line_code() {
+    use model_codegen::emit_solver::{operations, STRAIGHT_LINE_LIMIT};
+    for (path, tables) in [
+        ("models/flexible.rv", false),
+        ("models/series_dampers.rv", false),
+        ("benches/trains/vehicles_4.rv", false),
+        ("benches/trains/vehicles_10.rv", true),
+        ("benches/trains/vehicles_20.rv", true),
+    ] {
+        let model = load(path);
+        let ops = operations(model.program());
+        assert_eq!(
+            ops > STRAIGHT_LINE_LIMIT,
+            tables,
+            "{path}: {ops} operations"
+        );
+        let code = model_codegen::emit_solver::output_receptance_body(&model.checked().symbolic)
+            .to_string();
+        assert_eq!(code.contains("static PROGRAM"), tables, "{path}");
+    }
 }

@@ -1,6 +1,7 @@
 //! Emission of a vehicle-specific sparse solver for the output receptances: the elimination
 //! order (minimum degree) and the fill-in are found at compile time from the symbolic zeros
-//! of M, C, K, and the solve is emitted as straight-line code over the non-zeros only.
+//! of M, C, K (`model_frontend::elimination`), and the solve is emitted as straight-line code
+//! over the non-zeros only, or above [`STRAIGHT_LINE_LIMIT`] operations as tables.
 //!
 //! Pivots are static, so each one is checked at run time against the entries below it
 //! (threshold partial pivoting, tau = 0.1: growth stays bounded); if one fails, the emitted
@@ -10,7 +11,7 @@ use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote};
 
 use model_frontend::assemble::SymbolicSystem;
-use model_frontend::elimination::{Pattern, Plan};
+use model_frontend::elimination::{Pattern, Plan, Program};
 
 fn d(i: usize, j: usize) -> Ident {
     format_ident!("d{}_{}", i, j)
@@ -24,9 +25,39 @@ fn lit(i: usize) -> proc_macro2::Literal {
     proc_macro2::Literal::usize_unsuffixed(i)
 }
 
-/// The body of `Model::output_receptance` for this vehicle: reads `sys`, `w`, writes `out`.
+/// Above this many operations of the planned solve ([`operations`]) the solver is emitted as
+/// tables (`emit_tables`) rather than straight-line code. Measured (release, a crate with one
+/// `vehicle!` call): straight-line code compiles in 0.9, 1.8, 6.3 and 45.9 s for 182, 728, 1820
+/// and 3640 operations (1, 4, 10 and 20 flexible vehicles), tables in 1.1, 1.6, 3.2 and 6.4 s;
+/// at run time the straight-line solve of one vehicle takes 0.26 us and the tables 0.51 us.
+/// Every single vehicle of the registry stays below the limit.
+pub const STRAIGHT_LINE_LIMIT: usize = 1000;
+
+/// The operations of a planned solve: loads, eliminations, back-substitution and output terms
+/// (each a statement of the straight-line code).
+pub fn operations(program: &Program) -> usize {
+    (program.d_loads.len()
+        + program.b_loads.len()
+        + program.updates.len()
+        + program.back_terms.len()
+        + program.out_terms.len())
+        / 2
+        + program.pivots.len()
+}
+
+/// The body of `Model::output_receptance` for this vehicle: reads `sys`, `w`, writes `out`;
+/// straight-line code up to [`STRAIGHT_LINE_LIMIT`] operations, tables beyond.
 pub fn output_receptance_body(s: &SymbolicSystem) -> TokenStream {
     let p = Plan::new(&Pattern::symbolic(s));
+    let program = p.program();
+    if operations(&program) > STRAIGHT_LINE_LIMIT {
+        return crate::emit_tables::output_receptance_body(&program);
+    }
+    straight_line(&p)
+}
+
+/// The solve as straight-line code over the plan's non-zeros.
+fn straight_line(p: &Plan) -> TokenStream {
     let (n, ni, no) = (p.n, p.ni, p.no);
     let mut code = TokenStream::new();
     // Entries of D on the filled pattern; fill starts at zero.

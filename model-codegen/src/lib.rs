@@ -7,5 +7,6 @@ pub mod emit;
 mod emit_layout;
 mod emit_params;
 pub mod emit_solver;
+mod emit_tables;
 
 pub use emit::{emit, EmitOptions};

@@ -103,7 +103,10 @@ impl<'m> Prepared<'m> {
         Ok(Prepared {
             model: self.model,
             info: std::borrow::Cow::Owned(info),
-            system: Box::new(dense.clone()),
+            system: Box::new(crate::sparse::SparseSystem {
+                program: std::sync::Arc::new(crate::sparse::numeric_program(&dense)),
+                system: dense.clone(),
+            }),
             overrides: self.overrides.clone(),
             dense,
             eig: self.eig.clone(),
