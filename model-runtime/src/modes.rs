@@ -324,7 +324,7 @@ pub fn modes(sys: &DynSystem, eig: &Eigen, dofs: &[String]) -> Result<Vec<Mode>,
             let shared = eig
                 .values
                 .iter()
-                .filter(|z| (*z - s).norm() <= crate::cluster::MERGE_REL * s.norm())
+                .filter(|z| (*z - s).norm_sqr() <= crate::cluster::MERGE_REL.powi(2) * s.norm_sqr())
                 .count();
             out.push(mode(s, shape.clone(), shared.max(1), false));
         }

@@ -21,6 +21,8 @@
 //!
 //! The form is checked against the direct solve before it is trusted ([`ModalForm::check`]).
 
+use std::sync::OnceLock;
+
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
@@ -58,15 +60,32 @@ impl PoleSum<'_> {
     /// The sum at the complex point `z`, into `out` (`rows * ni` entries).
     fn at(&self, z: Complex64, out: &mut [Complex64]) {
         out.fill(ZERO);
-        for (r, &s) in self.poles.iter().enumerate() {
-            self.residues
-                .add_scaled(r, (z - s).inv(), &self.support[r], out);
+        let block = out.len();
+        let full = &self.residues.full;
+        if self.residues.ranked == 0 && self.support.iter().all(|s| *s == Nonzero::Everywhere) {
+            // Every residue in full and reaching everything (one vehicle): contiguous sums.
+            for (&s, residues) in self.poles.iter().zip(full.chunks_exact(block.max(1))) {
+                let f = (z - s).inv();
+                for (slot, res) in out.iter_mut().zip(residues) {
+                    *slot += res * f;
+                }
+            }
+        } else {
+            for (r, &s) in self.poles.iter().enumerate() {
+                self.residues
+                    .add_scaled(r, (z - s).inv(), &self.support[r], out);
+            }
         }
         for b in self.blocks {
             b.add_at(z, out);
         }
     }
 }
+
+/// Residue matrices of at most this many entries in all are kept in full beside their factors:
+/// a contiguous sum over them is faster than the factored one for short rows (one vehicle:
+/// 14 poles x 3 outputs x 4 inputs), and their storage is small.
+const MATERIALIZE_UP_TO: usize = 1 << 16;
 
 /// True when pole `r` (upper half plane) is the conjugate of pole `r - 1`: the order of
 /// [`Eigen::values`], lower then upper. A lower pole is never a copy, so that the last pole of
@@ -87,12 +106,13 @@ fn conjugate_previous(v: &mut [Complex64], r: usize, block: usize) {
 /// `Y_oj(-s_r)` at every pole `s_r` of `form` and every output `o` it reaches (in the order
 /// of its support's rows, `ni` entries each; `offsets[r]` where pole `r`'s rows start), for
 /// the receptances `Y = h(s) O (K + s C + s^2 M)^-1 (-(Ku + s Cu + s^2 Mu))` whose
-/// pole-residue form is `form`: by the sparse solve of `sys` at `-s_r` (planned by `program`;
-/// a point in the right half plane, away from every pole of a stable system) times `h(-s_r)`;
-/// where that solve is singular, by the form's own sum (which is then infinite as well).
+/// pole-residue form is `form`: where [`solve_is_cheaper`], by the sparse solve of `sys` at
+/// `-s_r` (planned by `program`; a point in the right half plane, away from every pole of a
+/// stable system) times `h(-s_r)`; otherwise, and where that solve is singular (the sum is
+/// then infinite as well), by the form's own sum.
 fn at_poles(
     sys: &DynSystem,
-    program: &sparse::Program,
+    program: &OnceLock<sparse::Program>,
     h: impl Fn(Complex64) -> Complex64,
     form: PoleSum<'_>,
 ) -> AtPoles {
@@ -108,6 +128,7 @@ fn at_poles(
     }
     let mut values = vec![ZERO; offsets[poles.len()]];
     let mut y = vec![ZERO; no * ni];
+    let by_solve = solve_is_cheaper(sys, &form);
     for r in 0..poles.len() {
         let (start, end) = (offsets[r], offsets[r + 1]);
         // Y is real-rational: at the conjugate of the previous pole it is the conjugate (and
@@ -120,7 +141,11 @@ fn at_poles(
             continue;
         }
         let z = -poles[r];
-        if sparse::output_receptance_at_or_dense(program, sys, z, &mut y) {
+        let solved = by_solve && {
+            let program = program.get_or_init(|| sparse::numeric_program(sys));
+            sparse::output_receptance_at_or_dense(program, sys, z, &mut y)
+        };
+        if solved {
             let hz = h(z);
             for v in y.iter_mut() {
                 *v *= hz;
@@ -134,6 +159,29 @@ fn at_poles(
         }
     }
     AtPoles { values, offsets }
+}
+
+/// True when solving the system at each mirrored pole costs less than summing the form there:
+/// estimated as 8 complex operations per non-zero of M, C, K and per entry of the right-hand
+/// side for a solve, against one per reached residue entry of every pole for the sum. The sum
+/// wins for one vehicle (14 poles) and for uncoupled ones (each pole reaches its own part);
+/// the solve for a coupled train, whose every pole reaches every output and input.
+fn solve_is_cheaper(sys: &DynSystem, form: &PoleSum<'_>) -> bool {
+    let (n, ni) = (sys.m.nrows(), sys.ku.ncols());
+    let nonzeros = (0..n * n)
+        .filter(|&e| sys.m[e] != 0.0 || sys.c[e] != 0.0 || sys.k[e] != 0.0)
+        .count();
+    let solve = 8 * (nonzeros + n * ni);
+    let (rows, cols) = (sys.out.nrows(), form.residues.ni);
+    let sum: usize = form
+        .support
+        .iter()
+        .map(|s| match s {
+            Nonzero::Everywhere => rows * cols,
+            Nonzero::Only { rows, cols } => rows.len() * cols.len(),
+        })
+        .sum();
+    sum > solve
 }
 
 /// The receptances at the mirrored poles, [`at_poles`].
@@ -150,7 +198,7 @@ struct Residues<'a> {
     at_poles: &'a AtPoles,
     /// The speed-independent series of each block, computed once on first use (`None`: a
     /// form built for one call, such as the weighted one).
-    series: Option<&'a [std::sync::OnceLock<variance::BlockSeries>]>,
+    series: Option<&'a [OnceLock<variance::BlockSeries>]>,
     positions: &'a [f64],
     ni: usize,
     no: usize,
@@ -172,6 +220,10 @@ pub struct ModalForm {
     dof_a: Vec<Complex64>,
     /// `[r][j]`: `(phi_r^T Ku_j + s_r phi_r^T Cu_j) / a_r`, the input side.
     forces: Vec<Complex64>,
+    /// `[r][o][j]` and `[r][i][j]`: the residues in full, for a form of at most
+    /// [`MATERIALIZE_UP_TO`] entries each (empty otherwise).
+    out_full: Vec<Complex64>,
+    dof_full: Vec<Complex64>,
     /// Where each simple pole's output and coordinate residues can be non-zero.
     out_support: Vec<Nonzero>,
     dof_support: Vec<Nonzero>,
@@ -183,12 +235,12 @@ pub struct ModalForm {
     at_poles: AtPoles,
     positions: Vec<f64>,
     /// The speed-independent Taylor series of each output block (`variance::BlockSeries`).
-    block_series: Vec<std::sync::OnceLock<variance::BlockSeries>>,
+    block_series: Vec<OnceLock<variance::BlockSeries>>,
     /// Clusters without a block (indices of their eigenvalues): the form is incomplete.
     unresolved: Vec<Vec<usize>>,
     full: DynSystem,
-    /// The sparse solve planned on the numeric zeros of `full`.
-    program: sparse::Program,
+    /// The sparse solve planned on the numeric zeros of `full`, when first needed.
+    program: OnceLock<sparse::Program>,
 }
 
 impl ModalForm {
@@ -271,23 +323,24 @@ impl ModalForm {
             .iter()
             .map(|b| BlockPart::new(b, &identity, &sys.ku, &sys.cu))
             .collect();
-        let out_store = Store {
-            rows: no,
-            ni,
-            a: &out_a,
-            b: &forces,
-            scale: None,
-            full: &[],
-            ranked: nr,
-        };
-        let out_support = out_store.supports();
-        let dof_support = Store {
-            rows: n,
-            a: &dof_a,
-            ..out_store
+        fn ranked<'s>(rows: usize, ni: usize, a: &'s [Complex64], b: &'s [Complex64]) -> Store<'s> {
+            Store::of(rows, ni, b.len() / ni.max(1), a, b, &[])
         }
-        .supports();
-        let program = sparse::numeric_program(sys);
+        let out_support = ranked(no, ni, &out_a, &forces).supports();
+        let dof_support = ranked(n, ni, &dof_a, &forces).supports();
+        let small = |rows: usize| nr * rows * ni <= MATERIALIZE_UP_TO;
+        let out_full = if small(no) {
+            ranked(no, ni, &out_a, &forces).materialized()
+        } else {
+            Vec::new()
+        };
+        let dof_full = if small(n) {
+            ranked(n, ni, &dof_a, &forces).materialized()
+        } else {
+            Vec::new()
+        };
+        let program = OnceLock::new();
+        let out_store = Store::of(no, ni, nr, &out_a, &forces, &out_full);
         let sum = PoleSum {
             poles: &simple,
             residues: out_store,
@@ -295,10 +348,7 @@ impl ModalForm {
             blocks: &out_blocks,
         };
         let at_poles = at_poles(sys, &program, |_| Complex64::new(1.0, 0.0), sum);
-        let block_series = out_blocks
-            .iter()
-            .map(|_| std::sync::OnceLock::new())
-            .collect();
+        let block_series = out_blocks.iter().map(|_| OnceLock::new()).collect();
         ModalForm {
             n,
             ni,
@@ -308,6 +358,8 @@ impl ModalForm {
             out_a,
             dof_a,
             forces,
+            out_full,
+            dof_full,
             out_support,
             dof_support,
             out_blocks,
@@ -367,15 +419,15 @@ impl ModalForm {
 
     /// The output residues of the simple poles.
     fn out_store(&self) -> Store<'_> {
-        Store {
-            rows: self.no,
-            ni: self.ni,
-            a: &self.out_a,
-            b: &self.forces,
-            scale: None,
-            full: &[],
-            ranked: self.simple.len(),
-        }
+        let nr = self.simple.len();
+        Store::of(
+            self.no,
+            self.ni,
+            nr,
+            &self.out_a,
+            &self.forces,
+            &self.out_full,
+        )
     }
 
     fn residues(&self) -> Residues<'_> {
@@ -402,11 +454,14 @@ impl LinearSystem for ModalForm {
     fn dof_receptance(&self, w: f64, out: &mut [Complex64]) -> bool {
         let sum = PoleSum {
             poles: &self.simple,
-            residues: Store {
-                rows: self.n,
-                a: &self.dof_a,
-                ..self.out_store()
-            },
+            residues: Store::of(
+                self.n,
+                self.ni,
+                self.simple.len(),
+                &self.dof_a,
+                &self.forces,
+                &self.dof_full,
+            ),
             support: &self.dof_support,
             blocks: &self.dof_blocks,
         };

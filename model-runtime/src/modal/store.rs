@@ -59,7 +59,29 @@ pub(super) struct Store<'a> {
     pub ranked: usize,
 }
 
-impl Store<'_> {
+impl<'a> Store<'a> {
+    /// The residues of `poles` simple poles (`rows` x `ni` each): in full when `full` holds
+    /// them, otherwise as the factors `a` and `b`.
+    pub(super) fn of(
+        rows: usize,
+        ni: usize,
+        poles: usize,
+        a: &'a [Complex64],
+        b: &'a [Complex64],
+        full: &'a [Complex64],
+    ) -> Self {
+        let materialized = full.len() == poles * rows * ni;
+        Store {
+            rows,
+            ni,
+            a,
+            b,
+            scale: None,
+            full: if materialized { full } else { &[] },
+            ranked: if materialized { 0 } else { poles },
+        }
+    }
+
     /// `a_r[row] scale_r` for a ranked pole.
     fn row_factor(&self, r: usize, row: usize) -> Complex64 {
         let a = self.a[r * self.rows + row];
@@ -69,21 +91,24 @@ impl Store<'_> {
     /// Entry `(row, j)` of `R_r`.
     pub(super) fn entry(&self, r: usize, row: usize, j: usize) -> Complex64 {
         if r < self.ranked {
-            self.row_factor(r, row) * self.b[r * self.ni + j]
+            let v = self.a[r * self.rows + row] * self.b[r * self.ni + j];
+            self.scale.map_or(v, |s| v * s[r])
         } else {
             self.full[((r - self.ranked) * self.rows + row) * self.ni + j]
         }
     }
 
-    /// Row `row` of `R_r` as `factor * v`: for a ranked pole `b_r` and `a_r[row] scale_r`,
-    /// otherwise the stored row and 1.
-    pub(super) fn row(&self, r: usize, row: usize) -> (Complex64, &[Complex64]) {
+    /// Row `row` of `R_r` as `factor * v`, with the factor's modulus: for a ranked pole `b_r`
+    /// and `a_r[row] scale_r`, otherwise the stored row and 1.
+    #[inline]
+    pub(super) fn row(&self, r: usize, row: usize) -> (Complex64, f64, &[Complex64]) {
         let ni = self.ni;
         if r < self.ranked {
-            (self.row_factor(r, row), &self.b[r * ni..(r + 1) * ni])
+            let c = self.row_factor(r, row);
+            (c, c.norm(), &self.b[r * ni..(r + 1) * ni])
         } else {
             let at = ((r - self.ranked) * self.rows + row) * ni;
-            (Complex64::new(1.0, 0.0), &self.full[at..at + ni])
+            (Complex64::new(1.0, 0.0), 1.0, &self.full[at..at + ni])
         }
     }
 
@@ -95,13 +120,43 @@ impl Store<'_> {
         support: &Nonzero,
         out: &mut [Complex64],
     ) {
-        let ni = self.ni;
+        let (rows, ni) = (self.rows, self.ni);
+        if r >= self.ranked {
+            let at = (r - self.ranked) * rows * ni;
+            let full = &self.full[at..at + rows * ni];
+            match support {
+                Nonzero::Everywhere => {
+                    for (slot, x) in out.iter_mut().zip(full) {
+                        *slot += x * f;
+                    }
+                }
+                Nonzero::Only { rows, cols } if cols.len() == ni => {
+                    for &row in rows {
+                        let at = row as usize * ni..(row as usize + 1) * ni;
+                        for (slot, x) in out[at.clone()].iter_mut().zip(&full[at]) {
+                            *slot += x * f;
+                        }
+                    }
+                }
+                Nonzero::Only { rows, cols } => {
+                    for &row in rows {
+                        for &j in cols {
+                            let e = row as usize * ni + j as usize;
+                            out[e] += full[e] * f;
+                        }
+                    }
+                }
+            }
+            return;
+        }
+        let f = self.scale.map_or(f, |s| f * s[r]);
+        let a = &self.a[r * rows..(r + 1) * rows];
+        let b = &self.b[r * ni..(r + 1) * ni];
         match support {
             Nonzero::Everywhere => {
-                for (row, dst) in out.chunks_exact_mut(ni.max(1)).enumerate() {
-                    let (c, v) = self.row(r, row);
-                    let c = c * f;
-                    for (slot, x) in dst.iter_mut().zip(v) {
+                for (dst, &a) in out.chunks_exact_mut(ni.max(1)).zip(a) {
+                    let c = a * f;
+                    for (slot, x) in dst.iter_mut().zip(b) {
                         *slot += c * x;
                     }
                 }
@@ -109,15 +164,31 @@ impl Store<'_> {
             Nonzero::Only { rows, cols } => {
                 for &row in rows {
                     let row = row as usize;
-                    let (c, v) = self.row(r, row);
-                    let c = c * f;
+                    let c = a[row] * f;
                     let dst = &mut out[row * ni..(row + 1) * ni];
                     for &j in cols {
-                        dst[j as usize] += c * v[j as usize];
+                        dst[j as usize] += c * b[j as usize];
                     }
                 }
             }
         }
+    }
+
+    /// The ranked poles' residues in full (`[r][row][input]`, each entry `a b` then times the
+    /// scale), for a store small enough that contiguous sums beat the factored ones.
+    pub(super) fn materialized(&self) -> Vec<Complex64> {
+        let (rows, ni) = (self.rows, self.ni);
+        let mut full = Vec::with_capacity(self.ranked * rows * ni);
+        for r in 0..self.ranked {
+            let b = &self.b[r * ni..(r + 1) * ni];
+            for &a in &self.a[r * rows..(r + 1) * rows] {
+                match self.scale {
+                    None => full.extend(b.iter().map(|x| a * x)),
+                    Some(s) => full.extend(b.iter().map(|x| a * x * s[r])),
+                }
+            }
+        }
+        full
     }
 
     /// Where each pole reaches.
@@ -138,6 +209,9 @@ impl Store<'_> {
             }
             if s == ZERO {
                 return Nonzero::from_flags(&vec![false; rows], &vec![false; ni]);
+            }
+            if a.iter().chain(b).all(|x| *x != ZERO) {
+                return Nonzero::Everywhere;
             }
             let flags = |v: &[Complex64]| v.iter().map(|x| *x != ZERO).collect::<Vec<_>>();
             Nonzero::from_flags(&flags(a), &flags(b))

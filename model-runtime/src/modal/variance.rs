@@ -170,10 +170,10 @@ impl Residues<'_> {
             // The outputs the pole reaches (on the others its residues, so its terms, are 0);
             // its residue row is `c v`, and the pair sum is linear in it.
             for (k, o) in self.sum.support[r].rows(no).into_iter().enumerate() {
-                let (c, row) = self.sum.residues.row(r, o);
+                let (c, c_norm, row) = self.sum.residues.row(r, o);
                 let (sum, size) = chain.sum(&at[k * ni..(k + 1) * ni], row);
                 var[o] += (I * g * c * sum).im;
-                magnitude[o] += g.norm() * c.norm() * size;
+                magnitude[o] += g.norm() * c_norm * size;
             }
         }
         // The spectrum's lower poles: Res G exp(-c (tau_p - tau_q)) Y_op(-ic) Y_oq(ic).

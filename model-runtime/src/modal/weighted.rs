@@ -49,10 +49,14 @@ pub(super) fn exact_weighted_variance(
     }
     let block = form.no * form.ni;
     let mut poles = form.simple.clone();
-    // The vehicle's poles keep their factored residues, scaled by H(s_r); the filter's get
-    // the weighted receptances' residues in full, `c_m Y(p_m)`.
-    let scale: Vec<Complex64> = form.simple.iter().map(|&s| h(s)).collect();
-    let mut full: Vec<Complex64> = Vec::with_capacity(filter.len() * block);
+    // The vehicle's poles keep their factored residues, scaled by H(s_r) (or, kept in full,
+    // are scaled); the filter's get the weighted receptances' residues in full, `c_m Y(p_m)`.
+    let base = form.out_store();
+    let hs: Vec<Complex64> = form.simple.iter().map(|&s| h(s)).collect();
+    let mut full: Vec<Complex64> = Vec::with_capacity(base.full.len() + filter.len() * block);
+    for (residues, hs) in base.full.chunks_exact(block.max(1)).zip(&hs) {
+        full.extend(residues.iter().map(|x| x * hs));
+    }
     let mut y = vec![ZERO; block];
     for &(p, c) in &filter {
         form.out_sum().at(p, &mut y);
@@ -60,9 +64,9 @@ pub(super) fn exact_weighted_variance(
         poles.push(p);
     }
     let store = Store {
-        scale: Some(&scale),
+        scale: (base.ranked > 0).then_some(&hs[..]),
         full: &full,
-        ..form.out_store()
+        ..base
     };
     let support = store.supports();
     let mut blocks = Vec::with_capacity(form.out_blocks.len());
