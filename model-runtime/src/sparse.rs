@@ -16,10 +16,7 @@ use num_complex::Complex64;
 
 pub use model_frontend::elimination::{Pattern, Plan, Program};
 
-use crate::error::AnalysisError;
 use crate::system::{DynSystem, LinearSystem, System};
-use crate::timedomain::{Simulation, SimulationOptions};
-use crate::track::TrackSpectrum;
 
 const ZERO: Complex64 = Complex64 { re: 0.0, im: 0.0 };
 
@@ -259,15 +256,5 @@ impl LinearSystem for SparseSystem {
 
     fn to_dyn(&self) -> DynSystem {
         self.system.clone()
-    }
-
-    fn simulate(
-        &self,
-        track: &dyn TrackSpectrum,
-        v: f64,
-        length: f64,
-        opts: &SimulationOptions,
-    ) -> Result<Simulation, AnalysisError> {
-        self.system.simulate(track, v, length, opts)
     }
 }
