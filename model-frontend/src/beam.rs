@@ -70,6 +70,27 @@ impl FreeFreeMode {
         self.lambda / length * self.dx_of_u(self.lambda * (xi / length + 0.5))
     }
 
+    /// `d^k X / du^k` at `u` (`k = 0` is `X`).
+    pub fn dk_x_of_u(&self, k: u8, u: f64) -> f64 {
+        let shift = f64::from(k) * std::f64::consts::FRAC_PI_2;
+        let (s, c) = (u + shift).sin_cos();
+        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        s - self.g * c + 0.5 * (self.one_minus_g * u.exp() - sign * self.one_plus_g * (-u).exp())
+    }
+
+    /// `d^k X / dxi^k` (1/m^k) at `xi` from the centre of a beam of length `length`: the shape
+    /// (`k = 0`, [`FreeFreeMode::shape`]), the slope (1, [`FreeFreeMode::slope`]) and beyond.
+    pub fn derivative(&self, k: u8, xi: f64, length: f64) -> f64 {
+        match k {
+            0 => self.shape(xi, length),
+            1 => self.slope(xi, length),
+            _ => {
+                let u = self.lambda * (xi / length + 0.5);
+                (self.lambda / length).powi(i32::from(k)) * self.dk_x_of_u(k, u)
+            }
+        }
+    }
+
     /// `(1/L) int X dx` and `(1/L^2) int xi X dx`: both vanish (orthogonality to rigid modes).
     pub fn rigid_couplings(&self) -> (f64, f64) {
         let l = self.lambda;

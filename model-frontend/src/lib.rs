@@ -23,6 +23,7 @@ pub mod assemble;
 pub mod ast;
 pub mod beam;
 pub mod compose;
+pub mod derivative;
 pub mod diagnostic;
 pub mod elimination;
 pub mod ir;

@@ -18,6 +18,8 @@ pub enum Func {
     Cos,
     /// Exponential.
     Exp,
+    /// Natural logarithm (from derivatives of `b ^ e` whose exponent varies; not in the DSL).
+    Ln,
 }
 
 impl Func {
@@ -28,6 +30,7 @@ impl Func {
             Func::Sin => "sin",
             Func::Cos => "cos",
             Func::Exp => "exp",
+            Func::Ln => "ln",
         }
     }
 
@@ -45,6 +48,7 @@ impl Func {
             Func::Sin => x.sin(),
             Func::Cos => x.cos(),
             Func::Exp => x.exp(),
+            Func::Ln => x.ln(),
         }
     }
 }
@@ -119,6 +123,16 @@ impl Ord for Poly {
         }
         self.terms.len().cmp(&other.terms.len())
     }
+}
+
+/// What differentiation with respect to one parameter needs to know: the derivative of each
+/// parameter (1 for the one differentiated by, the chain rule through a derived one, 0
+/// otherwise) and the beam length of each bending mode (its shapes depend on it).
+pub trait Wrt {
+    /// `d name / d p`.
+    fn param(&self, name: &str) -> Poly;
+    /// The length of mode `mode`'s beam.
+    fn mode_length(&self, mode: &str) -> Poly;
 }
 
 /// Values of the atoms, for numeric evaluation.
@@ -363,9 +377,82 @@ impl Poly {
             .fold(0.0, |acc, t| acc + t)
     }
 
+    /// The derivative with respect to the parameter `wrt` stands for, simplified as the
+    /// expressions are built (like terms collected, zero terms dropped).
+    pub fn derivative(&self, wrt: &dyn Wrt) -> Poly {
+        let mut out = Poly::zero();
+        for (m, c) in &self.terms {
+            for (i, (a, e)) in m.0.iter().enumerate() {
+                let da = atom_derivative(a, wrt);
+                if da.is_zero() {
+                    continue;
+                }
+                // c e a^(e - 1) (the other factors) da.
+                let mut rest = m.0.clone();
+                rest[i].1 -= 1;
+                rest.retain(|(_, e)| *e != 0);
+                let mut term = Poly::zero();
+                term.add_term(Monomial(rest), c * f64::from(*e));
+                out = out.add(&term.mul(&da));
+            }
+        }
+        out
+    }
+
     /// Leading coefficient's sign, for canonical signs of odd and even functions' arguments.
     pub fn leading_sign(&self) -> f64 {
         self.terms.values().next().map_or(1.0, |c| c.signum())
+    }
+}
+
+/// The derivative of one atom (see [`Poly::derivative`]): the chain rule through functions,
+/// powers and the shapes' positions and beam lengths. A shape `X^(k)` (the k-th derivative in
+/// the position, `(lambda/L)^k X^(k)(u)` with `u = lambda (xi/L + 1/2)`) varies as
+/// `X^(k+1) (dxi - xi dL / L) - k X^(k) dL / L`.
+fn atom_derivative(a: &Atom, wrt: &dyn Wrt) -> Poly {
+    match a {
+        Atom::Param(n) => wrt.param(n),
+        Atom::Func(f, u) => {
+            let du = u.derivative(wrt);
+            if du.is_zero() {
+                return du;
+            }
+            let outer = match f {
+                Func::Sqrt => Poly::func(Func::Sqrt, u).powi(-1).scale(0.5),
+                Func::Sin => Poly::func(Func::Cos, u),
+                Func::Cos => Poly::func(Func::Sin, u).scale(-1.0),
+                Func::Exp => Poly::func(Func::Exp, u),
+                Func::Ln => u.powi(-1),
+            };
+            outer.mul(&du)
+        }
+        Atom::Shape { mode, deriv, xi } => {
+            let dxi = xi.derivative(wrt);
+            let length = wrt.mode_length(mode);
+            let dl = length.derivative(wrt);
+            if dxi.is_zero() && dl.is_zero() {
+                return Poly::zero();
+            }
+            let next = Poly::atom(Atom::Shape {
+                mode: mode.clone(),
+                deriv: deriv + 1,
+                xi: xi.clone(),
+            });
+            let per_length = dl.div(&length);
+            let along = next.mul(&dxi.sub(&xi.mul(&per_length)));
+            along.sub(&Poly::atom(a.clone()).mul(&per_length).scale(f64::from(*deriv)))
+        }
+        Atom::Pow(b, e) => {
+            // b^e (e' ln b + e b' / b).
+            let (db, de) = (b.derivative(wrt), e.derivative(wrt));
+            if db.is_zero() && de.is_zero() {
+                return Poly::zero();
+            }
+            let inner = de
+                .mul(&Poly::func(Func::Ln, b))
+                .add(&e.mul(&db).div(b));
+            Poly::atom(a.clone()).mul(&inner)
+        }
     }
 }
 
@@ -394,8 +481,8 @@ impl fmt::Display for Atom {
             Atom::Param(n) => write!(f, "{n}"),
             Atom::Func(func, p) => write!(f, "{}({p})", func.name()),
             Atom::Shape { mode, deriv, xi } => {
-                let prime = if *deriv == 1 { "'" } else { "" };
-                write!(f, "X_{mode}{prime}({xi})")
+                let primes = "'".repeat(usize::from(*deriv));
+                write!(f, "X_{mode}{primes}({xi})")
             }
             Atom::Pow(b, e) => write!(f, "({b})^({e})"),
         }

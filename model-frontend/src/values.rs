@@ -252,11 +252,6 @@ impl Env for Values<'_> {
         let Some(m) = self.vehicle.mode(mode) else {
             return f64::NAN;
         };
-        let length = m.length.eval(self);
-        if deriv == 0 {
-            m.shape.shape(xi, length)
-        } else {
-            m.shape.slope(xi, length)
-        }
+        m.shape.derivative(deriv, xi, m.length.eval(self))
     }
 }
