@@ -187,4 +187,24 @@ mod tests {
         let fd = (m.shape(2.0 + h, 20.0) - m.shape(2.0 - h, 20.0)) / (2.0 * h);
         assert!((fd - m.slope(2.0, 20.0)).abs() < 1e-7);
     }
+
+    #[test]
+    fn higher_derivatives_differentiate_the_lower_ones() {
+        let h = 1e-6;
+        for order in 1..=4 {
+            let m = FreeFreeMode::new(order).unwrap();
+            for xi in [-9.0, -2.5, 0.0, 4.0, 10.0] {
+                for k in 0..4u8 {
+                    let fd = (m.derivative(k, xi + h, 20.0) - m.derivative(k, xi - h, 20.0))
+                        / (2.0 * h);
+                    let exact = m.derivative(k + 1, xi, 20.0);
+                    assert!((fd - exact).abs() < 1e-7, "order {order}, k {k}: {fd} vs {exact}");
+                }
+                // The free ends carry no moment and no shear.
+                for k in [2, 3] {
+                    assert!(m.derivative(k, 10.0, 20.0).abs() < 1e-9);
+                }
+            }
+        }
+    }
 }
