@@ -59,7 +59,7 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
         quote! { let #id = params.#id; }
     });
     let unpack: Vec<_> = unpack.collect();
-    let shapes = ShapeNames::new(v, s);
+    let shapes = ShapeNames::new(v, &[s]);
     let derive = v.params.iter().filter_map(|p| match &p.value {
         ParamValue::Derived(e) => {
             let id = ident(&p.name);
@@ -71,27 +71,9 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
     let derive: Vec<_> = derive.collect();
     let shape_lets: Vec<_> = shapes.lets.iter().collect();
 
-    let mut assigns = Vec::new();
-    for (kind, mat) in s.named() {
-        let f = format_ident!("{}", kind.field());
-        for i in 0..mat.rows {
-            for j in 0..mat.cols {
-                let e = mat.get(i, j);
-                if !e.is_zero() {
-                    let code = poly_tokens(e, &shapes);
-                    let (i, j) = (usize_lit(i), usize_lit(j));
-                    assigns.push(quote! { sys.#f[(#i, #j)] = #code; });
-                }
-            }
-        }
-    }
-    for (i, p) in s.input_positions.iter().enumerate() {
-        if !p.is_zero() {
-            let code = poly_tokens(p, &shapes);
-            let i = usize_lit(i);
-            assigns.push(quote! { sys.input_positions[#i] = #code; });
-        }
-    }
+    let assigns = crate::emit_derivative::assignments(s, &shapes);
+    let derivative_fns =
+        crate::emit_derivative::derivative_fns(model, &params_ty, (n, ni, no), &unpack, &derive);
 
     let dof_names = v.dofs.iter().map(|d| &d.name);
     let input_names = v.inputs.iter().map(|d| &d.name);
@@ -148,6 +130,20 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
                 #solver
             }
 
+            #derivative_fns
+
+            /// Why `name` is no primary parameter: the parameter struct's own error for it
+            /// (unknown, or derived from the ones named).
+            fn not_primary(name: &str) -> ::model_runtime::ParamError {
+                let mut probe = <#params_ty as ::core::default::Default>::default();
+                ::model_runtime::ParamSet::set(&mut probe, name, 1.0)
+                    .err()
+                    .unwrap_or_else(|| ::model_runtime::ParamError::Unknown {
+                        name: name.into(),
+                        valid: ::std::vec::Vec::new(),
+                    })
+            }
+
             /// The matrices at `params` with the generated output solver.
             pub fn system(params: &#params_ty) -> ::model_runtime::CompiledSystem<#n_lit, #ni_lit, #no_lit> {
                 ::model_runtime::CompiledSystem {
@@ -196,6 +192,27 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
                 let params = <#params_ty as ::model_runtime::ParamSet>::from_overrides(overrides)?;
                 Ok(Self::layout_at(&params))
             }
+
+            fn derivative(
+                &self,
+                overrides: &[(&str, f64)],
+                param: &str,
+            ) -> ::core::result::Result<::model_runtime::DynSystem, ::model_runtime::ParamError> {
+                let params = <#params_ty as ::model_runtime::ParamSet>::from_overrides(overrides)?;
+                match Self::derivative_at(&params, param) {
+                    Some(d) => Ok(d.to_dyn()),
+                    None => Err(Self::not_primary(param)),
+                }
+            }
+
+            fn symbolic_derivative(
+                &self,
+                param: &str,
+            ) -> ::core::result::Result<::std::string::String, ::model_runtime::ParamError> {
+                Self::symbolic_derivative_text(param)
+                    .map(::std::string::String::from)
+                    .ok_or_else(|| Self::not_primary(param))
+            }
         }
     }
 }
@@ -218,15 +235,17 @@ pub(crate) struct Params<'a> {
 pub(crate) struct ShapeNames<'v> {
     vehicle: &'v Vehicle,
     locals: BTreeMap<Atom, Ident>,
-    lets: Vec<TokenStream>,
+    pub(crate) lets: Vec<TokenStream>,
 }
 
 impl<'v> ShapeNames<'v> {
-    fn new(v: &'v Vehicle, s: &model_frontend::SymbolicSystem) -> Self {
+    pub(crate) fn new(v: &'v Vehicle, systems: &[&model_frontend::SymbolicSystem]) -> Self {
         let mut atoms = Vec::new();
-        for (_, mat) in s.named() {
-            for p in &mat.data {
-                p.atoms(&mut atoms);
+        for s in systems {
+            for (_, mat) in s.named() {
+                for p in &mat.data {
+                    p.atoms(&mut atoms);
+                }
             }
         }
         let mut me = ShapeNames {
@@ -238,15 +257,15 @@ impl<'v> ShapeNames<'v> {
         for a in atoms {
             if let Atom::Shape { mode, deriv, xi } = &a {
                 let k = count.entry((mode.clone(), *deriv)).or_insert(0);
-                let prefix = if *deriv == 0 { "x" } else { "dx" };
+                let prefix = match deriv {
+                    0 => "x".to_string(),
+                    1 => "dx".to_string(),
+                    k => format!("d{k}x"),
+                };
                 let local = format_ident!("{}_{}_{}", prefix, rust_name(&mode.to_lowercase()), *k);
                 *k += 1;
-                let f = shape_fn(mode, *deriv);
-                let length = v.mode(mode).map_or_else(Poly::zero, |m| m.length.clone());
-                let xi_code = poly_tokens(xi, &me);
-                let l_code = poly_tokens(&length, &me);
-                me.lets
-                    .push(quote! { let #local = Self::#f(#xi_code, #l_code); });
+                let call = shape_call(&me, mode, *deriv, xi);
+                me.lets.push(quote! { let #local = #call; });
                 me.locals.insert(a.clone(), local);
             }
         }
@@ -271,6 +290,12 @@ impl<'v> ShapeNames<'v> {
                 m.dof, sh.order
             );
             let doc_dx = format!("Slope dX/dxi (1/m) of the mode shape of `{}`.", m.dof);
+            let dk = shape_fn(&m.dof, 2);
+            let doc_dk = format!(
+                "The k-th derivative d^k X/dxi^k (1/m^k) of the mode shape of `{}` (in the \
+                 derivatives of the matrices with respect to positions and lengths).",
+                m.dof
+            );
             out.push(quote! {
                 #[doc = #doc_x]
                 #[allow(dead_code)]
@@ -284,6 +309,16 @@ impl<'v> ShapeNames<'v> {
                     let u = #lambda * (xi / length + 0.5);
                     #lambda / length * (u.cos() + #g * u.sin() + 0.5 * (#omg * u.exp() + #opg * (-u).exp()))
                 }
+                #[doc = #doc_dk]
+                #[allow(dead_code)]
+                fn #dk(k: i32, xi: f64, length: f64) -> f64 {
+                    let u = #lambda * (xi / length + 0.5);
+                    let shift = f64::from(k) * ::std::f64::consts::FRAC_PI_2;
+                    let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+                    (#lambda / length).powi(k)
+                        * ((u + shift).sin() - #g * (u + shift).cos()
+                            + 0.5 * (#omg * u.exp() - sign * #opg * (-u).exp()))
+                }
             });
         }
         out
@@ -292,10 +327,27 @@ impl<'v> ShapeNames<'v> {
 
 fn shape_fn(mode: &str, deriv: u8) -> Ident {
     let m = rust_name(&mode.to_lowercase());
-    if deriv == 0 {
-        format_ident!("shape_{}", m)
+    match deriv {
+        0 => format_ident!("shape_{}", m),
+        1 => format_ident!("slope_{}", m),
+        _ => format_ident!("shape_derivative_{}", m),
+    }
+}
+
+/// The call that computes mode `mode`'s shape derivative of order `deriv` at `xi`.
+fn shape_call(locals: &ShapeNames, mode: &str, deriv: u8, xi: &Poly) -> TokenStream {
+    let f = shape_fn(mode, deriv);
+    let inner = poly_tokens(xi, locals);
+    let length = locals
+        .vehicle
+        .mode(mode)
+        .map_or_else(Poly::zero, |m| m.length.clone());
+    let l = poly_tokens(&length, locals);
+    if deriv <= 1 {
+        quote! { Self::#f(#inner, #l) }
     } else {
-        format_ident!("slope_{}", m)
+        let k = proc_macro2::Literal::i32_unsuffixed(i32::from(deriv));
+        quote! { Self::#f(#k, #inner, #l) }
     }
 }
 
@@ -411,17 +463,8 @@ fn atom_tokens(a: &Atom, locals: &ShapeNames) -> TokenStream {
             let method = format_ident!("{}", f.name());
             quote! { (#inner).#method() }
         }
-        Atom::Shape { mode, deriv, xi } => {
-            // A shape not bound to a local is computed in place.
-            let f = shape_fn(mode, *deriv);
-            let inner = poly_tokens(xi, locals);
-            let length = locals
-                .vehicle
-                .mode(mode)
-                .map_or_else(Poly::zero, |m| m.length.clone());
-            let l = poly_tokens(&length, locals);
-            quote! { Self::#f(#inner, #l) }
-        }
+        // A shape not bound to a local is computed in place.
+        Atom::Shape { mode, deriv, xi } => shape_call(locals, mode, *deriv, xi),
         Atom::Pow(b, e) => {
             let b = poly_tokens(b, locals);
             let e = poly_tokens(e, locals);

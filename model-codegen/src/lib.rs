@@ -4,6 +4,7 @@
 //! `vehicle!` macro; the runtime does not depend on it.
 
 pub mod emit;
+mod emit_derivative;
 mod emit_layout;
 mod emit_params;
 pub mod emit_solver;

@@ -195,10 +195,13 @@ mod tests {
             let m = FreeFreeMode::new(order).unwrap();
             for xi in [-9.0, -2.5, 0.0, 4.0, 10.0] {
                 for k in 0..4u8 {
-                    let fd = (m.derivative(k, xi + h, 20.0) - m.derivative(k, xi - h, 20.0))
-                        / (2.0 * h);
+                    let fd =
+                        (m.derivative(k, xi + h, 20.0) - m.derivative(k, xi - h, 20.0)) / (2.0 * h);
                     let exact = m.derivative(k + 1, xi, 20.0);
-                    assert!((fd - exact).abs() < 1e-7, "order {order}, k {k}: {fd} vs {exact}");
+                    assert!(
+                        (fd - exact).abs() < 1e-7,
+                        "order {order}, k {k}: {fd} vs {exact}"
+                    );
                 }
                 // The free ends carry no moment and no shear.
                 for k in [2, 3] {

@@ -64,7 +64,9 @@ impl Wrt for WrtParam<'_> {
         }
         // Derived parameters are acyclic (resolution checks it), so this recursion ends.
         let d = e.derivative(self);
-        self.derived.borrow_mut().insert(name.to_string(), d.clone());
+        self.derived
+            .borrow_mut()
+            .insert(name.to_string(), d.clone());
         d
     }
 

@@ -440,7 +440,11 @@ fn atom_derivative(a: &Atom, wrt: &dyn Wrt) -> Poly {
             });
             let per_length = dl.div(&length);
             let along = next.mul(&dxi.sub(&xi.mul(&per_length)));
-            along.sub(&Poly::atom(a.clone()).mul(&per_length).scale(f64::from(*deriv)))
+            along.sub(
+                &Poly::atom(a.clone())
+                    .mul(&per_length)
+                    .scale(f64::from(*deriv)),
+            )
         }
         Atom::Pow(b, e) => {
             // b^e (e' ln b + e b' / b).
@@ -448,9 +452,7 @@ fn atom_derivative(a: &Atom, wrt: &dyn Wrt) -> Poly {
             if db.is_zero() && de.is_zero() {
                 return Poly::zero();
             }
-            let inner = de
-                .mul(&Poly::func(Func::Ln, b))
-                .add(&e.mul(&db).div(b));
+            let inner = de.mul(&Poly::func(Func::Ln, b)).add(&e.mul(&db).div(b));
             Poly::atom(a.clone()).mul(&inner)
         }
     }

@@ -28,8 +28,8 @@ fn derivatives_match_central_differences() {
     for file in FILES {
         let text = std::fs::read_to_string(format!("{root}/{file}")).unwrap();
         let mut loader = FsLoader::new(root);
-        let model = model_frontend::check_with(file, &text, &mut loader)
-            .unwrap_or_else(|e| panic!("{e}"));
+        let model =
+            model_frontend::check_with(file, &text, &mut loader).unwrap_or_else(|e| panic!("{e}"));
         let v = &model.vehicle;
         let defaults = model.defaults();
         let scale: Vec<f64> = entries(&model.symbolic, &defaults)
@@ -47,7 +47,12 @@ fn derivatives_match_central_differences() {
                 entries(&model.symbolic, &values)
             };
             let (plus, minus) = (at(x + h), at(x - h));
-            for (e, ((a, (b, c)), s)) in exact.iter().zip(plus.iter().zip(&minus)).zip(&scale).enumerate() {
+            for (e, ((a, (b, c)), s)) in exact
+                .iter()
+                .zip(plus.iter().zip(&minus))
+                .zip(&scale)
+                .enumerate()
+            {
                 let fd = (b - c) / (2.0 * h);
                 // Central differences are good to about h^2 and eps |entry| / h.
                 let tol = 1e-6 * (a.abs() + s / x.abs().max(1e-3)) + 1e-9 * s / h;

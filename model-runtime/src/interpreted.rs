@@ -3,9 +3,10 @@
 //! the sparse one the macro would generate, planned once when the file is loaded.
 
 use std::path::Path;
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
-use model_frontend::{CheckedModel, Diagnostics, Layout, Values};
+use model_frontend::derivative::WrtParam;
+use model_frontend::{CheckedModel, Diagnostics, Layout, SymbolicSystem, Values};
 
 use crate::model::{Model, ModelInfo, ParamSpec};
 use crate::sparse::{Pattern, Plan, Program, SparseSystem};
@@ -19,6 +20,8 @@ pub struct Interpreted {
     info: ModelInfo,
     /// The sparse output solve, planned once on the file's symbolic sparsity.
     program: Arc<Program>,
+    /// The symbolic derivatives with respect to each primary parameter, found on first use.
+    derivatives: Arc<OnceLock<Vec<(String, SymbolicSystem)>>>,
 }
 
 /// Why a file could not be loaded.
@@ -73,6 +76,7 @@ impl Interpreted {
             model,
             info,
             program,
+            derivatives: Arc::default(),
         })
     }
 
@@ -102,21 +106,30 @@ impl Interpreted {
     pub fn system(&self, overrides: &[(&str, f64)]) -> Result<DynSystem, ParamError> {
         let values = self.values(overrides)?;
         values.check()?;
-        let s = &self.model.symbolic;
-        let dense = |m: &model_frontend::SymMatrix| {
-            nalgebra::DMatrix::from_row_slice(m.rows, m.cols, &m.eval(&values))
-        };
-        let positions: Vec<f64> = s.input_positions.iter().map(|p| p.eval(&values)).collect();
-        Ok(DynSystem {
-            m: dense(&s.m),
-            c: dense(&s.c),
-            k: dense(&s.k),
-            ku: dense(&s.ku),
-            cu: dense(&s.cu),
-            mu: dense(&s.mu),
-            out: dense(&s.out),
-            input_positions: nalgebra::DVector::from_vec(positions),
-        })
+        Ok(evaluate(&self.model.symbolic, &values))
+    }
+
+    /// The symbolic derivatives with respect to the primary parameter `param`.
+    fn derivative_of(&self, param: &str) -> Result<&SymbolicSystem, ParamError> {
+        let all = self.derivatives.get_or_init(|| {
+            let v = &self.model.vehicle;
+            model_frontend::derivative::primaries(v)
+                .into_iter()
+                .filter_map(|p| {
+                    let d = self.model.symbolic.derivative(v, &p).ok()?;
+                    Some((p, d))
+                })
+                .collect()
+        });
+        match all.iter().find(|(p, _)| p == param) {
+            Some((_, d)) => Ok(d),
+            None => Err(WrtParam::new(&self.model.vehicle, param)
+                .err()
+                .unwrap_or_else(|| ParamError::Unknown {
+                    name: param.to_string(),
+                    valid: Vec::new(),
+                })),
+        }
     }
 
     /// Parameter values at the defaults with `overrides` applied.
@@ -126,6 +139,24 @@ impl Interpreted {
             values.set(name, *value)?;
         }
         Ok(values)
+    }
+}
+
+/// The matrices of `s` at `values`, with dynamic sizes.
+fn evaluate(s: &SymbolicSystem, values: &Values) -> DynSystem {
+    let dense = |m: &model_frontend::SymMatrix| {
+        nalgebra::DMatrix::from_row_slice(m.rows, m.cols, &m.eval(values))
+    };
+    let positions: Vec<f64> = s.input_positions.iter().map(|p| p.eval(values)).collect();
+    DynSystem {
+        m: dense(&s.m),
+        c: dense(&s.c),
+        k: dense(&s.k),
+        ku: dense(&s.ku),
+        cu: dense(&s.cu),
+        mu: dense(&s.mu),
+        out: dense(&s.out),
+        input_positions: nalgebra::DVector::from_vec(positions),
     }
 }
 
@@ -139,6 +170,22 @@ impl Model for Interpreted {
             system: self.system(overrides)?,
             program: Arc::clone(&self.program),
         }))
+    }
+
+    fn derivative(&self, overrides: &[(&str, f64)], param: &str) -> Result<DynSystem, ParamError> {
+        let d = self.derivative_of(param)?;
+        let values = self.values(overrides)?;
+        values.check()?;
+        Ok(evaluate(d, &values))
+    }
+
+    fn symbolic_derivative(&self, param: &str) -> Result<String, ParamError> {
+        let d = self.derivative_of(param)?;
+        Ok(model_frontend::derivative::derivative_text(
+            &self.model.vehicle,
+            param,
+            d,
+        ))
     }
 
     fn layout(&self, overrides: &[(&str, f64)]) -> Result<Layout, ParamError> {

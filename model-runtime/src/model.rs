@@ -156,6 +156,19 @@ pub trait Model: Send + Sync {
     /// them, element stiffnesses.
     fn layout(&self, overrides: &[(&str, f64)]) -> Result<Layout, ParamError>;
 
+    /// The derivatives of the matrices and input positions (the fields of the result) with
+    /// respect to the primary parameter `param`, at the defaults with `overrides` applied;
+    /// symbolic, chained through the derived parameters, evaluated (no differences). An
+    /// unknown or derived `param` is refused.
+    fn derivative(
+        &self,
+        overrides: &[(&str, f64)],
+        param: &str,
+    ) -> Result<crate::DynSystem, ParamError>;
+
+    /// The same derivatives in symbolic form, as text (`railvib matrices --symbolic --wrt`).
+    fn symbolic_derivative(&self, param: &str) -> Result<String, ParamError>;
+
     /// Builds and checks the matrices at `overrides`, then simulates `length` metres at `v`
     /// (m/s) on a realisation of `track` ([`crate::timedomain`]): compiled models on their
     /// generated fixed-size matrices, files on the same integrator with dynamic sizes.

@@ -18,6 +18,10 @@ pub struct MatricesArgs {
     /// Print the symbolic form instead of the numbers.
     #[arg(long)]
     pub symbolic: bool,
+    /// Print the derivatives of the matrices (and of the input positions) with respect to
+    /// this primary parameter instead: symbolic with --symbolic, else their values.
+    #[arg(long, value_name = "NAME")]
+    pub wrt: Option<String>,
     /// Output format (json: each matrix's rows of numbers with its row and column labels,
     /// exact to the last bit).
     #[arg(long, value_enum, default_value_t = Format::Table)]
@@ -36,9 +40,15 @@ impl MatricesArgs {
                     "--symbolic prints text; --format json gives the numbers",
                 ));
             }
-            return print(&info.symbolic);
+            return match &self.wrt {
+                Some(p) => print(&l.get().symbolic_derivative(p)?),
+                None => print(&info.symbolic),
+            };
         }
-        let sys = l.get().build(&l.overrides())?.to_dyn();
+        let sys = match &self.wrt {
+            Some(p) => l.get().derivative(&l.overrides(), p)?,
+            None => l.get().build(&l.overrides())?.to_dyn(),
+        };
         let labels = |kind: MatrixKind| kind.labels(&info.dofs, &info.inputs, &info.outputs);
         if format == Format::Json {
             let mut doc = serde_json::Map::new();
@@ -52,16 +62,27 @@ impl MatricesArgs {
                     json!({"rows": rows, "columns": cols, "values": values}),
                 );
             }
-            let doc = json!({"model": info.name, "matrices": doc});
+            let doc = match &self.wrt {
+                Some(p) => json!({"model": info.name, "wrt": p, "derivatives": doc}),
+                None => json!({"model": info.name, "matrices": doc}),
+            };
             return print(&format!(
                 "{}\n",
                 serde_json::to_string_pretty(&doc).unwrap_or_default()
             ));
         }
         let mut t = String::new();
+        let prefix = self.wrt.as_ref().map(|p| ("d", format!("/d{p}")));
         for (name, m) in sys.named() {
             let (rows, cols) = labels(name);
-            let _ = writeln!(t, "{name}:");
+            match &prefix {
+                Some((d, wrt)) => {
+                    let _ = writeln!(t, "{d}{name}{wrt}:");
+                }
+                None => {
+                    let _ = writeln!(t, "{name}:");
+                }
+            }
             let _ = write!(t, "{:>8}", "");
             for c in cols {
                 let _ = write!(t, " {c:>13}");

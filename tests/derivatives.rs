@@ -1,0 +1,121 @@
+//! The matrices' derivatives with respect to every primary parameter: the generated code
+//! against the file loaded at run time (1e-12), both against central differences of the
+//! matrices, and the CLI's `matrices --wrt`.
+
+use std::path::Path;
+use std::process::Command;
+
+use railvib::model_runtime::{DynSystem, Interpreted, Model};
+
+/// Every entry of the seven matrices and of the input positions.
+fn entries(s: &DynSystem) -> Vec<f64> {
+    let mut out: Vec<f64> = s
+        .named()
+        .iter()
+        .flat_map(|(_, m)| m.iter().copied())
+        .collect();
+    out.extend(s.input_positions.iter());
+    out
+}
+
+/// `models/<name>.rv` for each registered model.
+fn registered() -> Vec<(&'static dyn Model, Interpreted)> {
+    railvib::models::registry()
+        .iter()
+        .map(|&m| {
+            let path = format!("models/{}.rv", m.info().name);
+            let file = Interpreted::from_file(Path::new(&path)).unwrap_or_else(|e| panic!("{e}"));
+            (m, file)
+        })
+        .collect()
+}
+
+#[test]
+fn generated_derivatives_equal_the_interpreted_ones_and_the_differences() {
+    for (compiled, file) in registered() {
+        let info = compiled.info();
+        let scale: Vec<f64> = entries(&compiled.build(&[]).unwrap().to_dyn())
+            .iter()
+            .map(|x| x.abs())
+            .collect();
+        for p in info.primary_names() {
+            let a = entries(&compiled.derivative(&[], p).unwrap());
+            let b = entries(&file.derivative(&[], p).unwrap());
+            let x = info.params.iter().find(|q| q.name == p).unwrap().default;
+            let per_unit = |s: f64| s / x.abs().max(1e-3);
+            for (e, ((a, b), s)) in a.iter().zip(&b).zip(&scale).enumerate() {
+                assert!(
+                    (a - b).abs() <= 1e-12 * (a.abs() + per_unit(*s)),
+                    "{}, d/d{p}, entry {e}: generated {a}, interpreted {b}",
+                    info.name
+                );
+            }
+            let h = 1e-6 * x.abs().max(1e-3);
+            let at = |x: f64| entries(&compiled.build(&[(p, x)]).unwrap().to_dyn());
+            let (plus, minus) = (at(x + h), at(x - h));
+            for (e, (a, (u, d))) in a.iter().zip(plus.iter().zip(&minus)).enumerate() {
+                let fd = (u - d) / (2.0 * h);
+                let tol = 1e-6 * (a.abs() + per_unit(scale[e])) + 1e-9 * scale[e] / h;
+                assert!(
+                    (a - fd).abs() <= tol,
+                    "{}, d/d{p}, entry {e}: {a} vs {fd} by differences",
+                    info.name
+                );
+            }
+        }
+        // A derived parameter and an unknown name are refused, by both.
+        let derived = info.params.iter().find(|q| q.is_derived()).unwrap();
+        for m in [compiled, &file as &dyn Model] {
+            assert!(m.derivative(&[], &derived.name).is_err());
+            assert!(m.derivative(&[], "no_such_parameter").is_err());
+            assert!(m.symbolic_derivative("no_such_parameter").is_err());
+        }
+        // The symbolic text is the same.
+        let p = info.primary_names()[0];
+        assert_eq!(
+            compiled.symbolic_derivative(p).unwrap(),
+            file.symbolic_derivative(p).unwrap()
+        );
+    }
+}
+
+fn railvib(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_railvib"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn the_cli_prints_derivatives() {
+    let (code, text, _) = railvib(&[
+        "matrices",
+        "--model",
+        "flexible",
+        "--symbolic",
+        "--wrt",
+        "kzc",
+    ]);
+    assert_eq!(code, 0);
+    assert!(text.starts_with("vehicle flexible: derivatives with respect to kzc"));
+    assert!(text.contains("dK[zc, zc] = 4"), "{text}");
+    let (code, json, _) = railvib(&[
+        "matrices", "--model", "flexible", "--wrt", "kzc", "--format", "json",
+    ]);
+    assert_eq!(code, 0);
+    let doc: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(doc["wrt"], "kzc");
+    assert_eq!(doc["derivatives"]["K"]["values"][0][0], 4.0);
+    let (code, _, err) = railvib(&["matrices", "--model", "flexible", "--wrt", "czc"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("derived"), "{err}");
+    let (code, _, err) = railvib(&["matrices", "--model", "flexible", "--wrt", "nope"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("unknown parameter `nope`"), "{err}");
+}
