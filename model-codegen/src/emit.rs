@@ -73,7 +73,7 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
 
     let assigns = crate::emit_derivative::assignments(s, &shapes);
     let derivative_fns =
-        crate::emit_derivative::derivative_fns(model, &params_ty, (n, ni, no), &unpack, &derive);
+        crate::emit_derivative::derivative_fns(model, &params_ty, (n, ni, no));
 
     let dof_names = v.dofs.iter().map(|d| &d.name);
     let input_names = v.inputs.iter().map(|d| &d.name);
@@ -200,7 +200,7 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
             ) -> ::core::result::Result<::model_runtime::DynSystem, ::model_runtime::ParamError> {
                 let params = <#params_ty as ::model_runtime::ParamSet>::from_overrides(overrides)?;
                 match Self::derivative_at(&params, param) {
-                    Some(d) => Ok(d.to_dyn()),
+                    Some(d) => Ok(d),
                     None => Err(Self::not_primary(param)),
                 }
             }

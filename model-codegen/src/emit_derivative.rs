@@ -2,14 +2,21 @@
 //! arm per parameter assigning the non-zero entries of `dM/dp`, `dC/dp`, .. and of the input
 //! positions' derivatives (symbolic, simplified, chained through the derived parameters by
 //! `model_frontend::derivative`), and the same derivatives as text.
+//!
+//! Derived parameters' definitions never contain mode shapes (the shapes enter the matrices
+//! directly), so the prologue binds them without shape locals.
 
 use proc_macro2::{Ident, TokenStream};
 use quote::{format_ident, quote};
 
+use std::collections::BTreeSet;
+
 use model_frontend::derivative::{derivative_text, primaries};
+use model_frontend::ir::{ParamValue, Vehicle};
+use model_frontend::poly::Atom;
 use model_frontend::{CheckedModel, SymbolicSystem};
 
-use crate::emit::{poly_tokens, usize_lit, ShapeNames};
+use crate::emit::{ident, poly_tokens, rust_name, usize_lit, ShapeNames};
 
 /// `derivative_at` and `symbolic_derivative_text` for the model's `impl` block: reads the
 /// parameter struct through `unpack` and `derive` (the `assemble` function's prologue).
@@ -17,10 +24,9 @@ pub(crate) fn derivative_fns(
     model: &CheckedModel,
     params_ty: &Ident,
     sizes: (usize, usize, usize),
-    unpack: &[TokenStream],
-    derive: &[TokenStream],
 ) -> TokenStream {
     let v = &model.vehicle;
+    let (n, ni, no) = (usize_lit(sizes.0), usize_lit(sizes.1), usize_lit(sizes.2));
     let names = primaries(v);
     let systems: Vec<SymbolicSystem> = names
         .iter()
@@ -31,35 +37,47 @@ pub(crate) fn derivative_fns(
                 .expect("a primary parameter can be differentiated by")
         })
         .collect();
-    let refs: Vec<&SymbolicSystem> = systems.iter().collect();
-    let shapes = ShapeNames::new(v, &refs);
-    let shape_lets = &shapes.lets;
-    let arms = names.iter().zip(&systems).map(|(name, d)| {
+    // One function per parameter, binding only the parameters and shapes its entries use:
+    // a train's derivatives are thousands of assignments, each touching a few of them.
+    let fns: Vec<Ident> = names
+        .iter()
+        .map(|p| format_ident!("derivative_wrt_{}", rust_name(p)))
+        .collect();
+    let bodies = fns.iter().zip(&systems).map(|(f, d)| {
+        let shapes = ShapeNames::new(v, &[d]);
+        let (unpack, derive) = prologue(v, d);
+        let shape_lets = &shapes.lets;
         let assigns = assignments(d, &shapes);
-        quote! { #name => { #(#assigns)* } }
+        quote! {
+            #[allow(non_snake_case, unused_variables, unused_mut, clippy::all)]
+            fn #f(params: &#params_ty) -> ::model_runtime::DynSystem {
+                #(#unpack)*
+                #(#derive)*
+                #(#shape_lets)*
+                let mut sys = ::model_runtime::DynSystem::zeros(#n, #ni, #no);
+                #(#assigns)*
+                sys
+            }
+        }
     });
+    let arms = names
+        .iter()
+        .zip(&fns)
+        .map(|(name, f)| quote! { #name => Self::#f(params) });
     let texts = names.iter().zip(&systems).map(|(name, d)| {
         let text = derivative_text(v, name, d);
         quote! { #name => Some(#text) }
     });
-    let (n, ni, no) = (usize_lit(sizes.0), usize_lit(sizes.1), usize_lit(sizes.2));
     quote! {
+        #(#bodies)*
+
         /// The derivatives of the matrices and input positions at `params` with respect to the
         /// primary parameter `wrt`, in straight-line code; `None` for another name.
-        #[allow(non_snake_case, unused_variables, unused_mut, clippy::all)]
-        pub fn derivative_at(
-            params: &#params_ty,
-            wrt: &str,
-        ) -> Option<::model_runtime::FixedSystem<#n, #ni, #no>> {
-            #(#unpack)*
-            #(#derive)*
-            #(#shape_lets)*
-            let mut sys = ::model_runtime::FixedSystem::<#n, #ni, #no>::zeros();
-            match wrt {
-                #(#arms)*
+        pub fn derivative_at(params: &#params_ty, wrt: &str) -> Option<::model_runtime::DynSystem> {
+            Some(match wrt {
+                #(#arms,)*
                 _ => return None,
-            }
-            Some(sys)
+            })
         }
 
         /// The symbolic derivatives with respect to the primary parameter `wrt`, as text.
@@ -70,6 +88,52 @@ pub(crate) fn derivative_fns(
             }
         }
     }
+}
+
+/// `let NAME = params.NAME;` for the primary parameters `d` uses and `let NAME = EXPR;` for
+/// the derived ones (in dependency order), through the definitions and the beams' lengths.
+fn prologue(v: &Vehicle, d: &SymbolicSystem) -> (Vec<TokenStream>, Vec<TokenStream>) {
+    let mut atoms = Vec::new();
+    let mut used: BTreeSet<String> = BTreeSet::new();
+    for (_, mat) in d.named() {
+        for p in &mat.data {
+            used.extend(p.params());
+            p.atoms(&mut atoms);
+        }
+    }
+    for p in &d.input_positions {
+        used.extend(p.params());
+        p.atoms(&mut atoms);
+    }
+    for a in &atoms {
+        if let Atom::Shape { mode, .. } = a {
+            if let Some(m) = v.mode(mode) {
+                used.extend(m.length.params());
+            }
+        }
+    }
+    // Derived parameters in reverse order close the set over their definitions.
+    for p in v.params.iter().rev() {
+        if let ParamValue::Derived(e) = &p.value {
+            if used.contains(&p.name) {
+                used.extend(e.params());
+            }
+        }
+    }
+    let mut unpack = Vec::new();
+    let mut derive = Vec::new();
+    let no_shapes = ShapeNames::new(v, &[]);
+    for p in v.params.iter().filter(|p| used.contains(&p.name)) {
+        let id = ident(&p.name);
+        match &p.value {
+            ParamValue::Primary(_) => unpack.push(quote! { let #id = params.#id; }),
+            ParamValue::Derived(e) => {
+                let code = poly_tokens(e, &no_shapes);
+                derive.push(quote! { let #id = #code; });
+            }
+        }
+    }
+    (unpack, derive)
 }
 
 /// `sys.FIELD[(i, j)] = EXPR;` for each non-zero entry of `d`, and the input positions.

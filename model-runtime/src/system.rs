@@ -288,6 +288,20 @@ impl<const N: usize, const NI: usize, const NO: usize> From<FixedSystem<N, NI, N
 }
 
 impl DynSystem {
+    /// All matrices zero, for `n` coordinates, `ni` inputs and `no` outputs.
+    pub fn zeros(n: usize, ni: usize, no: usize) -> Self {
+        DynSystem {
+            m: DMatrix::zeros(n, n),
+            c: DMatrix::zeros(n, n),
+            k: DMatrix::zeros(n, n),
+            ku: DMatrix::zeros(n, ni),
+            cu: DMatrix::zeros(n, ni),
+            mu: DMatrix::zeros(n, ni),
+            out: DMatrix::zeros(no, n),
+            input_positions: DVector::zeros(ni),
+        }
+    }
+
     /// The matrix of `kind`.
     pub fn get(&self, kind: MatrixKind) -> &DMatrix<f64> {
         match kind {
