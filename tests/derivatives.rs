@@ -7,6 +7,9 @@ use std::process::Command;
 
 use railvib::model_runtime::{DynSystem, Interpreted, Model};
 
+// Ten vehicles: above the straight-line limit, so its derivatives are tapes.
+model_macro::vehicle!(Train10 = "benches/trains/vehicles_10.rv");
+
 /// Every entry of the seven matrices and of the input positions.
 fn entries(s: &DynSystem) -> Vec<f64> {
     let mut out: Vec<f64> = s
@@ -77,6 +80,39 @@ fn generated_derivatives_equal_the_interpreted_ones_and_the_differences() {
             file.symbolic_derivative(p).unwrap()
         );
     }
+}
+
+#[test]
+fn a_trains_tapes_evaluate_as_the_interpreter_bit_for_bit() {
+    let file = Interpreted::from_file(Path::new("benches/trains/vehicles_10.rv")).unwrap();
+    let compiled = Train10;
+    let names = compiled.info().primary_names();
+    assert_eq!(names.len(), 20);
+    for p in names {
+        let a = entries(&compiled.derivative(&[("mc", 41000.0)], p).unwrap());
+        let b = entries(&file.derivative(&[("mc", 41000.0)], p).unwrap());
+        assert_eq!(a, b, "d/d{p}");
+        assert_eq!(
+            compiled.symbolic_derivative(p).unwrap(),
+            file.symbolic_derivative(p).unwrap()
+        );
+    }
+    assert!(Train10::symbolic_derivative_text("spacing").is_some());
+    // The generator chose tapes for the train and straight-line code for one vehicle.
+    for (path, tapes) in [
+        ("benches/trains/vehicles_10.rv", true),
+        ("models/flexible.rv", false),
+    ] {
+        let model = Interpreted::from_file(Path::new(path)).unwrap();
+        let opts = model_codegen::EmitOptions {
+            vis: quote::quote! { pub },
+            type_name: quote::format_ident!("V"),
+            source: quote::quote! { "" },
+        };
+        let code = model_codegen::emit(model.checked(), &opts).to_string();
+        assert_eq!(code.contains("static TAPES"), tapes, "{path}");
+    }
+    assert!(compiled.derivative(&[], "nope").is_err());
 }
 
 fn railvib(args: &[&str]) -> (i32, String, String) {

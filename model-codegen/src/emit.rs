@@ -72,8 +72,7 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
     let shape_lets: Vec<_> = shapes.lets.iter().collect();
 
     let assigns = crate::emit_derivative::assignments(s, &shapes);
-    let derivative_fns =
-        crate::emit_derivative::derivative_fns(model, &params_ty, (n, ni, no));
+    let derivative_fns = crate::emit_derivative::derivative_fns(model, &params_ty, (n, ni, no));
 
     let dof_names = v.dofs.iter().map(|d| &d.name);
     let input_names = v.inputs.iter().map(|d| &d.name);

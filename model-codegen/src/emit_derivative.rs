@@ -6,7 +6,7 @@
 //! Derived parameters' definitions never contain mode shapes (the shapes enter the matrices
 //! directly), so the prologue binds them without shape locals.
 
-use proc_macro2::{Ident, TokenStream};
+use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use std::collections::BTreeSet;
@@ -14,9 +14,10 @@ use std::collections::BTreeSet;
 use model_frontend::derivative::{derivative_text, primaries};
 use model_frontend::ir::{ParamValue, Vehicle};
 use model_frontend::poly::Atom;
+use model_frontend::tape::Tape;
 use model_frontend::{CheckedModel, SymbolicSystem};
 
-use crate::emit::{ident, poly_tokens, rust_name, usize_lit, ShapeNames};
+use crate::emit::{ident, literal_signed, poly_tokens, rust_name, usize_lit, ShapeNames};
 
 /// `derivative_at` and `symbolic_derivative_text` for the model's `impl` block: reads the
 /// parameter struct through `unpack` and `derive` (the `assemble` function's prologue).
@@ -37,6 +38,10 @@ pub(crate) fn derivative_fns(
                 .expect("a primary parameter can be differentiated by")
         })
         .collect();
+    let entries: usize = systems.iter().map(nonzeros).sum();
+    if entries > STRAIGHT_LINE_LIMIT {
+        return tapes(model, params_ty, sizes, &names, &systems);
+    }
     // One function per parameter, binding only the parameters and shapes its entries use:
     // a train's derivatives are thousands of assignments, each touching a few of them.
     let fns: Vec<Ident> = names
@@ -78,6 +83,101 @@ pub(crate) fn derivative_fns(
                 #(#arms,)*
                 _ => return None,
             })
+        }
+
+        /// The symbolic derivatives with respect to the primary parameter `wrt`, as text.
+        pub fn symbolic_derivative_text(wrt: &str) -> Option<&'static str> {
+            match wrt {
+                #(#texts,)*
+                _ => None,
+            }
+        }
+    }
+}
+
+/// Above this many non-zero derivative entries over all primary parameters, the derivatives
+/// are emitted as tapes (`model_frontend::tape`, evaluated by `model_runtime::tape`) rather
+/// than straight-line code. Measured (release, a crate with one `vehicle!` call on the
+/// 20-vehicle benchmark file, 64 primary parameters, about 5 000 entries): 10.5 s with
+/// straight-line derivatives, against 5.9 s without any.
+pub const STRAIGHT_LINE_LIMIT: usize = 1500;
+
+/// The non-zero entries of `d` (matrices and input positions).
+fn nonzeros(d: &SymbolicSystem) -> usize {
+    let matrices: usize = d
+        .named()
+        .iter()
+        .map(|(_, m)| m.data.iter().filter(|p| !p.is_zero()).count())
+        .sum();
+    matrices + d.input_positions.iter().filter(|p| !p.is_zero()).count()
+}
+
+/// The derivatives as one static tape per primary parameter, evaluated at the parameters'
+/// values (primary and derived, in the file's order).
+fn tapes(
+    model: &CheckedModel,
+    params_ty: &Ident,
+    sizes: (usize, usize, usize),
+    names: &[String],
+    systems: &[SymbolicSystem],
+) -> TokenStream {
+    let v = &model.vehicle;
+    let (n, ni, no) = (usize_lit(sizes.0), usize_lit(sizes.1), usize_lit(sizes.2));
+    let table = |t: &[u32]| {
+        let items = t.iter().map(|&x| Literal::u32_unsuffixed(x));
+        quote! { ::std::borrow::Cow::Borrowed(&[#(#items),*]) }
+    };
+    let tapes = systems.iter().map(|d| {
+        let t = Tape::of(v, d);
+        let (ops, entries) = (table(&t.ops), table(&t.entries));
+        let consts = t.consts.iter().map(|&c| literal_signed(c));
+        quote! {
+            ::model_runtime::tape::Tape {
+                ops: #ops,
+                consts: ::std::borrow::Cow::Borrowed(&[#(#consts),*]),
+                entries: #entries,
+            }
+        }
+    });
+    let count = usize_lit(names.len());
+    let arms = names.iter().enumerate().map(|(k, name)| {
+        let k = usize_lit(k);
+        quote! { #name => #k }
+    });
+    let texts = names.iter().zip(systems).map(|(name, d)| {
+        let text = derivative_text(v, name, d);
+        quote! { #name => Some(#text) }
+    });
+    let no_shapes = ShapeNames::new(v, &[]);
+    let mut bind = Vec::new();
+    for p in &v.params {
+        let id = ident(&p.name);
+        bind.push(match &p.value {
+            ParamValue::Primary(_) => quote! { let #id = params.#id; },
+            ParamValue::Derived(e) => {
+                let code = poly_tokens(e, &no_shapes);
+                quote! { let #id = #code; }
+            }
+        });
+    }
+    let all = v.params.iter().map(|p| ident(&p.name));
+    let orders = v
+        .modes
+        .iter()
+        .map(|m| Literal::u32_unsuffixed(m.shape.order));
+    quote! {
+        /// The derivatives of the matrices and input positions at `params` with respect to the
+        /// primary parameter `wrt`, from one tape per parameter; `None` for another name.
+        #[allow(non_snake_case, clippy::all)]
+        pub fn derivative_at(params: &#params_ty, wrt: &str) -> Option<::model_runtime::DynSystem> {
+            static TAPES: [::model_runtime::tape::Tape; #count] = [#(#tapes),*];
+            let index = match wrt {
+                #(#arms,)*
+                _ => return None,
+            };
+            #(#bind)*
+            let values = [#(#all),*];
+            Some(::model_runtime::tape::evaluate(&TAPES[index], &values, &[#(#orders),*], (#n, #ni, #no)))
         }
 
         /// The symbolic derivatives with respect to the primary parameter `wrt`, as text.

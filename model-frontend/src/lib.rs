@@ -34,6 +34,7 @@ pub mod parser;
 pub mod poly;
 pub mod resolve;
 pub mod source;
+pub mod tape;
 pub mod values;
 
 pub use assemble::{SymMatrix, SymbolicSystem};

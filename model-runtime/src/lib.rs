@@ -23,6 +23,7 @@ pub mod sparse;
 pub mod state;
 pub mod sweep;
 pub mod system;
+pub mod tape;
 pub mod timedomain;
 pub mod track;
 pub mod weighting;
