@@ -29,6 +29,17 @@ pub struct Prepared<'m> {
     form: OnceLock<Form>,
 }
 
+/// The RMS of every output and its derivatives, [`Prepared::rms_gradient`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct RmsGradient {
+    /// The parameters differentiated by.
+    pub params: Vec<String>,
+    /// RMS of each output (exact).
+    pub rms: Vec<f64>,
+    /// `[parameter][output]`: dRMS/dp, in the output's unit per the parameter's unit.
+    pub gradient: Vec<Vec<f64>>,
+}
+
 /// A pole-residue form with the result of its self-check.
 struct Form {
     modal: ModalForm,
@@ -316,6 +327,63 @@ impl<'m> Prepared<'m> {
                     .map(|(var, err)| exact_result(&var, &err)))
             }
         }
+    }
+
+    /// The RMS of every output at speed `v` (m/s) and its exact derivatives with respect to
+    /// each of `params` (primary parameters), by the residue form: on an ORE B176 track over
+    /// the whole axis, unweighted, for a form of simple poles that passed its self-check
+    /// (`dRMS/dp = d(variance)/dp / (2 RMS)`). Otherwise the error says what is missing.
+    pub fn rms_gradient(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        opts: &RmsOptions,
+        params: &[&str],
+    ) -> Result<RmsGradient, AnalysisError> {
+        opts.validate()?;
+        self.exact_applies(track, opts)?;
+        if opts.weighting.is_some() {
+            return Err(AnalysisError::ExactNeeds(ExactRequirement::Unweighted));
+        }
+        let Some(ore) = track.as_ore_b176() else {
+            return Err(AnalysisError::ExactNeeds(ExactRequirement::RationalTrack));
+        };
+        let modal = self.modal()?;
+        let overrides: Vec<(&str, f64)> = self
+            .overrides
+            .iter()
+            .map(|(n, x)| (n.as_str(), *x))
+            .collect();
+        let derivatives = params
+            .iter()
+            .map(|p| self.model.derivative(&overrides, p))
+            .collect::<Result<Vec<_>, _>>()?;
+        let v = check_speed(v)?;
+        let power = opts.quantity.w_power();
+        let rms = exact_rms(modal, &ore, v, opts.quantity)?
+            .ok_or_else(|| self.not_exact(Some("the residue sum does not converge")))?;
+        let dvar = modal
+            .exact_variance_gradient(&ore, v, power, &derivatives)
+            .ok_or_else(|| {
+                self.not_exact(Some(
+                    "the gradient by residues needs simple poles (no cluster of repeated eigenvalues)",
+                ))
+            })?;
+        let gradient = dvar
+            .iter()
+            .map(|d| {
+                d.iter()
+                    .zip(&rms.rms)
+                    .map(|(dv, r)| dv / (2.0 * r))
+                    .collect()
+            })
+            .collect();
+        check_result("RMS gradient", &dvar.concat())?;
+        Ok(RmsGradient {
+            params: params.iter().map(|p| p.to_string()).collect(),
+            rms: rms.rms,
+            gradient,
+        })
     }
 
     /// One-sided PSD per Hz of every output at speed `v` (m/s) on `freqs_hz`.

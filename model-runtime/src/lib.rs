@@ -28,7 +28,7 @@ pub mod timedomain;
 pub mod track;
 pub mod weighting;
 
-pub use analysis::Prepared;
+pub use analysis::{Prepared, RmsGradient};
 pub use error::{AnalysisError, ErrorKind};
 pub use interpreted::{Interpreted, LoadError};
 pub use model::{Model, ModelInfo, ParamSet, ParamSpec};

@@ -34,6 +34,7 @@ use crate::weighting::Weighting;
 
 mod block;
 mod check;
+mod gradient;
 mod store;
 mod variance;
 mod weighted;

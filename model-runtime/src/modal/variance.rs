@@ -8,7 +8,7 @@ use super::{Residues, ZERO};
 use crate::jet::Jet;
 use crate::track::OreB176;
 
-const I: Complex64 = Complex64 { re: 0.0, im: 1.0 };
+pub(super) const I: Complex64 = Complex64 { re: 0.0, im: 1.0 };
 
 /// The relative size (of all the terms of an output) below which the last two terms of a
 /// block's series must fall; they are added to the error bound.
@@ -56,7 +56,7 @@ fn pairs(tau: &[f64]) -> Vec<Pair> {
 
 /// The inputs in the pairs' orientation: delays descending, the lower index first on a tie,
 /// so that each input is the `p` of a pair with every input after it.
-fn delay_order(tau: &[f64]) -> Vec<usize> {
+pub(super) fn delay_order(tau: &[f64]) -> Vec<usize> {
     let mut order: Vec<usize> = (0..tau.len()).collect();
     order.sort_by(|&x, &y| tau[y].total_cmp(&tau[x]).then(x.cmp(&y)));
     order
@@ -66,7 +66,7 @@ fn delay_order(tau: &[f64]) -> Vec<usize> {
 /// O(inputs^2): along the inputs in [`delay_order`], the sum over the inputs ahead of each one
 /// is carried forward by the factor `exp(s (tau_prev - tau_next))`, of modulus at most 1 for
 /// `Re s <= 0` (no overflow however long the train).
-struct Chain<'a> {
+pub(super) struct Chain<'a> {
     order: &'a [usize],
     /// Between consecutive inputs of `order`: the delay step (s, non-negative).
     steps: Vec<f64>,
@@ -75,7 +75,7 @@ struct Chain<'a> {
 }
 
 impl<'a> Chain<'a> {
-    fn new(tau: &[f64], order: &'a [usize]) -> Self {
+    pub(super) fn new(tau: &[f64], order: &'a [usize]) -> Self {
         let steps: Vec<f64> = order.windows(2).map(|w| tau[w[0]] - tau[w[1]]).collect();
         let n = steps.len();
         Chain {
@@ -86,7 +86,7 @@ impl<'a> Chain<'a> {
         }
     }
 
-    fn set_rate(&mut self, s: Complex64) {
+    pub(super) fn set_rate(&mut self, s: Complex64) {
         for ((f, m), &d) in self
             .factors
             .iter_mut()
@@ -100,7 +100,7 @@ impl<'a> Chain<'a> {
 
     /// The weighted pair sum of `a` (the `p` side) and `b` (the `q` side), and the sum of the
     /// moduli of its terms.
-    fn sum(&self, a: &[Complex64], b: &[Complex64]) -> (Complex64, f64) {
+    pub(super) fn sum(&self, a: &[Complex64], b: &[Complex64]) -> (Complex64, f64) {
         let (mut ahead, mut ahead_size) = (ZERO, 0.0);
         let (mut total, mut size) = (ZERO, 0.0);
         for (m, &q) in self.order.iter().enumerate() {
@@ -113,6 +113,25 @@ impl<'a> Chain<'a> {
             size += b[q].norm() * (a[q].norm() + 2.0 * ahead_size);
         }
         (total, size)
+    }
+}
+
+impl Chain<'_> {
+    /// The derivative of [`Chain::sum`]'s value with respect to the rate `s`:
+    /// `sum_pairs weight A_p B_q (tau_p - tau_q) exp(s (tau_p - tau_q))`.
+    pub(super) fn sum_rate_derivative(&self, a: &[Complex64], b: &[Complex64]) -> Complex64 {
+        let (mut ahead, mut ahead_ds) = (ZERO, ZERO);
+        let mut total = ZERO;
+        for (m, &q) in self.order.iter().enumerate() {
+            if m > 0 {
+                let prev = self.order[m - 1];
+                let carried = (ahead + a[prev]) * self.factors[m - 1];
+                ahead_ds = ahead_ds * self.factors[m - 1] + carried * self.steps[m - 1];
+                ahead = carried;
+            }
+            total += b[q] * 2.0 * ahead_ds;
+        }
+        total
     }
 }
 
