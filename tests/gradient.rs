@@ -67,3 +67,98 @@ fn a_file_models_gradients_match_central_differences() {
     let file = Interpreted::from_file(Path::new("models/series_dampers.rv")).unwrap();
     check(&file, 160.0);
 }
+
+fn railvib(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_railvib"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn rms_gradient_in_the_cli() {
+    let json = |args: &[&str]| -> serde_json::Value {
+        let (code, out, err) = railvib(args);
+        assert_eq!(code, 0, "{err}");
+        serde_json::from_str(&out).unwrap()
+    };
+    let base = [
+        "rms", "--model", "flexible", "--speed", "200", "--format", "json",
+    ];
+    let plain = json(&base);
+    let with = json(&[&base[..], &["--gradient"]].concat());
+    // The RMS is the same number with or without the gradient, bit for bit.
+    assert_eq!(plain["rms"], with["rms"]);
+    let model = railvib::models::find("flexible").unwrap();
+    let p = Prepared::new(model, &[]).unwrap();
+    let names = model.info().primary_names();
+    let g = p
+        .rms_gradient(
+            &OreB176::default(),
+            kmh(200.0),
+            &RmsOptions::default(),
+            &names,
+        )
+        .unwrap();
+    for (o, output) in model.info().outputs.iter().enumerate() {
+        for (k, name) in names.iter().enumerate() {
+            assert_eq!(
+                with["gradient"][output][name], g.gradient[k][o],
+                "{output} {name}"
+            );
+        }
+    }
+    // A table has the block; CSV refuses.
+    let (code, table, _) = railvib(&["rms", "--model", "rigid", "--speed", "160", "--gradient"]);
+    assert_eq!(code, 0);
+    assert!(
+        table.contains("gradient dRMS/dp (exact, by residues):"),
+        "{table}"
+    );
+    assert!(table.contains("zeta_c"));
+    let (code, _, err) = railvib(&[
+        "rms",
+        "--model",
+        "rigid",
+        "--speed",
+        "160",
+        "--gradient",
+        "--format",
+        "csv",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    // A weighted RMS is the comfort command's weighted RMS.
+    let weighted = json(&[&base[..], &["--weighting", "wb-en12299"]].concat());
+    assert_eq!(weighted["weighting"], "wb-en12299");
+    let comfort = json(&[
+        "comfort", "--model", "flexible", "--speed", "200", "--format", "json",
+    ]);
+    let centre = weighted["rms"]["centre"].as_f64().unwrap();
+    let text = comfort.to_string();
+    assert!(
+        text.contains(&format!("{centre}")),
+        "{centre} not in {text}"
+    );
+}
+
+#[test]
+fn a_band_limited_track_has_no_exact_gradient_yet() {
+    let (code, _, err) = railvib(&[
+        "rms",
+        "--model",
+        "flexible",
+        "--speed",
+        "200",
+        "--gradient",
+        "--track",
+        "fra-class-4",
+    ]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("ORE B176"), "{err}");
+}

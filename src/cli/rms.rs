@@ -6,7 +6,7 @@ use clap::Args;
 use model_runtime::{kmh, Prepared, RmsMethod, RmsResult};
 use serde_json::json;
 
-use super::args::{AnalysisArgs, Format};
+use super::args::{AnalysisArgs, Format, WeightingArg};
 use super::error::CliError;
 use super::loaded::{print, Loaded};
 use super::spec;
@@ -19,6 +19,13 @@ pub struct RmsArgs {
     /// Speed in km/h.
     #[arg(long, allow_negative_numbers = true)]
     pub speed: f64,
+    /// Frequency-weighted RMS (as in `comfort`): the acceleration through this weighting.
+    #[arg(long, value_enum)]
+    pub weighting: Option<WeightingArg>,
+    /// Add the exact derivatives of each RMS with respect to every primary parameter (by
+    /// residues: ORE B176 track, unweighted).
+    #[arg(long)]
+    pub gradient: bool,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
@@ -35,22 +42,51 @@ impl RmsArgs {
             self.format,
         );
         let speed = spec::speed_kmh(speed)?;
+        if self.gradient && format == Format::Csv {
+            return Err(CliError::usage(
+                "--gradient gives a table or JSON (--format table|json), not CSV",
+            ));
+        }
         let track = track.spectrum()?;
         let l = Loaded::new(args)?;
         let p = l.prepared()?;
-        let r = p.rms(track.as_ref(), kmh(speed), &method.options())?;
+        let opts = model_runtime::RmsOptions {
+            weighting: self.weighting.map(WeightingArg::weighting),
+            ..method.options()
+        };
+        let r = p.rms(track.as_ref(), kmh(speed), &opts)?;
         let info = l.get().info();
+        let gradient = if self.gradient {
+            let names = info.primary_names();
+            Some(p.rms_gradient(track.as_ref(), kmh(speed), &opts, &names)?)
+        } else {
+            None
+        };
         let text = match format {
             Format::Json => {
                 let mut rms = serde_json::Map::new();
                 for (o, name) in info.outputs.iter().enumerate() {
                     rms.insert(name.clone(), json!(r.rms[o]));
                 }
+                let mut doc = json!({"model": info.name, "speed_kmh": speed,
+                    "method": r.method.name(), "rms": rms});
+                if let Some(w) = self.weighting {
+                    doc["weighting"] = json!(w.weighting().name());
+                }
+                if let Some(g) = &gradient {
+                    let mut by_output = serde_json::Map::new();
+                    for (o, name) in info.outputs.iter().enumerate() {
+                        let mut by_param = serde_json::Map::new();
+                        for (k, p) in g.params.iter().enumerate() {
+                            by_param.insert(p.clone(), json!(g.gradient[k][o]));
+                        }
+                        by_output.insert(name.clone(), by_param.into());
+                    }
+                    doc["gradient"] = by_output.into();
+                }
                 format!(
                     "{}\n",
-                    serde_json::to_string_pretty(&json!({"model": info.name, "speed_kmh": speed,
-                        "method": r.method.name(), "rms": rms}))
-                    .unwrap_or_default()
+                    serde_json::to_string_pretty(&doc).unwrap_or_default()
                 )
             }
             Format::Csv => {
@@ -61,8 +97,15 @@ impl RmsArgs {
                 t
             }
             Format::Table => {
+                let what = match self.weighting {
+                    Some(w) => format!(
+                        "{}-weighted RMS vertical acceleration",
+                        w.weighting().name()
+                    ),
+                    None => "RMS vertical acceleration".to_string(),
+                };
                 let mut t = format!(
-                    "RMS vertical acceleration of `{}` at {speed} km/h on {}\n",
+                    "{what} of `{}` at {speed} km/h on {}\n",
                     info.name,
                     track.describe()
                 );
@@ -75,11 +118,41 @@ impl RmsArgs {
                     let _ = writeln!(t, "{name:<12} {:>14.6} {:>12.1e}", r.rms[o], r.error[o]);
                 }
                 t.push_str(&method_note(&p, &r));
+                if let Some(g) = &gradient {
+                    t.push_str(&gradient_table(&info.outputs, g, &info.params));
+                }
                 t
             }
         };
         print(&text)
     }
+}
+
+/// The gradient block: a row per parameter, a column per output (dRMS/dp, m/s^2 per the
+/// parameter's unit).
+fn gradient_table(
+    outputs: &[String],
+    g: &model_runtime::RmsGradient,
+    params: &[model_runtime::ParamSpec],
+) -> String {
+    let mut t = String::from("\ngradient dRMS/dp (exact, by residues):\n");
+    let _ = write!(t, "{:<10} {:<10}", "parameter", "unit");
+    for o in outputs {
+        let _ = write!(t, " {o:>14}");
+    }
+    t.push('\n');
+    for (k, p) in g.params.iter().enumerate() {
+        let unit = params
+            .iter()
+            .find(|q| q.name == *p)
+            .map_or("", |q| q.unit.as_str());
+        let _ = write!(t, "{p:<10} {unit:<10}");
+        for o in 0..outputs.len() {
+            let _ = write!(t, " {:>14.6e}", g.gradient[k][o]);
+        }
+        t.push('\n');
+    }
+    t
 }
 
 /// The line under a table that says how its RMS values were obtained.
