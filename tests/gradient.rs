@@ -4,16 +4,20 @@
 
 use std::path::Path;
 
-use railvib::model_runtime::{kmh, Interpreted, Model, OreB176, Prepared, RmsMethod, RmsOptions};
-
-fn exact() -> RmsOptions {
-    RmsOptions {
-        method: RmsMethod::Exact,
-        ..Default::default()
-    }
-}
+use railvib::model_runtime::{
+    kmh, Interpreted, Model, OreB176, Prepared, RmsMethod, RmsOptions, Weighting,
+};
 
 fn check(model: &dyn Model, v_kmh: f64) {
+    check_weighted(model, v_kmh, None);
+}
+
+fn check_weighted(model: &dyn Model, v_kmh: f64, weighting: Option<Weighting>) {
+    let exact = || RmsOptions {
+        method: RmsMethod::Exact,
+        weighting,
+        ..Default::default()
+    };
     let info = model.info();
     let names = info.primary_names();
     let p = Prepared::new(model, &[]).unwrap();
@@ -44,7 +48,7 @@ fn check(model: &dyn Model, v_kmh: f64) {
             let scale = g.rms[o] / x.abs().max(1e-3);
             assert!(
                 (exact - fd).abs() <= 1e-6 * exact.abs() + 1e-7 * scale,
-                "{} at {v_kmh} km/h, d{}/d{name}: {exact} exact vs {fd} by differences",
+                "{} at {v_kmh} km/h ({weighting:?}), d{}/d{name}: {exact} exact vs {fd} by differences",
                 info.name,
                 info.outputs[o]
             );
@@ -58,6 +62,16 @@ fn paper_models_gradients_match_central_differences() {
         let model = railvib::models::find(name).unwrap();
         for v in [80.0, 200.0] {
             check(model, v);
+        }
+    }
+}
+
+#[test]
+fn weighted_gradients_match_central_differences() {
+    for name in ["rigid", "flexible"] {
+        let model = railvib::models::find(name).unwrap();
+        for w in [Weighting::WbEn12299, Weighting::Wk] {
+            check_weighted(model, 200.0, Some(w));
         }
     }
 }

@@ -331,8 +331,9 @@ impl<'m> Prepared<'m> {
 
     /// The RMS of every output at speed `v` (m/s) and its exact derivatives with respect to
     /// each of `params` (primary parameters), by the residue form: on an ORE B176 track over
-    /// the whole axis, unweighted, for a form of simple poles that passed its self-check
-    /// (`dRMS/dp = d(variance)/dp / (2 RMS)`). Otherwise the error says what is missing.
+    /// the whole axis, plain or weighted (`opts.weighting`, a filter weighting), for a form of
+    /// simple poles that passed its self-check (`dRMS/dp = d(variance)/dp / (2 RMS)`).
+    /// Otherwise the error says what is missing.
     pub fn rms_gradient(
         &self,
         track: &dyn TrackSpectrum,
@@ -342,9 +343,6 @@ impl<'m> Prepared<'m> {
     ) -> Result<RmsGradient, AnalysisError> {
         opts.validate()?;
         self.exact_applies(track, opts)?;
-        if opts.weighting.is_some() {
-            return Err(AnalysisError::ExactNeeds(ExactRequirement::Unweighted));
-        }
         let Some(ore) = track.as_ore_b176() else {
             return Err(AnalysisError::ExactNeeds(ExactRequirement::RationalTrack));
         };
@@ -360,10 +358,11 @@ impl<'m> Prepared<'m> {
             .collect::<Result<Vec<_>, _>>()?;
         let v = check_speed(v)?;
         let power = opts.quantity.w_power();
-        let rms = exact_rms(modal, &ore, v, opts.quantity)?
+        let rms = self
+            .exact(track, v, opts)?
             .ok_or_else(|| self.not_exact(Some("the residue sum does not converge")))?;
         let dvar = modal
-            .exact_variance_gradient(&ore, v, power, &derivatives)
+            .exact_variance_gradient(&ore, v, power, opts.weighting, &derivatives)
             .ok_or_else(|| {
                 self.not_exact(Some(
                     "the gradient by residues needs simple poles (no cluster of repeated eigenvalues)",

@@ -238,9 +238,6 @@ pub enum ExactRequirement {
     /// A rational weighting (one with filter sections).
     #[error("needs a rational weighting, not `{0}`")]
     RationalWeighting(String),
-    /// No weighting (the gradient by residues is of the plain RMS, for now).
-    #[error("is of the unweighted RMS (a weighted gradient is not available yet)")]
-    Unweighted,
 }
 
 /// Why the axes of a sweep are not a sweep.

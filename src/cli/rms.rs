@@ -23,7 +23,7 @@ pub struct RmsArgs {
     #[arg(long, value_enum)]
     pub weighting: Option<WeightingArg>,
     /// Add the exact derivatives of each RMS with respect to every primary parameter (by
-    /// residues: ORE B176 track, unweighted).
+    /// residues: ORE B176 track; plain or weighted).
     #[arg(long)]
     pub gradient: bool,
     /// Output format.

@@ -11,247 +11,217 @@
 //! (`a = -O phi`, `b = (phi^T Ku + s phi^T Cu) / alpha`) then has `dR = da b^T + a db^T`; the
 //! receptances at a point `z` have `dY(z) = sum_q dR_q / (z - s_q) + R_q (ds_q - dz) /
 //! (z - s_q)^2` (at the mirrored pole `z = -s_r`, `dz = -ds_r`); the delays
-//! `tau_j = (x_lead - x_j) / V` move with the input positions. Only forms of simple poles
-//! (no cluster, no direct term) are differentiated here.
+//! `tau_j = (x_lead - x_j) / V` move with the input positions. A weighting `H` (the
+//! `weighted` module's form: the vehicle's residues times `H(s_r)`, the filter's poles fixed
+//! with residues `c_m Y(p_m)`) is differentiated the same way, with `H'`. Only forms of
+//! simple poles (no cluster, no direct term) are differentiated here.
 
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use super::variance::{delay_order, Chain, I};
+use super::weighted::Filter;
 use super::{ModalForm, ZERO};
 use crate::system::DynSystem;
 use crate::track::OreB176;
+use crate::weighting::Weighting;
 
-/// What each pole's derivatives need, computed once for every parameter.
+type C = Complex64;
+
+/// What each vehicle pole's derivatives need, computed once for every parameter.
 struct Pole {
-    s: Complex64,
-    phi: Vec<Complex64>,
-    alpha: Complex64,
+    s: C,
+    phi: Vec<C>,
+    alpha: C,
     /// `P'(s) phi`.
-    p1_phi: Vec<Complex64>,
+    p1_phi: Vec<C>,
     /// The held component and the LU of `P(s)` without its row and column.
     held: usize,
-    lu: nalgebra::LU<Complex64, nalgebra::Dyn, nalgebra::Dyn>,
+    lu: nalgebra::LU<C, nalgebra::Dyn, nalgebra::Dyn>,
+    /// The residue's factors `a` (outputs) and `b` (inputs).
+    a: Vec<C>,
+    b: Vec<C>,
 }
 
 /// `A x` for a real matrix and a complex vector.
-fn mul(a: &DMatrix<f64>, x: &[Complex64]) -> Vec<Complex64> {
+fn mul(a: &DMatrix<f64>, x: &[C]) -> Vec<C> {
     (0..a.nrows())
         .map(|i| (0..a.ncols()).map(|j| x[j] * a[(i, j)]).sum())
         .collect()
 }
 
-fn dot(x: &[Complex64], y: &[Complex64]) -> Complex64 {
+/// `x^T y`, not conjugated.
+fn dot(x: &[C], y: &[C]) -> C {
     x.iter().zip(y).map(|(a, b)| a * b).sum()
 }
 
+/// `c x`, entry by entry.
+fn scaled(x: &[C], c: C) -> Vec<C> {
+    x.iter().map(|z| z * c).collect()
+}
+
+/// One pole of the (weighted) form in the residue sum: its rate and how it moves, its residues
+/// and the receptances at its mirror, with their derivatives (`rows x inputs` each).
+struct Term {
+    s: C,
+    ds: C,
+    res: Vec<C>,
+    dres: Vec<C>,
+    at: Vec<C>,
+    dat: Vec<C>,
+}
+
+/// The sensitivities of one vehicle pole to one parameter: `ds`, `da`, `db`.
+struct PoleDerivative {
+    ds: C,
+    da: Vec<C>,
+    db: Vec<C>,
+}
+
 impl ModalForm {
-    /// `d(variance)/dp` of every output (`[parameter][output]`) at speed `v` (m/s) on `track`
-    /// for the quantity whose PSD is `w^power` times the displacement PSD, for each system of
-    /// matrix derivatives in `derivatives` (`dM, dC, dK, dKu, dCu, dMu, dO` and the input
-    /// positions' derivatives, as `Model::derivative` gives them); `None` for a form with a
-    /// cluster, an unresolved one or a direct term, or when an eigenvector's reduced system is
-    /// singular.
+    /// `d(variance)/dp` of every output (`[parameter][output]`) at speed `v` (m/s) on `track`,
+    /// of the quantity whose PSD is `w^power` times the displacement PSD or, with a
+    /// `weighting`, of the weighted acceleration; for each system of matrix derivatives in
+    /// `derivatives` (as `Model::derivative` gives them: `dM, dC, dK, dKu, dCu, dMu, dO` and
+    /// the input positions'). `None` for a form with a cluster, an unresolved one or a direct
+    /// term, a weighting without a filter form, or a singular reduced system.
     pub fn exact_variance_gradient(
         &self,
         track: &OreB176,
         v: f64,
         power: i32,
+        weighting: Option<Weighting>,
         derivatives: &[DynSystem],
     ) -> Option<Vec<Vec<f64>>> {
         if !self.out_blocks.is_empty() || !self.unresolved.is_empty() || self.direct_term() {
             return None;
         }
-        let sys = &self.full;
-        let (n, ni, no) = (self.n, self.ni, self.no);
+        let filter = match weighting {
+            Some(w) => Some(Filter::new(w)?),
+            None => None,
+        };
+        let power = if filter.is_some() { 0 } else { power };
+        let h = |s: C| filter.as_ref().map_or(C::new(1.0, 0.0), |f| f.h(s));
+        let dh = |s: C| filter.as_ref().map_or(ZERO, |f| f.dh(s));
         let poles = self.poles_for_gradient()?;
-        let nr = poles.len();
-        // The residues' factors and the receptances at the mirrored poles and the spectrum's.
-        let a: Vec<Vec<Complex64>> = poles.iter().map(|p| neg(&mul(&sys.out, &p.phi))).collect();
-        let b: Vec<Vec<Complex64>> = poles
-            .iter()
-            .map(|p| {
-                (0..ni)
-                    .map(|j| {
-                        (0..n)
-                            .map(|i| p.phi[i] * (p.s * sys.cu[(i, j)] + sys.ku[(i, j)]))
-                            .sum::<Complex64>()
-                            / p.alpha
-                    })
-                    .collect()
-            })
-            .collect();
-        let y_at = |z: Complex64| -> Vec<Complex64> {
-            let mut y = vec![ZERO; no * ni];
-            for (r, p) in poles.iter().enumerate() {
-                let f = (z - p.s).inv();
-                for o in 0..no {
-                    let c = a[r][o] * f;
-                    for j in 0..ni {
-                        y[o * ni + j] += c * b[r][j];
-                    }
-                }
-            }
-            y
-        };
-        let (ca, cb) = (v * track.omega_c, v * track.omega_r);
-        let k0 = track.a * track.omega_c.powi(2) * v.powi(3);
-        let wp = |w: Complex64| {
-            if power == 0 {
-                Complex64::new(1.0, 0.0)
-            } else {
-                w.powi(power)
-            }
-        };
-        let g = |s: Complex64| {
-            let s2 = s * s;
-            Complex64::new(k0, 0.0) / ((ca * ca - s2) * (cb * cb - s2)) * wp(I * s)
-        };
-        // dg/ds of g(s) = k0 (i s)^p / ((ca^2 - s^2)(cb^2 - s^2)).
-        let dg = |s: Complex64| {
-            let s2 = s * s;
-            let (u, w) = (ca * ca - s2, cb * cb - s2);
-            let log_derivative =
-                Complex64::new(f64::from(power), 0.0) / s + 2.0 * s / u + 2.0 * s / w;
-            g(s) * log_derivative
-        };
-        let spectral: Vec<(f64, Complex64)> = [(ca, cb), (cb, ca)]
-            .into_iter()
-            .map(|(c, other)| {
-                let res = Complex64::new(k0, 0.0)
-                    / (Complex64::new(0.0, -2.0 * c) * (other * other - c * c))
-                    * wp(Complex64::new(0.0, -c));
-                (c, res)
-            })
-            .collect();
-        let positions = sys.input_positions.as_slice();
+        let (ni, no) = (self.ni, self.no);
+        let y_at = |z: C| self.unweighted_at(&poles, z);
+        let filter_poles: &[(C, C)] = filter.as_ref().map_or(&[], |f| &f.poles);
+        let spectrum = Spectrum::new(track, v, power);
+        let positions = self.full.input_positions.as_slice();
         let tau = crate::response::delays(positions, v);
         let lead = (0..ni)
             .max_by(|&x, &y| positions[x].total_cmp(&positions[y]))
             .unwrap_or(0);
         let order = delay_order(&tau);
         let mut chain = Chain::new(&tau, &order);
-        let at_mirror: Vec<Vec<Complex64>> = poles.iter().map(|p| y_at(-p.s)).collect();
-        let at_spectrum: Vec<[Vec<Complex64>; 2]> = spectral
+        // The parts that do not depend on the parameter.
+        let mirror: Vec<Vec<C>> = poles.iter().map(|p| y_at(-p.s)).collect();
+        let at_filter: Vec<(Vec<C>, Vec<C>)> = filter_poles
             .iter()
-            .map(|&(c, _)| [y_at(Complex64::new(c, 0.0)), y_at(Complex64::new(-c, 0.0))])
+            .map(|&(p, _)| (y_at(p), y_at(-p)))
+            .collect();
+        let at_spectrum: Vec<[Vec<C>; 2]> = spectrum
+            .poles
+            .iter()
+            .map(|&(c, _)| [y_at(C::new(c, 0.0)), y_at(C::new(-c, 0.0))])
             .collect();
         let mut out = Vec::with_capacity(derivatives.len());
         for d in derivatives {
-            // The poles' and residues' derivatives.
-            let mut ds = vec![ZERO; nr];
-            let mut da = vec![vec![ZERO; no]; nr];
-            let mut db = vec![vec![ZERO; ni]; nr];
-            for (r, p) in poles.iter().enumerate() {
-                let s = p.s;
-                let dp_phi: Vec<Complex64> = (0..n)
-                    .map(|i| {
-                        (0..n)
-                            .map(|j| {
-                                p.phi[j] * (s * s * d.m[(i, j)] + s * d.c[(i, j)] + d.k[(i, j)])
-                            })
-                            .sum()
-                    })
-                    .collect();
-                ds[r] = -dot(&p.phi, &dp_phi) / p.alpha;
-                let rhs: Vec<Complex64> =
-                    (0..n).map(|i| -(dp_phi[i] + ds[r] * p.p1_phi[i])).collect();
-                let reduced = nalgebra::DVector::from_iterator(
-                    n - 1,
-                    (0..n).filter(|&i| i != p.held).map(|i| rhs[i]),
-                );
-                let x = p.lu.solve(&reduced)?;
-                let mut dphi = vec![ZERO; n];
-                for (k, i) in (0..n).filter(|&i| i != p.held).enumerate() {
-                    dphi[i] = x[k];
-                }
-                // d alpha = 2 dphi^T P'(s) phi + phi^T (2 ds M + 2 s dM + dC) phi.
-                let inner: Vec<Complex64> = (0..n)
-                    .map(|i| {
-                        (0..n)
-                            .map(|j| {
-                                p.phi[j]
-                                    * (2.0 * ds[r] * sys.m[(i, j)]
-                                        + 2.0 * s * d.m[(i, j)]
-                                        + d.c[(i, j)])
-                            })
-                            .sum()
-                    })
-                    .collect();
-                let dalpha = 2.0 * dot(&dphi, &p.p1_phi) + dot(&p.phi, &inner);
-                let o_dphi = mul(&sys.out, &dphi);
-                let do_phi = mul(&d.out, &p.phi);
-                for o in 0..no {
-                    da[r][o] = -(o_dphi[o] + do_phi[o]);
-                }
-                for j in 0..ni {
-                    let mut num = ZERO;
-                    for i in 0..n {
-                        num += dphi[i] * (s * sys.cu[(i, j)] + sys.ku[(i, j)])
-                            + p.phi[i] * (d.ku[(i, j)] + ds[r] * sys.cu[(i, j)] + s * d.cu[(i, j)]);
-                    }
-                    db[r][j] = num / p.alpha - b[r][j] * dalpha / p.alpha;
-                }
-            }
-            // dY at a point z moving by dz.
-            let dy_at = |z: Complex64, dz: Complex64| -> Vec<Complex64> {
+            let sens: Vec<PoleDerivative> = poles
+                .iter()
+                .map(|p| self.pole_derivative(p, d))
+                .collect::<Option<_>>()?;
+            let dy_at = |z: C, dz: C| -> Vec<C> {
                 let mut y = vec![ZERO; no * ni];
-                for r in 0..nr {
-                    let f = (z - poles[r].s).inv();
-                    let f2 = f * f * (ds[r] - dz);
+                for (p, q) in poles.iter().zip(&sens) {
+                    let f = (z - p.s).inv();
+                    let f2 = f * f * (q.ds - dz);
                     for o in 0..no {
                         for j in 0..ni {
-                            let dr = da[r][o] * b[r][j] + a[r][o] * db[r][j];
-                            y[o * ni + j] += dr * f + a[r][o] * b[r][j] * f2;
+                            let dr = q.da[o] * p.b[j] + p.a[o] * q.db[j];
+                            y[o * ni + j] += dr * f + p.a[o] * p.b[j] * f2;
                         }
                     }
                 }
                 y
             };
+            let mut terms = Vec::with_capacity(poles.len() + filter_poles.len());
+            for ((p, q), at) in poles.iter().zip(&sens).zip(&mirror) {
+                let (hs, dhs) = (h(p.s), dh(p.s));
+                let (hm, dhm) = (h(-p.s), dh(-p.s));
+                let mut res = vec![ZERO; no * ni];
+                let mut dres = vec![ZERO; no * ni];
+                for o in 0..no {
+                    for j in 0..ni {
+                        let r = p.a[o] * p.b[j];
+                        res[o * ni + j] = r * hs;
+                        dres[o * ni + j] =
+                            (q.da[o] * p.b[j] + p.a[o] * q.db[j]) * hs + r * dhs * q.ds;
+                    }
+                }
+                let dat: Vec<C> = dy_at(-p.s, -q.ds)
+                    .iter()
+                    .zip(at)
+                    .map(|(dy, y)| hm * dy - dhm * q.ds * y)
+                    .collect();
+                terms.push(Term {
+                    s: p.s,
+                    ds: q.ds,
+                    res,
+                    dres,
+                    at: scaled(at, hm),
+                    dat,
+                });
+            }
+            for (&(p, c), (y_p, y_m)) in filter_poles.iter().zip(&at_filter) {
+                let hm = h(-p);
+                terms.push(Term {
+                    s: p,
+                    ds: ZERO,
+                    res: scaled(y_p, c),
+                    dres: scaled(&dy_at(p, ZERO), c),
+                    at: scaled(y_m, hm),
+                    dat: scaled(&dy_at(-p, ZERO), hm),
+                });
+            }
             let dx_lead = d.input_positions[lead];
             let dtau: Vec<f64> = (0..ni)
                 .map(|j| (dx_lead - d.input_positions[j]) / v)
                 .collect();
-            let scaled = |x: &[Complex64], o: usize| -> Vec<Complex64> {
-                (0..ni).map(|j| x[o * ni + j] * dtau[j]).collect()
-            };
+            let moved = |x: &[C]| -> Vec<C> { x.iter().zip(&dtau).map(|(z, t)| z * t).collect() };
             let mut grad = vec![0.0; no];
-            for r in 0..nr {
-                let s = poles[r].s;
-                chain.set_rate(s);
-                let (g_r, dg_r) = (g(s), dg(s));
-                let d_at = dy_at(-s, -ds[r]);
-                for o in 0..no {
+            for t in &terms {
+                chain.set_rate(t.s);
+                let (g, dg) = (spectrum.g(t.s), spectrum.dg(t.s));
+                for (o, slot) in grad.iter_mut().enumerate() {
                     let row = o * ni..(o + 1) * ni;
-                    let at = &at_mirror[r][row.clone()];
-                    let res: Vec<Complex64> = (0..ni).map(|j| a[r][o] * b[r][j]).collect();
-                    let dres: Vec<Complex64> = (0..ni)
-                        .map(|j| da[r][o] * b[r][j] + a[r][o] * db[r][j])
-                        .collect();
-                    let (sum, _) = chain.sum(at, &res);
-                    let (d1, _) = chain.sum(&d_at[row.clone()], &res);
-                    let (d2, _) = chain.sum(at, &dres);
-                    let d_rate = chain.sum_rate_derivative(at, &res) * ds[r];
-                    let res_tau: Vec<Complex64> = (0..ni).map(|j| res[j] * dtau[j]).collect();
-                    let (ta, _) = chain.sum(&scaled(&at_mirror[r], o), &res);
-                    let (tb, _) = chain.sum(at, &res_tau);
-                    let d_sum = d1 + d2 + d_rate + s * (ta - tb);
-                    grad[o] += (I * (dg_r * ds[r] * sum + g_r * d_sum)).im;
+                    let (at, res) = (&t.at[row.clone()], &t.res[row.clone()]);
+                    let (sum, _) = chain.sum(at, res);
+                    let (d_at, _) = chain.sum(&t.dat[row.clone()], res);
+                    let (d_res, _) = chain.sum(at, &t.dres[row.clone()]);
+                    let d_rate = chain.sum_rate_derivative(at, res) * t.ds;
+                    let (ta, _) = chain.sum(&moved(at), res);
+                    let (tb, _) = chain.sum(at, &moved(res));
+                    let d_sum = d_at + d_res + d_rate + t.s * (ta - tb);
+                    *slot += (I * (dg * t.ds * sum + g * d_sum)).im;
                 }
             }
-            for (k, &(c, res)) in spectral.iter().enumerate() {
-                let rate = Complex64::new(-c, 0.0);
+            for (&(c, res), [ym, yp]) in spectrum.poles.iter().zip(&at_spectrum) {
+                let rate = C::new(-c, 0.0);
                 chain.set_rate(rate);
-                let [ym, yp] = &at_spectrum[k];
-                let dym = dy_at(Complex64::new(c, 0.0), ZERO);
-                let dyp = dy_at(Complex64::new(-c, 0.0), ZERO);
-                for o in 0..no {
+                let (hp, hn) = (h(C::new(c, 0.0)), h(C::new(-c, 0.0)));
+                let (ym, yp) = (scaled(ym, hp), scaled(yp, hn));
+                let dym = scaled(&dy_at(C::new(c, 0.0), ZERO), hp);
+                let dyp = scaled(&dy_at(C::new(-c, 0.0), ZERO), hn);
+                for (o, slot) in grad.iter_mut().enumerate() {
                     let row = o * ni..(o + 1) * ni;
-                    let (d1, _) = chain.sum(&dym[row.clone()], &yp[row.clone()]);
-                    let (d2, _) = chain.sum(&ym[row.clone()], &dyp[row.clone()]);
-                    let (ta, _) = chain.sum(&scaled(ym, o), &yp[row.clone()]);
-                    let (tb, _) = chain.sum(&ym[row.clone()], &scaled(yp, o));
-                    grad[o] += (res * (d1 + d2 + rate * (ta - tb))).im;
+                    let (m, p) = (&ym[row.clone()], &yp[row.clone()]);
+                    let (d1, _) = chain.sum(&dym[row.clone()], p);
+                    let (d2, _) = chain.sum(m, &dyp[row.clone()]);
+                    let (ta, _) = chain.sum(&moved(m), p);
+                    let (tb, _) = chain.sum(m, &moved(p));
+                    *slot += (res * (d1 + d2 + rate * (ta - tb))).im;
                 }
             }
             out.push(grad);
@@ -259,15 +229,84 @@ impl ModalForm {
         Some(out)
     }
 
-    /// Every simple pole with its eigenvector (`-dof_a`), `alpha`, `P'(s) phi` and the reduced
-    /// LU; `None` when a reduced system is singular.
+    /// The unweighted output receptances `sum_r a_r b_r^T / (z - s_r)` at `z`.
+    fn unweighted_at(&self, poles: &[Pole], z: C) -> Vec<C> {
+        let (ni, no) = (self.ni, self.no);
+        let mut y = vec![ZERO; no * ni];
+        for p in poles {
+            let f = (z - p.s).inv();
+            for o in 0..no {
+                let c = p.a[o] * f;
+                for j in 0..ni {
+                    y[o * ni + j] += c * p.b[j];
+                }
+            }
+        }
+        y
+    }
+
+    /// `ds`, `da` and `db` of pole `p` for the matrix derivatives `d`; `None` when the
+    /// reduced system cannot be solved.
+    fn pole_derivative(&self, p: &Pole, d: &DynSystem) -> Option<PoleDerivative> {
+        let (n, ni, sys) = (self.n, self.ni, &self.full);
+        let s = p.s;
+        let dp_phi: Vec<C> = (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| p.phi[j] * (s * s * d.m[(i, j)] + s * d.c[(i, j)] + d.k[(i, j)]))
+                    .sum()
+            })
+            .collect();
+        let ds = -dot(&p.phi, &dp_phi) / p.alpha;
+        let rest: Vec<usize> = (0..n).filter(|&i| i != p.held).collect();
+        let rhs = nalgebra::DVector::from_iterator(
+            n - 1,
+            rest.iter().map(|&i| -(dp_phi[i] + ds * p.p1_phi[i])),
+        );
+        let x = p.lu.solve(&rhs)?;
+        let mut dphi = vec![ZERO; n];
+        for (k, &i) in rest.iter().enumerate() {
+            dphi[i] = x[k];
+        }
+        // d alpha = 2 dphi^T P'(s) phi + phi^T (2 ds M + 2 s dM + dC) phi.
+        let inner: Vec<C> = (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| {
+                        p.phi[j] * (2.0 * ds * sys.m[(i, j)] + 2.0 * s * d.m[(i, j)] + d.c[(i, j)])
+                    })
+                    .sum()
+            })
+            .collect();
+        let dalpha = 2.0 * dot(&dphi, &p.p1_phi) + dot(&p.phi, &inner);
+        let da: Vec<C> = mul(&sys.out, &dphi)
+            .iter()
+            .zip(mul(&d.out, &p.phi))
+            .map(|(x, y)| -(x + y))
+            .collect();
+        let db = (0..ni)
+            .map(|j| {
+                let num: C = (0..n)
+                    .map(|i| {
+                        dphi[i] * (s * sys.cu[(i, j)] + sys.ku[(i, j)])
+                            + p.phi[i] * (d.ku[(i, j)] + ds * sys.cu[(i, j)] + s * d.cu[(i, j)])
+                    })
+                    .sum();
+                num / p.alpha - p.b[j] * dalpha / p.alpha
+            })
+            .collect();
+        Some(PoleDerivative { ds, da, db })
+    }
+
+    /// Every simple pole with its eigenvector (`-dof_a`), `alpha`, `P'(s) phi`, the reduced
+    /// LU and the residue's factors; `None` when a reduced system is singular.
     fn poles_for_gradient(&self) -> Option<Vec<Pole>> {
-        let (n, sys) = (self.n, &self.full);
+        let (n, ni, sys) = (self.n, self.ni, &self.full);
         let mut out = Vec::with_capacity(self.simple.len());
         for (r, &s) in self.simple.iter().enumerate() {
-            let phi: Vec<Complex64> = self.dof_a[r * n..(r + 1) * n].iter().map(|x| -x).collect();
+            let phi: Vec<C> = self.dof_a[r * n..(r + 1) * n].iter().map(|x| -x).collect();
             let p1 = DMatrix::from_fn(n, n, |i, j| 2.0 * s * sys.m[(i, j)] + sys.c[(i, j)]);
-            let p1_phi: Vec<Complex64> = (0..n)
+            let p1_phi: Vec<C> = (0..n)
                 .map(|i| (0..n).map(|j| p1[(i, j)] * phi[j]).sum())
                 .collect();
             let alpha = dot(&phi, &p1_phi);
@@ -283,6 +322,15 @@ impl ModalForm {
             if !lu.is_invertible() {
                 return None;
             }
+            let a: Vec<C> = mul(&sys.out, &phi).iter().map(|x| -x).collect();
+            let b = (0..ni)
+                .map(|j| {
+                    (0..n)
+                        .map(|i| phi[i] * (s * sys.cu[(i, j)] + sys.ku[(i, j)]))
+                        .sum::<C>()
+                        / alpha
+                })
+                .collect();
             out.push(Pole {
                 s,
                 phi,
@@ -290,12 +338,69 @@ impl ModalForm {
                 p1_phi,
                 held,
                 lu,
+                a,
+                b,
             });
         }
         Some(out)
     }
 }
 
-fn neg(x: &[Complex64]) -> Vec<Complex64> {
-    x.iter().map(|z| -z).collect()
+/// The ORE B176 spectrum times `w^power` in the residue sum: `g(s)` at the poles `w = i s`,
+/// its derivative, and its own lower poles `w = -i c` with their residues.
+struct Spectrum {
+    k0: f64,
+    ca: f64,
+    cb: f64,
+    power: i32,
+    poles: Vec<(f64, C)>,
+}
+
+impl Spectrum {
+    fn new(track: &OreB176, v: f64, power: i32) -> Spectrum {
+        let (ca, cb) = (v * track.omega_c, v * track.omega_r);
+        let k0 = track.a * track.omega_c.powi(2) * v.powi(3);
+        let wp = |w: C| {
+            if power == 0 {
+                C::new(1.0, 0.0)
+            } else {
+                w.powi(power)
+            }
+        };
+        let poles = [(ca, cb), (cb, ca)]
+            .into_iter()
+            .map(|(c, other)| {
+                let res = C::new(k0, 0.0) / (C::new(0.0, -2.0 * c) * (other * other - c * c))
+                    * wp(C::new(0.0, -c));
+                (c, res)
+            })
+            .collect();
+        Spectrum {
+            k0,
+            ca,
+            cb,
+            power,
+            poles,
+        }
+    }
+
+    /// `k0 (i s)^power / ((ca^2 - s^2)(cb^2 - s^2))`.
+    fn g(&self, s: C) -> C {
+        let s2 = s * s;
+        let wp = if self.power == 0 {
+            C::new(1.0, 0.0)
+        } else {
+            (I * s).powi(self.power)
+        };
+        C::new(self.k0, 0.0) / ((self.ca * self.ca - s2) * (self.cb * self.cb - s2)) * wp
+    }
+
+    /// `dg/ds`, from the logarithmic derivative `power / s + 2 s / (ca^2 - s^2) + 2 s / (cb^2 - s^2)`.
+    fn dg(&self, s: C) -> C {
+        let s2 = s * s;
+        let log = C::new(f64::from(self.power), 0.0) / s
+            + 2.0 * s / (self.ca * self.ca - s2)
+            + 2.0 * s / (self.cb * self.cb - s2);
+        self.g(s) * log
+    }
 }

@@ -13,6 +13,60 @@ use super::{at_poles, ModalForm, PoleSum, Residues, Store, ZERO};
 use crate::track::OreB176;
 use crate::weighting::Weighting;
 
+/// A weighting as `H(s) = s^2 prod_k N_k(s) / D_k(s)` (quadratic sections `N_k, D_k`), with
+/// the poles `p_m` of H and their residues `c_m`.
+pub(super) struct Filter {
+    sections: Vec<[f64; 6]>,
+    /// `(p_m, c_m)`, conjugate pairs upper first.
+    pub(super) poles: Vec<(Complex64, Complex64)>,
+}
+
+fn quad(c: &[f64; 6], off: usize, s: Complex64) -> Complex64 {
+    c[off] * s * s + c[off + 1] * s + c[off + 2]
+}
+
+impl Filter {
+    /// The filter form of `weighting`; `None` without one or with a repeated pole.
+    pub(super) fn new(weighting: Weighting) -> Option<Filter> {
+        let sections = weighting.sections()?;
+        let mut poles = Vec::new();
+        for (k, c) in sections.iter().enumerate() {
+            let (a2, a1, a0) = (c[3], c[4], c[5]);
+            let disc = Complex64::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
+            let roots = [(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)];
+            if (roots[0] - roots[1]).norm() <= 1e-9 * roots[0].norm() {
+                return None;
+            }
+            for (p, other) in [(roots[0], roots[1]), (roots[1], roots[0])] {
+                let mut residue = p * p * quad(c, 0, p) / (a2 * (p - other));
+                for (i, ci) in sections.iter().enumerate() {
+                    if i != k {
+                        residue *= quad(ci, 0, p) / quad(ci, 3, p);
+                    }
+                }
+                poles.push((p, residue));
+            }
+        }
+        Some(Filter { sections, poles })
+    }
+
+    /// `H(s)`.
+    pub(super) fn h(&self, s: Complex64) -> Complex64 {
+        self.sections
+            .iter()
+            .fold(s * s, |acc, c| acc * quad(c, 0, s) / quad(c, 3, s))
+    }
+
+    /// `H'(s)`, from the logarithmic derivative `2/s + sum_k N_k'/N_k - D_k'/D_k`.
+    pub(super) fn dh(&self, s: Complex64) -> Complex64 {
+        let slope = |c: &[f64; 6], off: usize| 2.0 * c[off] * s + c[off + 1];
+        let log = self.sections.iter().fold(2.0 / s, |acc, c| {
+            acc + slope(c, 0) / quad(c, 0, s) - slope(c, 3) / quad(c, 3, s)
+        });
+        self.h(s) * log
+    }
+}
+
 /// See the module; `None` for a weighting without a filter form or with a repeated pole, or
 /// when a cluster's series does not converge.
 pub(super) fn exact_weighted_variance(
@@ -21,32 +75,10 @@ pub(super) fn exact_weighted_variance(
     v: f64,
     weighting: Weighting,
 ) -> Option<(Vec<f64>, Vec<f64>)> {
-    let sections = weighting.sections()?;
-    let quad =
-        |c: &[f64; 6], off: usize, s: Complex64| c[off] * s * s + c[off + 1] * s + c[off + 2];
-    let h = |s: Complex64| {
-        sections
-            .iter()
-            .fold(s * s, |acc, c| acc * quad(c, 0, s) / quad(c, 3, s))
-    };
-    let mut filter = Vec::new();
-    for (k, c) in sections.iter().enumerate() {
-        let (a2, a1, a0) = (c[3], c[4], c[5]);
-        let disc = Complex64::new(a1 * a1 - 4.0 * a2 * a0, 0.0).sqrt();
-        let roots = [(-a1 + disc) / (2.0 * a2), (-a1 - disc) / (2.0 * a2)];
-        if (roots[0] - roots[1]).norm() <= 1e-9 * roots[0].norm() {
-            return None;
-        }
-        for (p, other) in [(roots[0], roots[1]), (roots[1], roots[0])] {
-            let mut residue = p * p * quad(c, 0, p) / (a2 * (p - other));
-            for (i, ci) in sections.iter().enumerate() {
-                if i != k {
-                    residue *= quad(ci, 0, p) / quad(ci, 3, p);
-                }
-            }
-            filter.push((p, residue));
-        }
-    }
+    let filter = Filter::new(weighting)?;
+    let sections = &filter.sections;
+    let h = |s: Complex64| filter.h(s);
+    let filter = &filter.poles;
     let block = form.no * form.ni;
     let mut poles = form.simple.clone();
     // The vehicle's poles keep their factored residues, scaled by H(s_r) (or, kept in full,
@@ -58,7 +90,7 @@ pub(super) fn exact_weighted_variance(
         full.extend(residues.iter().map(|x| x * hs));
     }
     let mut y = vec![ZERO; block];
-    for &(p, c) in &filter {
+    for &(p, c) in filter {
         form.out_sum().at(p, &mut y);
         full.extend(y.iter().map(|x| x * c));
         poles.push(p);
