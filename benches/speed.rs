@@ -127,6 +127,23 @@ mod rms_one_configuration {
         b.bench_local(|| form.check(black_box(p.system())));
     }
 
+    /// Parameters to RMS and its exact gradient over every primary parameter (19): build,
+    /// check, eigen-decompose, the matrices' derivatives, the residue sums' derivatives.
+    #[divan::bench]
+    fn gradient_from_parameters(b: divan::Bencher) {
+        let names = flexible().info().primary_names();
+        b.bench_local(|| {
+            let p = Prepared::new(flexible(), &[("zeta_c", black_box(0.15))]).unwrap();
+            p.rms_gradient(
+                &OreB176::default(),
+                kmh(200.0),
+                &options(RmsMethod::Exact),
+                &names,
+            )
+            .unwrap()
+        });
+    }
+
     /// Parameters to RMS: build, check, eigen-decompose, then the exact RMS.
     #[divan::bench]
     fn exact_from_parameters(b: divan::Bencher) {

@@ -132,15 +132,16 @@ impl ModalForm {
                 .iter()
                 .map(|p| self.pole_derivative(p, d))
                 .collect::<Option<_>>()?;
+            // dY(z) = sum_q (f da_q + f^2 (ds_q - dz) a_q) b_q^T + f a_q db_q^T, f = 1/(z - s_q).
             let dy_at = |z: C, dz: C| -> Vec<C> {
                 let mut y = vec![ZERO; no * ni];
                 for (p, q) in poles.iter().zip(&sens) {
                     let f = (z - p.s).inv();
                     let f2 = f * f * (q.ds - dz);
                     for o in 0..no {
-                        for j in 0..ni {
-                            let dr = q.da[o] * p.b[j] + p.a[o] * q.db[j];
-                            y[o * ni + j] += dr * f + p.a[o] * p.b[j] * f2;
+                        let (u, w) = (f * q.da[o] + f2 * p.a[o], f * p.a[o]);
+                        for (slot, (b, db)) in y[o * ni..(o + 1) * ni].iter_mut().zip(p.b.iter().zip(&q.db)) {
+                            *slot += u * b + w * db;
                         }
                     }
                 }
@@ -189,20 +190,27 @@ impl ModalForm {
             let dtau: Vec<f64> = (0..ni)
                 .map(|j| (dx_lead - d.input_positions[j]) / v)
                 .collect();
-            let moved = |x: &[C]| -> Vec<C> { x.iter().zip(&dtau).map(|(z, t)| z * t).collect() };
+            // `x` (rows of `ni`) with each input's entry times its delay's derivative.
+            let moved = |x: &[C]| -> Vec<C> {
+                x.iter()
+                    .enumerate()
+                    .map(|(e, z)| z * dtau[e % ni])
+                    .collect()
+            };
             let mut grad = vec![0.0; no];
             for t in &terms {
                 chain.set_rate(t.s);
                 let (g, dg) = (spectrum.g(t.s), spectrum.dg(t.s));
+                let (at_moved, res_moved) = (moved(&t.at), moved(&t.res));
                 for (o, slot) in grad.iter_mut().enumerate() {
                     let row = o * ni..(o + 1) * ni;
                     let (at, res) = (&t.at[row.clone()], &t.res[row.clone()]);
-                    let (sum, _) = chain.sum(at, res);
-                    let (d_at, _) = chain.sum(&t.dat[row.clone()], res);
-                    let (d_res, _) = chain.sum(at, &t.dres[row.clone()]);
+                    let sum = chain.value(at, res);
+                    let d_at = chain.value(&t.dat[row.clone()], res);
+                    let d_res = chain.value(at, &t.dres[row.clone()]);
                     let d_rate = chain.sum_rate_derivative(at, res) * t.ds;
-                    let (ta, _) = chain.sum(&moved(at), res);
-                    let (tb, _) = chain.sum(at, &moved(res));
+                    let ta = chain.value(&at_moved[row.clone()], res);
+                    let tb = chain.value(at, &res_moved[row]);
                     let d_sum = d_at + d_res + d_rate + t.s * (ta - tb);
                     *slot += (I * (dg * t.ds * sum + g * d_sum)).im;
                 }
@@ -214,13 +222,14 @@ impl ModalForm {
                 let (ym, yp) = (scaled(ym, hp), scaled(yp, hn));
                 let dym = scaled(&dy_at(C::new(c, 0.0), ZERO), hp);
                 let dyp = scaled(&dy_at(C::new(-c, 0.0), ZERO), hn);
+                let (ym_moved, yp_moved) = (moved(&ym), moved(&yp));
                 for (o, slot) in grad.iter_mut().enumerate() {
                     let row = o * ni..(o + 1) * ni;
                     let (m, p) = (&ym[row.clone()], &yp[row.clone()]);
-                    let (d1, _) = chain.sum(&dym[row.clone()], p);
-                    let (d2, _) = chain.sum(m, &dyp[row.clone()]);
-                    let (ta, _) = chain.sum(&moved(m), p);
-                    let (tb, _) = chain.sum(m, &moved(p));
+                    let d1 = chain.value(&dym[row.clone()], p);
+                    let d2 = chain.value(m, &dyp[row.clone()]);
+                    let ta = chain.value(&ym_moved[row.clone()], p);
+                    let tb = chain.value(m, &yp_moved[row]);
                     *slot += (res * (d1 + d2 + rate * (ta - tb))).im;
                 }
             }

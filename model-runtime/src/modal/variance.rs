@@ -117,6 +117,20 @@ impl<'a> Chain<'a> {
 }
 
 impl Chain<'_> {
+    /// [`Chain::sum`]'s value alone (no moduli).
+    pub(super) fn value(&self, a: &[Complex64], b: &[Complex64]) -> Complex64 {
+        let mut ahead = ZERO;
+        let mut total = ZERO;
+        for (m, &q) in self.order.iter().enumerate() {
+            if m > 0 {
+                let prev = self.order[m - 1];
+                ahead = (ahead + a[prev]) * self.factors[m - 1];
+            }
+            total += b[q] * (a[q] + 2.0 * ahead);
+        }
+        total
+    }
+
     /// The derivative of [`Chain::sum`]'s value with respect to the rate `s`:
     /// `sum_pairs weight A_p B_q (tau_p - tau_q) exp(s (tau_p - tau_q))`.
     pub(super) fn sum_rate_derivative(&self, a: &[Complex64], b: &[Complex64]) -> Complex64 {
