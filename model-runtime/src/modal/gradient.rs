@@ -140,7 +140,10 @@ impl ModalForm {
                     let f2 = f * f * (q.ds - dz);
                     for o in 0..no {
                         let (u, w) = (f * q.da[o] + f2 * p.a[o], f * p.a[o]);
-                        for (slot, (b, db)) in y[o * ni..(o + 1) * ni].iter_mut().zip(p.b.iter().zip(&q.db)) {
+                        for (slot, (b, db)) in y[o * ni..(o + 1) * ni]
+                            .iter_mut()
+                            .zip(p.b.iter().zip(&q.db))
+                        {
                             *slot += u * b + w * db;
                         }
                     }
