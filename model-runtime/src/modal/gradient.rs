@@ -68,7 +68,82 @@ struct Term {
     res: Vec<C>,
     dres: Vec<C>,
     at: Vec<C>,
-    dat: Vec<C>,
+    /// `None` for a vehicle pole, whose mirrored receptances' derivatives enter through
+    /// [`Mirrored`] instead.
+    dat: Option<Vec<C>>,
+}
+
+/// The vehicle poles' terms `sum_r Im(i g_r value(d[H Y](-s_r), R_r H(s_r)))` contracted once
+/// with everything that does not depend on the parameter (the adjoint of the mirrored
+/// receptances), so that each parameter costs `poles x outputs x inputs` rather than
+/// `poles^2 x outputs x inputs`. With `w_ro` the coefficients of the pair sum in its first
+/// argument, `beta_roq = b_q . w_ro`, `f_rq = 1 / (-s_r - s_q)`, `kappa_ro = i g_r H(-s_r)`:
+/// `x1[o][q] = sum_r kappa f beta` (times `da_q[o]`), `x2[o][q] = a_q[o] sum_r kappa f^2 beta`
+/// (times `ds_q`), `x3[o][r] = kappa sum_q f^2 a_q[o] beta - i g_r H'(-s_r) w . Y_o(-s_r)`
+/// (times `ds_r`), `x4[o][q][j] = a_q[o] sum_r kappa f w_ro[j]` (times `db_q[j]`).
+struct Mirrored {
+    x1: Vec<C>,
+    x2: Vec<C>,
+    x3: Vec<C>,
+    x4: Vec<C>,
+}
+
+impl Mirrored {
+    fn new(
+        poles: &[Pole],
+        mirror: &[Vec<C>],
+        h: &dyn Fn(C) -> C,
+        dh: &dyn Fn(C) -> C,
+        spectrum: &Spectrum,
+        chain: &mut Chain,
+        (no, ni): (usize, usize),
+    ) -> Mirrored {
+        let nr = poles.len();
+        let (mut x1, mut x2) = (vec![ZERO; no * nr], vec![ZERO; no * nr]);
+        let mut x3 = vec![ZERO; no * nr];
+        let mut x4 = vec![ZERO; no * nr * ni];
+        for (r, p) in poles.iter().enumerate() {
+            chain.set_rate(p.s);
+            let g = spectrum.g(p.s);
+            let (hs, hm, dhm) = (h(p.s), h(-p.s), dh(-p.s));
+            let kappa = I * g * hm;
+            for o in 0..no {
+                let res: Vec<C> = p.b.iter().map(|b| p.a[o] * b * hs).collect();
+                let w = chain.coefficients(&res);
+                let y = &mirror[r][o * ni..(o + 1) * ni];
+                let gamma = dot(&w, y);
+                let mut ds_r = -(I * g * dhm) * gamma;
+                for (q, pq) in poles.iter().enumerate() {
+                    let f = (-p.s - pq.s).inv();
+                    let beta = dot(&pq.b, &w);
+                    x1[o * nr + q] += kappa * f * beta;
+                    x2[o * nr + q] += pq.a[o] * kappa * f * f * beta;
+                    ds_r += kappa * f * f * pq.a[o] * beta;
+                    let c = pq.a[o] * kappa * f;
+                    for (x, wj) in x4[(o * nr + q) * ni..(o * nr + q + 1) * ni]
+                        .iter_mut()
+                        .zip(&w)
+                    {
+                        *x += c * wj;
+                    }
+                }
+                x3[o * nr + r] += ds_r;
+            }
+        }
+        Mirrored { x1, x2, x3, x4 }
+    }
+
+    /// Output `o`'s part for the pole sensitivities `sens`.
+    fn contract(&self, o: usize, sens: &[PoleDerivative], poles: &[Pole], ni: usize) -> C {
+        let nr = poles.len();
+        let mut total = ZERO;
+        for (q, d) in sens.iter().enumerate() {
+            let k = o * nr + q;
+            total += d.da[o] * self.x1[k] + d.ds * (self.x2[k] + self.x3[k]);
+            total += dot(&d.db, &self.x4[k * ni..(k + 1) * ni]);
+        }
+        total
+    }
 }
 
 /// The sensitivities of one vehicle pole to one parameter: `ds`, `da`, `db`.
@@ -126,6 +201,7 @@ impl ModalForm {
             .iter()
             .map(|&(c, _)| [y_at(C::new(c, 0.0)), y_at(C::new(-c, 0.0))])
             .collect();
+        let mirrored = Mirrored::new(&poles, &mirror, &h, &dh, &spectrum, &mut chain, (no, ni));
         let mut out = Vec::with_capacity(derivatives.len());
         for d in derivatives {
             let sens: Vec<PoleDerivative> = poles
@@ -153,7 +229,7 @@ impl ModalForm {
             let mut terms = Vec::with_capacity(poles.len() + filter_poles.len());
             for ((p, q), at) in poles.iter().zip(&sens).zip(&mirror) {
                 let (hs, dhs) = (h(p.s), dh(p.s));
-                let (hm, dhm) = (h(-p.s), dh(-p.s));
+                let hm = h(-p.s);
                 let mut res = vec![ZERO; no * ni];
                 let mut dres = vec![ZERO; no * ni];
                 for o in 0..no {
@@ -164,18 +240,13 @@ impl ModalForm {
                             (q.da[o] * p.b[j] + p.a[o] * q.db[j]) * hs + r * dhs * q.ds;
                     }
                 }
-                let dat: Vec<C> = dy_at(-p.s, -q.ds)
-                    .iter()
-                    .zip(at)
-                    .map(|(dy, y)| hm * dy - dhm * q.ds * y)
-                    .collect();
                 terms.push(Term {
                     s: p.s,
                     ds: q.ds,
                     res,
                     dres,
                     at: scaled(at, hm),
-                    dat,
+                    dat: None,
                 });
             }
             for (&(p, c), (y_p, y_m)) in filter_poles.iter().zip(&at_filter) {
@@ -186,7 +257,7 @@ impl ModalForm {
                     res: scaled(y_p, c),
                     dres: scaled(&dy_at(p, ZERO), c),
                     at: scaled(y_m, hm),
-                    dat: scaled(&dy_at(-p, ZERO), hm),
+                    dat: Some(scaled(&dy_at(-p, ZERO), hm)),
                 });
             }
             let dx_lead = d.input_positions[lead];
@@ -209,7 +280,10 @@ impl ModalForm {
                     let row = o * ni..(o + 1) * ni;
                     let (at, res) = (&t.at[row.clone()], &t.res[row.clone()]);
                     let sum = chain.value(at, res);
-                    let d_at = chain.value(&t.dat[row.clone()], res);
+                    let d_at = t
+                        .dat
+                        .as_ref()
+                        .map_or(ZERO, |dat| chain.value(&dat[row.clone()], res));
                     let d_res = chain.value(at, &t.dres[row.clone()]);
                     let d_rate = chain.sum_rate_derivative(at, res) * t.ds;
                     let ta = chain.value(&at_moved[row.clone()], res);
@@ -217,6 +291,9 @@ impl ModalForm {
                     let d_sum = d_at + d_res + d_rate + t.s * (ta - tb);
                     *slot += (I * (dg * t.ds * sum + g * d_sum)).im;
                 }
+            }
+            for (o, slot) in grad.iter_mut().enumerate() {
+                *slot += mirrored.contract(o, &sens, &poles, ni).im;
             }
             for (&(c, res), [ym, yp]) in spectrum.poles.iter().zip(&at_spectrum) {
                 let rate = C::new(-c, 0.0);

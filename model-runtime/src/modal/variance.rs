@@ -117,6 +117,21 @@ impl<'a> Chain<'a> {
 }
 
 impl Chain<'_> {
+    /// The coefficients `w` of [`Chain::value`] in its first argument: `value(x, b) = w . x`,
+    /// `w_p = b_p + 2 sum_{q after p} b_q exp(s (tau_p - tau_q))` (a pass from the back).
+    pub(super) fn coefficients(&self, b: &[Complex64]) -> Vec<Complex64> {
+        let mut w = vec![ZERO; b.len()];
+        let mut behind = ZERO;
+        for m in (0..self.order.len()).rev() {
+            if m + 1 < self.order.len() {
+                behind = (behind + b[self.order[m + 1]]) * self.factors[m];
+            }
+            let p = self.order[m];
+            w[p] = b[p] + 2.0 * behind;
+        }
+        w
+    }
+
     /// [`Chain::sum`]'s value alone (no moduli).
     pub(super) fn value(&self, a: &[Complex64], b: &[Complex64]) -> Complex64 {
         let mut ahead = ZERO;
