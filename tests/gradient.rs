@@ -162,7 +162,66 @@ fn rms_gradient_in_the_cli() {
 }
 
 #[test]
-fn a_band_limited_track_has_no_exact_gradient_yet() {
+fn band_limited_tracks_get_the_gradient_by_quadrature() {
+    use railvib::model_runtime::track::preset;
+    let model = railvib::models::find("flexible").unwrap();
+    let info = model.info();
+    let names = info.primary_names();
+    let opts = RmsOptions {
+        method: RmsMethod::Quadrature,
+        rel_tol: 1e-10,
+        ..Default::default()
+    };
+    for track in ["fra-4", "china-hsr"] {
+        let track = preset(track).unwrap();
+        let v = kmh(160.0);
+        let g = Prepared::new(model, &[])
+            .unwrap()
+            .rms_gradient(track.as_ref(), v, &opts, &names)
+            .unwrap();
+        assert_eq!(g.method, RmsMethod::Quadrature);
+        let rms = |set: &[(&str, f64)]| {
+            Prepared::new(model, set)
+                .unwrap()
+                .rms(track.as_ref(), v, &opts)
+                .unwrap()
+                .rms
+        };
+        for (k, name) in names.iter().enumerate() {
+            let x = info
+                .params
+                .iter()
+                .find(|q| q.name == *name)
+                .unwrap()
+                .default;
+            // The delays make the RMS oscillate with the axle positions: central differences
+            // at h and h/2, extrapolated (Richardson, error of order h^4).
+            let h = 2e-4 * x.abs().max(1e-3);
+            let central = |h: f64| {
+                let (up, down) = (rms(&[(name, x + h)]), rms(&[(name, x - h)]));
+                up.iter()
+                    .zip(&down)
+                    .map(|(u, d)| (u - d) / (2.0 * h))
+                    .collect::<Vec<_>>()
+            };
+            let (coarse, fine) = (central(h), central(0.5 * h));
+            for o in 0..info.outputs.len() {
+                let fd = (4.0 * fine[o] - coarse[o]) / 3.0;
+                let scale = g.rms[o] / x.abs().max(1e-3);
+                assert!(
+                    (g.gradient[k][o] - fd).abs() <= 1e-6 * g.gradient[k][o].abs() + 1e-7 * scale,
+                    "{}: d{}/d{name}: {} by quadrature vs {fd} by differences",
+                    track.describe(),
+                    info.outputs[o],
+                    g.gradient[k][o]
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_whole_axis_without_residues_has_no_gradient() {
     let (code, _, err) = railvib(&[
         "rms",
         "--model",
@@ -170,9 +229,24 @@ fn a_band_limited_track_has_no_exact_gradient_yet() {
         "--speed",
         "200",
         "--gradient",
-        "--track",
-        "fra-class-4",
+        "--method",
+        "quadrature",
     ]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("ORE B176"), "{err}");
+    assert!(err.contains("band-limited"), "{err}");
+    let (code, out, err) = railvib(&[
+        "rms",
+        "--model",
+        "flexible",
+        "--speed",
+        "200",
+        "--gradient",
+        "--track",
+        "fra-4",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let doc: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(doc["gradient_method"], "quadrature");
 }

@@ -38,6 +38,9 @@ pub struct RmsGradient {
     pub rms: Vec<f64>,
     /// `[parameter][output]`: dRMS/dp, in the output's unit per the parameter's unit.
     pub gradient: Vec<Vec<f64>>,
+    /// How the gradient was obtained: [`RmsMethod::Exact`] (residues) or
+    /// [`RmsMethod::Quadrature`].
+    pub method: RmsMethod,
 }
 
 /// A pole-residue form with the result of its self-check.
@@ -329,11 +332,13 @@ impl<'m> Prepared<'m> {
         }
     }
 
-    /// The RMS of every output at speed `v` (m/s) and its exact derivatives with respect to
-    /// each of `params` (primary parameters), by the residue form: on an ORE B176 track over
-    /// the whole axis, plain or weighted (`opts.weighting`, a filter weighting), for a form of
-    /// simple poles that passed its self-check (`dRMS/dp = d(variance)/dp / (2 RMS)`).
-    /// Otherwise the error says what is missing.
+    /// The RMS of every output at speed `v` (m/s) (as [`Prepared::rms`] gives it) and its
+    /// derivatives with respect to each of `params` (primary parameters), plain or weighted
+    /// (`opts.weighting`), `dRMS/dp = d(variance)/dp / (2 RMS)`: exact by residues on an ORE
+    /// B176 track over the whole axis for a form of simple poles that passed its self-check;
+    /// otherwise by quadrature of the differentiated integrand over the band (`opts`'s, or a
+    /// band-limited track's), each derivative to `opts.rel_tol` of `RMS / |x|`. The result
+    /// says which.
     pub fn rms_gradient(
         &self,
         track: &dyn TrackSpectrum,
@@ -342,11 +347,6 @@ impl<'m> Prepared<'m> {
         params: &[&str],
     ) -> Result<RmsGradient, AnalysisError> {
         opts.validate()?;
-        self.exact_applies(track, opts)?;
-        let Some(ore) = track.as_ore_b176() else {
-            return Err(AnalysisError::ExactNeeds(ExactRequirement::RationalTrack));
-        };
-        let modal = self.modal()?;
         let overrides: Vec<(&str, f64)> = self
             .overrides
             .iter()
@@ -357,31 +357,74 @@ impl<'m> Prepared<'m> {
             .map(|p| self.model.derivative(&overrides, p))
             .collect::<Result<Vec<_>, _>>()?;
         let v = check_speed(v)?;
-        let power = opts.quantity.w_power();
-        let rms = self
-            .exact(track, v, opts)?
-            .ok_or_else(|| self.not_exact(Some("the residue sum does not converge")))?;
-        let dvar = modal
-            .exact_variance_gradient(&ore, v, power, opts.weighting, &derivatives)
-            .ok_or_else(|| {
-                self.not_exact(Some(
-                    "the gradient by residues needs simple poles (no cluster of repeated eigenvalues)",
-                ))
-            })?;
+        let result = self.rms(track, v, opts)?;
+        let exact = match (self.exact_applies(track, opts), track.as_ore_b176()) {
+            (Ok(()), Some(ore)) if result.method == RmsMethod::Exact => {
+                self.modal()?.exact_variance_gradient(
+                    &ore,
+                    v,
+                    opts.quantity.w_power(),
+                    opts.weighting,
+                    &derivatives,
+                )
+            }
+            _ => None,
+        };
+        let (dvar, method) = match exact {
+            Some(d) => (d, RmsMethod::Exact),
+            None => {
+                let band = opts.band().or_else(|| {
+                    let two_pi = 2.0 * std::f64::consts::PI;
+                    track.band().map(|(a, b)| (a * v / two_pi, b * v / two_pi))
+                });
+                let Some(band) = band else {
+                    let why = match self.exact_applies(track, opts) {
+                        Err(e) => e.to_string(),
+                        Ok(()) => "here the residue form has a cluster of repeated eigenvalues"
+                            .to_string(),
+                    };
+                    return Err(AnalysisError::GradientNeedsBand(why));
+                };
+                let values: Vec<f64> = params
+                    .iter()
+                    .map(|p| {
+                        let spec = self.info.params.iter().find(|q| q.name == *p);
+                        let set = self.overrides.iter().rev().find(|(n, _)| n == p);
+                        set.map(|(_, x)| *x)
+                            .or(spec.map(|q| q.default))
+                            .unwrap_or(1.0)
+                    })
+                    .collect();
+                let variance: Vec<f64> = result.rms.iter().map(|r| r * r).collect();
+                let d = crate::sensitivity::variance_gradient(
+                    &self.dense,
+                    &derivatives,
+                    &values,
+                    &variance,
+                    &self.modes,
+                    track,
+                    v,
+                    opts,
+                    band,
+                )?;
+                (d, RmsMethod::Quadrature)
+            }
+        };
+        check_result("RMS gradient", &dvar.concat())?;
         let gradient = dvar
             .iter()
             .map(|d| {
                 d.iter()
-                    .zip(&rms.rms)
+                    .zip(&result.rms)
                     .map(|(dv, r)| dv / (2.0 * r))
                     .collect()
             })
             .collect();
-        check_result("RMS gradient", &dvar.concat())?;
         Ok(RmsGradient {
             params: params.iter().map(|p| p.to_string()).collect(),
-            rms: rms.rms,
+            rms: result.rms,
             gradient,
+            method,
         })
     }
 

@@ -43,6 +43,13 @@ pub enum AnalysisError {
         /// The valid range, e.g. `0 < dt <= 0.1 s`.
         allowed: String,
     },
+    /// The RMS gradient is not available for this request: the residue form does not apply
+    /// and the quadrature needs a finite band.
+    #[error(
+        "the RMS gradient needs an ORE B176 track over the whole axis (by residues) or a \
+         band-limited track or band (by quadrature); {0}"
+    )]
+    GradientNeedsBand(String),
     /// The exact RMS does not apply to this request.
     #[error("the exact RMS {0}; use the quadrature")]
     ExactNeeds(ExactRequirement),
@@ -176,6 +183,7 @@ impl AnalysisError {
             | E::OutOfRange { .. }
             | E::ExactNeeds(_)
             | E::NeedsFilterWeighting(_)
+            | E::GradientNeedsBand(_)
             | E::BadSweep(_)
             | E::BadOutputRows { .. } => ErrorKind::Usage,
             E::NoExtent(_)

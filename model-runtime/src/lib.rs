@@ -18,6 +18,7 @@ pub mod optimize;
 pub mod quadrature;
 pub mod response;
 pub mod rms;
+pub mod sensitivity;
 pub mod shapes;
 pub mod sparse;
 pub mod state;

@@ -22,8 +22,8 @@ pub struct RmsArgs {
     /// Frequency-weighted RMS (as in `comfort`): the acceleration through this weighting.
     #[arg(long, value_enum)]
     pub weighting: Option<WeightingArg>,
-    /// Add the exact derivatives of each RMS with respect to every primary parameter (by
-    /// residues: ORE B176 track; plain or weighted).
+    /// Add the derivatives of each RMS with respect to every primary parameter: exact by
+    /// residues on ORE B176 tracks, by quadrature on band-limited ones; plain or weighted.
     #[arg(long)]
     pub gradient: bool,
     /// Output format.
@@ -83,6 +83,7 @@ impl RmsArgs {
                         by_output.insert(name.clone(), by_param.into());
                     }
                     doc["gradient"] = by_output.into();
+                    doc["gradient_method"] = json!(g.method.name());
                 }
                 format!(
                     "{}\n",
@@ -135,7 +136,11 @@ fn gradient_table(
     g: &model_runtime::RmsGradient,
     params: &[model_runtime::ParamSpec],
 ) -> String {
-    let mut t = String::from("\ngradient dRMS/dp (exact, by residues):\n");
+    let how = match g.method {
+        model_runtime::RmsMethod::Exact => "exact, by residues",
+        _ => "by adaptive quadrature of the differentiated integrand",
+    };
+    let mut t = format!("\ngradient dRMS/dp ({how}):\n");
     let _ = write!(t, "{:<10} {:<10}", "parameter", "unit");
     for o in outputs {
         let _ = write!(t, " {o:>14}");
