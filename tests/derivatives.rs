@@ -2,8 +2,10 @@
 //! against the file loaded at run time (1e-12), both against central differences of the
 //! matrices, and the CLI's `matrices --wrt`.
 
+mod common;
+
+use common::railvib;
 use std::path::Path;
-use std::process::Command;
 
 use railvib::model_runtime::{DynSystem, Interpreted, Model};
 
@@ -113,19 +115,6 @@ fn a_trains_tapes_evaluate_as_the_interpreter_bit_for_bit() {
         assert_eq!(code.contains("static TAPES"), tapes, "{path}");
     }
     assert!(compiled.derivative(&[], "nope").is_err());
-}
-
-fn railvib(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_railvib"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 #[test]

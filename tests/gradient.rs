@@ -1,34 +1,39 @@
-//! The exact RMS gradient by residues against central differences of the exact RMS, for
-//! every primary parameter of both paper models and of a file with series elements (massless
-//! coordinates), at several speeds on the ORE B176 track.
+//! The RMS gradient against central differences of the RMS for every primary parameter: by
+//! residues on the ORE B176 track (both paper models, plain and weighted, and a file with
+//! series elements, whose coordinates include massless ones), by quadrature on band-limited
+//! tracks; and `rms --gradient` in the CLI.
 
+mod common;
+
+use common::railvib;
 use std::path::Path;
 
 use railvib::model_runtime::{
-    kmh, Interpreted, Model, OreB176, Prepared, RmsMethod, RmsOptions, Weighting,
+    kmh, Interpreted, Model, OreB176, Prepared, RmsMethod, RmsOptions, TrackSpectrum, Weighting,
 };
 
-fn check(model: &dyn Model, v_kmh: f64) {
-    check_weighted(model, v_kmh, None);
-}
-
-fn check_weighted(model: &dyn Model, v_kmh: f64, weighting: Option<Weighting>) {
-    let exact = || RmsOptions {
-        method: RmsMethod::Exact,
-        weighting,
-        ..Default::default()
-    };
+/// The gradient of every output's RMS over every primary parameter of `model` at `v_kmh` on
+/// `track` with `opts`, against central differences of the RMS at `h` and `h/2` (`h` a
+/// fraction `rel_step` of the parameter) extrapolated (Richardson, error of order h^4): to
+/// 1e-6 relative, or 1e-7 of the output's sensitivity scale RMS / |x|. Returns the method.
+fn check_against_differences(
+    model: &dyn Model,
+    v_kmh: f64,
+    track: &dyn TrackSpectrum,
+    opts: &RmsOptions,
+    rel_step: f64,
+) -> RmsMethod {
     let info = model.info();
     let names = info.primary_names();
-    let p = Prepared::new(model, &[]).unwrap();
-    let track = OreB176::default();
-    let g = p
-        .rms_gradient(&track, kmh(v_kmh), &exact(), &names)
+    let v = kmh(v_kmh);
+    let g = Prepared::new(model, &[])
+        .unwrap()
+        .rms_gradient(track, v, opts, &names)
         .unwrap();
     let rms = |set: &[(&str, f64)]| {
         Prepared::new(model, set)
             .unwrap()
-            .rms(&track, kmh(v_kmh), &exact())
+            .rms(track, v, opts)
             .unwrap()
             .rms
     };
@@ -39,21 +44,45 @@ fn check_weighted(model: &dyn Model, v_kmh: f64, weighting: Option<Weighting>) {
             .find(|q| q.name == *name)
             .unwrap()
             .default;
-        let h = 1e-5 * x.abs().max(1e-3);
-        let (up, down) = (rms(&[(name, x + h)]), rms(&[(name, x - h)]));
+        let h = rel_step * x.abs().max(1e-3);
+        let central = |h: f64| {
+            let (up, down) = (rms(&[(name, x + h)]), rms(&[(name, x - h)]));
+            up.iter()
+                .zip(&down)
+                .map(|(u, d)| (u - d) / (2.0 * h))
+                .collect::<Vec<_>>()
+        };
+        let (coarse, fine) = (central(h), central(0.5 * h));
         for o in 0..info.outputs.len() {
-            let fd = (up[o] - down[o]) / (2.0 * h);
+            let fd = (4.0 * fine[o] - coarse[o]) / 3.0;
             let exact = g.gradient[k][o];
-            // Relative to the output's sensitivity scale RMS / |x|.
             let scale = g.rms[o] / x.abs().max(1e-3);
             assert!(
                 (exact - fd).abs() <= 1e-6 * exact.abs() + 1e-7 * scale,
-                "{} at {v_kmh} km/h ({weighting:?}), d{}/d{name}: {exact} exact vs {fd} by differences",
+                "{} at {v_kmh} km/h on {} ({:?}), d{}/d{name}: {exact} vs {fd} by differences",
                 info.name,
+                track.describe(),
+                opts.weighting,
                 info.outputs[o]
             );
         }
     }
+    g.method
+}
+
+fn check(model: &dyn Model, v_kmh: f64) {
+    check_weighted(model, v_kmh, None);
+}
+
+/// By residues on the ORE B176 track.
+fn check_weighted(model: &dyn Model, v_kmh: f64, weighting: Option<Weighting>) {
+    let opts = RmsOptions {
+        method: RmsMethod::Exact,
+        weighting,
+        ..Default::default()
+    };
+    let method = check_against_differences(model, v_kmh, &OreB176::default(), &opts, 1e-5);
+    assert_eq!(method, RmsMethod::Exact);
 }
 
 #[test]
@@ -80,19 +109,6 @@ fn weighted_gradients_match_central_differences() {
 fn a_file_models_gradients_match_central_differences() {
     let file = Interpreted::from_file(Path::new("models/series_dampers.rv")).unwrap();
     check(&file, 160.0);
-}
-
-fn railvib(args: &[&str]) -> (i32, String, String) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_railvib"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 #[test]
@@ -165,58 +181,16 @@ fn rms_gradient_in_the_cli() {
 fn band_limited_tracks_get_the_gradient_by_quadrature() {
     use railvib::model_runtime::track::preset;
     let model = railvib::models::find("flexible").unwrap();
-    let info = model.info();
-    let names = info.primary_names();
     let opts = RmsOptions {
         method: RmsMethod::Quadrature,
         rel_tol: 1e-10,
         ..Default::default()
     };
+    // The delays make the RMS oscillate with the axle positions, hence the extrapolation.
     for track in ["fra-4", "china-hsr"] {
         let track = preset(track).unwrap();
-        let v = kmh(160.0);
-        let g = Prepared::new(model, &[])
-            .unwrap()
-            .rms_gradient(track.as_ref(), v, &opts, &names)
-            .unwrap();
-        assert_eq!(g.method, RmsMethod::Quadrature);
-        let rms = |set: &[(&str, f64)]| {
-            Prepared::new(model, set)
-                .unwrap()
-                .rms(track.as_ref(), v, &opts)
-                .unwrap()
-                .rms
-        };
-        for (k, name) in names.iter().enumerate() {
-            let x = info
-                .params
-                .iter()
-                .find(|q| q.name == *name)
-                .unwrap()
-                .default;
-            // The delays make the RMS oscillate with the axle positions: central differences
-            // at h and h/2, extrapolated (Richardson, error of order h^4).
-            let h = 2e-4 * x.abs().max(1e-3);
-            let central = |h: f64| {
-                let (up, down) = (rms(&[(name, x + h)]), rms(&[(name, x - h)]));
-                up.iter()
-                    .zip(&down)
-                    .map(|(u, d)| (u - d) / (2.0 * h))
-                    .collect::<Vec<_>>()
-            };
-            let (coarse, fine) = (central(h), central(0.5 * h));
-            for o in 0..info.outputs.len() {
-                let fd = (4.0 * fine[o] - coarse[o]) / 3.0;
-                let scale = g.rms[o] / x.abs().max(1e-3);
-                assert!(
-                    (g.gradient[k][o] - fd).abs() <= 1e-6 * g.gradient[k][o].abs() + 1e-7 * scale,
-                    "{}: d{}/d{name}: {} by quadrature vs {fd} by differences",
-                    track.describe(),
-                    info.outputs[o],
-                    g.gradient[k][o]
-                );
-            }
-        }
+        let method = check_against_differences(model, 160.0, track.as_ref(), &opts, 2e-4);
+        assert_eq!(method, RmsMethod::Quadrature);
     }
 }
 

@@ -170,15 +170,7 @@ pub fn rms<S: LinearSystem + ?Sized>(
             out.fill(0.0);
         }
     };
-    // Breakpoints at the resonances and where a band-limited track starts or stops.
-    let mut peaks: Vec<f64> = modes
-        .iter()
-        .filter(|m| m.damped_hz > 0.0)
-        .map(|m| m.damped_hz)
-        .collect();
-    if let Some((lo, hi)) = track.band() {
-        peaks.extend([lo * v / TWO_PI, hi * v / TWO_PI]);
-    }
+    let peaks = peaks(modes, track, v);
 
     if let Some((lo, hi)) = opts.band() {
         let bp = breakpoints(lo, hi, &peaks);
@@ -293,6 +285,20 @@ fn finish(
 }
 
 /// Breakpoints (rad/s) every 0.5 Hz over [lo, hi] Hz, plus each peak inside.
+/// Where the integrand changes fast (Hz): the resonances, and where a band-limited track
+/// starts or stops at speed `v` (m/s).
+pub(crate) fn peaks(modes: &[Mode], track: &dyn TrackSpectrum, v: f64) -> Vec<f64> {
+    let mut peaks: Vec<f64> = modes
+        .iter()
+        .filter(|m| m.damped_hz > 0.0)
+        .map(|m| m.damped_hz)
+        .collect();
+    if let Some((lo, hi)) = track.band() {
+        peaks.extend([lo * v / TWO_PI, hi * v / TWO_PI]);
+    }
+    peaks
+}
+
 pub(crate) fn breakpoints(lo: f64, hi: f64, peaks: &[f64]) -> Vec<f64> {
     let step = 0.5;
     let mut bp = vec![lo];

@@ -15,7 +15,7 @@ use num_complex::Complex64;
 use crate::error::AnalysisError;
 use crate::modes::Mode;
 use crate::quadrature::integrate;
-use crate::rms::{breakpoints, RmsOptions};
+use crate::rms::{breakpoints, peaks, RmsOptions};
 use crate::system::DynSystem;
 use crate::track::TrackSpectrum;
 
@@ -103,16 +103,7 @@ pub fn variance_gradient(
             }
         }
     };
-    let mut peaks: Vec<f64> = modes
-        .iter()
-        .filter(|m| m.damped_hz > 0.0)
-        .map(|m| m.damped_hz)
-        .collect();
-    if let Some((a, b)) = track.band() {
-        let two_pi = 2.0 * std::f64::consts::PI;
-        peaks.extend([a * v / two_pi, b * v / two_pi]);
-    }
-    let bp = breakpoints(lo, hi, &peaks);
+    let bp = breakpoints(lo, hi, &peaks(modes, track, v));
     let q = integrate(
         &mut integrand,
         &bp,

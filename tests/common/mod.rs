@@ -1,8 +1,10 @@
 //! Helpers shared by the integration tests.
 
 /// SplitMix64: a small seeded generator, so random cases are the same on every run.
+#[allow(dead_code)]
 pub struct Rng(pub u64);
 
+#[allow(dead_code)]
 impl Rng {
     /// A uniform number in [0, 1).
     pub fn next(&mut self) -> f64 {
@@ -12,4 +14,19 @@ impl Rng {
         z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
         ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
     }
+}
+
+/// Runs the `railvib` binary in the crate's directory: exit status, stdout, stderr.
+#[allow(dead_code)]
+pub fn railvib(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_railvib"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the binary runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
