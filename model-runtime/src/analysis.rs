@@ -380,7 +380,9 @@ impl<'m> Prepared<'m> {
                 let Some(band) = band else {
                     let why = match self.exact_applies(track, opts) {
                         Err(e) => e.to_string(),
-                        Ok(()) => "here the residue form has a cluster of repeated eigenvalues"
+                        Ok(()) => "the residue form is not differentiated here (a cluster of \
+                                   repeated eigenvalues, an inerter to the track, or a result \
+                                   not exact)"
                             .to_string(),
                     };
                     return Err(AnalysisError::GradientNeedsBand(why));
