@@ -35,6 +35,18 @@ pub fn delays(positions: &[f64], v: f64) -> Vec<f64> {
     positions.iter().map(|x| (lead - x) / v).collect()
 }
 
+/// The derivatives of [`delays`] when the input positions move by `dpositions` (m per unit
+/// of the parameter): `dtau_j = (dx_lead - dx_j) / v`.
+pub fn delay_derivatives(positions: &[f64], dpositions: &[f64], v: f64) -> Vec<f64> {
+    let lead = (0..positions.len())
+        .max_by(|&a, &b| positions[a].total_cmp(&positions[b]))
+        .unwrap_or(0);
+    dpositions
+        .iter()
+        .map(|dx| (dpositions.get(lead).copied().unwrap_or(0.0) - dx) / v)
+        .collect()
+}
+
 /// Evaluates output transfer functions at one speed; reuses its buffers, so the per-frequency
 /// work allocates nothing beyond what the system's solve needs (nothing for fixed-size ones).
 pub struct Response<'s, S: LinearSystem + ?Sized> {

@@ -40,16 +40,9 @@ pub fn variance_gradient(
     let np = derivatives.len();
     let positions = sys.input_positions.as_slice();
     let tau = crate::response::delays(positions, v);
-    let lead = (0..ni)
-        .max_by(|&a, &b| positions[a].total_cmp(&positions[b]))
-        .unwrap_or(0);
     let dtau: Vec<Vec<f64>> = derivatives
         .iter()
-        .map(|d| {
-            (0..ni)
-                .map(|j| (d.input_positions[lead] - d.input_positions[j]) / v)
-                .collect()
-        })
+        .map(|d| crate::response::delay_derivatives(positions, d.input_positions.as_slice(), v))
         .collect();
     let scale: Vec<f64> = values
         .iter()

@@ -38,7 +38,7 @@ struct Pole {
     /// The held component and the LU of `P(s)` without its row and column.
     held: usize,
     lu: nalgebra::LU<C, nalgebra::Dyn, nalgebra::Dyn>,
-    /// The residue's factors `a` (outputs) and `b` (inputs).
+    /// The residue's factors `a` (outputs) and `b` (inputs), the form's `out_a` and `forces`.
     a: Vec<C>,
     b: Vec<C>,
 }
@@ -180,14 +180,15 @@ impl ModalForm {
         let dh = |s: C| filter.as_ref().map_or(ZERO, |f| f.dh(s));
         let poles = self.poles_for_gradient()?;
         let (ni, no) = (self.ni, self.no);
-        let y_at = |z: C| self.unweighted_at(&poles, z);
+        let y_at = |z: C| {
+            let mut y = vec![ZERO; no * ni];
+            self.out_sum().at(z, &mut y);
+            y
+        };
         let filter_poles: &[(C, C)] = filter.as_ref().map_or(&[], |f| &f.poles);
         let spectrum = Spectrum::new(track, v, power);
         let positions = self.full.input_positions.as_slice();
         let tau = crate::response::delays(positions, v);
-        let lead = (0..ni)
-            .max_by(|&x, &y| positions[x].total_cmp(&positions[y]))
-            .unwrap_or(0);
         let order = delay_order(&tau);
         let mut chain = Chain::new(&tau, &order);
         // The parts that do not depend on the parameter.
@@ -260,10 +261,8 @@ impl ModalForm {
                     dat: Some(scaled(&dy_at(-p, ZERO), hm)),
                 });
             }
-            let dx_lead = d.input_positions[lead];
-            let dtau: Vec<f64> = (0..ni)
-                .map(|j| (dx_lead - d.input_positions[j]) / v)
-                .collect();
+            let dtau =
+                crate::response::delay_derivatives(positions, d.input_positions.as_slice(), v);
             // `x` (rows of `ni`) with each input's entry times its delay's derivative.
             let moved = |x: &[C]| -> Vec<C> {
                 x.iter()
@@ -316,22 +315,6 @@ impl ModalForm {
             out.push(grad);
         }
         Some(out)
-    }
-
-    /// The unweighted output receptances `sum_r a_r b_r^T / (z - s_r)` at `z`.
-    fn unweighted_at(&self, poles: &[Pole], z: C) -> Vec<C> {
-        let (ni, no) = (self.ni, self.no);
-        let mut y = vec![ZERO; no * ni];
-        for p in poles {
-            let f = (z - p.s).inv();
-            for o in 0..no {
-                let c = p.a[o] * f;
-                for j in 0..ni {
-                    y[o * ni + j] += c * p.b[j];
-                }
-            }
-        }
-        y
     }
 
     /// `ds`, `da` and `db` of pole `p` for the matrix derivatives `d`; `None` when the
@@ -411,15 +394,9 @@ impl ModalForm {
             if !lu.is_invertible() {
                 return None;
             }
-            let a: Vec<C> = mul(&sys.out, &phi).iter().map(|x| -x).collect();
-            let b = (0..ni)
-                .map(|j| {
-                    (0..n)
-                        .map(|i| phi[i] * (s * sys.cu[(i, j)] + sys.ku[(i, j)]))
-                        .sum::<C>()
-                        / alpha
-                })
-                .collect();
+            // The residue's factors as the form keeps them.
+            let a = self.out_a[r * self.no..(r + 1) * self.no].to_vec();
+            let b = self.forces[r * ni..(r + 1) * ni].to_vec();
             out.push(Pole {
                 s,
                 phi,
