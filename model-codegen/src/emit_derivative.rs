@@ -19,8 +19,8 @@ use model_frontend::{CheckedModel, SymbolicSystem};
 
 use crate::emit::{ident, literal_signed, poly_tokens, rust_name, usize_lit, ShapeNames};
 
-/// `derivative_at` and `symbolic_derivative_text` for the model's `impl` block: reads the
-/// parameter struct through `unpack` and `derive` (the `assemble` function's prologue).
+/// `derivative_at` and `symbolic_derivative_text` for the model's `impl` block: straight-line
+/// functions, one per primary parameter, or above [`STRAIGHT_LINE_LIMIT`] entries tapes.
 pub(crate) fn derivative_fns(
     model: &CheckedModel,
     params_ty: &Ident,
@@ -50,14 +50,13 @@ pub(crate) fn derivative_fns(
         .collect();
     let bodies = fns.iter().zip(&systems).map(|(f, d)| {
         let shapes = ShapeNames::new(v, &[d]);
-        let (unpack, derive) = prologue(v, d);
+        let bind = prologue(v, d);
         let shape_lets = &shapes.lets;
         let assigns = assignments(d, &shapes);
         quote! {
             #[allow(non_snake_case, unused_variables, unused_mut, clippy::all)]
             fn #f(params: &#params_ty) -> ::model_runtime::DynSystem {
-                #(#unpack)*
-                #(#derive)*
+                #(#bind)*
                 #(#shape_lets)*
                 let mut sys = ::model_runtime::DynSystem::zeros(#n, #ni, #no);
                 #(#assigns)*
@@ -148,18 +147,7 @@ fn tapes(
         let text = derivative_text(v, name, d);
         quote! { #name => Some(#text) }
     });
-    let no_shapes = ShapeNames::new(v, &[]);
-    let mut bind = Vec::new();
-    for p in &v.params {
-        let id = ident(&p.name);
-        bind.push(match &p.value {
-            ParamValue::Primary(_) => quote! { let #id = params.#id; },
-            ParamValue::Derived(e) => {
-                let code = poly_tokens(e, &no_shapes);
-                quote! { let #id = #code; }
-            }
-        });
-    }
+    let bind = bindings(v, |_| true);
     let all = v.params.iter().map(|p| ident(&p.name));
     let orders = v
         .modes
@@ -190,9 +178,9 @@ fn tapes(
     }
 }
 
-/// `let NAME = params.NAME;` for the primary parameters `d` uses and `let NAME = EXPR;` for
-/// the derived ones (in dependency order), through the definitions and the beams' lengths.
-fn prologue(v: &Vehicle, d: &SymbolicSystem) -> (Vec<TokenStream>, Vec<TokenStream>) {
+/// The [`bindings`] of the parameters `d` uses, through the derived parameters' definitions
+/// and the beams' lengths.
+fn prologue(v: &Vehicle, d: &SymbolicSystem) -> Vec<TokenStream> {
     let mut atoms = Vec::new();
     let mut used: BTreeSet<String> = BTreeSet::new();
     for (_, mat) in d.named() {
@@ -220,10 +208,16 @@ fn prologue(v: &Vehicle, d: &SymbolicSystem) -> (Vec<TokenStream>, Vec<TokenStre
             }
         }
     }
+    bindings(v, |name| used.contains(name))
+}
+
+/// `let NAME = params.NAME;` for the primary parameters `keep` accepts, then `let NAME = EXPR;`
+/// for the derived ones (in the file's dependency order).
+fn bindings(v: &Vehicle, keep: impl Fn(&str) -> bool) -> Vec<TokenStream> {
     let mut unpack = Vec::new();
     let mut derive = Vec::new();
     let no_shapes = ShapeNames::new(v, &[]);
-    for p in v.params.iter().filter(|p| used.contains(&p.name)) {
+    for p in v.params.iter().filter(|p| keep(&p.name)) {
         let id = ident(&p.name);
         match &p.value {
             ParamValue::Primary(_) => unpack.push(quote! { let #id = params.#id; }),
@@ -233,7 +227,8 @@ fn prologue(v: &Vehicle, d: &SymbolicSystem) -> (Vec<TokenStream>, Vec<TokenStre
             }
         }
     }
-    (unpack, derive)
+    unpack.extend(derive);
+    unpack
 }
 
 /// `sys.FIELD[(i, j)] = EXPR;` for each non-zero entry of `d`, and the input positions.
