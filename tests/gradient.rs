@@ -112,6 +112,27 @@ fn a_file_models_gradients_match_central_differences() {
 }
 
 #[test]
+fn white_acceleration_gradients_match_central_differences() {
+    // A spectrum with a pole of order 4 at 0 and none elsewhere: plain and weighted (the
+    // weighting's filter without its s^2), on the absorber problem and a paper model.
+    use railvib::model_runtime::track::WhiteAcceleration;
+    let track = WhiteAcceleration { a: 1e-7 };
+    let file = Interpreted::from_file(Path::new("tests/models/warburton_absorber.rv")).unwrap();
+    let flexible = railvib::models::find("flexible").unwrap();
+    for (model, v) in [(&file as &dyn Model, 100.0), (flexible, 160.0)] {
+        for weighting in [None, Some(Weighting::WbEn12299)] {
+            let opts = RmsOptions {
+                method: RmsMethod::Exact,
+                weighting,
+                ..Default::default()
+            };
+            let method = check_against_differences(model, v, &track, &opts, 1e-5);
+            assert_eq!(method, RmsMethod::Exact);
+        }
+    }
+}
+
+#[test]
 fn rms_gradient_in_the_cli() {
     let json = |args: &[&str]| -> serde_json::Value {
         let (code, out, err) = railvib(args);

@@ -245,6 +245,12 @@ impl<'m> Prepared<'m> {
                 elements: self.layout()?.inerters_to_track(),
             });
         }
+        if let Some(r) = track.rational(v) {
+            let from_zero = opts.band().map_or(true, |(lo, _)| lo == 0.0);
+            if opts.quantity.w_power() < r.zero_order && from_zero {
+                return Err(AnalysisError::InfiniteAtZero(track.describe()));
+            }
+        }
         let result = match opts.method {
             RmsMethod::Quadrature => rms(self.system.as_ref(), &self.modes, track, v, opts)?,
             RmsMethod::Modal => {
@@ -255,7 +261,7 @@ impl<'m> Prepared<'m> {
                 }
             }
             RmsMethod::Exact => {
-                self.exact_applies(track, opts)?;
+                self.exact_applies(track, v, opts)?;
                 self.modal()?;
                 self.exact(track, v, opts)?.ok_or_else(|| {
                     self.not_exact(Some(
@@ -264,7 +270,7 @@ impl<'m> Prepared<'m> {
                 })?
             }
             RmsMethod::Auto => {
-                let exact = match self.exact_applies(track, opts) {
+                let exact = match self.exact_applies(track, v, opts) {
                     Ok(()) if self.modal_check().passed() => self.exact(track, v, opts)?,
                     _ => None,
                 };
@@ -289,9 +295,10 @@ impl<'m> Prepared<'m> {
     fn exact_applies(
         &self,
         track: &dyn TrackSpectrum,
+        v: f64,
         opts: &RmsOptions,
     ) -> Result<(), AnalysisError> {
-        if track.as_ore_b176().is_none() {
+        if track.rational(v).is_none() {
             return Err(AnalysisError::ExactNeeds(ExactRequirement::RationalTrack));
         }
         if opts.band().is_some() {
@@ -316,17 +323,17 @@ impl<'m> Prepared<'m> {
         v: f64,
         opts: &RmsOptions,
     ) -> Result<Option<RmsResult>, AnalysisError> {
-        let Some(ore) = track.as_ore_b176() else {
+        let Some(spectrum) = track.rational(v) else {
             return Ok(None);
         };
         match opts.weighting {
-            None => exact_rms(&self.form().modal, &ore, v, opts.quantity),
+            None => exact_rms(&self.form().modal, &spectrum, v, opts.quantity),
             Some(w) => {
                 check_speed(v)?;
                 Ok(self
                     .form()
                     .modal
-                    .exact_weighted_variance(&ore, v, w)
+                    .exact_weighted_variance(&spectrum, v, w)
                     .map(|(var, err)| exact_result(&var, &err)))
             }
         }
@@ -358,10 +365,10 @@ impl<'m> Prepared<'m> {
             .collect::<Result<Vec<_>, _>>()?;
         let v = check_speed(v)?;
         let result = self.rms(track, v, opts)?;
-        let exact = match (self.exact_applies(track, opts), track.as_ore_b176()) {
-            (Ok(()), Some(ore)) if result.method == RmsMethod::Exact => {
+        let exact = match (self.exact_applies(track, v, opts), track.rational(v)) {
+            (Ok(()), Some(spectrum)) if result.method == RmsMethod::Exact => {
                 self.modal()?.exact_variance_gradient(
-                    &ore,
+                    &spectrum,
                     v,
                     opts.quantity.w_power(),
                     opts.weighting,
@@ -378,7 +385,7 @@ impl<'m> Prepared<'m> {
                     track.band().map(|(a, b)| (a * v / two_pi, b * v / two_pi))
                 });
                 let Some(band) = band else {
-                    let why = match self.exact_applies(track, opts) {
+                    let why = match self.exact_applies(track, v, opts) {
                         Err(e) => e.to_string(),
                         Ok(()) => "the residue form is not differentiated here (a cluster of \
                                    repeated eigenvalues, an inerter to the track, or a result \

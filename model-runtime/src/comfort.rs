@@ -145,7 +145,7 @@ fn weighted_psd_squared(
             out.fill(0.0);
             return;
         }
-        let g = 2.0 * track.angular_psd(w, v) * w.powi(power) * weighting.power(w);
+        let g = 2.0 * track.angular_psd_times_w_power(w, v, power) * weighting.power(w);
         for slot in out.iter_mut() {
             // Gw^2 df = Gw^2 dw / (2 pi).
             *slot = (g * *slot).powi(2) / TWO_PI;

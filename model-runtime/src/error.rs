@@ -53,6 +53,13 @@ pub enum AnalysisError {
     /// The exact RMS does not apply to this request.
     #[error("the exact RMS {0}; use the quadrature")]
     ExactNeeds(ExactRequirement),
+    /// The variance asked for is infinite: the spectrum's density times `w^power` is not
+    /// integrable at 0 (a displacement on a white-acceleration track over a band from 0 Hz).
+    #[error(
+        "the variance is infinite on {0}: the density grows faster than w^-1 at 0 Hz; ask for the \
+         acceleration or integrate a band above 0 Hz"
+    )]
+    InfiniteAtZero(String),
     /// The comfort index needs a filter weighting.
     #[error(
         "the comfort index needs a filter weighting (wb-en12299, wb-iso8041, wk, wd), not \
@@ -184,6 +191,7 @@ impl AnalysisError {
             | E::ExactNeeds(_)
             | E::NeedsFilterWeighting(_)
             | E::GradientNeedsBand(_)
+            | E::InfiniteAtZero(_)
             | E::BadSweep(_)
             | E::BadOutputRows { .. } => ErrorKind::Usage,
             E::NoExtent(_)
@@ -234,8 +242,8 @@ fn at_hz(hz: &Option<f64>) -> String {
 /// What the exact RMS needs that the request lacks.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ExactRequirement {
-    /// A rational track spectrum (ORE B176).
-    #[error("needs an ORE B176 (rational) track spectrum")]
+    /// A rational track spectrum (ORE B176, white acceleration).
+    #[error("needs a rational track spectrum (ORE B176 or white acceleration)")]
     RationalTrack,
     /// The whole frequency axis, not a band.
     #[error("integrates the whole axis, not a band")]

@@ -169,7 +169,7 @@ impl ReceptanceTable {
         let mut squared = vec![0.0; self.no];
         for (k, f) in self.freqs_hz.iter().enumerate() {
             let w = 2.0 * std::f64::consts::PI * f;
-            let g = 2.0 * track.angular_psd(w, v) * w.powi(quantity.w_power());
+            let g = 2.0 * track.angular_psd_times_w_power(w, v, quantity.w_power());
             phases(w, &tau, &mut e);
             delayed_squared(
                 &self.y[k * self.ni * self.no..(k + 1) * self.ni * self.no],

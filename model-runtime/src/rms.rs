@@ -17,7 +17,7 @@ use crate::modes::Mode;
 use crate::quadrature::integrate;
 use crate::response::{delays, Quantity, Response};
 use crate::system::LinearSystem;
-use crate::track::{OreB176, TrackSpectrum};
+use crate::track::{Rational, TrackSpectrum};
 use crate::weighting::Weighting;
 
 /// The highest frequency of an explicit band (Hz): far above any vehicle mode.
@@ -160,7 +160,7 @@ pub fn rms<S: LinearSystem + ?Sized>(
             out.fill(0.0);
             return;
         }
-        let g = inv_pi * track.angular_psd(w, v) * w.powi(power) * weight(w);
+        let g = inv_pi * track.angular_psd_times_w_power(w, v, power) * weight(w);
         for slot in out.iter_mut() {
             *slot *= g;
         }
@@ -232,7 +232,7 @@ pub fn rms<S: LinearSystem + ?Sized>(
 /// when a cluster's series does not converge.
 pub fn exact_rms(
     modal: &ModalForm,
-    track: &OreB176,
+    track: &Rational,
     v: f64,
     quantity: Quantity,
 ) -> Result<Option<RmsResult>, AnalysisError> {
@@ -342,7 +342,7 @@ fn tail<S: LinearSystem + ?Sized>(
             out.fill(0.0);
             return;
         }
-        let g = inv_pi * track.angular_psd(w, v) * w.powi(power) * weight(w) * w_up / (t * t);
+        let g = inv_pi * track.angular_psd_times_w_power(w, v, power) * weight(w) * w_up / (t * t);
         for (o, slot) in out.iter_mut().enumerate() {
             let row = &y[o * ni..(o + 1) * ni];
             let mut s = 0.0;
@@ -370,7 +370,7 @@ fn tail<S: LinearSystem + ?Sized>(
     );
     let mut bound = vec![0.0; no];
     if sys.output_receptance(w_up, &mut y) {
-        let g = inv_pi * track.angular_psd(w_up, v) * w_up.powi(power) * weight(w_up);
+        let g = inv_pi * track.angular_psd_times_w_power(w_up, v, power) * weight(w_up);
         for (o, b) in bound.iter_mut().enumerate() {
             let row = &y[o * ni..(o + 1) * ni];
             for j in 0..ni {

@@ -72,8 +72,7 @@ pub fn variance_gradient(
             .map(|o| (0..ni).map(|j| y[(o, j)] * e[j]).sum())
             .collect();
         let g = inv_pi
-            * track.angular_psd(w, v)
-            * w.powi(power)
+            * track.angular_psd_times_w_power(w, v, power)
             * opts.weighting.map_or(1.0, |wt| wt.power(w));
         for o in 0..no {
             out[o] = g * yo[o].norm_sqr() / variance[o];

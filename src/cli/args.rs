@@ -34,7 +34,8 @@ pub struct ModelArgs {
 #[derive(Debug, Args)]
 pub struct TrackArgs {
     /// Track spectrum: ore-b176-high (default, A = 1.080e-6 m rad), ore-b176-low, fra-1 ..
-    /// fra-6 (US FRA classes), china-hsr (TB/T 3352-2014), or A=VALUE in m rad (ORE B176 form).
+    /// fra-6 (US FRA classes), china-hsr (TB/T 3352-2014), A=VALUE in m rad (ORE B176 form), or
+    /// white-acceleration:A=VALUE (S = A/Omega^4 in rad^3/m: a white acceleration, for H2 studies).
     #[arg(long, default_value = "ore-b176-high")]
     pub track: String,
     /// A tabulated spectrum instead: header `wavelength [m]` or `wavenumber [rad/m]` or

@@ -9,6 +9,7 @@ pub mod loaded;
 pub mod matrices;
 pub mod modes;
 pub mod optimize;
+pub mod progress;
 pub mod psd;
 pub mod reproduce;
 pub mod rms;
@@ -49,7 +50,7 @@ pub enum Command {
     Psd(psd::PsdArgs),
     /// CSV of the RMS at every output over a speed range or a parameter range.
     Sweep(sweep::SweepArgs),
-    /// The value of one parameter in a range that minimises the RMS at one output.
+    /// The parameter values in a box that minimise an RMS at one output or the largest over them.
     Optimize(optimize::OptimizeArgs),
     /// Ride comfort at every output and along the carbody: RMS, weighted RMS, N_MV, Sperling Wz.
     Comfort(comfort::ComfortArgs),

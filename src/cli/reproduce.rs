@@ -1,42 +1,15 @@
 //! `railvib reproduce`: the study, its nine figures and two comfort figures (SVG and CSV) and
 //! `report.md`.
 
-use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
 
 use clap::Args;
 use std::time::Instant;
 
+use super::progress::Progress;
 use super::CliError;
 use crate::output::write_atomic;
 use crate::study::{Study, STEPS};
-
-/// A one-line progress bar on a terminal's standard error; silent otherwise.
-struct Progress {
-    enabled: bool,
-}
-
-impl Progress {
-    fn show(&self, k: usize) {
-        if !self.enabled {
-            return;
-        }
-        let n = STEPS.len() - 1;
-        let filled = 30 * k / n;
-        let mut err = std::io::stderr().lock();
-        let _ = write!(
-            err,
-            "\r[{}{}] {k}/{n} {:<32}",
-            "#".repeat(filled),
-            " ".repeat(30 - filled),
-            STEPS[k]
-        );
-        if k == n {
-            let _ = writeln!(err);
-        }
-        let _ = err.flush();
-    }
-}
 
 /// Regenerate the paper's Figures 2 to 10, two comfort figures (SVG and CSV) and report.md.
 #[derive(Debug, Args)]
@@ -60,10 +33,9 @@ fn write_all(out: &Path) -> Result<(), CliError> {
         source,
     })?;
     let start = Instant::now();
-    let progress = Progress {
-        enabled: std::io::stderr().is_terminal(),
-    };
-    let study = Study::compute(&mut |k| progress.show(k))?;
+    let progress = Progress::on_terminal();
+    let last = STEPS.len() - 1;
+    let study = Study::compute(&mut |k| progress.show(k as f64 / last as f64, STEPS[k]))?;
     let comfort = crate::comfort_figures::ComfortStudy::compute()?;
     // Everything is rendered before the first file is written, so that an interruption
     // during the computation leaves the previous results as they were.

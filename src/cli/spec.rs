@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use model_runtime::track::TableSpectrum;
+use model_runtime::track::{TableSpectrum, WhiteAcceleration};
 use model_runtime::{Interpreted, Model, OreB176, TrackSpectrum};
 
 use super::error::CliError;
@@ -148,9 +148,23 @@ pub fn track(text: &str) -> Result<Box<dyn TrackSpectrum>, CliError> {
             return Ok(Box::new(OreB176::new(a)));
         }
     }
+    let white = text
+        .strip_prefix(WhiteAcceleration::NAME)
+        .and_then(|rest| rest.strip_prefix(":A="));
+    if let Some(a) = white {
+        let a = number(a, "white-acceleration level A")?;
+        if a > 0.0 && a.is_finite() {
+            return Ok(Box::new(WhiteAcceleration { a }));
+        }
+        return Err(CliError::usage(format!(
+            "white-acceleration level A = {a}: must be positive (rad^3/m)"
+        )));
+    }
     Err(CliError::usage(format!(
-        "unknown track `{text}`: use {} or A=<roughness in m rad> (ORE B176 form)",
-        model_runtime::track::preset_names().join(", ")
+        "unknown track `{text}`: use {}, A=<roughness in m rad> (ORE B176 form) or \
+         {}:A=<level in rad^3/m>",
+        model_runtime::track::preset_names().join(", "),
+        WhiteAcceleration::NAME
     )))
 }
 
@@ -185,6 +199,9 @@ mod tests {
         assert_eq!(range("0.1:0.5").unwrap(), (0.1, 0.5));
         assert!(track("A=1e-6").is_ok());
         assert!(track("fra-4").is_ok() && track("china-hsr").is_ok());
+        assert!(track("white-acceleration:A=1e-7").is_ok());
+        assert!(track("white-acceleration:A=-1").is_err_and(|e| e.code() == 2));
+        assert!(track("white-acceleration").is_err_and(|e| e.code() == 2));
         assert!(track("bumpy").is_err_and(|e| e.code() == 2 && e.to_string().contains("fra-6")));
     }
 }

@@ -19,11 +19,12 @@
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
+use super::spectrum::Spectrum;
 use super::variance::{delay_order, Chain, I};
-use super::weighted::Filter;
+use super::weighted::{filter_for, Filter};
 use super::{ModalForm, ZERO};
 use crate::system::DynSystem;
-use crate::track::OreB176;
+use crate::track::Rational;
 use crate::weighting::Weighting;
 
 type C = Complex64;
@@ -162,7 +163,7 @@ impl ModalForm {
     /// term, a weighting without a filter form, or a singular reduced system.
     pub fn exact_variance_gradient(
         &self,
-        track: &OreB176,
+        track: &Rational,
         v: f64,
         power: i32,
         weighting: Option<Weighting>,
@@ -171,11 +172,13 @@ impl ModalForm {
         if !self.out_blocks.is_empty() || !self.unresolved.is_empty() || self.direct_term() {
             return None;
         }
-        let filter = match weighting {
-            Some(w) => Some(Filter::new(w)?),
-            None => None,
+        let (filter, spectrum, power): (Option<Filter>, Rational, i32) = match weighting {
+            Some(w) => {
+                let (f, rest) = filter_for(w, track)?;
+                (Some(f), rest, 0)
+            }
+            None => (None, track.clone(), power),
         };
-        let power = if filter.is_some() { 0 } else { power };
         let h = |s: C| filter.as_ref().map_or(C::new(1.0, 0.0), |f| f.h(s));
         let dh = |s: C| filter.as_ref().map_or(ZERO, |f| f.dh(s));
         let poles = self.poles_for_gradient()?;
@@ -186,7 +189,7 @@ impl ModalForm {
             y
         };
         let filter_poles: &[(C, C)] = filter.as_ref().map_or(&[], |f| &f.poles);
-        let spectrum = Spectrum::new(track, v, power);
+        let spectrum = Spectrum::new(&spectrum, power)?;
         let positions = self.full.input_positions.as_slice();
         let tau = crate::response::delays(positions, v);
         let order = delay_order(&tau);
@@ -409,64 +412,5 @@ impl ModalForm {
             });
         }
         Some(out)
-    }
-}
-
-/// The ORE B176 spectrum times `w^power` in the residue sum: `g(s)` at the poles `w = i s`,
-/// its derivative, and its own lower poles `w = -i c` with their residues.
-struct Spectrum {
-    k0: f64,
-    ca: f64,
-    cb: f64,
-    power: i32,
-    poles: Vec<(f64, C)>,
-}
-
-impl Spectrum {
-    fn new(track: &OreB176, v: f64, power: i32) -> Spectrum {
-        let (ca, cb) = (v * track.omega_c, v * track.omega_r);
-        let k0 = track.a * track.omega_c.powi(2) * v.powi(3);
-        let wp = |w: C| {
-            if power == 0 {
-                C::new(1.0, 0.0)
-            } else {
-                w.powi(power)
-            }
-        };
-        let poles = [(ca, cb), (cb, ca)]
-            .into_iter()
-            .map(|(c, other)| {
-                let res = C::new(k0, 0.0) / (C::new(0.0, -2.0 * c) * (other * other - c * c))
-                    * wp(C::new(0.0, -c));
-                (c, res)
-            })
-            .collect();
-        Spectrum {
-            k0,
-            ca,
-            cb,
-            power,
-            poles,
-        }
-    }
-
-    /// `k0 (i s)^power / ((ca^2 - s^2)(cb^2 - s^2))`.
-    fn g(&self, s: C) -> C {
-        let s2 = s * s;
-        let wp = if self.power == 0 {
-            C::new(1.0, 0.0)
-        } else {
-            (I * s).powi(self.power)
-        };
-        C::new(self.k0, 0.0) / ((self.ca * self.ca - s2) * (self.cb * self.cb - s2)) * wp
-    }
-
-    /// `dg/ds`, from the logarithmic derivative `power / s + 2 s / (ca^2 - s^2) + 2 s / (cb^2 - s^2)`.
-    fn dg(&self, s: C) -> C {
-        let s2 = s * s;
-        let log = C::new(f64::from(self.power), 0.0) / s
-            + 2.0 * s / (self.ca * self.ca - s2)
-            + 2.0 * s / (self.cb * self.cb - s2);
-        self.g(s) * log
     }
 }

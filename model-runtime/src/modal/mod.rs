@@ -29,12 +29,13 @@ use num_complex::Complex64;
 use crate::modes::Eigen;
 use crate::sparse;
 use crate::system::{DynSystem, LinearSystem};
-use crate::track::OreB176;
+use crate::track::Rational;
 use crate::weighting::Weighting;
 
 mod block;
 mod check;
 mod gradient;
+mod spectrum;
 mod store;
 mod variance;
 mod weighted;
@@ -384,12 +385,13 @@ impl ModalForm {
         self.out_blocks.len()
     }
 
-    /// Exact variance of every output at speed `v` (m/s) on an ORE B176 track, for the
-    /// quantity whose PSD is `w^power` times the displacement PSD (`power` 0 or 4), with a
-    /// bound on the rounding error of each; `None` when a cluster's series does not converge.
+    /// Exact variance of every output at speed `v` (m/s) on a track whose spectrum at that
+    /// speed is `track`, for the quantity whose PSD is `w^power` times the displacement PSD
+    /// (`power` 0 or 4), with a bound on the rounding error of each; `None` when a cluster's
+    /// series does not converge or the variance is not finite (`power < track.zero_order`).
     pub fn exact_variance(
         &self,
-        track: &OreB176,
+        track: &Rational,
         v: f64,
         power: i32,
     ) -> Option<(Vec<f64>, Vec<f64>)> {
@@ -401,7 +403,7 @@ impl ModalForm {
     /// converge.
     pub fn exact_weighted_variance(
         &self,
-        track: &OreB176,
+        track: &Rational,
         v: f64,
         weighting: Weighting,
     ) -> Option<(Vec<f64>, Vec<f64>)> {

@@ -4,9 +4,10 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use super::block::BlockPart;
+use super::spectrum::Spectrum;
 use super::{Residues, ZERO};
 use crate::jet::Jet;
-use crate::track::OreB176;
+use crate::track::Rational;
 
 pub(super) const I: Complex64 = Complex64 { re: 0.0, im: 1.0 };
 
@@ -167,44 +168,23 @@ impl Chain<'_> {
 impl Residues<'_> {
     pub(super) fn exact_variance(
         &self,
-        track: &OreB176,
+        track: &Rational,
         v: f64,
         power: i32,
     ) -> Option<(Vec<f64>, Vec<f64>)> {
         let (no, ni) = (self.no, self.ni);
         let block = no * ni;
-        let a = v * track.omega_c;
-        let b = v * track.omega_r;
-        let k0 = track.a * track.omega_c.powi(2) * v.powi(3);
-        let wp = |w: Complex64| {
-            if power == 0 {
-                Complex64::new(1.0, 0.0)
-            } else {
-                w.powi(power)
-            }
-        };
+        let spectrum = Spectrum::new(track, power)?;
         // Spectrum times w^p at the poles w = i s_r of Y(-w).
-        let g_at: Vec<Complex64> = self
-            .sum
-            .poles
-            .iter()
-            .map(|&s| {
-                let s2 = s * s;
-                Complex64::new(k0, 0.0) / ((a * a - s2) * (b * b - s2)) * wp(I * s)
-            })
-            .collect();
-        // The spectrum's lower poles w = -i c, c in {a, b}: residue of G, w^p, Y(-ic), Y(ic).
-        let mut ym = vec![vec![ZERO; block]; 2];
-        let mut yp = vec![vec![ZERO; block]; 2];
-        let mut g_res = [ZERO; 2];
-        for (ci, (c, other)) in [(a, b), (b, a)].into_iter().enumerate() {
+        let g_at: Vec<Complex64> = self.sum.poles.iter().map(|&s| spectrum.g(s)).collect();
+        // The spectrum's lower poles w = -i c: Y(-ic) and Y(ic) with the residue of G w^p.
+        let mut ym = vec![vec![ZERO; block]; spectrum.poles.len()];
+        let mut yp = vec![vec![ZERO; block]; spectrum.poles.len()];
+        for (ci, &(c, _)) in spectrum.poles.iter().enumerate() {
             // Y(w) at w = -ic is sum_r R / (i(-ic) - s) = sum_r R / (c - s).
             self.sum.at(Complex64::new(c, 0.0), &mut ym[ci]);
             // Y(w) at w = +ic: sum_r R / (-c - s).
             self.sum.at(Complex64::new(-c, 0.0), &mut yp[ci]);
-            g_res[ci] = Complex64::new(k0, 0.0)
-                / (Complex64::new(0.0, -2.0 * c) * (other * other - c * c))
-                * wp(Complex64::new(0.0, -c));
         }
         let tau = crate::response::delays(self.positions, v);
         let order = delay_order(&tau);
@@ -225,13 +205,13 @@ impl Residues<'_> {
             }
         }
         // The spectrum's lower poles: Res G exp(-c (tau_p - tau_q)) Y_op(-ic) Y_oq(ic).
-        for (ci, c) in [a, b].into_iter().enumerate() {
+        for (ci, &(c, res)) in spectrum.poles.iter().enumerate() {
             chain.set_rate(Complex64::new(-c, 0.0));
             for o in 0..no {
                 let row = o * ni..(o + 1) * ni;
                 let (sum, size) = chain.sum(&ym[ci][row.clone()], &yp[ci][row]);
-                var[o] += (g_res[ci] * sum).im;
-                magnitude[o] += g_res[ci].norm() * size;
+                var[o] += (res * sum).im;
+                magnitude[o] += res.norm() * size;
             }
         }
         let pairs = pairs(&tau);
@@ -239,7 +219,7 @@ impl Residues<'_> {
         let mut tails = vec![0.0; no];
         for (index, bp) in self.sum.blocks.iter().enumerate() {
             let sums = (&mut var[..], &mut magnitude[..], &mut tails[..]);
-            self.block_terms(index, bp, &pairs, (a, b, k0, power), max_delta, sums)?;
+            self.block_terms(index, bp, &pairs, &spectrum, max_delta, sums)?;
         }
         // A cluster's series must have converged; its last terms bound what it left out.
         if tails
@@ -268,7 +248,7 @@ impl Residues<'_> {
         index: usize,
         bp: &BlockPart,
         pairs: &[Pair],
-        (a, b, k0, power): (f64, f64, f64, i32),
+        spectrum: &Spectrum,
         max_delta: f64,
         (var, magnitude, tails): (&mut [f64], &mut [f64], &mut [f64]),
     ) -> Option<()> {
@@ -287,8 +267,7 @@ impl Residues<'_> {
                     .flat_map(|b| b.values.iter().copied()),
             )
             .map(|s| (mu + s).norm());
-        let spectral = [a, -a, b, -b].map(|c| (mu - c).norm());
-        let radius = mirrored.chain(spectral).fold(f64::INFINITY, f64::min);
+        let radius = mirrored.fold(spectrum.distance(mu), f64::min);
         let spread = bp.spread();
         let ratio = (spread / radius).max(spread * max_delta);
         if ratio.is_nan() || ratio >= 0.5 {
@@ -317,17 +296,7 @@ impl Residues<'_> {
             }
         };
         let (y_series, moments) = (&series.y, &series.moments);
-        // i g(s) = i k0 (i s)^p / ((a^2 - s^2)(b^2 - s^2)) at s = mu + e.
-        let s = Jet::variable(mu, degree);
-        let s2 = s.mul(&s);
-        let minus = Complex64::new(-1.0, 0.0);
-        let den = Jet::constant(Complex64::new(a * a, 0.0), degree)
-            .add(&s2.scale(minus))
-            .mul(&Jet::constant(Complex64::new(b * b, 0.0), degree).add(&s2.scale(minus)));
-        let mut g = den.recip()?.scale(I * k0);
-        if power == 4 {
-            g = g.mul(&s2).mul(&s2);
-        }
+        let g = spectrum.jet(mu, degree)?;
         for pair in pairs {
             let ge = g.mul(&Jet::exp_scaled(mu, pair.delta, degree));
             for o in 0..no {

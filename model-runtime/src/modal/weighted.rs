@@ -1,6 +1,7 @@
 //! The exact variance of a frequency-weighted acceleration `W(s) s^2 y`.
 //!
-//! `H(s) = s^2 W(s)` is rational and strictly proper, so `H(s) R_r / (s - s_r)` splits into
+//! `H(s) = s^e W(s)` is rational and strictly proper (`e = 2`, the acceleration; `e = 0` where
+//! the spectrum's pole of order 4 at 0 has absorbed the `w^4`, as for white acceleration), so `H(s) R_r / (s - s_r)` splits into
 //! `H(s_r) R_r / (s - s_r)` and, at each filter pole `p_m` with residue `c_m` of H,
 //! `c_m R_r / ((p_m - s_r)(s - p_m))`: the weighted receptances in pole-residue form over the
 //! vehicle's and the filter's poles. A cluster's block `c (sI - T)^-1 b` becomes
@@ -10,13 +11,15 @@ use nalgebra::DMatrix;
 use num_complex::Complex64;
 
 use super::{at_poles, ModalForm, PoleSum, Residues, Store, ZERO};
-use crate::track::OreB176;
+use crate::track::Rational;
 use crate::weighting::Weighting;
 
-/// A weighting as `H(s) = s^2 prod_k N_k(s) / D_k(s)` (quadratic sections `N_k, D_k`), with
+/// A weighting as `H(s) = s^e prod_k N_k(s) / D_k(s)` (quadratic sections `N_k, D_k`), with
 /// the poles `p_m` of H and their residues `c_m`.
 pub(super) struct Filter {
     sections: Vec<[f64; 6]>,
+    /// The power `e` of `s`.
+    e: i32,
     /// `(p_m, c_m)`, conjugate pairs upper first.
     pub(super) poles: Vec<(Complex64, Complex64)>,
 }
@@ -26,8 +29,8 @@ fn quad(c: &[f64; 6], off: usize, s: Complex64) -> Complex64 {
 }
 
 impl Filter {
-    /// The filter form of `weighting`; `None` without one or with a repeated pole.
-    pub(super) fn new(weighting: Weighting) -> Option<Filter> {
+    /// The filter form of `weighting` times `s^e`; `None` without one or with a repeated pole.
+    pub(super) fn new(weighting: Weighting, e: i32) -> Option<Filter> {
         let sections = weighting.sections()?;
         let mut poles = Vec::new();
         for (k, c) in sections.iter().enumerate() {
@@ -38,7 +41,7 @@ impl Filter {
                 return None;
             }
             for (p, other) in [(roots[0], roots[1]), (roots[1], roots[0])] {
-                let mut residue = p * p * quad(c, 0, p) / (a2 * (p - other));
+                let mut residue = p.powi(e) * quad(c, 0, p) / (a2 * (p - other));
                 for (i, ci) in sections.iter().enumerate() {
                     if i != k {
                         residue *= quad(ci, 0, p) / quad(ci, 3, p);
@@ -47,35 +50,56 @@ impl Filter {
                 poles.push((p, residue));
             }
         }
-        Some(Filter { sections, poles })
+        Some(Filter { sections, e, poles })
     }
 
     /// `H(s)`.
     pub(super) fn h(&self, s: Complex64) -> Complex64 {
         self.sections
             .iter()
-            .fold(s * s, |acc, c| acc * quad(c, 0, s) / quad(c, 3, s))
+            .fold(s.powi(self.e), |acc, c| acc * quad(c, 0, s) / quad(c, 3, s))
     }
 
-    /// `H'(s)`, from the logarithmic derivative `2/s + sum_k N_k'/N_k - D_k'/D_k`.
+    /// `H'(s)`, from the logarithmic derivative `e/s + sum_k N_k'/N_k - D_k'/D_k`.
     pub(super) fn dh(&self, s: Complex64) -> Complex64 {
         let slope = |c: &[f64; 6], off: usize| 2.0 * c[off] * s + c[off + 1];
-        let log = self.sections.iter().fold(2.0 / s, |acc, c| {
+        let start = if self.e == 0 {
+            ZERO
+        } else {
+            f64::from(self.e) / s
+        };
+        let log = self.sections.iter().fold(start, |acc, c| {
             acc + slope(c, 0) / quad(c, 0, s) - slope(c, 3) / quad(c, 3, s)
         });
         self.h(s) * log
     }
 }
 
+/// The weighted acceleration against `track` as a filter `s^e W(s)` and a spectrum without a
+/// pole at 0: `e = 2 - zero_order / 2` (the acceleration's `w^4` absorbs the spectrum's pole);
+/// `None` for a weighting without a filter form or a spectrum too singular at 0.
+pub(super) fn filter_for(weighting: Weighting, track: &Rational) -> Option<(Filter, Rational)> {
+    let e = 2 - track.zero_order / 2;
+    if e < 0 || track.zero_order % 2 != 0 {
+        return None;
+    }
+    let rest = Rational {
+        zero_order: 0,
+        ..track.clone()
+    };
+    Some((Filter::new(weighting, e)?, rest))
+}
+
 /// See the module; `None` for a weighting without a filter form or with a repeated pole, or
 /// when a cluster's series does not converge.
 pub(super) fn exact_weighted_variance(
     form: &ModalForm,
-    track: &OreB176,
+    track: &Rational,
     v: f64,
     weighting: Weighting,
 ) -> Option<(Vec<f64>, Vec<f64>)> {
-    let filter = Filter::new(weighting)?;
+    let (filter, track) = filter_for(weighting, track)?;
+    let e = filter.e;
     let sections = &filter.sections;
     let h = |s: Complex64| filter.h(s);
     let filter = &filter.poles;
@@ -110,7 +134,10 @@ pub(super) fn exact_weighted_variance(
         let quad_m = |c: &[f64; 6], off: usize| {
             t * t * re(c[off]) + t * re(c[off + 1]) + &id * re(c[off + 2])
         };
-        let mut hm = t * t;
+        let mut hm = id.clone();
+        for _ in 0..e {
+            hm *= t;
+        }
         for c in sections.iter() {
             hm = hm * quad_m(c, 0) * quad_m(c, 3).try_inverse()?;
         }
@@ -131,5 +158,5 @@ pub(super) fn exact_weighted_variance(
         ni: form.ni,
         no: form.no,
     };
-    weighted.exact_variance(track, v, 0)
+    weighted.exact_variance(&track, v, 0)
 }

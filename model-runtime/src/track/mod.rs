@@ -13,11 +13,26 @@ mod chinese;
 mod fra;
 mod ore;
 mod table;
+mod white;
 
 pub use chinese::ChineseHsr;
 pub use fra::FraClass;
 pub use ore::{OreB176, ORE_B176_HIGH, ORE_B176_LOW, PRESETS};
 pub use table::{TableError, TableSpectrum};
+pub use white::WhiteAcceleration;
+
+/// A spectrum at one speed as a rational function of the angular frequency,
+/// `G(w) = k0 / (w^zero_order prod_j (w^2 + c_j^2))` in m^2/(rad/s): the form whose residues
+/// the exact RMS sums (`c_j > 0`, distinct, in rad/s).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rational {
+    /// The constant `k0`.
+    pub k0: f64,
+    /// The order of the pole at `w = 0` (even: 0 for ORE B176, 4 for white acceleration).
+    pub zero_order: i32,
+    /// The `c_j` (rad/s).
+    pub poles: Vec<f64>,
+}
 
 /// A vertical track irregularity spectrum.
 pub trait TrackSpectrum: Send + Sync {
@@ -34,11 +49,18 @@ pub trait TrackSpectrum: Send + Sync {
         None
     }
 
+    /// `G(w) w^power`, the density of the `power`-th time derivative's square (4: the
+    /// acceleration); spectra singular at `w = 0` give its finite limit there.
+    fn angular_psd_times_w_power(&self, w: f64, v: f64, power: i32) -> f64 {
+        self.angular_psd(w, v) * w.powi(power)
+    }
+
     /// A short description for reports.
     fn describe(&self) -> String;
 
-    /// This spectrum in ORE B176 form, if it is one (the exact RMS needs its poles).
-    fn as_ore_b176(&self) -> Option<OreB176> {
+    /// This spectrum at speed `v` (m/s) in rational form, if it has one (the exact RMS needs
+    /// its poles).
+    fn rational(&self, _v: f64) -> Option<Rational> {
         None
     }
 }
@@ -62,7 +84,7 @@ pub fn preset_names() -> Vec<&'static str> {
 }
 
 /// The preset called `name`: `ore-b176-high`, `ore-b176-low`, `fra-1` .. `fra-6`,
-/// `china-hsr`.
+/// `china-hsr` (the parameterised `white-acceleration:A=..` is read by the CLI).
 pub fn preset(name: &str) -> Option<Box<dyn TrackSpectrum>> {
     if let Some(ore) = OreB176::preset(name) {
         return Some(Box::new(ore));

@@ -1,6 +1,6 @@
 //! ORE B176 (ERRI B176) vertical level, the paper's spectrum, with its named presets.
 
-use super::TrackSpectrum;
+use super::{Rational, TrackSpectrum};
 
 /// ORE B176 vertical level: `S(Omega) = A Oc^2 / ((Omega^2 + Or^2)(Omega^2 + Oc^2))`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -66,8 +66,12 @@ impl TrackSpectrum for OreB176 {
         self.a * self.omega_c.powi(2) * v.powi(3) / ((w2 + vc2) * (w2 + vr2))
     }
 
-    fn as_ore_b176(&self) -> Option<OreB176> {
-        Some(*self)
+    fn rational(&self, v: f64) -> Option<Rational> {
+        Some(Rational {
+            k0: self.a * self.omega_c.powi(2) * v.powi(3),
+            zero_order: 0,
+            poles: vec![v * self.omega_c, v * self.omega_r],
+        })
     }
 
     fn describe(&self) -> String {

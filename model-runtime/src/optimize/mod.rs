@@ -1,6 +1,10 @@
-//! One-parameter optimisation: the value in a range minimising one output's RMS, bracketed
-//! on a grid (so a false local minimum of a coarse start is avoided) then refined by golden
-//! section search.
+//! Optimisation. One parameter ([`minimise`]): the value in a range minimising one output's
+//! RMS, bracketed on a grid (so a false local minimum of a coarse start is avoided) then
+//! refined by golden section search. Several ([`design`]): exact gradients and a projected
+//! quasi-Newton method ([`projected`]) from the best points of a coarse grid.
+
+pub mod design;
+pub mod projected;
 
 use rayon::prelude::*;
 
