@@ -10,6 +10,7 @@ struct ReadmeExamples;
 pub mod cli;
 pub mod comfort_figures;
 pub mod figures;
+pub mod joint_damping;
 pub mod output;
 pub mod plot;
 pub mod report;

@@ -440,7 +440,7 @@ fn reproduce_writes_figures_csvs_and_report() {
     assert_eq!(summary.lines().count(), 1, "{summary}");
     let files = std::fs::read_dir(&dir).unwrap().count();
     let expected_start = format!(
-        "wrote {files} files to {} (11 figures, report.md): ",
+        "wrote {files} files to {} (12 figures, report.md): ",
         dir.display()
     );
     assert!(summary.starts_with(&expected_start), "{summary}");
@@ -462,8 +462,8 @@ fn reproduce_writes_figures_csvs_and_report() {
             assert!(csv.lines().count() >= 5, "{p:?}");
         }
     }
-    assert_eq!(svgs, 11);
-    for n in 2..=12 {
+    assert_eq!(svgs, 12);
+    for n in 2..=13 {
         let prefix = format!("fig{n:02}_");
         assert!(
             std::fs::read_dir(&dir).unwrap().any(|e| e
@@ -473,6 +473,19 @@ fn reproduce_writes_figures_csvs_and_report() {
                 .starts_with(&prefix)),
             "{prefix}"
         );
+    }
+    // Figure 13: damping chosen together is never worse than one at a time (the joint search
+    // starts from a grid and descends), and the one-at-a-time design no worse than defaults.
+    let csv = std::fs::read_to_string(dir.join("fig13_joint_damping.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 8, "{csv}");
+    for line in csv.lines().skip(1) {
+        let x: Vec<f64> = line.split(',').map(|c| c.parse().unwrap()).collect();
+        for t in 0..2 {
+            let c = &x[1 + 8 * t..1 + 8 * (t + 1)];
+            let (one, joint, default) = (c[2], c[5], c[6]);
+            assert!(joint <= one * (1.0 + 1e-12) && one <= default, "{line}");
+            assert!((c[7] - 100.0 * (1.0 - joint / one)).abs() < 1e-9, "{line}");
+        }
     }
     // The report's statuses are those the runtime tests establish (tests/paper_claims.rs).
     let report = std::fs::read_to_string(dir.join("report.md")).unwrap();

@@ -37,12 +37,14 @@ fn write_all(out: &Path) -> Result<(), CliError> {
     let last = STEPS.len() - 1;
     let study = Study::compute(&mut |k| progress.show(k as f64 / last as f64, STEPS[k]))?;
     let comfort = crate::comfort_figures::ComfortStudy::compute()?;
+    let joint = crate::joint_damping::JointDamping::compute()?;
     // Everything is rendered before the first file is written, so that an interruption
     // during the computation leaves the previous results as they were.
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     let mut listed = Vec::new();
     let mut figures = crate::figures::figures(&study);
     figures.extend(comfort.figures());
+    figures.push(joint.figure());
     for fig in figures {
         let size = if fig.panels.len() == 1 {
             (900, 560)
@@ -64,6 +66,7 @@ fn write_all(out: &Path) -> Result<(), CliError> {
     let mut report =
         crate::report::markdown(&study, &claims, &listed, start.elapsed().as_secs_f64());
     report.push_str(&comfort.report_section());
+    report.push_str(&joint.report_section());
     files.push(("report.md".into(), report.into_bytes()));
     for (name, bytes) in &files {
         write_atomic(&out.join(name), bytes)?;

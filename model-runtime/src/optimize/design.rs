@@ -79,6 +79,9 @@ pub struct DesignOptimum {
 /// Points of the coarse grid at most (a full grid, or a Halton sample above this).
 const GRID_POINTS: usize = 256;
 
+/// Points per axis of a full grid at most (a single parameter's).
+const GRID_PER_AXIS: usize = 25;
+
 /// Local searches, from the best distinct grid points.
 const STARTS: usize = 3;
 
@@ -231,10 +234,10 @@ impl Design<'_> {
     }
 
     /// The coarse grid in the unit box: a full grid of `per_axis^n <= GRID_POINTS` points with
-    /// at least 3 per axis, else a Halton sample of `GRID_POINTS` points.
+    /// 3 to `GRID_PER_AXIS` per axis, else a Halton sample of `GRID_POINTS` points.
     fn grid(&self) -> Vec<Vec<f64>> {
         let n = self.params.len();
-        let per_axis = (1..)
+        let per_axis = (1..=GRID_PER_AXIS)
             .take_while(|k: &usize| k.checked_pow(n as u32).is_some_and(|t| t <= GRID_POINTS))
             .last()
             .unwrap_or(1);
