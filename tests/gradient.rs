@@ -245,3 +245,52 @@ fn the_whole_axis_without_residues_has_no_gradient() {
     let doc: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(doc["gradient_method"], "quadrature");
 }
+
+#[test]
+fn the_adjoint_gradient_equals_the_forward_one() {
+    // Reverse mode (one pass back to adjoint matrices, then a contraction per parameter)
+    // against forward mode (each parameter's pole and eigenvector sensitivities), every
+    // primary parameter, plain and weighted, on ORE B176 and white acceleration; to 1e-10 of
+    // the parameter's largest derivative (the two orders of summation differ by 1.2e-11 at
+    // most here: the sums cancel).
+    use railvib::model_runtime::track::WhiteAcceleration;
+    let file = Interpreted::from_file(Path::new("models/series_dampers.rv")).unwrap();
+    let models: [&dyn Model; 3] = [
+        railvib::models::find("rigid").unwrap(),
+        railvib::models::find("flexible").unwrap(),
+        &file,
+    ];
+    let tracks: [&dyn TrackSpectrum; 2] = [&OreB176::default(), &WhiteAcceleration { a: 1e-7 }];
+    for model in models {
+        let names = model.info().primary_names();
+        let p = Prepared::new(model, &[]).unwrap();
+        let form = p.modal().unwrap();
+        let derivatives: Vec<_> = names
+            .iter()
+            .map(|n| model.derivative(&[], n).unwrap())
+            .collect();
+        for track in tracks {
+            for weighting in [None, Some(Weighting::WbEn12299)] {
+                let v = kmh(160.0);
+                let spectrum = track.rational(v).unwrap();
+                let reverse = form
+                    .exact_variance_gradient(&spectrum, v, 4, weighting, &derivatives)
+                    .unwrap();
+                let forward = form
+                    .exact_variance_gradient_forward(&spectrum, v, 4, weighting, &derivatives)
+                    .unwrap();
+                for (k, name) in names.iter().enumerate() {
+                    let scale = forward[k].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                    for (a, b) in reverse[k].iter().zip(&forward[k]) {
+                        assert!(
+                            (a - b).abs() <= 1e-10 * scale.max(f64::MIN_POSITIVE),
+                            "{} d/d{name} ({}, {weighting:?}): {a} vs {b}",
+                            model.info().name,
+                            track.describe()
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

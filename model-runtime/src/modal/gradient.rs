@@ -29,19 +29,24 @@ use crate::weighting::Weighting;
 
 type C = Complex64;
 
+type Lu = nalgebra::LU<C, nalgebra::Dyn, nalgebra::Dyn>;
+
 /// What each vehicle pole's derivatives need, computed once for every parameter.
-struct Pole {
-    s: C,
-    phi: Vec<C>,
-    alpha: C,
+pub(super) struct Pole {
+    pub(super) s: C,
+    pub(super) phi: Vec<C>,
+    pub(super) alpha: C,
     /// `P'(s) phi`.
-    p1_phi: Vec<C>,
-    /// The held component and the LU of `P(s)` without its row and column.
-    held: usize,
-    lu: nalgebra::LU<C, nalgebra::Dyn, nalgebra::Dyn>,
+    pub(super) p1_phi: Vec<C>,
+    /// The held component, `P(s)` without its row and column, and the LU of its transpose
+    /// (the adjoint's system).
+    pub(super) held: usize,
+    pub(super) reduced: DMatrix<C>,
+    /// `None` for the lower pole of a pair (the adjoint solves on the upper one).
+    pub(super) lu_t: Option<Lu>,
     /// The residue's factors `a` (outputs) and `b` (inputs), the form's `out_a` and `forces`.
-    a: Vec<C>,
-    b: Vec<C>,
+    pub(super) a: Vec<C>,
+    pub(super) b: Vec<C>,
 }
 
 /// `A x` for a real matrix and a complex vector.
@@ -81,17 +86,21 @@ struct Term {
 /// argument, `beta_roq = b_q . w_ro`, `f_rq = 1 / (-s_r - s_q)`, `kappa_ro = i g_r H(-s_r)`:
 /// `x1[o][q] = sum_r kappa f beta` (times `da_q[o]`), `x2[o][q] = a_q[o] sum_r kappa f^2 beta`
 /// (times `ds_q`), `x3[o][r] = kappa sum_q f^2 a_q[o] beta - i g_r H'(-s_r) w . Y_o(-s_r)`
-/// (times `ds_r`), `x4[o][q][j] = a_q[o] sum_r kappa f w_ro[j]` (times `db_q[j]`).
-struct Mirrored {
-    x1: Vec<C>,
-    x2: Vec<C>,
-    x3: Vec<C>,
-    x4: Vec<C>,
+/// (times `ds_r`), `x4[o][q][j] = a_q[o] sum_r kappa f w_ro[j]` (times `db_q[j]`). The sums
+/// over `r` run over the [`Pairs`]' representatives: the lower pole of a pair contributes to
+/// pole `q` minus the conjugate of what the upper one contributes to `q`'s conjugate.
+pub(super) struct Mirrored {
+    pub(super) x1: Vec<C>,
+    pub(super) x2: Vec<C>,
+    pub(super) x3: Vec<C>,
+    pub(super) x4: Vec<C>,
 }
 
 impl Mirrored {
+    #[allow(clippy::too_many_arguments)]
     fn new(
         poles: &[Pole],
+        pairs: &Pairs,
         mirror: &[Vec<C>],
         h: &dyn Fn(C) -> C,
         dh: &dyn Fn(C) -> C,
@@ -100,28 +109,46 @@ impl Mirrored {
         (no, ni): (usize, usize),
     ) -> Mirrored {
         let nr = poles.len();
+        // From the upper poles of pairs (folded below) and from the others.
+        let mut from_pairs = [(); 3].map(|_| vec![ZERO; no * nr]);
+        let [ref mut y1, ref mut y2, ref mut y4] = from_pairs;
+        y4.resize(no * nr * ni, ZERO);
         let (mut x1, mut x2) = (vec![ZERO; no * nr], vec![ZERO; no * nr]);
         let mut x3 = vec![ZERO; no * nr];
         let mut x4 = vec![ZERO; no * nr * ni];
-        for (r, p) in poles.iter().enumerate() {
+        let mut f_rq = vec![ZERO; nr];
+        let (mut res, mut w) = (vec![ZERO; ni], vec![ZERO; ni]);
+        for &r in &pairs.reps {
+            let p = &poles[r];
+            let paired = pairs.conj_of[r] != r;
+            let (t1, t2, t4) = if paired {
+                (&mut *y1, &mut *y2, &mut *y4)
+            } else {
+                (&mut x1, &mut x2, &mut x4)
+            };
             chain.set_rate(p.s);
             let g = spectrum.g(p.s);
             let (hs, hm, dhm) = (h(p.s), h(-p.s), dh(-p.s));
             let kappa = I * g * hm;
+            for (f, pq) in f_rq.iter_mut().zip(poles) {
+                *f = (-p.s - pq.s).inv();
+            }
             for o in 0..no {
-                let res: Vec<C> = p.b.iter().map(|b| p.a[o] * b * hs).collect();
-                let w = chain.coefficients(&res);
+                for (slot, b) in res.iter_mut().zip(&p.b) {
+                    *slot = p.a[o] * b * hs;
+                }
+                chain.coefficients(&res, &mut w);
                 let y = &mirror[r][o * ni..(o + 1) * ni];
                 let gamma = dot(&w, y);
                 let mut ds_r = -(I * g * dhm) * gamma;
                 for (q, pq) in poles.iter().enumerate() {
-                    let f = (-p.s - pq.s).inv();
+                    let f = f_rq[q];
                     let beta = dot(&pq.b, &w);
-                    x1[o * nr + q] += kappa * f * beta;
-                    x2[o * nr + q] += pq.a[o] * kappa * f * f * beta;
+                    t1[o * nr + q] += kappa * f * beta;
+                    t2[o * nr + q] += pq.a[o] * kappa * f * f * beta;
                     ds_r += kappa * f * f * pq.a[o] * beta;
                     let c = pq.a[o] * kappa * f;
-                    for (x, wj) in x4[(o * nr + q) * ni..(o * nr + q + 1) * ni]
+                    for (x, wj) in t4[(o * nr + q) * ni..(o * nr + q + 1) * ni]
                         .iter_mut()
                         .zip(&w)
                     {
@@ -129,6 +156,20 @@ impl Mirrored {
                     }
                 }
                 x3[o * nr + r] += ds_r;
+                // The lower pole's own term: minus the conjugate of the upper one's.
+                if paired {
+                    x3[o * nr + pairs.conj_of[r]] = -ds_r.conj();
+                }
+            }
+        }
+        for o in 0..no {
+            for q in 0..nr {
+                let (k, kc) = (o * nr + q, o * nr + pairs.conj_of[q]);
+                x1[k] += y1[k] - y1[kc].conj();
+                x2[k] += y2[k] - y2[kc].conj();
+                for j in 0..ni {
+                    x4[k * ni + j] += y4[k * ni + j] - y4[kc * ni + j].conj();
+                }
             }
         }
         Mirrored { x1, x2, x3, x4 }
@@ -154,21 +195,48 @@ struct PoleDerivative {
     db: Vec<C>,
 }
 
+/// What both gradients need that does not depend on the parameter: the weighting's filter,
+/// the spectrum, the poles with their factors, the receptances at the mirrored, filter and
+/// spectral poles, the delays' order and the mirrored terms' adjoint.
+pub(super) struct Setup {
+    pub(super) pairs: Pairs,
+    pub(super) filter: Option<Filter>,
+    pub(super) spectrum: Spectrum,
+    pub(super) poles: Vec<Pole>,
+    pub(super) mirror: Vec<Vec<C>>,
+    pub(super) at_filter: Vec<(Vec<C>, Vec<C>)>,
+    pub(super) at_spectrum: Vec<[Vec<C>; 2]>,
+    pub(super) tau: Vec<f64>,
+    pub(super) order: Vec<usize>,
+    pub(super) mirrored: Mirrored,
+}
+
+impl Setup {
+    pub(super) fn h(&self, s: C) -> C {
+        self.filter.as_ref().map_or(C::new(1.0, 0.0), |f| f.h(s))
+    }
+
+    pub(super) fn dh(&self, s: C) -> C {
+        self.filter.as_ref().map_or(ZERO, |f| f.dh(s))
+    }
+
+    pub(super) fn filter_poles(&self) -> &[(C, C)] {
+        self.filter.as_ref().map_or(&[], |f| &f.poles)
+    }
+}
+
 impl ModalForm {
-    /// `d(variance)/dp` of every output (`[parameter][output]`) at speed `v` (m/s) on `track`,
-    /// of the quantity whose PSD is `w^power` times the displacement PSD or, with a
-    /// `weighting`, of the weighted acceleration; for each system of matrix derivatives in
-    /// `derivatives` (as `Model::derivative` gives them: `dM, dC, dK, dKu, dCu, dMu, dO` and
-    /// the input positions'). `None` for a form with a cluster, an unresolved one or a direct
-    /// term, a weighting without a filter form, or a singular reduced system.
-    pub fn exact_variance_gradient(
+    /// [`Setup`] for speed `v` (m/s) on `track`, for the quantity whose PSD is `w^power` times
+    /// the displacement PSD or, with a `weighting`, the weighted acceleration; `None` for a
+    /// form with a cluster, an unresolved one or a direct term, a weighting without a filter
+    /// form, or a singular reduced system.
+    pub(super) fn gradient_setup(
         &self,
         track: &Rational,
         v: f64,
         power: i32,
         weighting: Option<Weighting>,
-        derivatives: &[DynSystem],
-    ) -> Option<Vec<Vec<f64>>> {
+    ) -> Option<Setup> {
         if !self.out_blocks.is_empty() || !self.unresolved.is_empty() || self.direct_term() {
             return None;
         }
@@ -179,9 +247,9 @@ impl ModalForm {
             }
             None => (None, track.clone(), power),
         };
-        let h = |s: C| filter.as_ref().map_or(C::new(1.0, 0.0), |f| f.h(s));
-        let dh = |s: C| filter.as_ref().map_or(ZERO, |f| f.dh(s));
-        let poles = self.poles_for_gradient()?;
+        let spectrum = Spectrum::new(&spectrum, power)?;
+        let pairs = Pairs::new(&self.simple);
+        let poles = self.poles_for_gradient(pairs.paired.then_some(&pairs.conj_of[..]))?;
         let (ni, no) = (self.ni, self.no);
         let y_at = |z: C| {
             let mut y = vec![ZERO; no * ni];
@@ -189,28 +257,104 @@ impl ModalForm {
             y
         };
         let filter_poles: &[(C, C)] = filter.as_ref().map_or(&[], |f| &f.poles);
-        let spectrum = Spectrum::new(&spectrum, power)?;
-        let positions = self.full.input_positions.as_slice();
-        let tau = crate::response::delays(positions, v);
+        let tau = crate::response::delays(self.full.input_positions.as_slice(), v);
         let order = delay_order(&tau);
-        let mut chain = Chain::new(&tau, &order);
-        // The parts that do not depend on the parameter.
-        let mirror: Vec<Vec<C>> = poles.iter().map(|p| y_at(-p.s)).collect();
-        let at_filter: Vec<(Vec<C>, Vec<C>)> = filter_poles
+        // At the representatives' mirrors only (the forward gradient adds the others').
+        let mirror: Vec<Vec<C>> = poles
+            .iter()
+            .enumerate()
+            .map(|(r, p)| {
+                if pairs.is_rep(r) {
+                    y_at(-p.s)
+                } else {
+                    Vec::new()
+                }
+            })
+            .collect();
+        let at_filter = filter_poles
             .iter()
             .map(|&(p, _)| (y_at(p), y_at(-p)))
             .collect();
-        let at_spectrum: Vec<[Vec<C>; 2]> = spectrum
+        let at_spectrum = spectrum
             .poles
             .iter()
             .map(|&(c, _)| [y_at(C::new(c, 0.0)), y_at(C::new(-c, 0.0))])
             .collect();
-        let mirrored = Mirrored::new(&poles, &mirror, &h, &dh, &spectrum, &mut chain, (no, ni));
+        let h = |s: C| filter.as_ref().map_or(C::new(1.0, 0.0), |f| f.h(s));
+        let dh = |s: C| filter.as_ref().map_or(ZERO, |f| f.dh(s));
+        let mut chain = Chain::new(&tau, &order);
+        let mirrored = Mirrored::new(
+            &poles,
+            &pairs,
+            &mirror,
+            &h,
+            &dh,
+            &spectrum,
+            &mut chain,
+            (no, ni),
+        );
+        Some(Setup {
+            pairs,
+            filter,
+            spectrum,
+            poles,
+            mirror,
+            at_filter,
+            at_spectrum,
+            tau,
+            order,
+            mirrored,
+        })
+    }
+
+    /// `d(variance)/dp` as [`ModalForm::exact_variance_gradient`] gives it, one parameter at
+    /// a time (forward: each parameter's pole, eigenvector and residue sensitivities, then the
+    /// residue sum's derivative): the reference the adjoint is tested against.
+    pub fn exact_variance_gradient_forward(
+        &self,
+        track: &Rational,
+        v: f64,
+        power: i32,
+        weighting: Option<Weighting>,
+        derivatives: &[DynSystem],
+    ) -> Option<Vec<Vec<f64>>> {
+        let setup = self.gradient_setup(track, v, power, weighting)?;
+        let Setup {
+            spectrum,
+            poles,
+            mirror,
+            at_filter,
+            at_spectrum,
+            tau,
+            order,
+            mirrored,
+            ..
+        } = &setup;
+        let (h, dh) = (|s: C| setup.h(s), |s: C| setup.dh(s));
+        let filter_poles = setup.filter_poles();
+        let (ni, no) = (self.ni, self.no);
+        let positions = self.full.input_positions.as_slice();
+        let mut chain = Chain::new(tau, order);
+        let lus: Vec<Lu> = poles.iter().map(|p| p.reduced.clone().lu()).collect();
+        let mirror: Vec<Vec<C>> = mirror
+            .iter()
+            .zip(poles)
+            .map(|(y, p)| {
+                if y.is_empty() {
+                    let mut y = vec![ZERO; no * ni];
+                    self.out_sum().at(-p.s, &mut y);
+                    y
+                } else {
+                    y.clone()
+                }
+            })
+            .collect();
         let mut out = Vec::with_capacity(derivatives.len());
         for d in derivatives {
             let sens: Vec<PoleDerivative> = poles
                 .iter()
-                .map(|p| self.pole_derivative(p, d))
+                .zip(&lus)
+                .map(|(p, lu)| self.pole_derivative(p, lu, d))
                 .collect::<Option<_>>()?;
             // dY(z) = sum_q (f da_q + f^2 (ds_q - dz) a_q) b_q^T + f a_q db_q^T, f = 1/(z - s_q).
             let dy_at = |z: C, dz: C| -> Vec<C> {
@@ -253,7 +397,7 @@ impl ModalForm {
                     dat: None,
                 });
             }
-            for (&(p, c), (y_p, y_m)) in filter_poles.iter().zip(&at_filter) {
+            for (&(p, c), (y_p, y_m)) in filter_poles.iter().zip(at_filter) {
                 let hm = h(-p);
                 terms.push(Term {
                     s: p,
@@ -295,9 +439,9 @@ impl ModalForm {
                 }
             }
             for (o, slot) in grad.iter_mut().enumerate() {
-                *slot += mirrored.contract(o, &sens, &poles, ni).im;
+                *slot += mirrored.contract(o, &sens, poles, ni).im;
             }
-            for (&(c, res), [ym, yp]) in spectrum.poles.iter().zip(&at_spectrum) {
+            for (&(c, res), [ym, yp]) in spectrum.poles.iter().zip(at_spectrum) {
                 let rate = C::new(-c, 0.0);
                 chain.set_rate(rate);
                 let (hp, hn) = (h(C::new(c, 0.0)), h(C::new(-c, 0.0)));
@@ -322,7 +466,7 @@ impl ModalForm {
 
     /// `ds`, `da` and `db` of pole `p` for the matrix derivatives `d`; `None` when the
     /// reduced system cannot be solved.
-    fn pole_derivative(&self, p: &Pole, d: &DynSystem) -> Option<PoleDerivative> {
+    fn pole_derivative(&self, p: &Pole, lu: &Lu, d: &DynSystem) -> Option<PoleDerivative> {
         let (n, ni, sys) = (self.n, self.ni, &self.full);
         let s = p.s;
         let dp_phi: Vec<C> = (0..n)
@@ -338,7 +482,7 @@ impl ModalForm {
             n - 1,
             rest.iter().map(|&i| -(dp_phi[i] + ds * p.p1_phi[i])),
         );
-        let x = p.lu.solve(&rhs)?;
+        let x = lu.solve(&rhs)?;
         let mut dphi = vec![ZERO; n];
         for (k, &i) in rest.iter().enumerate() {
             dphi[i] = x[k];
@@ -375,14 +519,20 @@ impl ModalForm {
 
     /// Every simple pole with its eigenvector (`-dof_a`), `alpha`, `P'(s) phi`, the reduced
     /// LU and the residue's factors; `None` when a reduced system is singular.
-    fn poles_for_gradient(&self) -> Option<Vec<Pole>> {
+    fn poles_for_gradient(&self, conj_of: Option<&[usize]>) -> Option<Vec<Pole>> {
         let (n, ni, sys) = (self.n, self.ni, &self.full);
-        let mut out = Vec::with_capacity(self.simple.len());
+        let mut out: Vec<Option<Pole>> = (0..self.simple.len()).map(|_| None).collect();
         for (r, &s) in self.simple.iter().enumerate() {
+            if conj_of.is_some_and(|c| s.im < 0.0 && c[r] != r) {
+                continue;
+            }
             let phi: Vec<C> = self.dof_a[r * n..(r + 1) * n].iter().map(|x| -x).collect();
-            let p1 = DMatrix::from_fn(n, n, |i, j| 2.0 * s * sys.m[(i, j)] + sys.c[(i, j)]);
             let p1_phi: Vec<C> = (0..n)
-                .map(|i| (0..n).map(|j| p1[(i, j)] * phi[j]).sum())
+                .map(|i| {
+                    (0..n)
+                        .map(|j| (2.0 * s * sys.m[(i, j)] + sys.c[(i, j)]) * phi[j])
+                        .sum()
+                })
                 .collect();
             let alpha = dot(&phi, &p1_phi);
             let held = (0..n)
@@ -393,24 +543,150 @@ impl ModalForm {
                 let (i, j) = (rest[i], rest[j]);
                 s * s * sys.m[(i, j)] + s * sys.c[(i, j)] + sys.k[(i, j)]
             });
-            let lu = reduced.lu();
-            if !lu.is_invertible() {
+            let lu_t = reduced.transpose().lu();
+            if !lu_t.is_invertible() {
                 return None;
             }
             // The residue's factors as the form keeps them.
             let a = self.out_a[r * self.no..(r + 1) * self.no].to_vec();
             let b = self.forces[r * ni..(r + 1) * ni].to_vec();
-            out.push(Pole {
+            let pole = Pole {
                 s,
                 phi,
                 alpha,
                 p1_phi,
                 held,
-                lu,
+                reduced,
+                lu_t: Some(lu_t),
                 a,
                 b,
-            });
+            };
+            // A real pole paired with itself: its eigenvector turned real (the phase that makes
+            // its largest component real), so that it is its own conjugate.
+            let real = conj_of.is_some_and(|c| c[r] == r);
+            out[r] = Some(if real { pole.real_phase() } else { pole });
         }
-        Some(out)
+        // The lower pole of each pair as the conjugate of the upper one (the residues are
+        // unique; their factors then keep the pair's symmetry exactly).
+        if let Some(c) = conj_of {
+            for r in 0..out.len() {
+                if out[r].is_none() {
+                    out[r] = out[c[r]].as_ref().map(Pole::conjugate);
+                }
+            }
+        }
+        out.into_iter().collect()
     }
+}
+
+impl Pole {
+    /// The same pole with its eigenvector scaled by the unit `c` that makes `phi[held]` real:
+    /// `phi, P'(s) phi, a` times `c`, `b` over `c`, `alpha` times `c^2`.
+    fn real_phase(mut self) -> Pole {
+        let top = self.phi[self.held];
+        let c = top.conj() / top.norm();
+        for z in self
+            .phi
+            .iter_mut()
+            .chain(&mut self.p1_phi)
+            .chain(&mut self.a)
+        {
+            *z *= c;
+        }
+        for z in &mut self.b {
+            *z /= c;
+        }
+        self.alpha *= c * c;
+        self
+    }
+
+    fn conjugate(&self) -> Pole {
+        let conj = |x: &[C]| x.iter().map(|z| z.conj()).collect::<Vec<C>>();
+        let reduced = self.reduced.map(|z| z.conj());
+        Pole {
+            s: self.s.conj(),
+            phi: conj(&self.phi),
+            alpha: self.alpha.conj(),
+            p1_phi: conj(&self.p1_phi),
+            held: self.held,
+            lu_t: None,
+            reduced,
+            a: conj(&self.a),
+            b: conj(&self.b),
+        }
+    }
+}
+
+/// The poles' conjugate pairs: a real system's terms for the lower pole of a pair are minus
+/// the conjugates of the upper one's, so the gradient sums over the upper and the real poles
+/// (the representatives), the pairs counted twice. Without exact pairs, every pole is its own
+/// representative.
+pub(super) struct Pairs {
+    /// Whether the poles pair (then the lower ones are the conjugates of the upper ones).
+    pub(super) paired: bool,
+    /// Each pole's conjugate (itself for a real pole, or when not paired).
+    pub(super) conj_of: Vec<usize>,
+    /// The representatives, in order, and whether each pole is one.
+    pub(super) reps: Vec<usize>,
+    rep: Vec<bool>,
+}
+
+impl Pairs {
+    fn new(poles: &[C]) -> Pairs {
+        let (paired, conj_of) = match conjugates(poles) {
+            Some(c) => (true, c),
+            None => (false, (0..poles.len()).collect()),
+        };
+        let rep: Vec<bool> = (0..poles.len())
+            .map(|r| conj_of[r] == r || poles[r].im > 0.0)
+            .collect();
+        Pairs {
+            paired,
+            reps: (0..poles.len()).filter(|&r| rep[r]).collect(),
+            rep,
+            conj_of,
+        }
+    }
+
+    pub(super) fn is_rep(&self, r: usize) -> bool {
+        self.rep[r]
+    }
+
+    /// How many times a representative's terms count: 2 for a pair, 1 otherwise.
+    pub(super) fn weight(&self, r: usize) -> f64 {
+        if self.conj_of[r] == r {
+            1.0
+        } else {
+            2.0
+        }
+    }
+}
+
+/// For each pole, the index of its conjugate (itself for a real pole), when every complex
+/// pole's conjugate is in the list (to 1e-10 of its modulus); `None` otherwise.
+fn conjugates(poles: &[C]) -> Option<Vec<usize>> {
+    let mut out = vec![usize::MAX; poles.len()];
+    for (r, &s) in poles.iter().enumerate() {
+        let tol = 1e-10 * s.norm();
+        if s.im.abs() <= tol {
+            out[r] = r;
+            continue;
+        }
+        if s.im < 0.0 {
+            continue;
+        }
+        let k = (0..poles.len())
+            .filter(|&k| poles[k].im < 0.0 && out[k] == usize::MAX)
+            .min_by(|&x, &y| {
+                (poles[x] - s.conj())
+                    .norm()
+                    .total_cmp(&(poles[y] - s.conj()).norm())
+            })?;
+        if (poles[k] - s.conj()).norm() > tol {
+            return None;
+        }
+        out[r] = k;
+        out[k] = r;
+    }
+    out.iter().all(|&k| k != usize::MAX).then_some(out)
 }

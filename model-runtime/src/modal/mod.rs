@@ -32,6 +32,7 @@ use crate::system::{DynSystem, LinearSystem};
 use crate::track::Rational;
 use crate::weighting::Weighting;
 
+mod adjoint;
 mod block;
 mod check;
 mod gradient;

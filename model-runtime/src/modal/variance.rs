@@ -118,10 +118,10 @@ impl<'a> Chain<'a> {
 }
 
 impl Chain<'_> {
-    /// The coefficients `w` of [`Chain::value`] in its first argument: `value(x, b) = w . x`,
+    /// The coefficients `w` of [`Chain::value`] in its first argument, `value(x, b) = w . x`,
+    /// into `w`:
     /// `w_p = b_p + 2 sum_{q after p} b_q exp(s (tau_p - tau_q))` (a pass from the back).
-    pub(super) fn coefficients(&self, b: &[Complex64]) -> Vec<Complex64> {
-        let mut w = vec![ZERO; b.len()];
+    pub(super) fn coefficients(&self, b: &[Complex64], w: &mut [Complex64]) {
         let mut behind = ZERO;
         for m in (0..self.order.len()).rev() {
             if m + 1 < self.order.len() {
@@ -130,7 +130,20 @@ impl Chain<'_> {
             let p = self.order[m];
             w[p] = b[p] + 2.0 * behind;
         }
-        w
+    }
+
+    /// The coefficients `v` of [`Chain::value`] in its second argument, `value(a, y) = v . y`,
+    /// into `v`:
+    /// `v_q = a_q + 2 sum_{p before q} a_p exp(s (tau_p - tau_q))` (a pass from the front).
+    pub(super) fn second_coefficients(&self, a: &[Complex64], v: &mut [Complex64]) {
+        let mut ahead = ZERO;
+        for (m, &q) in self.order.iter().enumerate() {
+            if m > 0 {
+                let prev = self.order[m - 1];
+                ahead = (ahead + a[prev]) * self.factors[m - 1];
+            }
+            v[q] = a[q] + 2.0 * ahead;
+        }
     }
 
     /// [`Chain::sum`]'s value alone (no moduli).

@@ -210,7 +210,10 @@ mod tests {
         assert!(r.converged);
         assert_eq!(r.u[0], 1.0);
         assert!((r.u[1] - 0.3).abs() < 1e-9, "{r:?}");
-        assert!(projected_gradient(&r.u, &[1.0, 0.0]) == 0.0);
+        // The gradient there, (-1, 0), pushes out of the box: no projected step is left.
+        let g = [2.0 * (r.u[0] - 1.5), 2.0 * (r.u[1] - 0.3)];
+        assert!(projected_gradient(&r.u, &g) < 1e-9, "{g:?}");
+        assert_eq!(projected_gradient(&[0.5, 0.3], &g), 0.5);
     }
 
     #[test]
