@@ -13,9 +13,12 @@ use railvib::model_runtime::track::WhiteAcceleration;
 use railvib::model_runtime::{kmh, Interpreted, Model, OreB176, Prepared, RmsMethod, RmsOptions};
 use serde_json::Value;
 
+/// The JSON a successful run prints; not on a terminal, nothing on standard error (no
+/// progress bar).
 fn json(args: &[&str]) -> Value {
     let (code, out, err) = railvib(args);
     assert_eq!(code, 0, "{args:?}: {err}");
+    assert!(err.is_empty(), "{args:?}: {err}");
     serde_json::from_str(&out).unwrap_or_else(|e| panic!("{e}: {out}"))
 }
 
