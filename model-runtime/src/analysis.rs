@@ -341,8 +341,9 @@ impl<'m> Prepared<'m> {
 
     /// The RMS of every output at speed `v` (m/s) (as [`Prepared::rms`] gives it) and its
     /// derivatives with respect to each of `params` (primary parameters), plain or weighted
-    /// (`opts.weighting`), `dRMS/dp = d(variance)/dp / (2 RMS)`: exact by residues on an ORE
-    /// B176 track over the whole axis for a form of simple poles that passed its self-check;
+    /// (`opts.weighting`), `dRMS/dp = d(variance)/dp / (2 RMS)`: exact by residues (in reverse mode,
+    /// [`ModalForm::exact_variance_gradient`]) on a rational track over the whole axis for a
+    /// form of simple poles that passed its self-check;
     /// otherwise by quadrature of the differentiated integrand over the band (`opts`'s, or a
     /// band-limited track's), each derivative to `opts.rel_tol` of `RMS / |x|`. The result
     /// says which.

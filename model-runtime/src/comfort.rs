@@ -84,7 +84,7 @@ pub fn comfort(
         return Err(AnalysisError::NeedsFilterWeighting(weighting.to_string()));
     }
     let plain = p.rms(track, v, &RmsOptions::default())?;
-    // Exact (residues over the vehicle's and the filter's poles) on ORE B176 tracks.
+    // Exact (residues over the vehicle's and the filter's poles) on rational tracks.
     let weighted_opts = RmsOptions {
         weighting: Some(weighting),
         ..Default::default()

@@ -46,8 +46,8 @@ pub enum AnalysisError {
     /// The RMS gradient is not available for this request: the residue form does not apply
     /// and the quadrature needs a finite band.
     #[error(
-        "the RMS gradient needs an ORE B176 track over the whole axis (by residues) or a \
-         band-limited track or band (by quadrature); {0}"
+        "the RMS gradient needs a rational track (ORE B176, white acceleration) over the whole \
+         axis (by residues) or a band-limited track or band (by quadrature); {0}"
     )]
     GradientNeedsBand(String),
     /// The exact RMS does not apply to this request.

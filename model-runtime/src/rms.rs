@@ -34,7 +34,7 @@ pub enum RmsMethod {
     Quadrature,
     /// Adaptive quadrature of the pole-residue receptances.
     Modal,
-    /// Sum of residues (ORE B176 spectra, whole axis); an error where the pole-residue form
+    /// Sum of residues (rational spectra, whole axis); an error where the pole-residue form
     /// cannot be trusted.
     Exact,
 }

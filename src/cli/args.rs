@@ -69,7 +69,8 @@ pub struct AnalysisArgs {
 /// How the RMS is computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Method {
-    /// Exact residues on ORE B176 tracks (the default).
+    /// Exact residues on rational tracks (ORE B176, white acceleration), else quadrature (the
+    /// default).
     Auto,
     /// Exact residues.
     Exact,

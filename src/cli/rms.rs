@@ -23,7 +23,7 @@ pub struct RmsArgs {
     #[arg(long, value_enum)]
     pub weighting: Option<WeightingArg>,
     /// Add the derivatives of each RMS with respect to every primary parameter: exact by
-    /// residues on ORE B176 tracks, by quadrature on band-limited ones; plain or weighted.
+    /// residues on rational tracks, by quadrature on band-limited ones; plain or weighted.
     #[arg(long)]
     pub gradient: bool,
     /// Output format.

@@ -137,7 +137,8 @@ pub const MIN_KMH: f64 = model_runtime::error::MIN_SPEED * 3.6;
 /// The fastest speed accepted on the command line (km/h): the runtime's limit.
 pub const MAX_KMH: f64 = model_runtime::error::MAX_SPEED * 3.6;
 
-/// `--track`: a preset name, or `A=<value>` for an explicit ORE B176 roughness (m rad).
+/// `--track`: a preset name, `A=<value>` for an explicit ORE B176 roughness (m rad), or
+/// `white-acceleration:A=<value>` (rad^3/m).
 pub fn track(text: &str) -> Result<Box<dyn TrackSpectrum>, CliError> {
     if let Some(t) = model_runtime::track::preset(text) {
         return Ok(t);

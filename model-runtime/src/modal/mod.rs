@@ -11,8 +11,9 @@
 //! `(1/2pi) sum_jk int_R F_jk(w) e^{-i w (tau_j - tau_k)} dw` with the rational
 //! `F_jk = G(w) w^p Y_j(w) Y_k(-w)`. Taking the orientation with `tau_j >= tau_k` (the pair's
 //! transpose is the complex conjugate) and closing the contour in the lower half plane, the
-//! poles are `w = i s_r` (from `Y_k(-w)`) and `w = -i V Oc`, `-i V Or` (from the ORE B176
-//! spectrum); the integral is `-2 pi i` times their residues.
+//! poles are `w = i s_r` (from `Y_k(-w)`) and the rational spectrum's lower ones `w = -i c_j`
+//! (ORE B176: `V Oc`, `V Or`; white acceleration has none, its pole of order 4 at 0 cancelled
+//! by the acceleration's `w^4`); the integral is `-2 pi i` times their residues.
 //!
 //! A cluster of equal or nearly equal eigenvalues ([`crate::cluster`]) is kept as a block
 //! `c (sI - T)^-1 b`; its residues are `c h(T) b`, the matrix function of the rest `h` of the
