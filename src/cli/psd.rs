@@ -21,10 +21,10 @@ pub struct PsdArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub speed: f64,
     /// Highest frequency (Hz).
-    #[arg(long, default_value_t = 20.0)]
+    #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
     pub fmax: f64,
     /// Frequency step (Hz).
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, default_value_t = 0.01, allow_negative_numbers = true)]
     pub df: f64,
     #[command(flatten)]
     pub track: TrackArgs,
@@ -46,19 +46,9 @@ impl PsdArgs {
         );
         let speed = spec::speed_kmh(speed)?;
         let track = track.spectrum()?;
-        let top = model_runtime::rms::MAX_BAND_HZ;
-        if !(fmax > 0.0 && fmax <= top && df >= 1e-6 && df <= fmax && fmax / df <= 1e6) {
-            return Err(CliError::usage(format!(
-                "--fmax {} --df {}: need 0 < fmax <= {top} Hz, 1e-6 Hz <= df <= fmax, \
-                 at most 1e6 points",
-                show(fmax),
-                show(df)
-            )));
-        }
+        let freqs = frequencies(fmax, df)?;
         let l = Loaded::new(args)?;
         let p = l.prepared()?;
-        let n = (fmax / df + 1e-9).floor() as usize;
-        let freqs: Vec<f64> = (0..=n).map(|i| i as f64 * df).collect();
         let q = p.psd(track.as_ref(), kmh(speed), &freqs, Quantity::Acceleration)?;
         let info = l.get().info();
         let mut t = format!("frequency_hz,{}\n", info.outputs.join(","));
@@ -71,4 +61,19 @@ impl PsdArgs {
         }
         Ok(emit(out, &t)?)
     }
+}
+
+/// The PSD's frequency grid `0, df, .., fmax` (Hz), checked.
+pub fn frequencies(fmax: f64, df: f64) -> Result<Vec<f64>, CliError> {
+    let top = model_runtime::rms::MAX_BAND_HZ;
+    if !(fmax > 0.0 && fmax <= top && df >= 1e-6 && df <= fmax && fmax / df <= 1e6) {
+        return Err(CliError::usage(format!(
+            "--fmax {} --df {}: need 0 < fmax <= {top} Hz, 1e-6 Hz <= df <= fmax, at most 1e6 \
+             points",
+            show(fmax),
+            show(df)
+        )));
+    }
+    let n = (fmax / df + 1e-9).floor() as usize;
+    Ok((0..=n).map(|i| i as f64 * df).collect())
 }

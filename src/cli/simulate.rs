@@ -50,12 +50,7 @@ impl SimulateArgs {
     pub fn run(&self) -> Result<(), CliError> {
         let r = self;
         let speed = spec::speed_kmh(r.speed)?;
-        if !(r.length.is_finite() && r.length > 0.0 && r.length <= 1e7) {
-            return Err(CliError::usage(format!(
-                "--length {}: a positive track length in metres, at most 1e7",
-                r.length
-            )));
-        }
+        check_length(r.length)?;
         if !(r.dt.is_finite() && r.dt > 0.0 && r.dt <= 0.01) {
             return Err(CliError::usage(format!(
                 "--dt {}: a time step in seconds, 0 < dt <= 0.01",
@@ -163,4 +158,14 @@ impl SimulateArgs {
         };
         print(&text)
     }
+}
+
+/// The recorded track length (m): positive and at most 1e7.
+pub fn check_length(length: f64) -> Result<(), CliError> {
+    if length.is_finite() && length > 0.0 && length <= 1e7 {
+        return Ok(());
+    }
+    Err(CliError::usage(format!(
+        "--length {length}: a positive track length in metres, at most 1e7"
+    )))
 }

@@ -1,0 +1,239 @@
+"""railvib from Python: vertical ride dynamics of railway vehicles.
+
+Load a compiled vehicle (``"rigid"``, ``"flexible"``, every name ``railvib.models()`` lists)
+or a vehicle file (``.rv``, loaded at run time), then analyse it: matrices, modes, RMS (exact
+by residues on rational track spectra, adaptive quadrature otherwise), PSD, speed sweeps on
+all cores, ride comfort (EN 12299, ISO 2631) and a time-domain run. Units are SI except the
+speeds, in km/h as on the command line. Results equal the ``railvib`` command's JSON bit for
+bit: both parse their arguments with the same parsers and call the same runtime.
+
+>>> import railvib
+>>> m = railvib.load("flexible")
+>>> round(m.rms(200.0)["centre"], 4)
+0.1247
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from typing import Dict, List, Mapping, Optional, Sequence, Union
+
+import numpy as np
+
+from . import _native
+from ._native import AnalysisError, ModelError
+
+__all__ = ["load", "models", "Model", "ModelError", "AnalysisError", "DEFAULT_TRACK"]
+
+#: The track of every analysis unless one is given: ORE B176 high disturbance, A = 1.080e-6 m rad.
+DEFAULT_TRACK = "ore-b176-high"
+
+Set = Optional[Mapping[str, float]]
+
+
+def _set(values: Set) -> List[tuple]:
+    """The overrides as (name, value) pairs, in the order given."""
+    if values is None:
+        return []
+    if not isinstance(values, Mapping):
+        raise ValueError("set: a dict of parameter name to value (SI units)")
+    return [(str(k), float(v)) for k, v in values.items()]
+
+
+def models() -> List[str]:
+    """The names of the compiled vehicles (``railvib models``)."""
+    return list(_native.models())
+
+
+def load(name_or_path: Union[str, "os.PathLike[str]"]) -> "Model":
+    """A vehicle: a compiled model by name, or the path of a vehicle file (``.rv``).
+
+    A file with errors raises :class:`ModelError` (a ``ValueError``) whose message is the
+    rendered diagnostics (file:line:column, the text with a caret, help); an unknown name
+    raises ``ValueError`` listing the compiled models.
+    """
+    return Model(_native.load(os.fspath(name_or_path)))
+
+
+class Model:
+    """A vehicle model: its coordinates, inputs, outputs, parameters, and its analyses.
+
+    Every analysis takes ``set``, a dict of primary parameter values (SI units) overriding
+    the defaults; derived parameters follow. An unknown or derived name, or a speed outside
+    the allowed range, raises ``ValueError`` with the command line's message; a model that
+    cannot be analysed raises :class:`AnalysisError`.
+    """
+
+    __slots__ = ("_m",)
+
+    def __init__(self, native: "_native.NativeModel") -> None:
+        self._m = native
+
+    def __repr__(self) -> str:
+        return f"railvib.Model({self.name!r}: {len(self.dofs)} coordinates, outputs {self.outputs})"
+
+    @property
+    def name(self) -> str:
+        """The vehicle's name, as in its file."""
+        return self._m.name
+
+    @property
+    def dofs(self) -> List[str]:
+        """The generalised coordinates, in matrix order."""
+        return list(self._m.dofs)
+
+    @property
+    def inputs(self) -> List[str]:
+        """The track inputs (wheelsets), front first."""
+        return list(self._m.inputs)
+
+    @property
+    def outputs(self) -> List[str]:
+        """The output points (vertical acceleration, m/s^2)."""
+        return list(self._m.outputs)
+
+    @property
+    def params(self) -> Dict[str, float]:
+        """Every parameter, primary and derived, with its value at the defaults (SI units)."""
+        return {name: value for name, value, _unit, _derived in self._m.params}
+
+    def matrices(self, set: Set = None) -> Dict[str, np.ndarray]:
+        """The system matrices at ``set`` as 2-D float arrays.
+
+        ``M``, ``C``, ``K`` (coordinates x coordinates), ``Ku``, ``Cu`` (and ``Mu`` where an
+        inerter reaches the track; coordinates x inputs) and ``O`` (outputs x coordinates):
+        ``M q'' + C q' + K q = Ku u + Cu u' (+ Mu u'')``, ``y = O q``.
+        """
+        out = {}
+        for name, (rows, cols, values) in self._m.matrices(_set(set)):
+            out[name] = np.array(values, dtype=np.float64).reshape(rows, cols)
+        return out
+
+    def modes(self, set: Set = None) -> List[dict]:
+        """The modes at ``set``, lowest first.
+
+        Each a dict: ``frequency_hz`` (undamped), ``damped_hz``, ``damping_ratio``,
+        ``dominant`` (the coordinate with the largest share of the mode's energy),
+        ``multiplicity`` and ``defective`` (for a repeated eigenvalue), ``shape`` (complex
+        array over the coordinates).
+        """
+        out = []
+        for f, fd, zeta, dominant, mult, defective, shape in self._m.modes(_set(set)):
+            out.append(
+                {
+                    "frequency_hz": f,
+                    "damped_hz": fd,
+                    "damping_ratio": zeta,
+                    "dominant": dominant,
+                    "multiplicity": mult,
+                    "defective": defective,
+                    "shape": np.array([complex(re, im) for re, im in shape], dtype=np.complex128),
+                }
+            )
+        return out
+
+    def rms(
+        self,
+        speed_kmh: float,
+        set: Set = None,
+        track: str = DEFAULT_TRACK,
+        weighting: Optional[str] = None,
+        method: str = "auto",
+    ) -> Dict[str, float]:
+        """RMS vertical acceleration (m/s^2) at every output at ``speed_kmh`` (km/h).
+
+        ``track``: ``ore-b176-high`` (default), ``ore-b176-low``, ``fra-1`` .. ``fra-6``,
+        ``china-hsr``, ``A=VALUE`` (ORE B176 form, m rad) or ``white-acceleration:A=VALUE``.
+        ``weighting``: ``None`` (plain), ``wb-en12299``, ``wb-iso8041``, ``wk`` or ``wd``.
+        ``method``: ``auto`` (exact by residues where the spectrum is rational, else adaptive
+        quadrature to 1e-6), ``exact`` (an error where it does not apply) or ``quadrature``.
+        Equal bit for bit to ``railvib rms --format json``.
+        """
+        values = self._m.rms(float(speed_kmh), _set(set), track, weighting, method)
+        return dict(zip(self.outputs, values))
+
+    def psd(
+        self,
+        speed_kmh: float,
+        fmax: float = 30.0,
+        df: float = 0.01,
+        set: Set = None,
+        track: str = DEFAULT_TRACK,
+    ) -> Dict[str, np.ndarray]:
+        """The acceleration PSD at every output at ``speed_kmh`` (km/h), one-sided per Hz ((m/s^2)^2/Hz).
+
+        A dict of 1-D float arrays: ``frequency_hz`` (``0, df, .., fmax``) and each output,
+        as ``railvib psd`` writes them; its integral over frequency is the variance.
+        """
+        freqs, values = self._m.psd(float(speed_kmh), float(fmax), float(df), _set(set), track)
+        out = {"frequency_hz": np.array(freqs, dtype=np.float64)}
+        for name, row in zip(self.outputs, values):
+            out[name] = np.array(row, dtype=np.float64)
+        return out
+
+    def sweep(
+        self,
+        speeds_kmh: Sequence[float],
+        set: Set = None,
+        track: str = DEFAULT_TRACK,
+        method: str = "auto",
+    ) -> Dict[str, np.ndarray]:
+        """RMS at every output over the speeds (km/h), on all cores.
+
+        A dict of 1-D float arrays: ``speed_kmh`` and each output (m/s^2). The GIL is released
+        while it runs, so other Python threads go on.
+        """
+        speeds = [float(v) for v in np.asarray(speeds_kmh, dtype=np.float64).ravel()]
+        values = self._m.sweep(speeds, _set(set), track, method)
+        out = {"speed_kmh": np.array(speeds, dtype=np.float64)}
+        for name, row in zip(self.outputs, values):
+            out[name] = np.array(row, dtype=np.float64)
+        return out
+
+    def comfort(
+        self,
+        speed_kmh: float,
+        weighting: str = "wb-en12299",
+        set: Set = None,
+        track: str = DEFAULT_TRACK,
+        points: int = 53,
+    ) -> dict:
+        """Ride comfort at every output and along the carbody at ``speed_kmh`` (km/h), as ``railvib comfort --format json``.
+
+        ``{"model", "speed_kmh", "weighting", "method", "track", "points": {OUTPUT: {"rms",
+        "weighted_rms", "n_mv", "wz", "a_p95", "bandwidth_hz"}}, "worst": {"body",
+        "position_m", "weighted_rms", "rms", "n_mv", "wz"}}``: N_MV,z = 6 a_P95 (EN 12299),
+        Sperling's Wz, the worst point along the first output's body from ``points`` evenly
+        spaced points, refined (position from the body's centre, positive to the front).
+        """
+        text = self._m.comfort(float(speed_kmh), weighting, _set(set), track, int(points))
+        return json.loads(text)
+
+    def simulate(
+        self,
+        speed_kmh: float,
+        length_m: float,
+        seed: int = 0,
+        set: Set = None,
+        track: str = DEFAULT_TRACK,
+    ) -> Dict[str, np.ndarray]:
+        """A time-domain run at ``speed_kmh`` (km/h) over ``length_m`` metres of a seeded random track.
+
+        Newmark integration with dt = 1 ms, recorded after a 20 s run-in.
+
+        A dict of 1-D float arrays: ``time_s``, each output's acceleration (m/s^2) and
+        ``track:INPUT``, the track height under each input (m); the same histories as
+        ``railvib simulate --seed SEED --sample-rate 1000 --out``.
+        """
+        if isinstance(seed, bool) or int(seed) != seed or seed < 0:
+            raise ValueError(f"seed {seed}: a non-negative integer")
+        time, outputs, inputs = self._m.simulate(
+            float(speed_kmh), float(length_m), int(seed), _set(set), track
+        )
+        out = {"time_s": np.array(time, dtype=np.float64)}
+        for name, row in zip(self.outputs, outputs):
+            out[name] = np.array(row, dtype=np.float64)
+        for name, row in zip(self.inputs, inputs):
+            out[f"track:{name}"] = np.array(row, dtype=np.float64)
+        return out

@@ -1,0 +1,352 @@
+//! `railvib._native`: the runtime's analyses for Python. Each function parses its arguments
+//! with the command line's own parsers (same messages), calls the same runtime functions as
+//! the matching command (same results, bit for bit), releases the GIL while it computes, and
+//! returns plain Python values; the `railvib` package around it turns them into numpy arrays.
+
+use std::fmt::Display;
+
+use clap::ValueEnum;
+use model_runtime::sweep::{sweep as run_sweep, Axis};
+use model_runtime::timedomain::SimulationOptions;
+use model_runtime::{kmh, MatrixKind, Model, Prepared, Quantity, RmsOptions};
+use pyo3::create_exception;
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use railvib::cli::args::{Method, WeightingArg};
+use railvib::cli::error::CliError;
+use railvib::cli::spec::{self, ModelRef};
+
+create_exception!(
+    railvib,
+    ModelError,
+    PyValueError,
+    "A vehicle file that does not load; the message is its rendered diagnostics."
+);
+create_exception!(
+    railvib,
+    AnalysisError,
+    PyValueError,
+    "A model that cannot be analysed, or an analysis that failed (exit status 1 on the CLI)."
+);
+
+/// The command line's error as the matching Python exception: a file's diagnostics or an
+/// unreadable file `ModelError`, a wrong request `ValueError`, a failed analysis
+/// `AnalysisError`.
+fn py_err(e: CliError) -> PyErr {
+    match e {
+        CliError::Load(_) | CliError::Invalid(_) => ModelError::new_err(e.to_string()),
+        _ if e.code() == 2 => PyValueError::new_err(e.to_string()),
+        _ => AnalysisError::new_err(e.to_string()),
+    }
+}
+
+fn analysis_err(e: impl Into<CliError>) -> PyErr {
+    py_err(e.into())
+}
+
+/// A value of one of the command line's enumerations (`--method`, `--weighting`), or the
+/// command line's message listing the allowed ones.
+fn choice<T: ValueEnum>(what: &str, text: &str) -> PyResult<T> {
+    T::from_str(text, false).map_err(|_| {
+        let allowed: Vec<String> = T::value_variants()
+            .iter()
+            .filter_map(|v| v.to_possible_value().map(|p| p.get_name().to_string()))
+            .collect();
+        PyValueError::new_err(format!(
+            "invalid value '{text}' for '{what}': possible values: {}",
+            allowed.join(", ")
+        ))
+    })
+}
+
+fn usage(message: impl Display) -> PyErr {
+    PyValueError::new_err(message.to_string())
+}
+
+/// A compiled model or a vehicle file loaded at run time.
+#[pyclass(frozen, module = "railvib._native")]
+struct NativeModel {
+    inner: ModelRef,
+}
+
+type Set = Vec<(String, f64)>;
+
+impl NativeModel {
+    fn model(&self) -> &dyn Model {
+        self.inner.get()
+    }
+
+    /// The overrides checked as the command line checks `--set` (unknown or derived names,
+    /// values that do not build), then the prepared model.
+    fn prepared(&self, set: &Set) -> PyResult<Prepared<'_>> {
+        let overrides = overrides(set);
+        self.model().build(&overrides).map_err(analysis_err)?;
+        Prepared::new(self.model(), &overrides).map_err(analysis_err)
+    }
+}
+
+fn overrides(set: &Set) -> Vec<(&str, f64)> {
+    set.iter().map(|(n, v)| (n.as_str(), *v)).collect()
+}
+
+fn track(text: &str) -> PyResult<Box<dyn model_runtime::TrackSpectrum>> {
+    spec::track(text).map_err(py_err)
+}
+
+fn speed(kmh_value: f64) -> PyResult<f64> {
+    spec::speed_kmh(kmh_value).map_err(py_err)
+}
+
+/// `(rows, columns, values row by row)` of a matrix.
+type Matrix = (usize, usize, Vec<f64>);
+
+#[pymethods]
+impl NativeModel {
+    #[getter]
+    fn name(&self) -> String {
+        self.model().info().name.clone()
+    }
+
+    #[getter]
+    fn dofs(&self) -> Vec<String> {
+        self.model().info().dofs.clone()
+    }
+
+    #[getter]
+    fn inputs(&self) -> Vec<String> {
+        self.model().info().inputs.clone()
+    }
+
+    #[getter]
+    fn outputs(&self) -> Vec<String> {
+        self.model().info().outputs.clone()
+    }
+
+    /// `(name, value at the defaults, unit, derived)` of every parameter.
+    #[getter]
+    fn params(&self) -> Vec<(String, f64, String, bool)> {
+        self.model()
+            .info()
+            .params
+            .iter()
+            .map(|p| (p.name.clone(), p.default, p.unit.clone(), p.is_derived()))
+            .collect()
+    }
+
+    /// The system matrices at `set` as `(name, matrix)` in the command line's order.
+    fn matrices(&self, set: Set) -> PyResult<Vec<(String, Matrix)>> {
+        let sys = self
+            .model()
+            .build(&overrides(&set))
+            .map_err(analysis_err)?
+            .to_dyn();
+        Ok(sys
+            .named()
+            .into_iter()
+            .map(|(kind, m): (MatrixKind, _)| {
+                let values = (0..m.nrows())
+                    .flat_map(|i| (0..m.ncols()).map(move |j| m[(i, j)]))
+                    .collect();
+                (kind.to_string(), (m.nrows(), m.ncols(), values))
+            })
+            .collect())
+    }
+
+    /// Every mode: `(frequency_hz, damped_hz, damping_ratio, dominant, multiplicity,
+    /// defective, shape as (re, im) pairs)`.
+    #[allow(clippy::type_complexity)]
+    fn modes(
+        &self,
+        set: Set,
+    ) -> PyResult<Vec<(f64, f64, f64, String, usize, bool, Vec<(f64, f64)>)>> {
+        let p = self.prepared(&set)?;
+        let dofs = &self.model().info().dofs;
+        Ok(p.modes()
+            .iter()
+            .map(|m| {
+                (
+                    m.frequency_hz,
+                    m.damped_hz,
+                    m.damping_ratio,
+                    dofs[m.dominant].clone(),
+                    m.multiplicity,
+                    m.defective,
+                    m.shape.iter().map(|z| (z.re, z.im)).collect(),
+                )
+            })
+            .collect())
+    }
+
+    /// RMS (m/s^2) of every output, as `railvib rms --format json` computes it.
+    #[pyo3(signature = (speed_kmh, set, track_name, weighting, method))]
+    fn rms(
+        &self,
+        py: Python<'_>,
+        speed_kmh: f64,
+        set: Set,
+        track_name: &str,
+        weighting: Option<&str>,
+        method: &str,
+    ) -> PyResult<Vec<f64>> {
+        let speed = speed(speed_kmh)?;
+        let track = track(track_name)?;
+        let method: Method = choice("method", method)?;
+        let weighting = weighting
+            .map(|w| choice::<WeightingArg>("weighting", w))
+            .transpose()?;
+        let p = self.prepared(&set)?;
+        let opts = RmsOptions {
+            weighting: weighting.map(WeightingArg::weighting),
+            ..method.options()
+        };
+        py.detach(|| p.rms(track.as_ref(), kmh(speed), &opts))
+            .map(|r| r.rms)
+            .map_err(analysis_err)
+    }
+
+    /// The one-sided acceleration PSD per Hz of every output on `0, df, .., fmax` Hz, as
+    /// `railvib psd` computes it: `(frequencies, [output][frequency])`.
+    #[pyo3(signature = (speed_kmh, fmax, df, set, track_name))]
+    fn psd(
+        &self,
+        py: Python<'_>,
+        speed_kmh: f64,
+        fmax: f64,
+        df: f64,
+        set: Set,
+        track_name: &str,
+    ) -> PyResult<(Vec<f64>, Vec<Vec<f64>>)> {
+        let speed = speed(speed_kmh)?;
+        let track = track(track_name)?;
+        let freqs = railvib::cli::psd::frequencies(fmax, df).map_err(py_err)?;
+        let p = self.prepared(&set)?;
+        let q = py
+            .detach(|| p.psd(track.as_ref(), kmh(speed), &freqs, Quantity::Acceleration))
+            .map_err(analysis_err)?;
+        Ok((freqs, q))
+    }
+
+    /// RMS of every output at each speed (km/h) on all cores, as `railvib sweep` computes it:
+    /// `[output][speed]`.
+    #[pyo3(signature = (speeds_kmh, set, track_name, method))]
+    fn sweep(
+        &self,
+        py: Python<'_>,
+        speeds_kmh: Vec<f64>,
+        set: Set,
+        track_name: &str,
+        method: &str,
+    ) -> PyResult<Vec<Vec<f64>>> {
+        if speeds_kmh.is_empty() {
+            return Err(usage("sweep needs at least one speed"));
+        }
+        for &v in &speeds_kmh {
+            speed(v)?;
+        }
+        let track = track(track_name)?;
+        let method: Method = choice("method", method)?;
+        let model = self.model();
+        model.build(&overrides(&set)).map_err(analysis_err)?;
+        let axis = Axis::Speed(speeds_kmh.iter().map(|v| kmh(*v)).collect());
+        let points = py
+            .detach(|| {
+                run_sweep(
+                    model,
+                    &overrides(&set),
+                    &[axis],
+                    None,
+                    track.as_ref(),
+                    &method.options(),
+                )
+            })
+            .map_err(analysis_err)?;
+        let no = model.info().outputs.len();
+        Ok((0..no)
+            .map(|o| points.iter().map(|p| p.result.rms[o]).collect())
+            .collect())
+    }
+
+    /// Comfort at the outputs and along the first output's body, as the JSON text of
+    /// `railvib comfort --format json`.
+    #[pyo3(signature = (speed_kmh, weighting, set, track_name, points))]
+    fn comfort(
+        &self,
+        py: Python<'_>,
+        speed_kmh: f64,
+        weighting: &str,
+        set: Set,
+        track_name: &str,
+        points: usize,
+    ) -> PyResult<String> {
+        let weighting: WeightingArg = choice("weighting", weighting)?;
+        let track = track(track_name)?;
+        let p = self.prepared(&set)?;
+        let doc = py
+            .detach(|| {
+                railvib::cli::comfort::comfort_document(
+                    &p,
+                    speed_kmh,
+                    weighting.weighting(),
+                    track.as_ref(),
+                    None,
+                    points,
+                )
+            })
+            .map_err(py_err)?;
+        Ok(serde_json::to_string(&doc).unwrap_or_default())
+    }
+
+    /// A time-domain run as `railvib simulate` makes it (dt 1 ms after a 20 s run-in):
+    /// `(time_s, [output][step] accelerations, [input][step] track heights)`.
+    #[pyo3(signature = (speed_kmh, length_m, seed, set, track_name))]
+    #[allow(clippy::type_complexity)]
+    fn simulate(
+        &self,
+        py: Python<'_>,
+        speed_kmh: f64,
+        length_m: f64,
+        seed: u64,
+        set: Set,
+        track_name: &str,
+    ) -> PyResult<(Vec<f64>, Vec<Vec<f64>>, Vec<Vec<f64>>)> {
+        let speed = speed(speed_kmh)?;
+        railvib::cli::simulate::check_length(length_m).map_err(py_err)?;
+        let track = track(track_name)?;
+        let mut opts = SimulationOptions::default();
+        opts.profile.seed = seed;
+        let model = self.model();
+        let o = overrides(&set);
+        let sim = py
+            .detach(|| model.simulate(&o, track.as_ref(), kmh(speed), length_m, &opts))
+            .map_err(analysis_err)?;
+        let steps = sim.acceleration.first().map_or(0, Vec::len);
+        let time = (0..steps)
+            .map(|k| (k as f64 * sim.dt * 1e9).round() / 1e9)
+            .collect();
+        Ok((time, sim.acceleration, sim.inputs))
+    }
+}
+
+/// A compiled model by name (`rigid`, `flexible`, every registered one) or a vehicle file.
+#[pyfunction]
+fn load(name_or_path: &str) -> PyResult<NativeModel> {
+    spec::model(name_or_path)
+        .map(|inner| NativeModel { inner })
+        .map_err(py_err)
+}
+
+/// The names of the compiled models.
+#[pyfunction]
+fn models() -> Vec<&'static str> {
+    railvib::models::names()
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add_class::<NativeModel>()?;
+    m.add_function(wrap_pyfunction!(load, m)?)?;
+    m.add_function(wrap_pyfunction!(models, m)?)?;
+    m.add("ModelError", m.py().get_type::<ModelError>())?;
+    m.add("AnalysisError", m.py().get_type::<AnalysisError>())?;
+    Ok(())
+}

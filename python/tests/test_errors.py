@@ -1,0 +1,81 @@
+"""Every error class, with the command line's messages."""
+
+import pytest
+
+import railvib
+
+
+def test_error_classes_are_value_errors():
+    assert issubclass(railvib.ModelError, ValueError)
+    assert issubclass(railvib.AnalysisError, ValueError)
+    assert railvib.ModelError is not railvib.AnalysisError
+
+
+def test_a_bad_file_raises_model_error_with_the_rendered_diagnostics(tmp_path, cli):
+    bad = tmp_path / "bad.rv"
+    bad.write_text(
+        'vehicle bad "a body without mass"\n'
+        "body car: rigid { bounce z }\n"
+        "input track at 0\n"
+        "vertical spring { between car and track at = 0 stiffness = 1e5 }\n"
+        "output body on car at 0\n"
+    )
+    with pytest.raises(railvib.ModelError) as e:
+        railvib.load(bad)
+    message = str(e.value)
+    assert f"{bad}:2:" in message and "^" in message, message
+    # The command line prints the same diagnostics.
+    done = cli.run("check", str(bad))
+    assert done.returncode == 1 and message in done.stderr
+
+
+def test_unknown_model_names_the_compiled_ones():
+    with pytest.raises(ValueError) as e:
+        railvib.load("bogie")
+    assert not isinstance(e.value, railvib.ModelError)
+    assert "rigid, flexible" in str(e.value)
+
+
+@pytest.mark.parametrize(
+    "call, cli_args, needle",
+    [
+        (lambda m: m.rms(-5.0), ["rms", "--speed", "-5"], "speed must be positive"),
+        (lambda m: m.rms(100.0, set={"nosuch": 1.0}), ["rms", "--speed", "100", "--set", "nosuch=1"], "unknown parameter `nosuch`"),
+        (lambda m: m.rms(100.0, set={"czc": 1.0}), ["rms", "--speed", "100", "--set", "czc=1"], "derived"),
+        (lambda m: m.rms(100.0, track="bumpy"), ["rms", "--speed", "100", "--track", "bumpy"], "unknown track `bumpy`"),
+        (lambda m: m.rms(100.0, track="fra-4", method="exact"), ["rms", "--speed", "100", "--track", "fra-4", "--method", "exact"], "rational track"),
+        (lambda m: m.psd(100.0, fmax=-1.0), ["psd", "--speed", "100", "--fmax", "-1"], "need 0 < fmax"),
+        (lambda m: m.simulate(100.0, -3.0), ["simulate", "--speed", "100", "--length", "-3"], "a positive track length"),
+        (lambda m: m.sweep([100.0, 0.0]), ["sweep", "--speed", "0:100:100"], "speed must be positive"),
+    ],
+)
+def test_bad_arguments_raise_value_error_with_the_cli_message(call, cli_args, needle, cli):
+    m = railvib.load("rigid")
+    with pytest.raises(ValueError) as e:
+        call(m)
+    assert not isinstance(e.value, (railvib.ModelError, railvib.AnalysisError))
+    message = str(e.value)
+    assert needle in message, message
+    done = cli.run(cli_args[0], "--model", "rigid", *cli_args[1:])
+    assert done.returncode == 2
+    assert message in done.stderr, (message, done.stderr)
+
+
+def test_bad_choices_list_the_allowed_values():
+    m = railvib.load("rigid")
+    with pytest.raises(ValueError, match="possible values: auto, exact, quadrature"):
+        m.rms(100.0, method="fast")
+    with pytest.raises(ValueError, match="wb-en12299, wb-iso8041, wk, wd"):
+        m.rms(100.0, weighting="wz")
+    with pytest.raises(ValueError, match="a dict of parameter name to value"):
+        m.rms(100.0, set=[("zeta_c", 0.2)])
+
+
+def test_a_model_that_cannot_be_analysed_raises_analysis_error(cli):
+    m = railvib.load("flexible")
+    with pytest.raises(railvib.AnalysisError) as e:
+        m.rms(200.0, set={"kzc": 0.0})
+    message = str(e.value)
+    assert "K is singular" in message and "`zc`" in message, message
+    done = cli.run("rms", "--model", "flexible", "--speed", "200", "--set", "kzc=0")
+    assert done.returncode == 1 and message in done.stderr
