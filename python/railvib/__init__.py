@@ -41,6 +41,14 @@ def _set(values: Set) -> List[tuple]:
     return [(str(k), float(v)) for k, v in values.items()]
 
 
+def _columns(axis: str, values: Sequence[float], names: Sequence[str], rows) -> Dict[str, np.ndarray]:
+    """``{axis: values, name: row, ..}`` as 1-D float arrays."""
+    out = {axis: np.array(values, dtype=np.float64)}
+    for name, row in zip(names, rows):
+        out[name] = np.array(row, dtype=np.float64)
+    return out
+
+
 def models() -> List[str]:
     """The names of the compiled vehicles (``railvib models``)."""
     return list(_native.models())
@@ -167,10 +175,7 @@ class Model:
         as ``railvib psd`` writes them; its integral over frequency is the variance.
         """
         freqs, values = self._m.psd(float(speed_kmh), float(fmax), float(df), _set(set), track)
-        out = {"frequency_hz": np.array(freqs, dtype=np.float64)}
-        for name, row in zip(self.outputs, values):
-            out[name] = np.array(row, dtype=np.float64)
-        return out
+        return _columns("frequency_hz", freqs, self.outputs, values)
 
     def sweep(
         self,
@@ -186,10 +191,7 @@ class Model:
         """
         speeds = [float(v) for v in np.asarray(speeds_kmh, dtype=np.float64).ravel()]
         values = self._m.sweep(speeds, _set(set), track, method)
-        out = {"speed_kmh": np.array(speeds, dtype=np.float64)}
-        for name, row in zip(self.outputs, values):
-            out[name] = np.array(row, dtype=np.float64)
-        return out
+        return _columns("speed_kmh", speeds, self.outputs, values)
 
     def comfort(
         self,
@@ -231,9 +233,6 @@ class Model:
         time, outputs, inputs = self._m.simulate(
             float(speed_kmh), float(length_m), int(seed), _set(set), track
         )
-        out = {"time_s": np.array(time, dtype=np.float64)}
-        for name, row in zip(self.outputs, outputs):
-            out[name] = np.array(row, dtype=np.float64)
-        for name, row in zip(self.inputs, inputs):
-            out[f"track:{name}"] = np.array(row, dtype=np.float64)
+        out = _columns("time_s", time, self.outputs, outputs)
+        out.update(_columns("time_s", time, [f"track:{n}" for n in self.inputs], inputs))
         return out
