@@ -34,6 +34,10 @@ pub struct Diagnostic {
     pub span: Span,
     /// What would be valid instead.
     pub help: Option<String>,
+    /// Further facts (`= note:` lines), such as the names that would be valid.
+    pub notes: Vec<String>,
+    /// The replacement most likely meant ("did you mean"), for editors.
+    pub suggestion: Option<String>,
 }
 
 impl Diagnostic {
@@ -43,12 +47,44 @@ impl Diagnostic {
             message: message.into(),
             span,
             help: None,
+            notes: Vec::new(),
+            suggestion: None,
         }
     }
 
     /// Adds a help line saying what would be valid.
     pub fn with_help(mut self, help: impl Into<String>) -> Self {
         self.help = Some(help.into());
+        self
+    }
+
+    /// Adds a note.
+    pub fn with_note(mut self, note: impl Into<String>) -> Self {
+        self.notes.push(note.into());
+        self
+    }
+
+    /// For `name`, which is none of `candidates`: when one is close
+    /// ([`crate::suggest::closest`]), the help "did you mean `X`?" with `listed` (the valid
+    /// names, said in full) kept as a note if the list is short; otherwise `listed` is the
+    /// help.
+    pub fn suggesting(
+        mut self,
+        name: &str,
+        candidates: &[&str],
+        listed: impl Into<String>,
+    ) -> Self {
+        let listed = listed.into();
+        match crate::suggest::closest(name, candidates.iter().copied()) {
+            Some(best) => {
+                self.help = Some(format!("did you mean `{best}`?"));
+                self.suggestion = Some(best.to_string());
+                if candidates.len() <= crate::suggest::SHORT_LIST {
+                    self.notes.push(listed);
+                }
+            }
+            None => self.help = Some(listed),
+        }
         self
     }
 }
@@ -130,6 +166,9 @@ impl Diagnostics {
             " ".repeat(col - 1),
             "^".repeat(span_chars),
         );
+        for note in &d.notes {
+            out.push_str(&format!("{pad} = note: {note}\n"));
+        }
         if let Some(help) = &d.help {
             out.push_str(&format!("{pad} = help: {help}\n"));
         }

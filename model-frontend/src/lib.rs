@@ -34,6 +34,7 @@ pub mod parser;
 pub mod poly;
 pub mod resolve;
 pub mod source;
+pub mod suggest;
 pub mod tape;
 pub mod values;
 

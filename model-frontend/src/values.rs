@@ -57,9 +57,11 @@ impl fmt::Display for ValueError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ValueError::Unknown { name, valid } => {
+                let guess = crate::suggest::closest(name, valid.iter().map(String::as_str))
+                    .map_or(String::new(), |g| format!("; did you mean `{g}`?"));
                 write!(
                     f,
-                    "unknown parameter `{name}`; valid parameters: {}",
+                    "unknown parameter `{name}`{guess}; valid parameters: {}",
                     valid.join(", ")
                 )
             }

@@ -229,6 +229,14 @@ fn removing_what_the_base_lacks_lists_what_it_has() {
         "`without carbdy`: the base has no item `carbdy`",
     );
     assert!(r.contains("--> variant.rv:3:9"), "{r}");
+    // A likely name is suggested; the base's 19 items are too many for a note.
+    assert!(r.contains("= help: did you mean `carbody`?"), "{r}");
+    assert!(!r.contains("items of the base"), "{r}");
+    // A name close to none gets the list.
+    let r = single(
+        "vehicle v \"\"\nextends \"base.rv\"\nwithout roof\n",
+        "`without roof`: the base has no item `roof`",
+    );
     assert!(r.contains("items of the base: mc, Jc"), "{r}");
 }
 

@@ -63,9 +63,10 @@ fn unknown_parameter_names_location_and_lists_known() {
     );
     assert!(r.contains(&format!("   |{}^^\n", " ".repeat(53))), "{r}");
     assert!(
-        r.contains("help: known parameters: J, L, c, k, k_T, m, m_T, and the constant pi"),
+        r.contains("note: known parameters: J, L, c, k, k_T, m, m_T, and the constant pi"),
         "{r}"
     );
+    assert!(r.contains("help: did you mean `k`?"), "{r}");
 }
 
 #[test]

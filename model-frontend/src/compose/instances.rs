@@ -156,7 +156,7 @@ impl Composer<'_> {
                     u.assembly.span,
                     format!("unknown assembly `{}`", u.assembly.text),
                 )
-                .with_help(help),
+                .suggesting(&u.assembly.text, &known, help),
             );
             return Vec::new();
         };
@@ -246,7 +246,7 @@ impl Composer<'_> {
                         name.span,
                         format!("assembly `{}` has no argument `{}`", a.name.text, name.text),
                     )
-                    .with_help(help),
+                    .suggesting(&name.text, &expected, help),
                 );
             } else if args.insert(name.text.clone(), value.clone()).is_some() {
                 self.errors.push(

@@ -298,7 +298,7 @@ impl Composer<'_> {
                 n.span,
                 format!("`without {}`: the base has no item `{}`", n.text, n.text),
             )
-            .with_help(help),
+            .suggesting(&n.text, &names, help),
         );
     }
 

@@ -408,13 +408,15 @@ impl Parser<'_> {
 
     fn fail_item<T>(&mut self, allowed: &[&str]) -> PResult<T> {
         let t = self.peek().clone();
-        self.errors.push(
-            Diagnostic::error(
-                t.span,
-                format!("expected a declaration, found {}", describe(&t.tok)),
-            )
-            .with_help(format!("a line starts with one of: {}", allowed.join(", "))),
+        let listed = format!("a line starts with one of: {}", allowed.join(", "));
+        let d = Diagnostic::error(
+            t.span,
+            format!("expected a declaration, found {}", describe(&t.tok)),
         );
+        self.errors.push(match &t.tok {
+            Tok::Ident(word) => d.suggesting(word, allowed, listed),
+            _ => d.with_help(listed),
+        });
         Err(Failed)
     }
 
@@ -441,13 +443,15 @@ impl Parser<'_> {
                     return self.fail(&format!("`}}` closing the {what}"));
                 }
                 _ => {
-                    self.errors.push(
-                        Diagnostic::error(
-                            t.span,
-                            format!("unexpected {} in {what}", describe(&t.tok)),
-                        )
-                        .with_help(format!("valid here: {}", keys.join(", "))),
+                    let listed = format!("valid here: {}", keys.join(", "));
+                    let d = Diagnostic::error(
+                        t.span,
+                        format!("unexpected {} in {what}", describe(&t.tok)),
                     );
+                    self.errors.push(match &t.tok {
+                        Tok::Ident(word) => d.suggesting(word, keys, listed),
+                        _ => d.with_help(listed),
+                    });
                     self.bump();
                     Err(Failed)
                 }

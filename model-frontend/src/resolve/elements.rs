@@ -248,15 +248,13 @@ impl Resolver<'_> {
             return None;
         };
         let (ea, eb) = &between.value;
-        let valid = || {
-            let names: Vec<&String> = scene
-                .bodies
-                .iter()
-                .map(|b| &b.name)
-                .chain(scene.inputs.iter().map(|i| &i.name))
-                .collect();
-            format!("bodies and inputs are: {}", list(names))
-        };
+        let names: Vec<&str> = scene
+            .bodies
+            .iter()
+            .map(|b| b.name.as_str())
+            .chain(scene.inputs.iter().map(|i| i.name.as_str()))
+            .collect();
+        let valid = || format!("bodies and inputs are: {}", list(&names));
         for end in [ea, eb] {
             // A body named by an element is not reported as unattached, even if the element
             // is rejected: the element's own error is the one to fix.
@@ -277,10 +275,12 @@ impl Resolver<'_> {
                     }
                 }
                 None => {
-                    self.err(
-                        end.name.span,
-                        format!("unknown body or input `{}`", end.name.text),
-                        valid(),
+                    self.errors.push(
+                        Diagnostic::error(
+                            end.name.span,
+                            format!("unknown body or input `{}`", end.name.text),
+                        )
+                        .suggesting(&end.name.text, &names, valid()),
                     );
                     ends.push(None);
                 }

@@ -18,9 +18,16 @@ impl Resolver<'_> {
                     let help = if known.is_empty() {
                         "no parameters are declared; declare it with `param NAME = VALUE [unit] \"doc\"`".to_string()
                     } else {
-                        format!("known parameters: {}, and the constant pi", list(known))
+                        format!(
+                            "known parameters: {}, and the constant pi",
+                            list(known.iter().copied())
+                        )
                     };
-                    self.err(e.span, format!("unknown parameter `{n}`"), help);
+                    let names: Vec<&str> = known.iter().map(|k| k.as_str()).chain(["pi"]).collect();
+                    self.errors.push(
+                        Diagnostic::error(e.span, format!("unknown parameter `{n}`"))
+                            .suggesting(n, &names, help),
+                    );
                     None
                 }
             }
@@ -39,10 +46,10 @@ impl Resolver<'_> {
             }
             ExprKind::Call(f, args) => {
                 let Some(func) = Func::from_name(&f.text) else {
-                    self.err(
-                        f.span,
-                        format!("unknown function `{}`", f.text),
-                        "functions are: sqrt, sin, cos, exp",
+                    let names = ["sqrt", "sin", "cos", "exp"];
+                    self.errors.push(
+                        Diagnostic::error(f.span, format!("unknown function `{}`", f.text))
+                            .suggesting(&f.text, &names, "functions are: sqrt, sin, cos, exp"),
                     );
                     return None;
                 };

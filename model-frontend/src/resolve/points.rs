@@ -60,13 +60,15 @@ impl Resolver<'_> {
                     continue;
                 }
                 None => {
-                    self.err(
-                        o.body.span,
-                        format!("unknown body `{}`", o.body.text),
-                        format!(
-                            "bodies are: {}",
-                            list(items.bodies.iter().map(|b| &b.name.text))
-                        ),
+                    let names: Vec<&str> =
+                        items.bodies.iter().map(|b| b.name.text.as_str()).collect();
+                    self.errors.push(
+                        Diagnostic::error(o.body.span, format!("unknown body `{}`", o.body.text))
+                            .suggesting(
+                                &o.body.text,
+                                &names,
+                                format!("bodies are: {}", list(&names)),
+                            ),
                     );
                     continue;
                 }
