@@ -101,7 +101,9 @@ output c on car at 0
         ("wheel", "x = 0, onn = car", "onn", "on"),
     ] {
         let t = text.replace("WHAT", what).replace("ARGS", args);
-        let d = check("t.rv", &t).err().expect("an error");
+        let Err(d) = check("t.rv", &t) else {
+            panic!("expected an error in:\n{t}");
+        };
         let e = d
             .errors
             .iter()
