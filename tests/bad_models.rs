@@ -1,6 +1,8 @@
 //! The corpus of bad vehicle files (`tests/bad_models/`): each fails to compile with the
 //! diagnostic its first line expects (`# expect: TEXT`), rendered with file, line, column and
-//! caret; the renderings are snapshots. The corpus covers every diagnostic of the compiler.
+//! caret, and with as many errors as it has mistakes (`# errors: N` on its second line when
+//! more than one); the renderings are snapshots. The corpus covers every diagnostic of the
+//! compiler.
 
 use std::path::Path;
 
@@ -43,6 +45,19 @@ fn every_bad_file_fails_with_its_diagnostic() {
             Err(d) => d,
         };
         let rendered = diagnostics.to_string();
+        // As many errors as the file has mistakes (its second line `# errors: N`, else one):
+        // recovery must not cascade.
+        let mistakes: usize = text
+            .lines()
+            .nth(1)
+            .and_then(|l| l.strip_prefix("# errors: "))
+            .map_or(1, |n| n.trim().parse().expect("a count"));
+        if diagnostics.errors.len() != mistakes {
+            problems.push(format!(
+                "{name}: {} errors for {mistakes} mistakes:\n{rendered}",
+                diagnostics.errors.len()
+            ));
+        }
         // The expected text, the file, line and column, and a caret under the offending text.
         if !(rendered.contains(expect)
             && rendered.contains(&format!("--> {file}:"))

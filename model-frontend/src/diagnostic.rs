@@ -25,6 +25,15 @@ impl Span {
     }
 }
 
+/// A second place an error involves, with what it is (rendered `::: file:line:col`, `-`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Label {
+    /// Where.
+    pub span: Span,
+    /// What is there.
+    pub message: String,
+}
+
 /// One error found in a DSL file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Diagnostic {
@@ -34,6 +43,8 @@ pub struct Diagnostic {
     pub span: Span,
     /// What would be valid instead.
     pub help: Option<String>,
+    /// Other places involved (a first declaration, an opening delimiter).
+    pub labels: Vec<Label>,
     /// Further facts (`= note:` lines), such as the names that would be valid.
     pub notes: Vec<String>,
     /// The replacement most likely meant ("did you mean"), for editors.
@@ -47,9 +58,19 @@ impl Diagnostic {
             message: message.into(),
             span,
             help: None,
+            labels: Vec::new(),
             notes: Vec::new(),
             suggestion: None,
         }
+    }
+
+    /// Adds a secondary label: another place the error involves.
+    pub fn with_label(mut self, span: Span, message: impl Into<String>) -> Self {
+        self.labels.push(Label {
+            span,
+            message: message.into(),
+        });
+        self
     }
 
     /// Adds a help line saying what would be valid.
@@ -146,26 +167,47 @@ impl Diagnostics {
     /// Renders one diagnostic: message, `file:line:col`, the line with a caret, help, and for
     /// an item of an assembly the instances it was reached by, innermost first.
     pub fn render(&self, d: &Diagnostic) -> String {
-        let Some(at) = self.sources.locate(d.span.start) else {
+        let (Some(at), Some(main)) = (self.sources.locate(d.span.start), self.snippet(d.span))
+        else {
             return format!("error: {}\n", d.message);
         };
-        let text = at.file.text.as_str();
-        let (line, col) = line_col(text, at.offset);
-        let line_text = text.lines().nth(line - 1).unwrap_or("");
-        let gutter = line.to_string().len();
+        // Secondary labels widen the gutter to their own line numbers.
+        let placed: Vec<(&Label, Snippet)> = d
+            .labels
+            .iter()
+            .filter_map(|l| self.snippet(l.span).map(|s| (l, s)))
+            .collect();
+        let gutter = placed
+            .iter()
+            .map(|(_, s)| s.line)
+            .fold(main.line, usize::max)
+            .to_string()
+            .len();
         let pad = " ".repeat(gutter);
-        let len = d.span.end.saturating_sub(d.span.start);
-        let span_chars = text
-            .get(at.offset..(at.offset + len).min(text.len()))
-            .map_or(1, |s| s.lines().next().unwrap_or("").chars().count())
-            .max(1);
         let mut out = format!(
-            "error: {}\n{pad}--> {}:{line}:{col}\n{pad} |\n{line} | {line_text}\n{pad} | {}{}\n",
+            "error: {}\n{pad}--> {}:{}:{}\n{pad} |\n{:>gutter$} | {}\n{pad} | {}{}\n",
             d.message,
-            at.file.name,
-            " ".repeat(col - 1),
-            "^".repeat(span_chars),
+            main.file,
+            main.line,
+            main.col,
+            main.line,
+            main.text,
+            " ".repeat(main.col - 1),
+            "^".repeat(main.width),
         );
+        for (label, s) in &placed {
+            out.push_str(&format!(
+                "{pad} |\n{pad}::: {}:{}:{}\n{pad} |\n{:>gutter$} | {}\n{pad} | {}{} {}\n",
+                s.file,
+                s.line,
+                s.col,
+                s.line,
+                s.text,
+                " ".repeat(s.col - 1),
+                "-".repeat(s.width),
+                label.message
+            ));
+        }
         for note in &d.notes {
             out.push_str(&format!("{pad} = note: {note}\n"));
         }
@@ -183,10 +225,38 @@ impl Diagnostics {
         out
     }
 
+    /// The file, line, column, text and underline width of a span.
+    fn snippet(&self, span: Span) -> Option<Snippet> {
+        let at = self.sources.locate(span.start)?;
+        let text = at.file.text.as_str();
+        let (line, col) = line_col(text, at.offset);
+        let len = span.end.saturating_sub(span.start);
+        let width = text
+            .get(at.offset..(at.offset + len).min(text.len()))
+            .map_or(1, |s| s.lines().next().unwrap_or("").chars().count())
+            .max(1);
+        Some(Snippet {
+            file: at.file.name.clone(),
+            line,
+            col,
+            text: text.lines().nth(line - 1).unwrap_or("").to_string(),
+            width,
+        })
+    }
+
     /// `file:line:col` of a diagnostic.
     pub fn location(&self, d: &Diagnostic) -> String {
         self.sources.position(d.span.start)
     }
+}
+
+/// A line of source quoted under a label.
+struct Snippet {
+    file: String,
+    line: usize,
+    col: usize,
+    text: String,
+    width: usize,
 }
 
 impl fmt::Display for Diagnostics {

@@ -73,13 +73,18 @@ fn lex_from_zero(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
             i = scan_number(bytes, i);
             match text[start..i].parse::<f64>() {
                 Ok(v) => out.push(tok(Tok::Number(v), start, i)),
-                Err(_) => errors.push(
-                    Diagnostic::error(
-                        Span::new(start, i),
-                        format!("malformed number `{}`", &text[start..i]),
-                    )
-                    .with_help("numbers look like 34000, 0.6e6 or 1.28"),
-                ),
+                Err(_) => {
+                    errors.push(
+                        Diagnostic::error(
+                            Span::new(start, i),
+                            format!("malformed number `{}`", &text[start..i]),
+                        )
+                        .with_help("numbers look like 34000, 0.6e6 or 1.28"),
+                    );
+                    // A number stands in, so that the expression parses and nothing after
+                    // it is reported for this one mistake.
+                    out.push(tok(Tok::Number(1.0), start, i));
+                }
             }
         } else if c == '"' {
             match text[i + 1..].find(['"', '\n']) {

@@ -427,7 +427,7 @@ impl Parser<'_> {
         what: &str,
         mut f: impl FnMut(&mut Self, &str, Span) -> PResult<()>,
     ) -> PResult<()> {
-        self.expect_punct('{')?;
+        let open = self.expect_punct('{')?;
         loop {
             while self.eat_punct(',') || self.eat_punct(';') {}
             if self.eat_punct('}') {
@@ -439,8 +439,16 @@ impl Parser<'_> {
                     self.bump();
                     f(self, k, t.span)
                 }
+                // A declaration's keyword (or the end) where the block should go on: its
+                // `}` is missing. Said once, at the `{`; the block ends here and the next
+                // declaration is read as such, so nothing cascades.
+                Tok::Ident(k) if ITEMS.contains(&k.as_str()) => {
+                    self.unclosed(open, what, &t);
+                    return Ok(());
+                }
                 Tok::Eof => {
-                    return self.fail(&format!("`}}` closing the {what}"));
+                    self.unclosed(open, what, &t);
+                    return Err(Failed);
                 }
                 _ => {
                     let listed = format!("valid here: {}", keys.join(", "));
@@ -462,6 +470,22 @@ impl Parser<'_> {
         }
     }
 
+    fn unclosed(&mut self, open: Span, what: &str, found: &Token) {
+        self.errors.push(
+            Diagnostic::error(
+                found.span,
+                format!(
+                    "expected `}}` closing the {what}, found {}",
+                    describe(&found.tok)
+                ),
+            )
+            .with_label(open, "this `{` is never closed")
+            .with_help(format!(
+                "close the {what} with `}}` where its properties end"
+            )),
+        );
+    }
+
     fn recover_in_block(&mut self, keys: &[&str]) {
         let mut depth = 0usize;
         loop {
@@ -471,6 +495,8 @@ impl Parser<'_> {
                 Tok::Punct('}') if depth == 0 => return,
                 Tok::Punct('}') => depth -= 1,
                 Tok::Ident(s) if depth == 0 && keys.contains(&s.as_str()) => return,
+                // The next declaration: the block's loop reports its missing `}` there.
+                Tok::Ident(s) if depth == 0 && ITEMS.contains(&s.as_str()) => return,
                 _ => {}
             }
             self.bump();

@@ -26,8 +26,11 @@ impl Resolver<'_> {
                 elements.push(el);
             }
         }
+        // An element without `between` attaches to bodies unknown: saying that a body is
+        // attached to none would only repeat that error.
+        let ends_known = items.elements.iter().all(|e| e.between.is_some());
         for (i, b) in items.bodies.iter().enumerate() {
-            if !attached[i] {
+            if ends_known && !attached[i] {
                 self.err(
                     b.name.span,
                     format!("body `{}` is attached to no element", b.name.text),
