@@ -420,11 +420,9 @@ use two pair(x = 1)
 fn duplicates_across_files_say_where_the_first_is() {
     let variant = "vehicle v \"\"\nextends \"base.rv\"\nbody extra: rigid { mass = 1 at = 0 bounce front.z }\nvertical e { between extra and front.frame at = 0 stiffness = 1 }\n";
     let d = errors("v.rv", variant, &[]);
-    assert!(
-        d.to_string()
-            .contains("`front.z` is already declared on base.rv:13:"),
-        "{d}"
-    );
+    let r = d.to_string();
+    assert!(r.contains("::: base.rv:13:"), "{d}");
+    assert!(r.contains("- `front.z` is first declared here"), "{d}");
 }
 
 #[test]

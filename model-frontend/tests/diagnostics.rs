@@ -86,7 +86,12 @@ fn duplicate_names() {
         "duplicate parameter `k`",
     );
     assert!(r.contains("--> test.rv:5:7"), "{r}");
-    assert!(r.contains("already declared on line 4"), "{r}");
+    // The first declaration labelled where it is.
+    assert!(r.contains("::: test.rv:4:7"), "{r}");
+    assert!(
+        r.contains("4 | param k = 1e5 [N/m] \"stiffness\"\n  |       - `k` is first declared here"),
+        "{r}"
+    );
     single(
         &with("input w2 at 2", "input w2 at 2\ninput bog at 2"),
         "duplicate body or input `bog`",

@@ -45,18 +45,29 @@ impl Resolver<'_> {
             // A length that is not positive has its own error already.
             if l > 0.0 && xi.abs() > 0.5 * l * (1.0 + 1e-12) {
                 let centre = body.at.eval(&values);
-                self.err(
-                    span,
-                    format!(
-                        "point {:.4} m from the centre of `{}` lies outside it (length {l} m)",
-                        xi, body.name
-                    ),
-                    format!(
+                self.errors.push(
+                    Diagnostic::error(
+                        span,
+                        format!(
+                            "point {:.4} m from the centre of `{}` lies outside it (length {l} m)",
+                            xi, body.name
+                        ),
+                    )
+                    .with_label(
+                        self.body_names[bi],
+                        format!(
+                            "`{}` spans {} to {} m (centre {centre}, length {l})",
+                            body.name,
+                            centre - l / 2.0,
+                            centre + l / 2.0
+                        ),
+                    )
+                    .with_help(format!(
                         "points on `{}` must lie within {} +- {} m",
                         body.name,
                         centre,
                         l / 2.0
-                    ),
+                    )),
                 );
             }
         }

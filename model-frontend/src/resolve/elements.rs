@@ -300,13 +300,17 @@ impl Resolver<'_> {
         }
         if let (Some(Node::Body(i)), Some(Node::Body(j))) = (&ends[0], &ends[1]) {
             if i == j && scene.bodies[*i].modes.is_empty() {
-                self.err(
-                    eb.name.span,
-                    format!(
-                        "element `{}` joins rigid body `{}` to itself",
-                        e.name.text, ea.name.text
-                    ),
-                    "a rigid body does not deform: connect two different bodies, a body and an input, or two points of a beam",
+                self.errors.push(
+                    Diagnostic::error(
+                        eb.name.span,
+                        format!(
+                            "element `{}` joins rigid body `{}` to itself",
+                            e.name.text, ea.name.text
+                        ),
+                    )
+                    .with_label(ea.name.span, "its other end is the same body")
+                    .with_label(self.body_names[*i], format!("`{}` is a rigid body", ea.name.text))
+                    .with_help("a rigid body does not deform: connect two different bodies, a body and an input, or two points of a beam"),
                 );
                 return None;
             }

@@ -51,6 +51,7 @@ pub fn resolve(
         param_names: HashMap::new(),
         checks: Vec::new(),
         beam_points: Vec::new(),
+        body_names: Vec::new(),
     };
     r.run(file)
 }
@@ -70,6 +71,8 @@ struct Resolver<'a> {
     param_names: HashMap<String, Span>,
     checks: Vec<Check>,
     beam_points: Vec<(usize, Poly, Span)>,
+    /// Where each body is declared (its name), by index: for labels.
+    body_names: Vec<Span>,
 }
 
 enum Node {
@@ -131,6 +134,7 @@ impl Resolver<'_> {
         let start_errors = self.errors.len();
         let (vname, vdoc) = self.vehicle_line(file);
         let items = Items::of(file);
+        self.body_names = items.bodies.iter().map(|b| b.name.span).collect();
         let nodes = self.namespaces(&items);
         let mut params = self.params(&items);
         let mut bodies = Vec::new();

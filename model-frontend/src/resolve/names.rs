@@ -11,14 +11,10 @@ impl Resolver<'_> {
         what: &str,
     ) -> bool {
         if let Some(&first) = names.get(&name.text) {
-            let place = self.place_of(first, name.span);
-            self.err(
-                name.span,
-                format!("duplicate {what} `{}`", name.text),
-                format!(
-                    "`{}` is already declared on {place}; choose another name",
-                    name.text
-                ),
+            self.errors.push(
+                Diagnostic::error(name.span, format!("duplicate {what} `{}`", name.text))
+                    .with_label(first, format!("`{}` is first declared here", name.text))
+                    .with_help("choose another name"),
             );
             false
         } else {

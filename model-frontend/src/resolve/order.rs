@@ -66,11 +66,21 @@ impl Resolver<'_> {
                     let mut names: Vec<&str> =
                         cycle.iter().map(|&j| params[j].name.as_str()).collect();
                     names.push(&params[i].name);
-                    self.err(
+                    let mut d = Diagnostic::error(
                         params[i].span,
                         format!("derived parameters form a cycle: {}", names.join(" -> ")),
-                        "a derived parameter cannot depend on itself: make one of them a `param` with a value",
                     );
+                    // Each step of the cycle at its declaration.
+                    for (k, &j) in cycle.iter().enumerate().skip(1) {
+                        let next = cycle.get(k + 1).map_or(i, |&n| n);
+                        d = d.with_label(
+                            params[j].span,
+                            format!("`{}` depends on `{}`", params[j].name, params[next].name),
+                        );
+                    }
+                    self.errors.push(d.with_help(
+                        "a derived parameter cannot depend on itself: make one of them a `param` with a value",
+                    ));
                 }
                 return;
             }
