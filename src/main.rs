@@ -10,10 +10,14 @@ fn main() {
     };
     railvib::output::install_interrupt_handler();
     if let Err(e) = railvib::cli::run(cli) {
-        if e.rendered() {
-            eprintln!("{e}");
-        } else {
-            eprintln!("error: {e}");
+        use std::io::IsTerminal;
+        match (&e, e.diagnostics()) {
+            (railvib::cli::error::CliError::Reported, _) => {}
+            (_, Some(d)) => {
+                let style = model_frontend::Style::for_terminal(std::io::stderr().is_terminal());
+                eprintln!("{}", d.render_all(style));
+            }
+            _ => eprintln!("error: {e}"),
         }
         std::process::exit(e.code());
     }

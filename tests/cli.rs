@@ -351,6 +351,55 @@ fn sweeps_over_speed_and_parameter() {
 }
 
 #[test]
+fn check_json_gives_every_span_with_its_place() {
+    let dir = temp_dir("check-json");
+    let bad = dir.join("unclosed.rv");
+    let text = "vehicle q \"x\"\nparam m = 1000 [kg] \"mass\"\nbody car: rigid { mass = m bounce z\ninput road at 0\nvertical s { between car and road at = 0 stiffness = 1e5 damping = 1e3 }\noutput top on car at 0\n";
+    std::fs::write(&bad, text).unwrap();
+    let out = railvib(&["check", bad.to_str().unwrap(), "--format", "json"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        out.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["ok"], false);
+    let errors = v["errors"].as_array().unwrap();
+    assert_eq!(errors.len(), 1, "{v}");
+    let e = &errors[0];
+    assert_eq!(e["severity"], "error");
+    let (p, s) = (&e["primary"], &e["secondary"][0]);
+    assert_eq!(
+        (p["line"].as_u64(), p["column"].as_u64()),
+        (Some(4), Some(1))
+    );
+    let bytes = |x: &serde_json::Value| {
+        x["start"].as_u64().unwrap() as usize..x["end"].as_u64().unwrap() as usize
+    };
+    assert_eq!(&text[bytes(p)], "input");
+    assert_eq!(&text[bytes(s)], "{");
+    assert_eq!(s["message"], "this `{` is never closed");
+    // A misspelling carries its suggestion.
+    std::fs::write(
+        &bad,
+        text.replace("bounce z\n", "bounce z }\n")
+            .replace("on car", "on cra"),
+    )
+    .unwrap();
+    let out = railvib(&["check", bad.to_str().unwrap(), "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["errors"][0]["suggestion"], "car", "{v}");
+    let ok = railvib(&["check", "models/rigid.rv", "--format", "json"]);
+    assert!(ok.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&ok.stdout).unwrap();
+    assert_eq!(
+        (v["ok"].as_bool(), v["vehicle"].as_str()),
+        (Some(true), Some("rigid"))
+    );
+}
+
+#[test]
 fn optimize_json() {
     let v = json(&[
         "optimize", "--model", "rigid", "--param", "zeta_c", "--range", "0.05:0.6", "--output",

@@ -167,9 +167,17 @@ impl Diagnostics {
     /// Renders one diagnostic: message, `file:line:col`, the line with a caret, help, and for
     /// an item of an assembly the instances it was reached by, innermost first.
     pub fn render(&self, d: &Diagnostic) -> String {
+        self.render_styled(d, Style::Plain)
+    }
+
+    /// [`Diagnostics::render`] in `style`: with [`Style::Colour`], the ANSI colours of
+    /// rustc (the error and its carets red, the gutter and secondary labels blue, bold).
+    pub fn render_styled(&self, d: &Diagnostic, style: Style) -> String {
+        let paint = |code: &str, text: &str| style.paint(code, text);
+        let (red, blue, bold) = ("1;31", "1;34", "1");
         let (Some(at), Some(main)) = (self.sources.locate(d.span.start), self.snippet(d.span))
         else {
-            return format!("error: {}\n", d.message);
+            return format!("{}: {}\n", paint(red, "error"), paint(bold, &d.message));
         };
         // Secondary labels widen the gutter to their own line numbers.
         let placed: Vec<(&Label, Snippet)> = d
@@ -184,45 +192,83 @@ impl Diagnostics {
             .to_string()
             .len();
         let pad = " ".repeat(gutter);
+        let bar = paint(blue, "|");
+        let number = |line: usize| paint(blue, &format!("{line:>gutter$}"));
         let mut out = format!(
-            "error: {}\n{pad}--> {}:{}:{}\n{pad} |\n{:>gutter$} | {}\n{pad} | {}{}\n",
-            d.message,
+            "{}: {}\n{pad}{} {}:{}:{}\n{pad} {bar}\n{} {bar} {}\n{pad} {bar} {}{}\n",
+            paint(red, "error"),
+            paint(bold, &d.message),
+            paint(blue, "-->"),
             main.file,
             main.line,
             main.col,
-            main.line,
+            number(main.line),
             main.text,
             " ".repeat(main.col - 1),
-            "^".repeat(main.width),
+            paint(red, &"^".repeat(main.width)),
         );
         for (label, s) in &placed {
             out.push_str(&format!(
-                "{pad} |\n{pad}::: {}:{}:{}\n{pad} |\n{:>gutter$} | {}\n{pad} | {}{} {}\n",
+                "{pad} {bar}\n{pad}{} {}:{}:{}\n{pad} {bar}\n{} {bar} {}\n{pad} {bar} {}{}\n",
+                paint(blue, ":::"),
                 s.file,
                 s.line,
                 s.col,
-                s.line,
+                number(s.line),
                 s.text,
                 " ".repeat(s.col - 1),
-                "-".repeat(s.width),
-                label.message
+                paint(blue, &format!("{} {}", "-".repeat(s.width), label.message)),
             ));
         }
+        let eq = paint(blue, "=");
         for note in &d.notes {
-            out.push_str(&format!("{pad} = note: {note}\n"));
+            out.push_str(&format!("{pad} {eq} {}: {note}\n", paint(bold, "note")));
         }
         if let Some(help) = &d.help {
-            out.push_str(&format!("{pad} = help: {help}\n"));
+            out.push_str(&format!("{pad} {eq} {}: {help}\n", paint(bold, "help")));
         }
         for frame in at.chain.iter().rev() {
             out.push_str(&format!(
-                "{pad} = note: in instance {} of {}, at {}\n",
+                "{pad} {eq} {}: in instance {} of {}, at {}\n",
+                paint(bold, "note"),
                 frame.instance,
                 frame.assembly,
                 self.sources.position(frame.at.start)
             ));
         }
         out
+    }
+
+    /// Every diagnostic rendered in `style`, then the count: what `railvib check` prints.
+    pub fn render_all(&self, style: Style) -> String {
+        let mut out = String::new();
+        for (i, d) in self.errors.iter().enumerate() {
+            if i > 0 {
+                out.push('\n');
+            }
+            out.push_str(&self.render_styled(d, style));
+        }
+        let n = self.errors.len();
+        out.push_str(&format!(
+            "\n{n} error{} in {}",
+            if n == 1 { "" } else { "s" },
+            self.file()
+        ));
+        out
+    }
+
+    /// Where a span is: its file, the 1-based line and column (in characters) of its start,
+    /// and its byte range within that file.
+    pub fn place(&self, span: Span) -> Option<Place> {
+        let at = self.sources.locate(span.start)?;
+        let s = self.snippet(span)?;
+        let start = at.offset;
+        Some(Place {
+            file: s.file,
+            line: s.line,
+            column: s.col,
+            bytes: (start, start + span.end.saturating_sub(span.start)),
+        })
     }
 
     /// The file, line, column, text and underline width of a span.
@@ -250,6 +296,19 @@ impl Diagnostics {
     }
 }
 
+/// A span's place in its file (see [`Diagnostics::place`]).
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Place {
+    /// The file's name as given.
+    pub file: String,
+    /// 1-based line.
+    pub line: usize,
+    /// 1-based column, in characters.
+    pub column: usize,
+    /// Byte range within the file.
+    pub bytes: (usize, usize),
+}
+
 /// A line of source quoted under a label.
 struct Snippet {
     file: String,
@@ -261,19 +320,35 @@ struct Snippet {
 
 impl fmt::Display for Diagnostics {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        for (i, d) in self.errors.iter().enumerate() {
-            if i > 0 {
-                writeln!(f)?;
-            }
-            write!(f, "{}", self.render(d))?;
+        f.write_str(&self.render_all(Style::Plain))
+    }
+}
+
+/// How diagnostics are drawn: plain text, or with ANSI colours for a terminal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Style {
+    /// No escape codes (files, pipes, `compile_error!`).
+    Plain,
+    /// ANSI colours.
+    Colour,
+}
+
+impl Style {
+    /// Colour on a terminal unless `NO_COLOR` is set to a non-empty value (no-color.org).
+    pub fn for_terminal(is_terminal: bool) -> Style {
+        let no_colour = std::env::var_os("NO_COLOR").is_some_and(|v| !v.is_empty());
+        if is_terminal && !no_colour {
+            Style::Colour
+        } else {
+            Style::Plain
         }
-        let n = self.errors.len();
-        write!(
-            f,
-            "\n{n} error{} in {}",
-            if n == 1 { "" } else { "s" },
-            self.file()
-        )
+    }
+
+    fn paint(self, code: &str, text: &str) -> String {
+        match self {
+            Style::Plain => text.to_string(),
+            Style::Colour => format!("\x1b[{code}m{text}\x1b[0m"),
+        }
     }
 }
 
@@ -288,6 +363,48 @@ mod tests {
         let t = "ab\ncd\n";
         assert_eq!(line_col(t, 0), (1, 1));
         assert_eq!(line_col(t, 4), (2, 2));
+    }
+
+    #[test]
+    fn colour_adds_escapes_and_nothing_else() {
+        let d = Diagnostics::single(
+            "x.rv",
+            "param a = 1\nparam a = 2\n",
+            vec![
+                Diagnostic::error(Span::new(18, 19), "duplicate parameter `a`")
+                    .with_label(Span::new(6, 7), "first declared here")
+                    .with_note("a note")
+                    .with_help("choose another name"),
+            ],
+        );
+        let plain = d.render_all(Style::Plain);
+        let coloured = d.render_all(Style::Colour);
+        assert!(!plain.contains('\x1b'));
+        assert!(coloured.contains("\x1b[1;31merror\x1b[0m"), "{coloured}");
+        assert!(
+            coloured.contains("\x1b[1;34m- first declared here\x1b[0m"),
+            "{coloured}"
+        );
+        // Without its escapes the coloured text is the plain one.
+        let mut stripped = String::new();
+        let mut rest = coloured.as_str();
+        while let Some(i) = rest.find('\x1b') {
+            stripped.push_str(&rest[..i]);
+            rest = &rest[i + rest[i..].find('m').unwrap() + 1..];
+        }
+        stripped.push_str(rest);
+        assert_eq!(stripped, plain);
+        assert_eq!(Style::for_terminal(false), Style::Plain);
+    }
+
+    #[test]
+    fn a_place_is_within_its_file() {
+        let d = Diagnostics::single("x.rv", "param a = 1\nlet b = zz\n", vec![]);
+        let p = d.place(Span::new(20, 22)).unwrap();
+        assert_eq!(
+            (p.file.as_str(), p.line, p.column, p.bytes),
+            ("x.rv", 2, 9, (20, 22))
+        );
     }
 
     #[test]

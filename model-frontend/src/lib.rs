@@ -40,7 +40,7 @@ pub mod values;
 
 pub use assemble::{SymMatrix, SymbolicSystem};
 pub use compose::{Composed, FsLoader, Loader, MemoryLoader};
-pub use diagnostic::{Diagnostic, Diagnostics, Span};
+pub use diagnostic::{Diagnostic, Diagnostics, Label, Place, Span, Style};
 pub use ir::Vehicle;
 pub use layout::{Extent, Layout};
 pub use matrices::{Axis, MatrixKind};

@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use model_frontend::FsLoader;
 
+use super::args::Format;
 use super::error::CliError;
 use super::loaded::print;
 
@@ -15,6 +16,10 @@ use super::loaded::print;
 pub struct CheckArgs {
     /// The vehicle file.
     pub file: PathBuf,
+    /// `table`: the diagnostics as text (coloured on a terminal unless NO_COLOR is set);
+    /// `json`: one document on standard output for editors and scripts.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
 }
 
 /// Reads a vehicle file given on the command line: its name as shown and its text.
@@ -46,8 +51,23 @@ impl ExpandArgs {
 impl CheckArgs {
     /// Runs the command.
     pub fn run(&self) -> Result<(), CliError> {
+        if self.format == Format::Csv {
+            return Err(CliError::usage(
+                "check prints text or JSON (--format table|json), not CSV",
+            ));
+        }
         let (shown, text) = read(&self.file)?;
+        let json = self.format == Format::Json;
         match model_frontend::check(&shown, &text) {
+            Ok(m) if json => {
+                let v = &m.vehicle;
+                let doc = serde_json::json!({"file": shown, "ok": true, "vehicle": v.name,
+                    "coordinates": v.dofs.len(), "errors": []});
+                print(&format!(
+                    "{}\n",
+                    serde_json::to_string_pretty(&doc).unwrap_or_default()
+                ))
+            }
             Ok(m) => {
                 let v = &m.vehicle;
                 print(&format!(
@@ -59,9 +79,43 @@ impl CheckArgs {
                     v.params.len()
                 ))
             }
+            Err(d) if json => {
+                let doc = serde_json::json!({"file": shown, "ok": false,
+                    "errors": d.errors.iter().map(|e| diagnostic_json(&d, e)).collect::<Vec<_>>()});
+                print(&format!(
+                    "{}\n",
+                    serde_json::to_string_pretty(&doc).unwrap_or_default()
+                ))?;
+                Err(CliError::Reported)
+            }
             Err(d) => Err(d.into()),
         }
     }
+}
+
+/// One diagnostic for `check --format json`: `message`, `severity`, the `primary` span and
+/// the `secondary` ones (`file`, `line`, `column` 1-based, byte offsets `start`/`end`, and a
+/// secondary's `message`), `notes`, `help`, `suggestion`.
+fn diagnostic_json(
+    all: &model_frontend::Diagnostics,
+    d: &model_frontend::Diagnostic,
+) -> serde_json::Value {
+    let span = |s: model_frontend::Span| {
+        let p = all.place(s).unwrap_or_default();
+        serde_json::json!({"file": p.file, "line": p.line, "column": p.column,
+            "start": p.bytes.0, "end": p.bytes.1})
+    };
+    let secondary: Vec<serde_json::Value> = d
+        .labels
+        .iter()
+        .map(|l| {
+            let mut v = span(l.span);
+            v["message"] = serde_json::json!(l.message);
+            v
+        })
+        .collect();
+    serde_json::json!({"message": d.message, "severity": "error", "primary": span(d.span),
+        "secondary": secondary, "notes": d.notes, "help": d.help, "suggestion": d.suggestion})
 }
 
 /// `railvib models`.

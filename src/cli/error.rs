@@ -29,6 +29,10 @@ pub enum CliError {
     /// The command could not complete (exit 1).
     #[error("{0}")]
     Failure(String),
+    /// The errors were printed already, in the form asked for (`check --format json`): exit 1
+    /// with nothing more to say.
+    #[error("")]
+    Reported,
 }
 
 impl CliError {
@@ -53,10 +57,15 @@ impl CliError {
 
     /// Whether the message already carries its own `error:` lines (DSL diagnostics).
     pub fn rendered(&self) -> bool {
-        matches!(
-            self,
-            CliError::Invalid(_) | CliError::Load(LoadError::Invalid(_))
-        )
+        self.diagnostics().is_some()
+    }
+
+    /// A file's diagnostics, if that is the error.
+    pub fn diagnostics(&self) -> Option<&model_frontend::Diagnostics> {
+        match self {
+            CliError::Invalid(d) | CliError::Load(LoadError::Invalid(d)) => Some(d),
+            _ => None,
+        }
     }
 }
 
