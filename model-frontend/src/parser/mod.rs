@@ -408,15 +408,9 @@ impl Parser<'_> {
 
     fn fail_item<T>(&mut self, allowed: &[&str]) -> PResult<T> {
         let t = self.peek().clone();
+        let message = format!("expected a declaration, found {}", describe(&t.tok));
         let listed = format!("a line starts with one of: {}", allowed.join(", "));
-        let d = Diagnostic::error(
-            t.span,
-            format!("expected a declaration, found {}", describe(&t.tok)),
-        );
-        self.errors.push(match &t.tok {
-            Tok::Ident(word) => d.suggesting(word, allowed, listed),
-            _ => d.with_help(listed),
-        });
+        self.misplaced(&t, message, allowed, listed);
         Err(Failed)
     }
 
@@ -451,15 +445,9 @@ impl Parser<'_> {
                     return Err(Failed);
                 }
                 _ => {
+                    let message = format!("unexpected {} in {what}", describe(&t.tok));
                     let listed = format!("valid here: {}", keys.join(", "));
-                    let d = Diagnostic::error(
-                        t.span,
-                        format!("unexpected {} in {what}", describe(&t.tok)),
-                    );
-                    self.errors.push(match &t.tok {
-                        Tok::Ident(word) => d.suggesting(word, keys, listed),
-                        _ => d.with_help(listed),
-                    });
+                    self.misplaced(&t, message, keys, listed);
                     self.bump();
                     Err(Failed)
                 }
@@ -468,6 +456,16 @@ impl Parser<'_> {
                 self.recover_in_block(keys);
             }
         }
+    }
+
+    /// A token where one of `allowed` should be: "did you mean" for a near-miss word, else
+    /// the `listed` valid ones.
+    fn misplaced(&mut self, t: &Token, message: String, allowed: &[&str], listed: String) {
+        let d = Diagnostic::error(t.span, message);
+        self.errors.push(match &t.tok {
+            Tok::Ident(word) => d.suggesting(word, allowed, listed),
+            _ => d.with_help(listed),
+        });
     }
 
     fn unclosed(&mut self, open: Span, what: &str, found: &Token) {
