@@ -91,7 +91,8 @@ impl Parser<'_> {
             }
             Tok::Ident(name) if !ITEMS.contains(&name.as_str()) => {
                 self.bump();
-                if self.eat_punct('(') {
+                if self.is_punct('(') {
+                    let open = self.bump().span;
                     let mut args = Vec::new();
                     if !self.is_punct(')') {
                         args.push(self.expr()?);
@@ -99,7 +100,7 @@ impl Parser<'_> {
                             args.push(self.expr()?);
                         }
                     }
-                    let close = self.expect_punct(')')?;
+                    let close = self.expect_close(open, ')', "function's argument")?;
                     let callee = Name {
                         text: name,
                         span: t.span,
@@ -116,9 +117,9 @@ impl Parser<'_> {
                 }
             }
             Tok::Punct('(') => {
-                self.bump();
+                let open = self.bump().span;
                 let inner = self.expr()?;
-                let close = self.expect_punct(')')?;
+                let close = self.expect_close(open, ')', "parenthesis")?;
                 Ok(Expr {
                     kind: inner.kind,
                     span: t.span.to(close),

@@ -348,7 +348,7 @@ impl Parser<'_> {
     /// `assembly NAME(ARG, ..) { ITEMS }` after its keyword.
     fn assembly(&mut self, kw_span: Span) -> PResult<AssemblyDecl> {
         let name = self.name("the assembly's name")?;
-        self.expect_punct('(')?;
+        let open = self.expect_punct('(')?;
         let mut args = Vec::new();
         if !self.is_punct(')') {
             args.push(self.name("an argument's name")?);
@@ -356,13 +356,17 @@ impl Parser<'_> {
                 args.push(self.name("an argument's name")?);
             }
         }
-        self.expect_punct(')')?;
-        self.expect_punct('{')?;
+        self.expect_close(open, ')', "assembly's arguments")?;
+        let open = self.expect_punct('{')?;
         let mut items = Vec::new();
         loop {
-            match &self.peek().tok {
+            let t = self.peek().clone();
+            match &t.tok {
                 Tok::Punct('}') => break,
-                Tok::Eof => return self.fail("`}` closing the assembly"),
+                Tok::Eof => {
+                    self.unclosed(open, "assembly", &t);
+                    return Err(Failed);
+                }
                 _ => {}
             }
             let start = self.pos;
@@ -384,7 +388,7 @@ impl Parser<'_> {
     fn use_decl(&mut self, kw_span: Span) -> PResult<UseDecl> {
         let assembly = self.name("the assembly's name")?;
         let instance = self.name("the instance's name")?;
-        self.expect_punct('(')?;
+        let open = self.expect_punct('(')?;
         let mut args = Vec::new();
         if !self.is_punct(')') {
             loop {
@@ -397,7 +401,7 @@ impl Parser<'_> {
                 }
             }
         }
-        let end = self.expect_punct(')')?;
+        let end = self.expect_close(open, ')', "instance's arguments")?;
         Ok(UseDecl {
             assembly,
             instance,
@@ -466,6 +470,27 @@ impl Parser<'_> {
             Tok::Ident(word) => d.suggesting(word, allowed, listed),
             _ => d.with_help(listed),
         });
+    }
+
+    /// The closing `close` of the delimiter opened at `open`; when it is missing, an error
+    /// there with the opening labelled.
+    fn expect_close(&mut self, open: Span, close: char, what: &str) -> PResult<Span> {
+        if self.is_punct(close) {
+            return Ok(self.bump().span);
+        }
+        let t = self.peek().clone();
+        let opening = if close == ')' { '(' } else { '{' };
+        self.errors.push(
+            Diagnostic::error(
+                t.span,
+                format!(
+                    "expected `{close}` closing the {what}, found {}",
+                    describe(&t.tok)
+                ),
+            )
+            .with_label(open, format!("this `{opening}` is never closed")),
+        );
+        Err(Failed)
     }
 
     fn unclosed(&mut self, open: Span, what: &str, found: &Token) {
