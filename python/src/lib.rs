@@ -76,12 +76,10 @@ impl NativeModel {
         self.inner.get()
     }
 
-    /// The overrides checked as the command line checks `--set` (unknown or derived names,
-    /// values that do not build), then the prepared model.
+    /// The model prepared at `set` (an unknown or derived name, or values that do not build,
+    /// refused with the command line's message).
     fn prepared(&self, set: &Set) -> PyResult<Prepared<'_>> {
-        let overrides = overrides(set);
-        self.model().build(&overrides).map_err(analysis_err)?;
-        Prepared::new(self.model(), &overrides).map_err(analysis_err)
+        Prepared::new(self.model(), &overrides(set)).map_err(analysis_err)
     }
 }
 
@@ -246,7 +244,6 @@ impl NativeModel {
         let track = track(track_name)?;
         let method: Method = choice("method", method)?;
         let model = self.model();
-        model.build(&overrides(&set)).map_err(analysis_err)?;
         let axis = Axis::Speed(speeds_kmh.iter().map(|v| kmh(*v)).collect());
         let points = py
             .detach(|| {
