@@ -186,7 +186,7 @@ impl ModalForm {
     ) -> Option<Vec<Vec<f64>>> {
         let setup = self.gradient_setup(track, v, power, weighting)?;
         let linear = self.linear_forms(&setup);
-        let inv = self.pole_invariants(&setup.poles);
+        let inv = self.pole_invariants(&setup.poles, &setup.pairs);
         let adjoints = linear
             .iter()
             .enumerate()
@@ -319,7 +319,7 @@ impl ModalForm {
         let mut rhs = nalgebra::DVector::<C>::zeros(n - 1);
         // Column `r` for representative `q`, its coefficients counted `weight` times.
         for (r, &q) in pairs.reps.iter().enumerate() {
-            let (p, pi, weight) = (&poles[q], &inv[q], pairs.weight(q));
+            let (p, pi, weight) = (&poles[q], &inv[r], pairs.weight(q));
             let (s, phi, alpha) = (p.s, &p.phi, p.alpha);
             let scaled = |z: C| z * weight;
             let (a_s, a_a) = (scaled(lin.s[q]), scaled(lin.a[q]));
@@ -408,18 +408,21 @@ impl ModalForm {
     }
 }
 
-/// What each pole's step back needs for every output: `phi^T M phi` and the indices other than
-/// the held one.
+/// What each representative pole's step back needs for every output: `phi^T M phi` and the
+/// indices other than the held one.
 struct PoleInvariants {
     phi_m_phi: C,
     rest: Vec<usize>,
 }
 
 impl ModalForm {
-    fn pole_invariants(&self, poles: &[Pole]) -> Vec<PoleInvariants> {
+    /// [`PoleInvariants`] of each of `pairs`' representatives, in their order.
+    fn pole_invariants(&self, poles: &[Pole], pairs: &Pairs) -> Vec<PoleInvariants> {
         let (n, m) = (self.n, &self.full.m);
-        poles
+        pairs
+            .reps
             .iter()
+            .map(|&q| &poles[q])
             .map(|p| PoleInvariants {
                 phi_m_phi: (0..n)
                     .map(|i| p.phi[i] * (0..n).map(|j| p.phi[j] * m[(i, j)]).sum::<C>())
