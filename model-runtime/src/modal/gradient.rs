@@ -211,13 +211,23 @@ pub(super) struct Setup {
     pub(super) mirrored: Mirrored,
 }
 
+/// `H(s)` of a weighting's filter, 1 without one.
+fn filter_h(filter: Option<&Filter>, s: C) -> C {
+    filter.map_or(C::new(1.0, 0.0), |f| f.h(s))
+}
+
+/// `H'(s)`, 0 without a filter.
+fn filter_dh(filter: Option<&Filter>, s: C) -> C {
+    filter.map_or(ZERO, |f| f.dh(s))
+}
+
 impl Setup {
     pub(super) fn h(&self, s: C) -> C {
-        self.filter.as_ref().map_or(C::new(1.0, 0.0), |f| f.h(s))
+        filter_h(self.filter.as_ref(), s)
     }
 
     pub(super) fn dh(&self, s: C) -> C {
-        self.filter.as_ref().map_or(ZERO, |f| f.dh(s))
+        filter_dh(self.filter.as_ref(), s)
     }
 
     pub(super) fn filter_poles(&self) -> &[(C, C)] {
@@ -280,8 +290,8 @@ impl ModalForm {
             .iter()
             .map(|&(c, _)| [y_at(C::new(c, 0.0)), y_at(C::new(-c, 0.0))])
             .collect();
-        let h = |s: C| filter.as_ref().map_or(C::new(1.0, 0.0), |f| f.h(s));
-        let dh = |s: C| filter.as_ref().map_or(ZERO, |f| f.dh(s));
+        let h = |s: C| filter_h(filter.as_ref(), s);
+        let dh = |s: C| filter_dh(filter.as_ref(), s);
         let mut chain = Chain::new(&tau, &order);
         let mirrored = Mirrored::new(
             &poles,
