@@ -2,7 +2,7 @@
 //! diagnostic its first line expects (`# expect: TEXT`), rendered with file, line, column and
 //! caret, and with as many errors as it has mistakes (`# errors: N` on its second line when
 //! more than one); the renderings are snapshots. The corpus covers every diagnostic of the
-//! compiler.
+//! compiler and every error code.
 
 use std::path::Path;
 
@@ -28,6 +28,7 @@ fn corpus() -> Vec<(String, String)> {
 #[test]
 fn every_bad_file_fails_with_its_diagnostic() {
     let mut problems = Vec::new();
+    let mut raised = std::collections::BTreeSet::new();
     for (name, text) in corpus() {
         let expect = text
             .lines()
@@ -45,6 +46,7 @@ fn every_bad_file_fails_with_its_diagnostic() {
             Err(d) => d,
         };
         let rendered = diagnostics.to_string();
+        raised.extend(diagnostics.errors.iter().map(|e| e.code));
         // As many errors as the file has mistakes (its second line `# errors: N`, else one):
         // recovery must not cascade.
         let mistakes: usize = text
@@ -68,6 +70,13 @@ fn every_bad_file_fails_with_its_diagnostic() {
             ));
         }
         insta::assert_snapshot!(format!("bad_{name}"), rendered);
+    }
+    // Every error code is raised by some file, except invalid UTF-8 (the corpus is text; its
+    // test is in `tests/cli.rs`).
+    for code in model_frontend::Code::ALL {
+        if !raised.contains(code) && *code != model_frontend::Code::InvalidUtf8 {
+            problems.push(format!("no corpus file raises {code} ({})", code.title()));
+        }
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }

@@ -2,6 +2,7 @@
 
 use std::fmt;
 
+use crate::codes::Code;
 use crate::source::SourceMap;
 
 /// A byte range in a source file.
@@ -37,6 +38,8 @@ pub struct Label {
 /// One error found in a DSL file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Diagnostic {
+    /// Its kind, explained by `railvib explain CODE`.
+    pub code: Code,
     /// What is wrong.
     pub message: String,
     /// Where.
@@ -52,9 +55,10 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
-    /// An error at `span`.
-    pub fn error(span: Span, message: impl Into<String>) -> Self {
+    /// An error of kind `code` at `span`.
+    pub fn error(code: Code, span: Span, message: impl Into<String>) -> Self {
         Diagnostic {
+            code,
             message: message.into(),
             span,
             help: None,
@@ -150,15 +154,16 @@ impl Diagnostics {
         self.sources.files().first().map_or("", |f| f.name.as_str())
     }
 
-    /// `file:line:col: message`, then the offending line with a caret, the help and the chain
-    /// of instances: the form used inside `compile_error!`, where the compiler adds its own
-    /// `error:` prefix.
+    /// `file:line:col: error[E0015]: message` (rustc's short form), then the offending line
+    /// with a caret, the labels, notes, help and the chain of instances: the form used inside
+    /// `compile_error!`, which has no location of its own in the DSL file.
     pub fn render_short(&self, d: &Diagnostic) -> String {
         let full = self.render(d);
         let snippet: Vec<&str> = full.lines().skip(2).collect();
         format!(
-            "{}: {}\n{}",
+            "{}: error[{}]: {}\n{}",
             self.location(d),
+            d.code,
             d.message,
             snippet.join("\n")
         )
@@ -175,9 +180,10 @@ impl Diagnostics {
     pub fn render_styled(&self, d: &Diagnostic, style: Style) -> String {
         let paint = |code: &str, text: &str| style.paint(code, text);
         let (red, blue, bold) = ("1;31", "1;34", "1");
+        let heading = format!("error[{}]", d.code);
         let (Some(at), Some(main)) = (self.sources.locate(d.span.start), self.snippet(d.span))
         else {
-            return format!("{}: {}\n", paint(red, "error"), paint(bold, &d.message));
+            return format!("{}: {}\n", paint(red, &heading), paint(bold, &d.message));
         };
         // Secondary labels widen the gutter to their own line numbers.
         let placed: Vec<(&Label, Snippet)> = d
@@ -196,7 +202,7 @@ impl Diagnostics {
         let number = |line: usize| paint(blue, &format!("{line:>gutter$}"));
         let mut out = format!(
             "{}: {}\n{pad}{} {}:{}:{}\n{pad} {bar}\n{} {bar} {}\n{pad} {bar} {}{}\n",
-            paint(red, "error"),
+            paint(red, &heading),
             paint(bold, &d.message),
             paint(blue, "-->"),
             main.file,
@@ -239,7 +245,8 @@ impl Diagnostics {
         out
     }
 
-    /// Every diagnostic rendered in `style`, then the count: what `railvib check` prints.
+    /// Every diagnostic rendered in `style`, then the count and the codes that
+    /// `railvib explain` describes: what `railvib check` prints.
     pub fn render_all(&self, style: Style) -> String {
         let mut out = String::new();
         for (i, d) in self.errors.iter().enumerate() {
@@ -254,6 +261,20 @@ impl Diagnostics {
             if n == 1 { "" } else { "s" },
             self.file()
         ));
+        let mut codes: Vec<Code> = self.errors.iter().map(|d| d.code).collect();
+        codes.sort();
+        codes.dedup();
+        if let Some(first) = codes.first() {
+            let listed: Vec<&str> = codes.iter().map(|c| c.id()).collect();
+            out.push_str(&format!(
+                "\nFor more on {}, try `railvib explain {first}`.",
+                if codes.len() == 1 {
+                    format!("this error ({first})")
+                } else {
+                    format!("these errors ({})", listed.join(", "))
+                }
+            ));
+        }
         out
     }
 
@@ -370,17 +391,22 @@ mod tests {
         let d = Diagnostics::single(
             "x.rv",
             "param a = 1\nparam a = 2\n",
-            vec![
-                Diagnostic::error(Span::new(18, 19), "duplicate parameter `a`")
-                    .with_label(Span::new(6, 7), "first declared here")
-                    .with_note("a note")
-                    .with_help("choose another name"),
-            ],
+            vec![Diagnostic::error(
+                Code::DuplicateName,
+                Span::new(18, 19),
+                "duplicate parameter `a`",
+            )
+            .with_label(Span::new(6, 7), "first declared here")
+            .with_note("a note")
+            .with_help("choose another name")],
         );
         let plain = d.render_all(Style::Plain);
         let coloured = d.render_all(Style::Colour);
         assert!(!plain.contains('\x1b'));
-        assert!(coloured.contains("\x1b[1;31merror\x1b[0m"), "{coloured}");
+        assert!(
+            coloured.contains("\x1b[1;31merror[E0013]\x1b[0m"),
+            "{coloured}"
+        );
         assert!(
             coloured.contains("\x1b[1;34m- first declared here\x1b[0m"),
             "{coloured}"
@@ -412,10 +438,12 @@ mod tests {
         let d = Diagnostics::single(
             "x.rv",
             "param a = 1\nlet b = zz\n",
-            vec![
-                Diagnostic::error(Span::new(20, 22), "unknown parameter `zz`")
-                    .with_help("known parameters: a"),
-            ],
+            vec![Diagnostic::error(
+                Code::UnknownParameter,
+                Span::new(20, 22),
+                "unknown parameter `zz`",
+            )
+            .with_help("known parameters: a")],
         );
         let r = d.render(&d.errors[0]);
         assert!(r.contains("--> x.rv:2:9"), "{r}");

@@ -1,5 +1,6 @@
 //! Lexer: DSL text to tokens with spans; comments and whitespace dropped.
 
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Span};
 
 /// Kinds of token.
@@ -76,6 +77,7 @@ fn lex_from_zero(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
                 Err(_) => {
                     errors.push(
                         Diagnostic::error(
+                            Code::MalformedNumber,
                             Span::new(start, i),
                             format!("malformed number `{}`", &text[start..i]),
                         )
@@ -95,8 +97,12 @@ fn lex_from_zero(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
                 _ => {
                     i = text[i..].find('\n').map_or(text.len(), |n| i + n);
                     errors.push(
-                        Diagnostic::error(Span::new(start, i), "unterminated string")
-                            .with_help("close the doc text with `\"` on the same line"),
+                        Diagnostic::error(
+                            Code::Unterminated,
+                            Span::new(start, i),
+                            "unterminated string",
+                        )
+                        .with_help("close the doc text with `\"` on the same line"),
                     );
                 }
             }
@@ -110,8 +116,12 @@ fn lex_from_zero(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
                 _ => {
                     i = text[i..].find('\n').map_or(text.len(), |n| i + n);
                     errors.push(
-                        Diagnostic::error(Span::new(start, i), "unterminated unit")
-                            .with_help("write units in brackets on one line, e.g. [N s/m]"),
+                        Diagnostic::error(
+                            Code::Unterminated,
+                            Span::new(start, i),
+                            "unterminated unit",
+                        )
+                        .with_help("write units in brackets on one line, e.g. [N s/m]"),
                     );
                 }
             }
@@ -121,7 +131,7 @@ fn lex_from_zero(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
         } else {
             i += c.len_utf8();
             errors.push(
-                Diagnostic::error(Span::new(start, i), format!("unexpected character `{c}`"))
+                Diagnostic::error(Code::UnexpectedCharacter, Span::new(start, i), format!("unexpected character `{c}`"))
                     .with_help("expected a name, a number, an operator (+ - * / ^), `\"doc\"`, `[unit]` or `#` comment"),
             );
         }

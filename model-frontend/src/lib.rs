@@ -22,6 +22,7 @@
 pub mod assemble;
 pub mod ast;
 pub mod beam;
+pub mod codes;
 pub mod compose;
 pub mod derivative;
 pub mod diagnostic;
@@ -39,6 +40,7 @@ pub mod tape;
 pub mod values;
 
 pub use assemble::{SymMatrix, SymbolicSystem};
+pub use codes::Code;
 pub use compose::{Composed, FsLoader, Loader, MemoryLoader};
 pub use diagnostic::{Diagnostic, Diagnostics, Label, Place, Span, Style};
 pub use ir::Vehicle;
@@ -82,6 +84,7 @@ pub fn decode<'b>(file_name: &str, bytes: &'b [u8]) -> Result<&'b str, Diagnosti
     std::str::from_utf8(bytes).map_err(|e| {
         let at = e.valid_up_to();
         let error = Diagnostic::error(
+            Code::InvalidUtf8,
             Span {
                 start: at,
                 end: at + 1,

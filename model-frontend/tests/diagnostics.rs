@@ -1,6 +1,6 @@
 //! Every diagnostic of the checker, on small files: message, location, caret and help.
 
-use model_frontend::{check, Diagnostics};
+use model_frontend::{check, Code, Diagnostics};
 
 /// A valid two-body vehicle; tests break one line of it at a time.
 const BASE: &str = r#"vehicle test "two bodies on two wheelsets"
@@ -173,8 +173,15 @@ fn all_errors_are_reported_at_once_in_order() {
     assert!(msgs[0].contains("unknown parameter `kk`"));
     assert!(msgs[1].contains("joins rigid body `bog` to itself"));
     // Numeric checks (the beam point) run once names and structure are sound.
+    let codes: Vec<Code> = d.errors.iter().map(|e| e.code).collect();
+    assert_eq!(codes, [Code::UnknownParameter, Code::ElementEnds]);
     let shown = d.to_string();
-    assert!(shown.ends_with("2 errors in test.rv"), "{shown}");
+    assert!(
+        shown.ends_with(
+            "2 errors in test.rv\nFor more on these errors (E0015, E0030), try `railvib explain E0015`."
+        ),
+        "{shown}"
+    );
 }
 
 #[test]

@@ -3,6 +3,7 @@
 //! the chain of instances), its names prefixed with the instance's (`front.frame`), its
 //! arguments replaced by their values.
 
+use crate::codes::Code;
 use std::collections::{HashMap, HashSet};
 use std::rc::Rc;
 
@@ -102,6 +103,7 @@ impl VisitMut for Scope<'_> {
                 }
                 _ => self.errors.push(
                     Diagnostic::error(
+                        Code::Arguments,
                         value.span,
                         format!(
                             "argument `{}` of assembly `{}` names a body or input, but is given an expression",
@@ -153,6 +155,7 @@ impl Composer<'_> {
             };
             self.errors.push(
                 Diagnostic::error(
+                    Code::UnknownAssembly,
                     u.assembly.span,
                     format!("unknown assembly `{}`", u.assembly.text),
                 )
@@ -165,6 +168,7 @@ impl Composer<'_> {
             cycle.push(a.name.text.clone());
             self.errors.push(
                 Diagnostic::error(
+                    Code::AssemblyCycle,
                     u.assembly.span,
                     format!(
                         "assembly `{}` uses itself: {}",
@@ -187,6 +191,7 @@ impl Composer<'_> {
         if self.expanded > MAX_ITEMS {
             self.errors.push(
                 Diagnostic::error(
+                    Code::LimitExceeded,
                     u.span,
                     format!("the model expands to more than {MAX_ITEMS} declarations"),
                 )
@@ -243,6 +248,7 @@ impl Composer<'_> {
                 };
                 self.errors.push(
                     Diagnostic::error(
+                        Code::Arguments,
                         name.span,
                         format!("assembly `{}` has no argument `{}`", a.name.text, name.text),
                     )
@@ -250,8 +256,12 @@ impl Composer<'_> {
                 );
             } else if args.insert(name.text.clone(), value.clone()).is_some() {
                 self.errors.push(
-                    Diagnostic::error(name.span, format!("argument `{}` given twice", name.text))
-                        .with_help("give each argument once"),
+                    Diagnostic::error(
+                        Code::Arguments,
+                        name.span,
+                        format!("argument `{}` given twice", name.text),
+                    )
+                    .with_help("give each argument once"),
                 );
             }
         }
@@ -263,6 +273,7 @@ impl Composer<'_> {
         if !missing.is_empty() {
             self.errors.push(
                 Diagnostic::error(
+                    Code::Arguments,
                     u.instance.span,
                     format!(
                         "instance `{}` of `{}` is missing argument{} {}",
@@ -300,7 +311,7 @@ impl Composer<'_> {
         if let Some(&first) = seen.get(&name.text) {
             let place = self.sources.position(first);
             self.errors.push(
-                Diagnostic::error(name.span, format!("a second instance named `{}`", name.text))
+                Diagnostic::error(Code::DuplicateName, name.span, format!("a second instance named `{}`", name.text))
                     .with_help(format!(
                         "`{}` is already an instance (at {place}); their items would clash: choose another name",
                         name.text

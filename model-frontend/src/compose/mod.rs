@@ -8,6 +8,7 @@
 //! variant's coordinates keep the base's order); another new item follows the base's last of
 //! its kind (a `param` after the base's parameters), and the items of an instance follow all.
 
+use crate::codes::Code;
 use std::collections::HashMap;
 use std::rc::Rc;
 
@@ -105,6 +106,7 @@ impl Composer<'_> {
         if text.len() > crate::MAX_FILE_BYTES {
             self.errors.push(
                 Diagnostic::error(
+                    Code::LimitExceeded,
                     Span::new(base, base),
                     format!(
                         "the file is {} bytes; vehicle files may be at most {}",
@@ -195,6 +197,7 @@ impl Composer<'_> {
             cycle.push(name.clone());
             self.errors.push(
                 Diagnostic::error(
+                    Code::Extends,
                     x.span,
                     format!("a cycle of `extends`: {}", cycle.join(" -> ")),
                 )
@@ -205,6 +208,7 @@ impl Composer<'_> {
         if self.stack.len() >= MAX_EXTENDS {
             self.errors.push(
                 Diagnostic::error(
+                    Code::LimitExceeded,
                     x.span,
                     format!("more than {MAX_EXTENDS} files deep in `extends`"),
                 )
@@ -216,8 +220,12 @@ impl Composer<'_> {
             Ok(text) => self.file(&name, &text),
             Err(why) => {
                 self.errors.push(
-                    Diagnostic::error(x.span, format!("cannot read base file `{name}`: {why}"))
-                        .with_help("the path is relative to the file that names it"),
+                    Diagnostic::error(
+                        Code::Extends,
+                        x.span,
+                        format!("cannot read base file `{name}`: {why}"),
+                    )
+                    .with_help("the path is relative to the file that names it"),
                 );
                 Flat::default()
             }
@@ -228,8 +236,12 @@ impl Composer<'_> {
         if let Some(first) = assemblies.iter().find(|b| b.name.text == a.name.text) {
             let place = self.sources.position(first.name.span.start);
             self.errors.push(
-                Diagnostic::error(a.name.span, format!("duplicate assembly `{}`", a.name.text))
-                    .with_help(format!("`{}` is already declared at {place}", a.name.text)),
+                Diagnostic::error(
+                    Code::DuplicateName,
+                    a.name.span,
+                    format!("duplicate assembly `{}`", a.name.text),
+                )
+                .with_help(format!("`{}` is already declared at {place}", a.name.text)),
             );
         } else {
             assemblies.push(Rc::new(a));
@@ -295,6 +307,7 @@ impl Composer<'_> {
         };
         self.errors.push(
             Diagnostic::error(
+                Code::Without,
                 n.span,
                 format!("`without {}`: the base has no item `{}`", n.text, n.text),
             )
@@ -322,6 +335,7 @@ impl Composer<'_> {
         let what = if instance { "an instance" } else { "an item" };
         self.errors.push(
             Diagnostic::error(
+                Code::DuplicateName,
                 name.span,
                 format!("the base already has {what} `{}` (at {place})", name.text),
             )
@@ -352,6 +366,7 @@ impl Composer<'_> {
                 let place = self.sources.position(w.start);
                 self.errors.push(
                     Diagnostic::error(
+                        Code::Without,
                         span,
                         format!("`{who}` refers to `{name}`, which `without` removed (at {place})"),
                     )

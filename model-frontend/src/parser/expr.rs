@@ -2,6 +2,7 @@
 //! names, calls and parentheses.
 
 use super::*;
+use crate::codes::Code;
 
 impl Parser<'_> {
     /// A sum of terms; resets the node budget at the outermost level.
@@ -48,6 +49,7 @@ impl Parser<'_> {
             let span = self.peek().span;
             self.errors.push(
                 Diagnostic::error(
+                    Code::LimitExceeded,
                     span,
                     format!("expression nested deeper than {MAX_DEPTH} levels"),
                 )

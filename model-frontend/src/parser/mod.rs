@@ -1,6 +1,7 @@
 //! Parser: tokens to the syntax tree, recovering after errors so that all are reported.
 
 use crate::ast::*;
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::lexer::{lex, Tok, Token};
 
@@ -128,6 +129,7 @@ impl Parser<'_> {
         let t = self.peek().clone();
         self.errors.push(
             Diagnostic::error(
+                Code::UnexpectedToken,
                 t.span,
                 format!("expected {expected}, found {}", describe(&t.tok)),
             )
@@ -229,13 +231,17 @@ impl Parser<'_> {
             if let Item::Extends(x) = &item {
                 if file.vehicle.is_none() {
                     self.errors.push(
-                        Diagnostic::error(x.span, "`extends` before the `vehicle` line")
-                            .with_help("write `extends \"PATH\"` after `vehicle NAME \"doc\"`"),
+                        Diagnostic::error(
+                            Code::FileHeader,
+                            x.span,
+                            "`extends` before the `vehicle` line",
+                        )
+                        .with_help("write `extends \"PATH\"` after `vehicle NAME \"doc\"`"),
                     );
                 }
                 if file.items.iter().any(|i| matches!(i, Item::Extends(_))) {
                     self.errors.push(
-                        Diagnostic::error(x.span, "a second `extends`")
+                        Diagnostic::error(Code::FileHeader, x.span, "a second `extends`")
                             .with_help("a file extends one base; the base may extend another"),
                     );
                 }
@@ -248,7 +254,7 @@ impl Parser<'_> {
         let doc = self.opt_str();
         if file.vehicle.is_some() {
             self.errors.push(
-                Diagnostic::error(kw_span, "a second `vehicle` line")
+                Diagnostic::error(Code::FileHeader, kw_span, "a second `vehicle` line")
                     .with_help("one file declares one vehicle"),
             );
         } else {
@@ -267,7 +273,7 @@ impl Parser<'_> {
             if ITEMS.contains(&kw.as_str()) {
                 let span = self.bump().span;
                 self.errors.push(
-                    Diagnostic::error(span, format!("`{kw}` cannot appear in an assembly"))
+                    Diagnostic::error(Code::NotInAssembly, span, format!("`{kw}` cannot appear in an assembly"))
                         .with_help(format!(
                             "an assembly holds {}; it uses the vehicle's parameters and takes values as arguments",
                             allowed.join(", ")
@@ -414,7 +420,7 @@ impl Parser<'_> {
         let t = self.peek().clone();
         let message = format!("expected a declaration, found {}", describe(&t.tok));
         let listed = format!("a line starts with one of: {}", allowed.join(", "));
-        self.misplaced(&t, message, allowed, listed);
+        self.misplaced(Code::ExpectedDeclaration, &t, message, allowed, listed);
         Err(Failed)
     }
 
@@ -451,7 +457,7 @@ impl Parser<'_> {
                 _ => {
                     let message = format!("unexpected {} in {what}", describe(&t.tok));
                     let listed = format!("valid here: {}", keys.join(", "));
-                    self.misplaced(&t, message, keys, listed);
+                    self.misplaced(Code::UnknownProperty, &t, message, keys, listed);
                     self.bump();
                     Err(Failed)
                 }
@@ -464,8 +470,15 @@ impl Parser<'_> {
 
     /// A token where one of `allowed` should be: "did you mean" for a near-miss word, else
     /// the `listed` valid ones.
-    fn misplaced(&mut self, t: &Token, message: String, allowed: &[&str], listed: String) {
-        let d = Diagnostic::error(t.span, message);
+    fn misplaced(
+        &mut self,
+        code: Code,
+        t: &Token,
+        message: String,
+        allowed: &[&str],
+        listed: String,
+    ) {
+        let d = Diagnostic::error(code, t.span, message);
         self.errors.push(match &t.tok {
             Tok::Ident(word) => d.suggesting(word, allowed, listed),
             _ => d.with_help(listed),
@@ -482,6 +495,7 @@ impl Parser<'_> {
         let opening = if close == ')' { '(' } else { '{' };
         self.errors.push(
             Diagnostic::error(
+                Code::UnclosedDelimiter,
                 t.span,
                 format!(
                     "expected `{close}` closing the {what}, found {}",
@@ -496,6 +510,7 @@ impl Parser<'_> {
     fn unclosed(&mut self, open: Span, what: &str, found: &Token) {
         self.errors.push(
             Diagnostic::error(
+                Code::UnclosedDelimiter,
                 found.span,
                 format!(
                     "expected `}}` closing the {what}, found {}",
@@ -536,7 +551,7 @@ impl Parser<'_> {
     fn set_once<T>(&mut self, slot: &mut Option<Keyed<T>>, key: &str, span: Span, value: T) {
         if slot.is_some() {
             self.errors.push(
-                Diagnostic::error(span, format!("`{key}` given twice"))
+                Diagnostic::error(Code::PropertyTwice, span, format!("`{key}` given twice"))
                     .with_help(format!("give `{key}` once per block")),
             );
         } else {
@@ -547,7 +562,7 @@ impl Parser<'_> {
     fn set_name_once(&mut self, slot: &mut Option<Name>, key: &str, span: Span, name: Name) {
         if slot.is_some() {
             self.errors.push(
-                Diagnostic::error(span, format!("`{key}` given twice"))
+                Diagnostic::error(Code::PropertyTwice, span, format!("`{key}` given twice"))
                     .with_help(format!("give `{key}` once per block")),
             );
         } else {
@@ -695,8 +710,12 @@ impl Parser<'_> {
             };
             if slot.is_some() {
                 self.errors.push(
-                    Diagnostic::error(span, format!("`{key}` given twice for `{}`", end.name.text))
-                        .with_help("give each end one `at` and one `height` at most"),
+                    Diagnostic::error(
+                        Code::PropertyTwice,
+                        span,
+                        format!("`{key}` given twice for `{}`", end.name.text),
+                    )
+                    .with_help("give each end one `at` and one `height` at most"),
                 );
             }
             *slot = Some(value);
@@ -711,6 +730,7 @@ impl Parser<'_> {
             let span = self.peek().span;
             self.errors.push(
                 Diagnostic::error(
+                    Code::LimitExceeded,
                     span,
                     format!("expression too large: more than {MAX_NODES} operands and operators"),
                 )

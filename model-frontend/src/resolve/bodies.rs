@@ -1,6 +1,7 @@
 //! Bodies: coordinates, masses, lengths and bending modes.
 
 use super::*;
+use crate::codes::Code;
 
 impl Resolver<'_> {
     pub(super) fn body(
@@ -54,6 +55,7 @@ impl Resolver<'_> {
         self.body_modes(bi, b, &mut body, dofs, modes, params);
         if body.bounce.is_none() && body.pitch.is_none() && body.modes.is_empty() {
             self.err(
+                Code::NoCoordinate,
                 b.name.span,
                 format!("body `{name}` has no coordinate"),
                 "give it `bounce NAME` and/or `pitch NAME`",
@@ -78,6 +80,7 @@ impl Resolver<'_> {
             }
             (None, Some(pitch)) => {
                 self.err(
+                    Code::MissingProperty,
                     pitch.span,
                     format!("`{name}` has a pitch coordinate but no `inertia`"),
                     "write `inertia = EXPR` (kg m^2)",
@@ -86,6 +89,7 @@ impl Resolver<'_> {
             }
             (Some(k), None) => {
                 self.err(
+                    Code::ConflictingProperties,
                     k.key,
                     format!("`{name}` has an `inertia` but no pitch coordinate"),
                     "add `pitch NAME`, or remove the inertia",

@@ -1,6 +1,7 @@
 //! Numeric checks of the vehicle at its defaults.
 
 use super::*;
+use crate::codes::Code;
 
 impl Resolver<'_> {
     pub(super) fn numeric_checks(&mut self, v: &Vehicle) {
@@ -13,6 +14,7 @@ impl Resolver<'_> {
                 })
                 .map_or(Span::new(0, 0), |p| p.span);
             self.err(
+                Code::NotFinite,
                 span,
                 e.to_string(),
                 "check the expression at the defaults (division by zero, sqrt of a negative)",
@@ -29,6 +31,7 @@ impl Resolver<'_> {
                     "must be positive"
                 };
                 self.err(
+                    Code::OutOfRange,
                     c.span,
                     format!("{} is {x} {} at the defaults", c.what, c.unit).replace("  ", " "),
                     format!(
@@ -47,6 +50,7 @@ impl Resolver<'_> {
                 let centre = body.at.eval(&values);
                 self.errors.push(
                     Diagnostic::error(
+                        Code::PointOutside,
                         span,
                         format!(
                             "point {:.4} m from the centre of `{}` lies outside it (length {l} m)",

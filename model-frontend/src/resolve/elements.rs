@@ -1,6 +1,7 @@
 //! Elements: their ends, deflection rows and coefficients.
 
 use super::*;
+use crate::codes::Code;
 
 /// What an element can attach to, resolved before the elements.
 pub(super) struct Scene<'a> {
@@ -21,17 +22,22 @@ impl Resolver<'_> {
     pub(super) fn elements(&mut self, items: &Items, scene: &Scene) -> Vec<Element> {
         let mut attached = vec![false; scene.bodies.len()];
         let mut elements = Vec::new();
+        let before = self.errors.len();
         for e in &items.elements {
             if let Some(el) = self.element(e, scene, &mut attached) {
                 elements.push(el);
             }
         }
-        // An element without `between` attaches to bodies unknown: saying that a body is
-        // attached to none would only repeat that error.
-        let ends_known = items.elements.iter().all(|e| e.between.is_some());
+        // An element without `between`, or with an end that names no body, attaches to
+        // bodies unknown: saying that a body is attached to none would only repeat that error.
+        let ends_known = items.elements.iter().all(|e| e.between.is_some())
+            && !self.errors[before..]
+                .iter()
+                .any(|d| d.code == Code::UnknownBody);
         for (i, b) in items.bodies.iter().enumerate() {
             if ends_known && !attached[i] {
                 self.err(
+                    Code::Unattached,
                     b.name.span,
                     format!("body `{}` is attached to no element", b.name.text),
                     "its stiffness matrix would be singular: connect it with a vertical, longitudinal or rotational element",
@@ -65,6 +71,7 @@ impl Resolver<'_> {
         let (a, b) = self.element_rows(e, scene, &ends, &heights, &positions)?;
         if a.iter().all(Poly::is_zero) && b.iter().all(Poly::is_zero) {
             self.err(
+                Code::ElementEnds,
                 e.name.span,
                 format!("element `{}` sees no deflection", e.name.text),
                 "its two ends move together (the same point of one body): give them different `at`",
@@ -136,6 +143,7 @@ impl Resolver<'_> {
             }
             None => {
                 self.err(
+                    Code::ConflictingProperties,
                     key.key,
                     format!(
                         "`{}` has a `series_stiffness` but no `damping`",
@@ -161,6 +169,7 @@ impl Resolver<'_> {
             let position = match (node, &end.at) {
                 (Some(Node::Input(_)), Some(x)) => {
                     self.err(
+                        Code::ElementEnds,
                         x.span,
                         format!("input `{}` sits at its own position", end.name.text),
                         "remove this `at`: an input end takes the input's position",
@@ -181,6 +190,7 @@ impl Resolver<'_> {
         }
         if missing {
             self.err(
+                Code::MissingProperty,
                 e.name.span,
                 format!("`{}` has no `at`", e.name.text),
                 "write `at = EXPR` (m), or give each body end its own: `between A at EXPR and B at EXPR`",
@@ -244,6 +254,7 @@ impl Resolver<'_> {
         };
         let Some(between) = &e.between else {
             self.err(
+                Code::MissingProperty,
                 e.name.span,
                 format!("element `{}` has no `between`", e.name.text),
                 "write `between BODY and BODY_OR_INPUT`",
@@ -271,7 +282,7 @@ impl Resolver<'_> {
                 Some(Node::Body(i)) => ends.push(Some(Node::Body(*i))),
                 Some(Node::Input(i)) => {
                     if e.kind != ElementKind::Vertical {
-                        self.err(end.name.span, format!("a {kind_name} element cannot attach to input `{}`", end.name.text), "track inputs move vertically only: attach it to a body, or make it `vertical`");
+                        self.err(Code::ElementEnds, end.name.span, format!("a {kind_name} element cannot attach to input `{}`", end.name.text), "track inputs move vertically only: attach it to a body, or make it `vertical`");
                         ends.push(None);
                     } else {
                         ends.push(Some(Node::Input(*i)));
@@ -280,6 +291,7 @@ impl Resolver<'_> {
                 None => {
                     self.errors.push(
                         Diagnostic::error(
+                            Code::UnknownBody,
                             end.name.span,
                             format!("unknown body or input `{}`", end.name.text),
                         )
@@ -291,6 +303,7 @@ impl Resolver<'_> {
             if let Some(h) = &end.height {
                 if e.kind != ElementKind::Longitudinal {
                     self.err(
+                        Code::ConflictingProperties,
                         h.span,
                         format!("`height` on a {kind_name} element"),
                         "elevations matter only for `longitudinal` elements: remove it",
@@ -302,6 +315,7 @@ impl Resolver<'_> {
             if i == j && scene.bodies[*i].modes.is_empty() {
                 self.errors.push(
                     Diagnostic::error(
+                        Code::ElementEnds,
                         eb.name.span,
                         format!(
                             "element `{}` joins rigid body `{}` to itself",
@@ -317,6 +331,7 @@ impl Resolver<'_> {
         }
         if let (Some(Node::Input(_)), Some(Node::Input(_))) = (&ends[0], &ends[1]) {
             self.err(
+                Code::ElementEnds,
                 e.name.span,
                 format!("element `{}` joins two inputs", e.name.text),
                 "one end must be a body",

@@ -2,6 +2,7 @@
 //! conditions, and the parameters' own values.
 
 use super::*;
+use crate::codes::Code;
 
 impl Resolver<'_> {
     /// Converts an expression; unknown names are reported and give `None`.
@@ -25,8 +26,12 @@ impl Resolver<'_> {
                     };
                     let names: Vec<&str> = known.iter().map(|k| k.as_str()).chain(["pi"]).collect();
                     self.errors.push(
-                        Diagnostic::error(e.span, format!("unknown parameter `{n}`"))
-                            .suggesting(n, &names, help),
+                        Diagnostic::error(
+                            Code::UnknownParameter,
+                            e.span,
+                            format!("unknown parameter `{n}`"),
+                        )
+                        .suggesting(n, &names, help),
                     );
                     None
                 }
@@ -48,13 +53,22 @@ impl Resolver<'_> {
                 let Some(func) = Func::from_name(&f.text) else {
                     let names = ["sqrt", "sin", "cos", "exp"];
                     self.errors.push(
-                        Diagnostic::error(f.span, format!("unknown function `{}`", f.text))
-                            .suggesting(&f.text, &names, "functions are: sqrt, sin, cos, exp"),
+                        Diagnostic::error(
+                            Code::UnknownFunction,
+                            f.span,
+                            format!("unknown function `{}`", f.text),
+                        )
+                        .suggesting(
+                            &f.text,
+                            &names,
+                            "functions are: sqrt, sin, cos, exp",
+                        ),
                     );
                     return None;
                 };
                 if args.len() != 1 {
                     self.err(
+                        Code::FunctionArity,
                         e.span,
                         format!("`{}` takes one argument, found {}", f.text, args.len()),
                         format!("write `{}(x)`", f.text),
@@ -78,6 +92,7 @@ impl Resolver<'_> {
             Some(k) => self.poly(&k.value),
             None => {
                 self.err(
+                    Code::MissingProperty,
                     owner.span,
                     format!("`{}` has no `{key}`", owner.text),
                     help.to_string(),
@@ -111,6 +126,7 @@ impl Resolver<'_> {
                     Some(c) => ParamValue::Primary(c),
                     None => {
                         self.err(
+                            Code::DefaultNotNumber,
                             p.value.span,
                             format!("the default of `param {}` must be a number", p.name.text),
                             format!(

@@ -6,6 +6,7 @@
 //! series with springs follow), the parameters' order (`order`) and the numeric checks at the
 //! defaults (`checks`); `rows` builds the deflection rows they share.
 
+use crate::codes::Code;
 use std::collections::{HashMap, HashSet};
 
 use crate::ast::{self, BinOp, BodyKind, ElementKind, Expr, ExprKind, Item, Name};
@@ -114,9 +115,9 @@ impl<'f> Items<'f> {
 }
 
 impl Resolver<'_> {
-    fn err(&mut self, span: Span, msg: impl Into<String>, help: impl Into<String>) {
+    fn err(&mut self, code: Code, span: Span, msg: impl Into<String>, help: impl Into<String>) {
         self.errors
-            .push(Diagnostic::error(span, msg).with_help(help));
+            .push(Diagnostic::error(code, span, msg).with_help(help));
     }
 
     /// Where an earlier declaration is, seen from `from`: `line N` in the same file,
@@ -195,6 +196,7 @@ impl Resolver<'_> {
             Some((n, d)) => (n.text.clone(), d.clone().unwrap_or_default()),
             None => {
                 self.err(
+                    Code::FileHeader,
                     Span::new(0, 0),
                     "missing `vehicle` line",
                     "start the file with `vehicle NAME \"description\"`",

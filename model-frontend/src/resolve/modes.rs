@@ -2,6 +2,7 @@
 //! frequency or its EI), modal damping, and their coordinates.
 
 use super::*;
+use crate::codes::Code;
 
 impl Resolver<'_> {
     /// Checks that only beams bend and that a beam has a mode, then resolves each mode.
@@ -18,6 +19,7 @@ impl Resolver<'_> {
         if b.kind == BodyKind::Rigid && !b.modes.is_empty() {
             let m = &b.modes[0];
             self.err(
+                Code::BendingMode,
                 m.dof.span,
                 format!("rigid body `{name}` has a bending mode"),
                 format!("only beams bend: write `body {name}: beam {{ .. }}`"),
@@ -25,6 +27,7 @@ impl Resolver<'_> {
         }
         if b.kind == BodyKind::Beam && b.modes.is_empty() {
             self.err(
+                Code::BendingMode,
                 b.name.span,
                 format!("beam `{name}` has no bending mode"),
                 "add `mode NAME { order = 1 frequency = EXPR damping = EXPR }`, or make it `rigid`",
@@ -42,6 +45,7 @@ impl Resolver<'_> {
             if let Some(&first) = orders_seen.get(&order) {
                 let place = self.place_of(first, order_span);
                 self.err(
+                    Code::ModeOrder,
                     order_span,
                     format!("mode order {order} of `{name}` given twice"),
                     format!("already used on {place}; each mode of a beam has its own order"),
@@ -50,6 +54,7 @@ impl Resolver<'_> {
             orders_seen.insert(order, order_span);
             let Some(shape) = FreeFreeMode::new(order) else {
                 self.err(
+                    Code::ModeOrder,
                     order_span,
                     format!("mode order {order} is not supported"),
                     "orders 1 to 30 are supported",
@@ -165,11 +170,12 @@ impl Resolver<'_> {
                 })
             }
             (Some(_), Some(ei)) => {
-                self.err(ei.key, format!("mode `{}` has both `frequency` and `ei`", m.dof.text), "give one: the free beam's bending frequency (Hz) or its bending stiffness EI (N m^2)");
+                self.err(Code::ConflictingProperties, ei.key, format!("mode `{}` has both `frequency` and `ei`", m.dof.text), "give one: the free beam's bending frequency (Hz) or its bending stiffness EI (N m^2)");
                 None
             }
             (None, None) => {
                 self.err(
+                    Code::MissingProperty,
                     m.dof.span,
                     format!("mode `{}` has no `frequency` or `ei`", m.dof.text),
                     "write `frequency = EXPR` (Hz) or `ei = EXPR` (N m^2)",
@@ -201,6 +207,7 @@ impl Resolver<'_> {
             }),
             (Some(_), Some(z)) => {
                 self.err(
+                    Code::ConflictingProperties,
                     z.key,
                     format!("mode `{}` has both `damping` and `zeta`", m.dof.text),
                     "give one: the modal damping (N s/m) or the modal damping ratio",
@@ -209,6 +216,7 @@ impl Resolver<'_> {
             }
             (None, None) => {
                 self.err(
+                    Code::MissingProperty,
                     m.dof.span,
                     format!("mode `{}` has no `damping` or `zeta`", m.dof.text),
                     "write `damping = EXPR` (N s/m) or `zeta = EXPR`",

@@ -1,6 +1,7 @@
 //! Namespaces: every name declared once, none reserved.
 
 use super::*;
+use crate::codes::Code;
 
 impl Resolver<'_> {
     /// Registers `name` in a namespace, reporting a duplicate.
@@ -12,9 +13,13 @@ impl Resolver<'_> {
     ) -> bool {
         if let Some(&first) = names.get(&name.text) {
             self.errors.push(
-                Diagnostic::error(name.span, format!("duplicate {what} `{}`", name.text))
-                    .with_label(first, format!("`{}` is first declared here", name.text))
-                    .with_help("choose another name"),
+                Diagnostic::error(
+                    Code::DuplicateName,
+                    name.span,
+                    format!("duplicate {what} `{}`", name.text),
+                )
+                .with_label(first, format!("`{}` is first declared here", name.text))
+                .with_help("choose another name"),
             );
             false
         } else {
@@ -27,6 +32,7 @@ impl Resolver<'_> {
         let keyword = crate::parser::ITEMS.contains(&name.text.as_str());
         if keyword || RESERVED.contains(&name.text.as_str()) || name.text.starts_with("__") {
             self.err(
+                Code::ReservedName,
                 name.span,
                 format!("`{}` is reserved and cannot name a parameter", name.text),
                 format!(
@@ -34,16 +40,15 @@ impl Resolver<'_> {
                     RESERVED[..4].join(", ")
                 ),
             );
-            return;
-        }
-        if Func::from_name(&name.text).is_some() {
+        } else if Func::from_name(&name.text).is_some() {
             self.err(
+                Code::ReservedName,
                 name.span,
                 format!("`{}` is a function and cannot name a parameter", name.text),
                 "choose another name",
             );
-            return;
         }
+        // Declared even when refused, so that its uses do not cascade into unknown names.
         self.declare(names, name, "parameter");
     }
 

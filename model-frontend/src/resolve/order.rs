@@ -1,6 +1,7 @@
 //! The parameters' order: each after its dependencies, cycles named.
 
 use super::*;
+use crate::codes::Code;
 
 impl Resolver<'_> {
     /// Orders parameters so that each follows its dependencies; reports cycles.
@@ -67,6 +68,7 @@ impl Resolver<'_> {
                         cycle.iter().map(|&j| params[j].name.as_str()).collect();
                     names.push(&params[i].name);
                     let mut d = Diagnostic::error(
+                        Code::DerivedCycle,
                         params[i].span,
                         format!("derived parameters form a cycle: {}", names.join(" -> ")),
                     );

@@ -1,6 +1,7 @@
 //! Inputs and outputs.
 
 use super::*;
+use crate::codes::Code;
 
 impl Resolver<'_> {
     /// The inputs, and the presence of inputs, outputs and bodies.
@@ -16,6 +17,7 @@ impl Resolver<'_> {
         }
         if items.inputs.is_empty() {
             self.err(
+                Code::IncompleteVehicle,
                 Span::new(0, 0),
                 "the vehicle has no `input`",
                 "declare the wheelset inputs, e.g. `input axle1 at ac + ab`",
@@ -23,13 +25,14 @@ impl Resolver<'_> {
         }
         if items.outputs.is_empty() {
             self.err(
+                Code::IncompleteVehicle,
                 Span::new(0, 0),
                 "the vehicle has no `output`",
                 "declare an output point, e.g. `output centre on carbody at 0`",
             );
         }
         if items.bodies.is_empty() {
-            self.err(Span::new(0, 0), "the vehicle has no `body`", "declare a body, e.g. `body carbody: rigid { mass = mc inertia = Jc bounce zc pitch thc }`");
+            self.err(Code::IncompleteVehicle, Span::new(0, 0), "the vehicle has no `body`", "declare a body, e.g. `body carbody: rigid { mass = mc inertia = Jc bounce zc pitch thc }`");
         }
         inputs
     }
@@ -50,6 +53,7 @@ impl Resolver<'_> {
                 Some(Node::Body(i)) => *i,
                 Some(Node::Input(_)) => {
                     self.err(
+                        Code::OutputOnInput,
                         o.body.span,
                         format!("output `{}` is on input `{}`", o.name.text, o.body.text),
                         format!(
@@ -63,12 +67,16 @@ impl Resolver<'_> {
                     let names: Vec<&str> =
                         items.bodies.iter().map(|b| b.name.text.as_str()).collect();
                     self.errors.push(
-                        Diagnostic::error(o.body.span, format!("unknown body `{}`", o.body.text))
-                            .suggesting(
-                                &o.body.text,
-                                &names,
-                                format!("bodies are: {}", list(&names)),
-                            ),
+                        Diagnostic::error(
+                            Code::UnknownBody,
+                            o.body.span,
+                            format!("unknown body `{}`", o.body.text),
+                        )
+                        .suggesting(
+                            &o.body.text,
+                            &names,
+                            format!("bodies are: {}", list(&names)),
+                        ),
                     );
                     continue;
                 }
