@@ -368,7 +368,10 @@ fn check_json_gives_every_span_with_its_place() {
     let errors = v["errors"].as_array().unwrap();
     assert_eq!(errors.len(), 1, "{v}");
     let e = &errors[0];
-    assert_eq!(e["severity"], "error");
+    assert_eq!(
+        (e["severity"].as_str(), e["code"].as_str()),
+        (Some("error"), Some("E0006"))
+    );
     let (p, s) = (&e["primary"], &e["secondary"][0]);
     assert_eq!(
         (p["line"].as_u64(), p["column"].as_u64()),
@@ -713,4 +716,54 @@ fn expand_prints_a_flat_file_that_computes_like_the_original() {
     let e = fails(&["expand", bad.to_str().unwrap()], 1);
     assert!(e.contains("cannot read base file"), "{e}");
     fails(&["expand", "no/such/file.rv"], 2);
+}
+
+#[test]
+fn explain_prints_each_code_and_refuses_unknown_ones() {
+    for code in model_frontend::Code::ALL {
+        // As printed, and without its `E` and zeros.
+        let short = code.id().trim_start_matches(['E', '0']);
+        for asked in [code.id(), short] {
+            let text = ok(&["explain", asked]);
+            assert_eq!(text.trim_end(), code.explanation().trim_end(), "{asked}");
+        }
+    }
+    let list = ok(&["explain"]);
+    assert_eq!(list.lines().count(), model_frontend::Code::ALL.len());
+    assert!(
+        list.starts_with("E0001  the file is not UTF-8 text\n"),
+        "{list}"
+    );
+    for bad in ["E0999", "E0000", "syntax"] {
+        let out = railvib(&["explain", bad]);
+        assert_eq!(out.status.code(), Some(2), "{bad}");
+        let e = String::from_utf8_lossy(&out.stderr);
+        assert!(e.contains("codes are E0001 to E0037"), "{e}");
+    }
+}
+
+#[test]
+fn a_diagnostic_names_the_code_that_explain_describes() {
+    let dir = temp_dir("explain");
+    let bad = dir.join("typo.rv");
+    let text = "vehicle q \"x\"\nparam m = 1000 [kg] \"mass\"\nbody car: rigid { mass = mm bounce z }\ninput road at 0\nvertical s { between car and road at = 0 stiffness = 1e5 }\noutput top on car at 0\n";
+    std::fs::write(&bad, text).unwrap();
+    let out = railvib(&["check", bad.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let shown = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        shown.starts_with("error[E0015]: unknown parameter `mm`"),
+        "{shown}"
+    );
+    assert!(
+        shown
+            .trim_end()
+            .ends_with("For more on this error (E0015), try `railvib explain E0015`."),
+        "{shown}"
+    );
+    let explained = ok(&["explain", "E0015"]);
+    assert!(
+        explained.starts_with("# E0015: an expression names no parameter"),
+        "{explained}"
+    );
 }

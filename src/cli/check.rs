@@ -114,7 +114,8 @@ fn diagnostic_json(
             v
         })
         .collect();
-    serde_json::json!({"message": d.message, "severity": "error", "primary": span(d.span),
+    serde_json::json!({"code": d.code.id(), "message": d.message, "severity": "error",
+        "primary": span(d.span),
         "secondary": secondary, "notes": d.notes, "help": d.help, "suggestion": d.suggestion})
 }
 

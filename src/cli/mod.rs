@@ -5,6 +5,7 @@ pub mod args;
 pub mod check;
 pub mod comfort;
 pub mod error;
+pub mod explain;
 pub mod loaded;
 pub mod matrices;
 pub mod modes;
@@ -40,6 +41,8 @@ pub enum Command {
     Check(check::CheckArgs),
     /// Print a vehicle file flattened: no `extends`, `assembly` or `use` left.
     Expand(check::ExpandArgs),
+    /// Explain an error code of the vehicle DSL (`E0015`), with an example and its correction.
+    Explain(explain::ExplainArgs),
     /// Print M, C, K, Ku, Cu and the output matrix O.
     Matrices(matrices::MatricesArgs),
     /// Natural frequencies, damping ratios and dominant coordinates of the modes.
@@ -66,6 +69,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Models => check::models(),
         Command::Check(a) => a.run(),
         Command::Expand(a) => a.run(),
+        Command::Explain(a) => a.run(),
         Command::Matrices(a) => a.run(),
         Command::Modes(a) => a.run(),
         Command::Rms(a) => a.run(),
