@@ -131,8 +131,12 @@ fn lex_from_zero(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
         } else {
             i += c.len_utf8();
             errors.push(
-                Diagnostic::error(Code::UnexpectedCharacter, Span::new(start, i), format!("unexpected character `{c}`"))
-                    .with_help("expected a name, a number, an operator (+ - * / ^), `\"doc\"`, `[unit]` or `#` comment"),
+                Diagnostic::error(
+                    Code::UnexpectedCharacter,
+                    Span::new(start, i),
+                    format!("unexpected character `{c}`"),
+                )
+                .with_help("expected a name, a number, an operator (+ - * / ^), `\"doc\"`, `[unit]` or `#` comment"),
             );
         }
     }

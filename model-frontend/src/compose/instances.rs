@@ -311,11 +311,15 @@ impl Composer<'_> {
         if let Some(&first) = seen.get(&name.text) {
             let place = self.sources.position(first);
             self.errors.push(
-                Diagnostic::error(Code::DuplicateName, name.span, format!("a second instance named `{}`", name.text))
-                    .with_help(format!(
-                        "`{}` is already an instance (at {place}); their items would clash: choose another name",
-                        name.text
-                    )),
+                Diagnostic::error(
+                    Code::DuplicateName,
+                    name.span,
+                    format!("a second instance named `{}`", name.text),
+                )
+                .with_help(format!(
+                    "`{}` is already an instance (at {place}); their items would clash: choose another name",
+                    name.text
+                )),
             );
             false
         } else {

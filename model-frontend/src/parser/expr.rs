@@ -2,7 +2,6 @@
 //! names, calls and parentheses.
 
 use super::*;
-use crate::codes::Code;
 
 impl Parser<'_> {
     /// A sum of terms; resets the node budget at the outermost level.

@@ -273,11 +273,15 @@ impl Parser<'_> {
             if ITEMS.contains(&kw.as_str()) {
                 let span = self.bump().span;
                 self.errors.push(
-                    Diagnostic::error(Code::NotInAssembly, span, format!("`{kw}` cannot appear in an assembly"))
-                        .with_help(format!(
-                            "an assembly holds {}; it uses the vehicle's parameters and takes values as arguments",
-                            allowed.join(", ")
-                        )),
+                    Diagnostic::error(
+                        Code::NotInAssembly,
+                        span,
+                        format!("`{kw}` cannot appear in an assembly"),
+                    )
+                    .with_help(format!(
+                        "an assembly holds {}; it uses the vehicle's parameters and takes values as arguments",
+                        allowed.join(", ")
+                    )),
                 );
                 return Err(Failed);
             }

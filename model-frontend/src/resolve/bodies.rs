@@ -1,7 +1,6 @@
 //! Bodies: coordinates, masses, lengths and bending modes.
 
 use super::*;
-use crate::codes::Code;
 
 impl Resolver<'_> {
     pub(super) fn body(

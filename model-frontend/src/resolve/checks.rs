@@ -1,7 +1,6 @@
 //! Numeric checks of the vehicle at its defaults.
 
 use super::*;
-use crate::codes::Code;
 
 impl Resolver<'_> {
     pub(super) fn numeric_checks(&mut self, v: &Vehicle) {

@@ -1,7 +1,6 @@
 //! Elements: their ends, deflection rows and coefficients.
 
 use super::*;
-use crate::codes::Code;
 
 /// What an element can attach to, resolved before the elements.
 pub(super) struct Scene<'a> {

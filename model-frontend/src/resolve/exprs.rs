@@ -2,7 +2,6 @@
 //! conditions, and the parameters' own values.
 
 use super::*;
-use crate::codes::Code;
 
 impl Resolver<'_> {
     /// Converts an expression; unknown names are reported and give `None`.

@@ -2,7 +2,6 @@
 //! frequency or its EI), modal damping, and their coordinates.
 
 use super::*;
-use crate::codes::Code;
 
 impl Resolver<'_> {
     /// Checks that only beams bend and that a beam has a mode, then resolves each mode.

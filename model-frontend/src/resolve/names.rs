@@ -1,7 +1,6 @@
 //! Namespaces: every name declared once, none reserved.
 
 use super::*;
-use crate::codes::Code;
 
 impl Resolver<'_> {
     /// Registers `name` in a namespace, reporting a duplicate.

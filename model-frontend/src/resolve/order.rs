@@ -1,7 +1,6 @@
 //! The parameters' order: each after its dependencies, cycles named.
 
 use super::*;
-use crate::codes::Code;
 
 impl Resolver<'_> {
     /// Orders parameters so that each follows its dependencies; reports cycles.

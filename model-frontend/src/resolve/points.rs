@@ -1,7 +1,6 @@
 //! Inputs and outputs.
 
 use super::*;
-use crate::codes::Code;
 
 impl Resolver<'_> {
     /// The inputs, and the presence of inputs, outputs and bodies.
