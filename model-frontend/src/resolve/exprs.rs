@@ -12,6 +12,9 @@ impl Resolver<'_> {
             ExprKind::Name(n) => {
                 if self.param_names.contains_key(n) {
                     Some(Poly::param(n))
+                } else if self.refused_params.contains(n) {
+                    // Its declaration was refused, and said so.
+                    None
                 } else {
                     let mut known: Vec<&String> = self.param_names.keys().collect();
                     known.sort();

@@ -50,6 +50,7 @@ pub fn resolve(
         sources,
         errors,
         param_names: HashMap::new(),
+        refused_params: HashSet::new(),
         checks: Vec::new(),
         beam_points: Vec::new(),
         body_names: Vec::new(),
@@ -70,6 +71,8 @@ struct Resolver<'a> {
     sources: &'a SourceMap,
     errors: &'a mut Vec<Diagnostic>,
     param_names: HashMap<String, Span>,
+    /// Parameters whose names were refused (reserved): their uses are not errors again.
+    refused_params: HashSet<String>,
     checks: Vec<Check>,
     beam_points: Vec<(usize, Poly, Span)>,
     /// Where each body is declared (its name), by index: for labels.

@@ -46,9 +46,11 @@ impl Resolver<'_> {
                 format!("`{}` is a function and cannot name a parameter", name.text),
                 "choose another name",
             );
+        } else {
+            self.declare(names, name, "parameter");
+            return;
         }
-        // Declared even when refused, so that its uses do not cascade into unknown names.
-        self.declare(names, name, "parameter");
+        self.refused_params.insert(name.text.clone());
     }
 
     /// Declares every name of the file in its namespace (parameters, bodies and inputs,
