@@ -58,8 +58,10 @@ def load(name_or_path: Union[str, "os.PathLike[str]"]) -> "Model":
     """A vehicle: a compiled model by name, or the path of a vehicle file (``.rv``).
 
     A file with errors raises :class:`ModelError` (a ``ValueError``) whose message is the
-    rendered diagnostics (file:line:column, the text with a caret, help); an unknown name
-    raises ``ValueError`` listing the compiled models.
+    rendered diagnostics (``error[E0015]``, file:line:column, the text with a caret, help)
+    and whose ``diagnostics`` are the same as dicts (as ``railvib check --format json``
+    gives them; ``railvib explain CODE`` explains a code); an unknown name raises
+    ``ValueError`` listing the compiled models.
     """
     return Model(_native.load(os.fspath(name_or_path)))
 

@@ -1,9 +1,13 @@
 """The Rust extension behind :mod:`railvib` (use the package's ``load`` and ``Model``)."""
 
-from typing import List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 class ModelError(ValueError):
     """A vehicle file that does not load; the message is its rendered diagnostics."""
+
+    #: As ``railvib check --format json`` gives them: ``code``, ``message``, ``severity``,
+    #: ``primary`` and ``secondary`` spans, ``notes``, ``help``, ``suggestion``.
+    diagnostics: List[Dict[str, Any]]
 
 class AnalysisError(ValueError):
     """A model that cannot be analysed, or an analysis that failed."""

@@ -20,7 +20,9 @@ create_exception!(
     railvib,
     ModelError,
     PyValueError,
-    "A vehicle file that does not load; the message is its rendered diagnostics."
+    "A vehicle file that does not load; the message is its rendered diagnostics, and \
+     `diagnostics` the same as `railvib check --format json` gives (a list of dicts with \
+     `code`, `message`, `primary`, ..)."
 );
 create_exception!(
     railvib,
@@ -34,10 +36,28 @@ create_exception!(
 /// `AnalysisError`.
 fn py_err(e: CliError) -> PyErr {
     match e {
-        CliError::Load(_) | CliError::Invalid(_) => ModelError::new_err(e.to_string()),
+        CliError::Load(_) | CliError::Invalid(_) => model_err(&e),
         _ if e.code() == 2 => PyValueError::new_err(e.to_string()),
         _ => AnalysisError::new_err(e.to_string()),
     }
+}
+
+/// A `ModelError` whose `diagnostics` are those of `check --format json` (none for a file
+/// that could not be read).
+fn model_err(e: &CliError) -> PyErr {
+    let err = ModelError::new_err(e.to_string());
+    let listed = e
+        .diagnostics()
+        .map_or(serde_json::json!([]), railvib::cli::check::diagnostics_json);
+    Python::attach(|py| {
+        let diagnostics = py
+            .import("json")
+            .and_then(|json| json.call_method1("loads", (listed.to_string(),)));
+        match diagnostics.and_then(|d| err.value(py).setattr("diagnostics", d)) {
+            Ok(()) => err,
+            Err(failed) => failed,
+        }
+    })
 }
 
 fn analysis_err(e: impl Into<CliError>) -> PyErr {

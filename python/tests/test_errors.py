@@ -1,5 +1,7 @@
 """Every error class, with the command line's messages."""
 
+import json
+
 import pytest
 
 import railvib
@@ -27,6 +29,21 @@ def test_a_bad_file_raises_model_error_with_the_rendered_diagnostics(tmp_path, c
     # The command line prints the same diagnostics.
     done = cli.run("check", str(bad))
     assert done.returncode == 1 and message in done.stderr
+    # And as data, the same as its JSON: a missing mass, E0019, at line 2.
+    done = cli.run("check", str(bad), "--format", "json")
+    assert done.returncode == 1
+    assert e.value.diagnostics == json.loads(done.stdout)["errors"]
+    (only,) = e.value.diagnostics
+    assert (only["code"], only["primary"]["line"]) == ("E0019", 2), only
+
+
+def test_a_file_not_in_utf8_is_e0001_at_its_first_bad_byte(tmp_path):
+    bad = tmp_path / "latin1.rv"
+    bad.write_bytes('vehicle q "20 °C"\n'.encode("latin-1"))
+    with pytest.raises(railvib.ModelError) as e:
+        railvib.load(bad)
+    (only,) = e.value.diagnostics
+    assert only["code"] == "E0001" and only["primary"]["start"] == 14, only
 
 
 def test_unknown_model_names_the_compiled_ones():

@@ -80,8 +80,8 @@ impl CheckArgs {
                 ))
             }
             Err(d) if json => {
-                let doc = serde_json::json!({"file": shown, "ok": false,
-                    "errors": d.errors.iter().map(|e| diagnostic_json(&d, e)).collect::<Vec<_>>()});
+                let doc =
+                    serde_json::json!({"file": shown, "ok": false, "errors": diagnostics_json(&d)});
                 print(&format!(
                     "{}\n",
                     serde_json::to_string_pretty(&doc).unwrap_or_default()
@@ -93,9 +93,14 @@ impl CheckArgs {
     }
 }
 
-/// One diagnostic for `check --format json`: `message`, `severity`, the `primary` span and
-/// the `secondary` ones (`file`, `line`, `column` 1-based, byte offsets `start`/`end`, and a
+/// The `errors` of `check --format json` (and Python's `ModelError.diagnostics`): for each
+/// diagnostic, its `code`, `message`, `severity`, the `primary` span and the `secondary` ones
+/// (`file`, `line`, `column` 1-based, byte offsets `start`/`end` within the file, and a
 /// secondary's `message`), `notes`, `help`, `suggestion`.
+pub fn diagnostics_json(all: &model_frontend::Diagnostics) -> serde_json::Value {
+    all.errors.iter().map(|e| diagnostic_json(all, e)).collect()
+}
+
 fn diagnostic_json(
     all: &model_frontend::Diagnostics,
     d: &model_frontend::Diagnostic,
