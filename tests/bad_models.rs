@@ -126,10 +126,10 @@ fn pathological_expressions_stay_bounded() {
     let product = (0..200).map(|_| "(a + b)").collect::<Vec<_>>().join(" * ");
     for mass in [power, product] {
         let text = format!(
-            "vehicle p \"pathological\"\nparam a = 1 [kg] \"a\"\nparam b = 2 [kg] \"b\"\n\
-             param c = 1 [kg] \"c\"\nparam d = 1 [kg] \"d\"\nparam e = 1 [kg] \"e\"\n\
-             param f = 1 [kg] \"f\"\nparam k = 1e4 [N/m] \"k\"\n\
-             body car: rigid {{ mass = 1e-40 * {mass} bounce z }}\ninput w at 0\n\
+            "vehicle p \"pathological\"\nparam a = 1 [] \"a\"\nparam b = 2 [] \"b\"\n\
+             param c = 1 [] \"c\"\nparam d = 1 [] \"d\"\nparam e = 1 [] \"e\"\n\
+             param f = 1 [] \"f\"\nparam k = 1e4 [N/m] \"k\"\nparam u = 1 [kg] \"unit mass\"\n\
+             body car: rigid {{ mass = 1e-40 * u * {mass} bounce z }}\ninput w at 0\n\
              vertical s {{ between car and w at = 0 stiffness = k }}\noutput top on car at 0\n"
         );
         // A hang here would be the regression (the expansion used to be unbounded).

@@ -161,8 +161,8 @@ pub struct ParamDecl {
     pub value: Expr,
     /// `let` rather than `param`.
     pub derived: bool,
-    /// Unit text.
-    pub unit: Option<String>,
+    /// The unit as written (inside the brackets) and where its brackets are.
+    pub unit: Option<Name>,
     /// One-line doc.
     pub doc: Option<String>,
 }

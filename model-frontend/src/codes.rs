@@ -83,6 +83,8 @@ codes! {
     E0035 UnknownAssembly "`use` of no declared assembly",
     E0036 AssemblyCycle "an assembly that uses itself",
     E0037 Arguments "an instance's arguments that do not match its assembly",
+    E0038 Dimension "quantities whose dimensions do not agree",
+    E0039 UnknownUnit "a unit that does not parse, or one a `let` cannot have",
 }
 
 impl Code {

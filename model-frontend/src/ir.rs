@@ -5,6 +5,7 @@ use crate::ast::{BodyKind, ElementKind};
 use crate::beam::FreeFreeMode;
 use crate::diagnostic::Span;
 use crate::poly::Poly;
+use crate::units::Dim;
 
 /// A checked vehicle model.
 #[derive(Debug, Clone)]
@@ -58,8 +59,15 @@ impl Constraint {
 pub struct Param {
     /// Name.
     pub name: String,
-    /// Unit text (may be empty for dimensionless).
+    /// Its SI unit: as written when that is SI, else the SI unit of its dimension (`N/m` for
+    /// `[kN/m]`, or the dimension its uses demand when it has no unit); empty when
+    /// dimensionless or undecided.
     pub unit: String,
+    /// Its dimension, when its unit gives it or its uses decide it.
+    pub dim: Option<Dim>,
+    /// The default as written, when its unit is not SI: `(3500, "kN/m")` for a default of
+    /// 3.5e6 N/m.
+    pub written: Option<(f64, String)>,
     /// One-line doc.
     pub doc: String,
     /// Default (primary) or definition (derived).

@@ -245,7 +245,8 @@ mod tests {
             vehicle v "two outputs"
             param m = 1000 [kg] "mass"
             param k = 4e4 [N/m] "stiffness"
-            body car: rigid { mass = m inertia = m at = 0.5 bounce z pitch th }
+            param j = 500 [kg m^2] "pitch inertia"
+            body car: rigid { mass = m inertia = 2 * j at = 0.5 bounce z pitch th }
             input w1 at 2
             input w2 at -2
             vertical s1 { between car and w1 at = 2 stiffness = k }

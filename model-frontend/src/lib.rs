@@ -38,6 +38,7 @@ pub mod resolve;
 pub mod source;
 pub mod suggest;
 pub mod tape;
+pub mod units;
 pub mod values;
 
 pub use assemble::{SymMatrix, SymbolicSystem};

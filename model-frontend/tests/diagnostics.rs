@@ -110,7 +110,7 @@ fn duplicate_names() {
 fn cycles_are_named() {
     let text = with(
         "let c = 0.1 * sqrt(k * m)",
-        "let c = 0.1 * sqrt(k * m) * e\nlet e = f / 2\nlet f = c + 1",
+        "let c = 0.1 * sqrt(k * m) * e\nlet e = f / (2 * f + 1)\nlet f = c + 1",
     );
     let r = single(&text, "derived parameters form a cycle: c -> e -> f -> c");
     assert!(r.contains("test.rv:6:5"), "{r}");
@@ -226,8 +226,8 @@ fn structural_mistakes() {
     );
     single(
         &with(
-            "vertical s2 { between car and w2",
-            "rotational s2 { between car and w2",
+            "vertical s2 { between car and w2 at = -3 stiffness = k }",
+            "rotational s2 { between car and w2 at = -3 stiffness = k * L^2 }",
         ),
         "rotational element cannot attach to input `w2`",
     );

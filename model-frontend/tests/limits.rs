@@ -8,9 +8,9 @@ use model_frontend::{check, check_with, Code, FsLoader, MemoryLoader, MAX_FILE_B
 /// A one-mass model whose stiffness is `k`.
 fn stiffness(k: &str) -> String {
     format!(
-        "vehicle q \"q\"\nparam m = 1000 [kg] \"m\"\nparam k = 4e4 [N/m] \"k\"\n\
+        "vehicle q \"q\"\nparam m = 1000 [kg] \"m\"\nparam k = 200 [(N/m)^(1/2)] \"the square root of a stiffness\"\n\
          body car: rigid {{ mass = m bounce z }}\ninput w at 0\n\
-         vertical s {{ between car and w at = 0 stiffness = {k} }}\noutput top on car at 0\n"
+         vertical s {{ between car and w at = 0 stiffness = k * {k} }}\noutput top on car at 0\n"
     )
 }
 
@@ -28,10 +28,11 @@ fn expressions_nest_64_levels_and_have_1024_nodes() {
     let nested = |n: usize| stiffness(&format!("{}k{}", "(".repeat(n), ")".repeat(n)));
     check("q.rv", &nested(63)).expect("at the limit");
     assert!(limit_error(&nested(64)).contains("nested deeper than 64"));
-    // `-k + k + .. + k`: n operands, n - 1 additions and a negation.
-    let sum = |n: usize| stiffness(&format!("-{}", vec!["k"; n].join(" + ")));
-    check("q.rv", &sum(512)).expect("1024 nodes, the limit");
-    assert!(limit_error(&sum(513)).contains("more than 1024 operands and operators"));
+    // `k * (k + k + .. + k)`: n + 1 operands, n - 1 additions, a product and the
+    // parenthesised group.
+    let sum = |n: usize| stiffness(&format!("({})", vec!["k"; n].join(" + ")));
+    check("q.rv", &sum(511)).expect("1024 nodes, the limit");
+    assert!(limit_error(&sum(512)).contains("more than 1024 operands and operators"));
 }
 
 #[test]
@@ -192,7 +193,7 @@ fn a_product_of_many_sums_stays_small() {
     // 12 sums of 10 parameters: expanded, 293 930 terms (and, copying the unexpanded factors
     // into every term, gigabytes); kept factored, a few thousand nodes.
     let params: String = (0..10)
-        .map(|i| format!("param p{i} = 0.1 [N/m] \"p\"\n"))
+        .map(|i| format!("param p{i} = 0.1 [] \"p\"\n"))
         .collect();
     let sum = (0..10)
         .map(|i| format!("p{i}"))
@@ -200,8 +201,8 @@ fn a_product_of_many_sums_stays_small() {
         .join(" + ");
     let k = vec![format!("({sum})"); 12].join(" * ");
     let text = format!(
-        "vehicle s \"sums\"\n{params}param m = 1 [kg] \"m\"\nbody car: rigid {{ mass = m bounce z }}\n\
-         input w at 0\nvertical s {{ between car and w at = 0 stiffness = {k} }}\noutput o on car at 0\n"
+        "vehicle s \"sums\"\n{params}param m = 1 [kg] \"m\"\nparam k = 1 [N/m] \"k\"\nbody car: rigid {{ mass = m bounce z }}\n\
+         input w at 0\nvertical s {{ between car and w at = 0 stiffness = k * {k} }}\noutput o on car at 0\n"
     );
     let model = check("s.rv", &text).expect("compiles");
     let entry = model.symbolic.k.get(0, 0);

@@ -39,7 +39,10 @@ fn item_text(out: &mut String, item: &Item) {
     let kw = item.keyword();
     match item {
         Item::Param(p) => {
-            let unit = p.unit.as_ref().map_or(String::new(), |u| format!(" [{u}]"));
+            let unit = p
+                .unit
+                .as_ref()
+                .map_or(String::new(), |u| format!(" [{}]", u.text));
             let _ = writeln!(
                 out,
                 "{kw} {} = {}{unit}{}",

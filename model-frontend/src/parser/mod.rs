@@ -174,11 +174,11 @@ impl Parser<'_> {
         }
     }
 
-    fn opt_unit(&mut self) -> Option<String> {
+    fn opt_unit(&mut self) -> Option<Name> {
         match self.peek().tok.clone() {
-            Tok::Unit(s) => {
-                self.bump();
-                Some(s)
+            Tok::Unit(text) => {
+                let span = self.bump().span;
+                Some(Name { text, span })
             }
             _ => None,
         }

@@ -114,18 +114,41 @@ impl Resolver<'_> {
         });
     }
 
-    /// The parameters with their values: a number for `param`, an expression for `let`.
+    /// The parameters with their values in SI: a number for `param`, an expression for
+    /// `let`.
     pub(super) fn params(&mut self, items: &Items) -> Vec<Param> {
         let mut params = Vec::new();
         for p in &items.params {
             let Some(poly) = self.poly(&p.value) else {
                 continue;
             };
+            let unit = self.units.units.get(&p.name.text).cloned();
+            let factor = unit.as_ref().map_or(1.0, |u| u.factor);
+            let si = factor == 1.0;
+            let dim = self.units.dims.get(&p.name.text).copied();
+            let written_unit = p.unit.as_ref().map(|u| u.text.clone());
+            let mut written = None;
             let value = if p.derived {
-                ParamValue::Derived(poly)
+                if !si && poly.as_constant().is_none() {
+                    let u = p.unit.as_ref().expect("a unit with a factor");
+                    let si_unit = dim.map_or(String::new(), |d| d.si());
+                    self.err(
+                        Code::UnknownUnit,
+                        u.span,
+                        format!("`let {}` is computed in SI, so its unit cannot be `{}`", p.name.text, u.text),
+                        format!("write its unit in SI, `[{si_unit}]`: the parameters it is computed from are SI values"),
+                    );
+                    continue;
+                }
+                ParamValue::Derived(poly.scale(factor))
             } else {
                 match poly.as_constant() {
-                    Some(c) => ParamValue::Primary(c),
+                    Some(c) => {
+                        if !si {
+                            written = Some((c, written_unit.clone().unwrap_or_default()));
+                        }
+                        ParamValue::Primary(c * factor)
+                    }
                     None => {
                         self.err(
                             Code::DefaultNotNumber,
@@ -142,7 +165,13 @@ impl Resolver<'_> {
             };
             params.push(Param {
                 name: p.name.text.clone(),
-                unit: p.unit.clone().unwrap_or_default(),
+                unit: match (written_unit, dim) {
+                    (Some(text), _) if si => text,
+                    (_, Some(d)) => d.si(),
+                    _ => String::new(),
+                },
+                dim,
+                written,
                 doc: p.doc.clone().unwrap_or_default(),
                 value,
                 span: p.name.span,

@@ -28,6 +28,7 @@ const RESERVED: &[&str] = &[
 
 mod bodies;
 mod checks;
+mod dims;
 mod elements;
 mod exprs;
 mod limits;
@@ -55,6 +56,7 @@ pub fn resolve(
         checks: Vec::new(),
         beam_points: Vec::new(),
         body_names: Vec::new(),
+        units: dims::ParamUnits::default(),
     };
     r.run(file)
 }
@@ -78,6 +80,8 @@ struct Resolver<'a> {
     beam_points: Vec<(usize, Poly, Span)>,
     /// Where each body is declared (its name), by index: for labels.
     body_names: Vec<Span>,
+    /// The parameters' units and dimensions.
+    units: dims::ParamUnits,
 }
 
 enum Node {
@@ -141,6 +145,7 @@ impl Resolver<'_> {
         let items = Items::of(file);
         self.body_names = items.bodies.iter().map(|b| b.name.span).collect();
         let nodes = self.namespaces(&items);
+        self.units = self.dimensions(&items);
         let mut params = self.params(&items);
         let mut bodies = Vec::new();
         let mut dofs = Vec::new();

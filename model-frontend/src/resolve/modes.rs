@@ -102,6 +102,8 @@ impl Resolver<'_> {
             Param {
                 name: mm_name.clone(),
                 unit: "kg".into(),
+                dim: Some(crate::units::Dim::MASS),
+                written: None,
                 doc: format!("modal mass of `{doc_dof}` (rho int X^2 dx)"),
                 value: ParamValue::Derived(mm),
                 span: m.modal_mass.as_ref().map_or(m.dof.span, |n| n.span),
@@ -109,6 +111,8 @@ impl Resolver<'_> {
             Param {
                 name: km_name.clone(),
                 unit: "N/m".into(),
+                dim: Some(crate::units::Dim::STIFFNESS),
+                written: None,
                 doc: format!("modal stiffness of `{doc_dof}`"),
                 value: ParamValue::Derived(km.unwrap_or_default()),
                 span: m.modal_stiffness.as_ref().map_or(m.dof.span, |n| n.span),
