@@ -25,7 +25,9 @@ pub struct ModelArgs {
     /// A compiled model (`railvib models` lists them) or the path of a vehicle file (.rv).
     #[arg(long)]
     pub model: String,
-    /// Set a primary parameter, NAME=VALUE (SI units); repeatable. Derived ones follow.
+    /// Set a primary parameter, NAME=VALUE: in SI, or with a unit (`kzc=600kN/m`,
+    /// `mc=36 t`) converted to SI and checked against the parameter's; repeatable. Derived
+    /// ones follow.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
 }

@@ -66,7 +66,7 @@ impl CheckArgs {
             Ok(m) if json => {
                 let v = &m.vehicle;
                 let doc = serde_json::json!({"file": shown, "ok": true, "vehicle": v.name,
-                    "coordinates": v.dofs.len(), "errors": []});
+                    "coordinates": v.dofs.len(), "converted": converted_json(v), "errors": []});
                 print(&format!(
                     "{}\n",
                     serde_json::to_string_pretty(&doc).unwrap_or_default()
@@ -75,12 +75,13 @@ impl CheckArgs {
             Ok(m) => {
                 let v = &m.vehicle;
                 print(&format!(
-                    "{shown}: ok: vehicle `{}` with {} coordinates, {} inputs, {} outputs, {} parameters\n",
+                    "{shown}: ok: vehicle `{}` with {} coordinates, {} inputs, {} outputs, {} parameters\n{}",
                     v.name,
                     v.dofs.len(),
                     v.inputs.len(),
                     v.outputs.len(),
-                    v.params.len()
+                    v.params.len(),
+                    converted(v)
                 ))
             }
             Err(d) if json => {
@@ -126,6 +127,35 @@ fn diagnostic_json(
     serde_json::json!({"code": d.code.id(), "message": d.message, "severity": "error",
         "primary": span(d.span),
         "secondary": secondary, "notes": d.notes, "help": d.help, "suggestion": d.suggestion})
+}
+
+/// A line per parameter whose default is not in SI, with both values:
+/// `  kz = 3500 kN/m = 3.5e6 N/m`.
+fn converted(v: &model_frontend::Vehicle) -> String {
+    let mut t = String::new();
+    for p in &v.params {
+        if let (Some((value, unit)), model_frontend::ir::ParamValue::Primary(si)) =
+            (&p.written, &p.value)
+        {
+            let _ = writeln!(t, "  {} = {value} {unit} = {si:e} {}", p.name, p.unit);
+        }
+    }
+    t
+}
+
+/// The parameters converted to SI, for `check --format json`: name, value and unit as
+/// written, and in SI.
+fn converted_json(v: &model_frontend::Vehicle) -> serde_json::Value {
+    v.params
+        .iter()
+        .filter_map(|p| match (&p.written, &p.value) {
+            (Some((value, unit)), model_frontend::ir::ParamValue::Primary(si)) => Some(
+                serde_json::json!({"name": p.name, "written": value, "written_unit": unit,
+                    "value": si, "unit": p.unit}),
+            ),
+            _ => None,
+        })
+        .collect()
 }
 
 /// `railvib models`.

@@ -19,7 +19,7 @@ impl Loaded {
         let set = args
             .set
             .iter()
-            .map(|s| spec::assignment(s))
+            .map(|s| spec::assignment(s, model.get()))
             .collect::<Result<_, _>>()?;
         let loaded = Loaded { model, set };
         // Reject unknown or derived names before any work.

@@ -64,11 +64,12 @@ impl SimulateArgs {
                 1.0 / r.dt
             )));
         }
+        let model = spec::model(&r.model.model)?;
         let set: Vec<(String, f64)> = r
             .model
             .set
             .iter()
-            .map(|s| spec::assignment(s))
+            .map(|s| spec::assignment(s, model.get()))
             .collect::<Result<_, _>>()?;
         let overrides: Vec<(&str, f64)> = set.iter().map(|(n, v)| (n.as_str(), *v)).collect();
         let track = r.track.spectrum()?;
@@ -77,7 +78,6 @@ impl SimulateArgs {
             ..Default::default()
         };
         opts.profile.seed = r.seed;
-        let model = spec::model(&r.model.model)?;
         let v = kmh(speed);
         if r.out.is_some() {
             check_csv_size(r, v, model.get().info())?;

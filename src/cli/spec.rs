@@ -54,8 +54,9 @@ pub fn number(text: &str, what: &str) -> Result<f64, CliError> {
     }
 }
 
-/// `NAME=VALUE`.
-pub fn assignment(text: &str) -> Result<(String, f64), CliError> {
+/// `NAME=VALUE`, the value in SI or followed by a unit (`kz=3500kN/m`, `kz=3500 [kN/m]`),
+/// converted to SI; a unit whose dimension is not the parameter's (in `model`) is an error.
+pub fn assignment(text: &str, model: &dyn Model) -> Result<(String, f64), CliError> {
     let Some((name, value)) = text.split_once('=') else {
         return Err(CliError::usage(format!(
             "`{text}`: expected NAME=VALUE, e.g. zeta_c=0.2"
@@ -67,7 +68,40 @@ pub fn assignment(text: &str) -> Result<(String, f64), CliError> {
             "`{text}`: the parameter name is empty"
         )));
     }
-    Ok((name.to_string(), number(value, name)?))
+    let value = value.trim();
+    let split = value
+        .char_indices()
+        .find(|&(i, c)| {
+            (c.is_alphabetic() || c == '[' || c == ' ' || c == '°')
+                && !(matches!(c, 'e' | 'E')
+                    && value[..i].parse::<f64>().is_ok()
+                    && value[i + 1..]
+                        .starts_with(|d: char| d.is_ascii_digit() || d == '-' || d == '+'))
+        })
+        .map_or(value.len(), |(i, _)| i);
+    let (number_text, unit_text) = value.split_at(split);
+    let x = number(number_text, name)?;
+    let unit_text = unit_text.trim();
+    if unit_text.is_empty() {
+        return Ok((name.to_string(), x));
+    }
+    let bare = unit_text
+        .strip_prefix('[')
+        .and_then(|u| u.strip_suffix(']'))
+        .unwrap_or(unit_text);
+    let unit = model_frontend::units::parse(bare)
+        .map_err(|e| CliError::usage(format!("`{text}`: {}; {}", e.message, e.help)))?;
+    if let Some(p) = model.info().params.iter().find(|p| p.name == name) {
+        if let Ok(own) = model_frontend::units::parse(&p.unit) {
+            if !own.dim.agrees(unit.dim) {
+                return Err(CliError::usage(format!(
+                    "`{text}`: `{name}` is in {}, not {}",
+                    own.dim, unit.dim
+                )));
+            }
+        }
+    }
+    Ok((name.to_string(), x * unit.factor))
 }
 
 /// `A:B`, with A < B.
@@ -208,8 +242,21 @@ mod tests {
 
     #[test]
     fn assignments_and_ranges() {
-        assert_eq!(assignment("mc=40000").unwrap(), ("mc".to_string(), 40000.0));
-        assert_eq!(assignment("mc=abc").unwrap_err().code(), 2);
+        let rigid = crate::models::find("rigid").unwrap();
+        assert_eq!(
+            assignment("mc=40000", rigid).unwrap(),
+            ("mc".to_string(), 40000.0)
+        );
+        assert_eq!(assignment("mc=abc", rigid).unwrap_err().code(), 2);
+        assert_eq!(assignment("mc=4e4", rigid).unwrap().1, 4e4);
+        assert_eq!(assignment("mc=40 t", rigid).unwrap().1, 4e4);
+        assert_eq!(assignment("mc=40t", rigid).unwrap().1, 4e4);
+        assert_eq!(assignment("mc=40 [t]", rigid).unwrap().1, 4e4);
+        let kz = assignment("kzc=500kN/m", rigid).unwrap().1;
+        assert!((kz - 5e5).abs() < 1e-6, "{kz}");
+        let e = assignment("mc=40 kN/m", rigid).unwrap_err();
+        assert!(e.to_string().contains("`mc` is in kg, not N/m"), "{e}");
+        assert_eq!(assignment("mc=40 Nm", rigid).unwrap_err().code(), 2);
         assert_eq!(range("0.5:0.1").unwrap_err().code(), 2);
         assert_eq!(range("0.1:0.5").unwrap(), (0.1, 0.5));
         assert!(track("A=1e-6").is_ok());

@@ -200,7 +200,7 @@ impl Resolver<'_> {
                         Diagnostic::error(Code::UnknownUnit, u.span, e.message).with_help(e.help);
                     self.errors.push(match e.suggestion {
                         Some(s) => Diagnostic {
-                            suggestion: Some(s),
+                            suggestion: Some(format!("[{s}]")),
                             ..d
                         },
                         None => d,

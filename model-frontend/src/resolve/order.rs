@@ -44,8 +44,10 @@ impl Resolver<'_> {
         order
     }
 
+    /// Depth-first from `i` with an explicit stack (a chain of 100 000 `let`s is no deeper
+    /// for the call stack than one), pushing each parameter after its dependencies.
     #[allow(clippy::too_many_arguments)]
-    pub(super) fn visit(
+    fn visit(
         &mut self,
         i: usize,
         deps: &[Vec<usize>],
@@ -55,45 +57,67 @@ impl Resolver<'_> {
         params: &[Param],
         reported: &mut HashSet<Vec<usize>>,
     ) {
-        match state[i] {
-            2 => return,
-            1 => {
-                let from = stack.iter().position(|&j| j == i).unwrap_or(0);
-                let cycle: Vec<usize> = stack[from..].to_vec();
-                let mut key = cycle.clone();
-                key.sort();
-                if reported.insert(key) {
-                    let mut names: Vec<&str> =
-                        cycle.iter().map(|&j| params[j].name.as_str()).collect();
-                    names.push(&params[i].name);
-                    let mut d = Diagnostic::error(
-                        Code::DerivedCycle,
-                        params[i].span,
-                        format!("derived parameters form a cycle: {}", names.join(" -> ")),
-                    );
-                    // Each step of the cycle at its declaration.
-                    for (k, &j) in cycle.iter().enumerate().skip(1) {
-                        let next = cycle.get(k + 1).map_or(i, |&n| n);
-                        d = d.with_label(
-                            params[j].span,
-                            format!("`{}` depends on `{}`", params[j].name, params[next].name),
-                        );
-                    }
-                    self.errors.push(d.with_help(
-                        "a derived parameter cannot depend on itself: make one of them a `param` with a value",
-                    ));
-                }
-                return;
-            }
-            _ => {}
+        if state[i] != 0 {
+            return;
         }
+        // The path from `i`, and for each node on it the next dependency to look at.
+        let mut next: Vec<usize> = Vec::new();
         state[i] = 1;
         stack.push(i);
-        for &d in &deps[i] {
-            self.visit(d, deps, state, stack, order, params, reported);
+        next.push(0);
+        while let (Some(&top), Some(k)) = (stack.last(), next.last_mut()) {
+            let Some(&d) = deps[top].get(*k) else {
+                stack.pop();
+                next.pop();
+                state[top] = 2;
+                order.push(top);
+                continue;
+            };
+            *k += 1;
+            match state[d] {
+                0 => {
+                    state[d] = 1;
+                    stack.push(d);
+                    next.push(0);
+                }
+                1 => self.cycle(d, stack, params, reported),
+                _ => {}
+            }
         }
-        stack.pop();
-        state[i] = 2;
-        order.push(i);
+    }
+
+    /// Reports the cycle that closes at `i`, once per set of parameters.
+    fn cycle(
+        &mut self,
+        i: usize,
+        stack: &[usize],
+        params: &[Param],
+        reported: &mut HashSet<Vec<usize>>,
+    ) {
+        let from = stack.iter().position(|&j| j == i).unwrap_or(0);
+        let cycle: Vec<usize> = stack[from..].to_vec();
+        let mut key = cycle.clone();
+        key.sort();
+        if !reported.insert(key) {
+            return;
+        }
+        let mut names: Vec<&str> = cycle.iter().map(|&j| params[j].name.as_str()).collect();
+        names.push(&params[i].name);
+        let mut d = Diagnostic::error(
+            Code::DerivedCycle,
+            params[i].span,
+            format!("derived parameters form a cycle: {}", names.join(" -> ")),
+        );
+        // Each step of the cycle at its declaration.
+        for (k, &j) in cycle.iter().enumerate().skip(1) {
+            let next = cycle.get(k + 1).map_or(i, |&n| n);
+            d = d.with_label(
+                params[j].span,
+                format!("`{}` depends on `{}`", params[j].name, params[next].name),
+            );
+        }
+        self.errors.push(d.with_help(
+            "a derived parameter cannot depend on itself: make one of them a `param` with a value",
+        ));
     }
 }

@@ -149,49 +149,55 @@ pub struct Solution {
     pub conflicts: Vec<usize>,
 }
 
-/// Solves `equations` for the unknowns not `given`.
+/// Solves `equations` for the unknowns not `given`: each equation is looked at in order, and
+/// again (after the others waiting) whenever an unknown it has is decided, so that the work
+/// is linear in the equations' sizes.
 pub fn solve(given: Vec<Option<Dim>>, equations: &[Equation]) -> Solution {
     let mut by = vec![None; given.len()];
     let mut dims = given;
+    let mut uses: Vec<Vec<usize>> = vec![Vec::new(); dims.len()];
+    for (n, eq) in equations.iter().enumerate() {
+        for i in eq.left.unknowns().into_iter().chain(eq.right.unknowns()) {
+            uses[i].push(n);
+        }
+    }
     let mut done = vec![false; equations.len()];
     let mut conflicts = Vec::new();
-    let mut progress = true;
-    while progress {
-        progress = false;
-        for (n, eq) in equations.iter().enumerate() {
-            if done[n] {
-                continue;
-            }
-            let (left, right) = (eq.left.substitute(&dims), eq.right.substitute(&dims));
-            if [&left, &right]
-                .iter()
-                .any(|f| matches!(f, Form::Any | Form::Failed))
-            {
+    let mut queue: std::collections::VecDeque<usize> = (0..equations.len()).collect();
+    while let Some(n) = queue.pop_front() {
+        if done[n] {
+            continue;
+        }
+        let eq = &equations[n];
+        let (left, right) = (eq.left.substitute(&dims), eq.right.substitute(&dims));
+        if [&left, &right]
+            .iter()
+            .any(|f| matches!(f, Form::Any | Form::Failed))
+        {
+            done[n] = true;
+            continue;
+        }
+        let Form::Of { known, terms } = left.div(&right) else {
+            done[n] = true;
+            continue;
+        };
+        match terms.as_slice() {
+            [] => {
                 done[n] = true;
-                continue;
+                if !known.agrees(Dim::NONE) || !known.is_finite() {
+                    conflicts.push(n);
+                }
             }
-            match left.div(&right) {
-                Form::Any | Form::Failed => done[n] = true,
-                Form::Of { known, terms } => match terms.as_slice() {
-                    [] => {
-                        done[n] = true;
-                        progress = true;
-                        if !known.agrees(Dim::NONE) || !known.is_finite() {
-                            conflicts.push(n);
-                        }
-                    }
-                    &[(i, c)] => {
-                        let d = known.powf(-1.0 / c);
-                        if d.is_finite() {
-                            dims[i] = Some(d);
-                            by[i] = Some(n);
-                        }
-                        done[n] = !d.is_finite();
-                        progress = true;
-                    }
-                    _ => {}
-                },
+            &[(i, c)] => {
+                done[n] = true;
+                let d = known.powf(-1.0 / c);
+                if d.is_finite() {
+                    dims[i] = Some(d);
+                    by[i] = Some(n);
+                    queue.extend(uses[i].iter().copied().filter(|&m| !done[m]));
+                }
             }
+            _ => {}
         }
     }
     conflicts.sort_unstable();
@@ -227,6 +233,17 @@ mod tests {
         assert_eq!(s.dims[cs], Some(Dim::DAMPING));
         assert!(s.dims[zeta].unwrap().is_none(), "{:?}", s.dims[zeta]);
         assert_eq!((s.by[cs], s.by[zeta]), (Some(1), Some(0)));
+        // A chain decided from its far end, one link per look in file order, is still
+        // decided (and quickly: a worklist, not passes over every equation).
+        let n = 100_000;
+        let mut given = vec![None; n];
+        given[0] = Some(Dim::MASS);
+        let chain: Vec<Equation> = (1..n)
+            .rev()
+            .map(|i| eq(Form::unknown(i), Form::unknown(i - 1)))
+            .collect();
+        let s = solve(given, &chain);
+        assert!(s.dims.iter().all(|d| *d == Some(Dim::MASS)));
         assert!(s.conflicts.is_empty());
     }
 

@@ -20,8 +20,10 @@ pub struct UnitError {
     pub message: String,
     /// The fix.
     pub help: String,
-    /// The unit most likely meant, for "did you mean".
+    /// The whole unit most likely meant, for "did you mean" (`N m/rad` for `Nm/rad`).
     pub suggestion: Option<String>,
+    /// The symbol that is not a unit, which the suggestion replaces.
+    symbol: Option<String>,
 }
 
 /// `(symbol, SI value, dimension, takes a prefix)`.
@@ -69,8 +71,14 @@ pub fn parse(text: &str) -> Result<Unit, UnitError> {
     let mut p = Parser {
         chars: text.chars().collect(),
         pos: 0,
+        depth: 0,
     };
-    let unit = p.quotient()?;
+    let unit = p.quotient().map_err(|mut e| {
+        if let (Some(symbol), Some(fix)) = (&e.symbol, &e.suggestion) {
+            e.suggestion = Some(text.replacen(symbol.as_str(), fix, 1));
+        }
+        e
+    })?;
     p.skip_spaces();
     if let Some(c) = p.peek() {
         return Err(p.unexpected(c));
@@ -80,6 +88,7 @@ pub fn parse(text: &str) -> Result<Unit, UnitError> {
             message: format!("unit `{text}` is out of range"),
             help: "write the unit with small powers".into(),
             suggestion: None,
+            symbol: None,
         });
     }
     Ok(unit)
@@ -88,7 +97,12 @@ pub fn parse(text: &str) -> Result<Unit, UnitError> {
 struct Parser {
     chars: Vec<char>,
     pos: usize,
+    /// Parentheses open around the position.
+    depth: usize,
 }
+
+/// The deepest parentheses may nest in a unit.
+const MAX_DEPTH: usize = 8;
 
 fn times(a: Unit, b: Unit) -> Unit {
     Unit {
@@ -117,6 +131,7 @@ impl Parser {
             message: format!("unexpected `{c}` in a unit"),
             help: "write units as symbols with powers, products and one `/`, e.g. `N s/m`, `kg m^2`, `kN/m`".into(),
             suggestion: None,
+            symbol: None,
         }
     }
 
@@ -143,6 +158,7 @@ impl Parser {
                     message: format!("ambiguous unit: is `{after}` above or below the `/`?"),
                     help: "put a denominator of several factors in parentheses, `N/(m s)`, or write the numerator's factors before the `/`, `N s/m`".into(),
                     suggestion: None,
+            symbol: None,
                 });
             }
             self.pos = save;
@@ -199,6 +215,7 @@ impl Parser {
             message: format!("expected a power after `^`, found `{}`", p.rest()),
             help: "write a power as `^2`, `^-1` or `^(1/2)`".into(),
             suggestion: None,
+            symbol: None,
         };
         let paren = self.peek() == Some('(');
         if paren {
@@ -239,14 +256,25 @@ impl Parser {
         match self.peek() {
             Some('(') => {
                 self.pos += 1;
+                self.depth += 1;
+                if self.depth > MAX_DEPTH {
+                    return Err(UnitError {
+                        message: format!("a unit nested deeper than {MAX_DEPTH} parentheses"),
+                        help: "write the unit with fewer parentheses: `N/(m s)`".into(),
+                        suggestion: None,
+                        symbol: None,
+                    });
+                }
                 self.skip_spaces();
                 let u = self.quotient()?;
+                self.depth -= 1;
                 self.skip_spaces();
                 if self.peek() != Some(')') {
                     return Err(UnitError {
                         message: "a `(` in the unit is never closed".into(),
                         help: "close it with `)`".into(),
                         suggestion: None,
+                        symbol: None,
                     });
                 }
                 self.pos += 1;
@@ -272,6 +300,7 @@ impl Parser {
                 message: "a unit ends where a symbol should follow".into(),
                 help: "write a unit after each `/`, `*` and `(`".into(),
                 suggestion: None,
+                symbol: None,
             }),
         }
     }
@@ -292,6 +321,7 @@ fn symbol_unit(symbol: &str) -> Result<Unit, UnitError> {
             message: format!("unknown unit `{symbol}`"),
             help: format!("separate the units of a product by a space: `{fixed}`"),
             suggestion: Some(fixed),
+            symbol: Some(symbol.to_string()),
         });
     }
     let listed =
@@ -304,6 +334,7 @@ fn symbol_unit(symbol: &str) -> Result<Unit, UnitError> {
             None => listed.into(),
         },
         suggestion: close.map(str::to_string),
+        symbol: Some(symbol.to_string()),
     })
 }
 
@@ -370,9 +401,9 @@ mod tests {
         let e = parse("Nm").unwrap_err();
         assert_eq!(e.suggestion.as_deref(), Some("N m"));
         let e = parse("Ns/m").unwrap_err();
-        assert_eq!(e.suggestion.as_deref(), Some("N s"));
+        assert_eq!(e.suggestion.as_deref(), Some("N s/m"));
         let e = parse("KN/m").unwrap_err();
-        assert_eq!(e.suggestion.as_deref(), Some("kN"), "{e:?}");
+        assert_eq!(e.suggestion.as_deref(), Some("kN/m"), "{e:?}");
         let e = parse("N/m s").unwrap_err();
         assert!(e.message.contains("ambiguous"), "{e:?}");
         for bad in [
