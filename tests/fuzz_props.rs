@@ -36,8 +36,9 @@ const SOURCES: [(&str, &str); 8] = [
     ),
 ];
 
-/// Tokens a mutation may insert: keywords, punctuation, names of the files, awkward numbers.
-const VOCABULARY: [&str; 50] = [
+/// Tokens a mutation may insert: keywords, punctuation, names of the files, awkward numbers,
+/// units (converted, rotational, fractional, refused).
+const VOCABULARY: [&str; 56] = [
     "vehicle",
     "param",
     "let",
@@ -88,6 +89,12 @@ const VOCABULARY: [&str; 50] = [
     "bogie",
     "bogie1.frame",
     "car1.front",
+    "[kN/m]",
+    "[t]",
+    "[N m/rad]",
+    "[(N/m)^(1/2)]",
+    "[Nm]",
+    "[rad/s]",
 ];
 
 fn runner(cases: u32) -> TestRunner {
