@@ -37,6 +37,7 @@ mod adjoint;
 mod block;
 mod check;
 mod gradient;
+mod pairs;
 mod spectrum;
 mod store;
 mod variance;
