@@ -30,7 +30,11 @@ fn quarter_in_kilo_units() -> std::path::PathBuf {
 
 fn rms(args: &[&str]) -> f64 {
     let out = railvib(&[&["rms", "--speed", "100", "--format", "json"], args].concat());
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     v["rms"]["top"].as_f64().unwrap()
 }
@@ -49,7 +53,14 @@ fn check_shows_both_units_and_set_converts() {
     // The file's defaults, the same values set in SI, and set in other units agree.
     let base = rms(&["--model", file]);
     let si = rms(&["--model", file, "--set", "kz=3.5e6", "--set", "m=36000"]);
-    let units = rms(&["--model", file, "--set", "kz=3.5 MN/m", "--set", "m=36000000g"]);
+    let units = rms(&[
+        "--model",
+        file,
+        "--set",
+        "kz=3.5 MN/m",
+        "--set",
+        "m=36000000g",
+    ]);
     assert_eq!((base, base), (si, units));
     let softer = rms(&["--model", file, "--set", "kz=3500"]);
     assert!(softer != base, "3500 N/m is not 3500 kN/m");

@@ -38,16 +38,6 @@ impl Dim {
     /// N m^2.
     pub const BENDING_STIFFNESS: Dim = Dim([1.0, 3.0, -2.0, 0.0]);
 
-    /// The product's dimension.
-    pub fn mul(self, o: Dim) -> Dim {
-        Dim(std::array::from_fn(|i| self.0[i] + o.0[i]))
-    }
-
-    /// The quotient's dimension.
-    pub fn div(self, o: Dim) -> Dim {
-        Dim(std::array::from_fn(|i| self.0[i] - o.0[i]))
-    }
-
     /// The dimension raised to `p`.
     pub fn powf(self, p: f64) -> Dim {
         Dim(self.0.map(|e| e * p))
@@ -148,6 +138,24 @@ const NAMED: &[(Dim, &str)] = &[
     (Dim([0.0, 0.0, -2.0, 0.0]), "1/s^2"),
 ];
 
+impl std::ops::Mul for Dim {
+    type Output = Dim;
+
+    /// The product's dimension.
+    fn mul(self, o: Dim) -> Dim {
+        Dim(std::array::from_fn(|i| self.0[i] + o.0[i]))
+    }
+}
+
+impl std::ops::Div for Dim {
+    type Output = Dim;
+
+    /// The quotient's dimension.
+    fn div(self, o: Dim) -> Dim {
+        Dim(std::array::from_fn(|i| self.0[i] - o.0[i]))
+    }
+}
+
 impl fmt::Display for Dim {
     /// The SI unit, or `dimensionless`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -166,12 +174,12 @@ mod tests {
 
     #[test]
     fn products_powers_and_names() {
-        let force = Dim::MASS.mul(Dim::LENGTH).div(Dim::TIME.powf(2.0));
+        let force = Dim::MASS * Dim::LENGTH / Dim::TIME.powf(2.0);
         assert_eq!(force.si(), "N");
-        assert_eq!(force.div(Dim::LENGTH), Dim::STIFFNESS);
-        assert_eq!(Dim::STIFFNESS.mul(Dim::MASS).powf(0.5).si(), "N s/m");
+        assert_eq!(force / Dim::LENGTH, Dim::STIFFNESS);
+        assert_eq!((Dim::STIFFNESS * Dim::MASS).powf(0.5).si(), "N s/m");
         assert_eq!(Dim::ROTATIONAL_STIFFNESS.si(), "N m/rad");
-        assert!(Dim::ROTATIONAL_STIFFNESS.agrees(force.mul(Dim::LENGTH)));
+        assert!(Dim::ROTATIONAL_STIFFNESS.agrees(force * Dim::LENGTH));
         assert!(!Dim::ROTATIONAL_STIFFNESS.agrees(Dim::STIFFNESS));
         assert_eq!(Dim::NONE.to_string(), "dimensionless");
         assert_eq!(Dim::STIFFNESS.powf(0.5).si(), "kg^(1/2) s^-1");

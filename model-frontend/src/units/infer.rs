@@ -72,7 +72,7 @@ impl Form {
                 }
                 terms.retain(|t| t.1.abs() > 1e-12);
                 Form::Of {
-                    known: known.mul(k2.powf(sign)),
+                    known: *known * k2.powf(sign),
                     terms,
                 }
             }
@@ -103,7 +103,7 @@ impl Form {
                 let mut left = Vec::new();
                 for &(i, c) in terms {
                     match solved[i] {
-                        Some(d) => known = known.mul(d.powf(c)),
+                        Some(d) => known = known * d.powf(c),
                         None => left.push((i, c)),
                     }
                 }

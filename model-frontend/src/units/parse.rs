@@ -107,7 +107,7 @@ const MAX_DEPTH: usize = 8;
 fn times(a: Unit, b: Unit) -> Unit {
     Unit {
         factor: a.factor * b.factor,
-        dim: a.dim.mul(b.dim),
+        dim: a.dim * b.dim,
     }
 }
 
@@ -148,7 +148,7 @@ impl Parser {
             let d = self.factor()?;
             u = Unit {
                 factor: u.factor / d.factor,
-                dim: u.dim.div(d.dim),
+                dim: u.dim / d.dim,
             };
             let save = self.pos;
             self.skip_spaces();

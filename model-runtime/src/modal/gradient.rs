@@ -19,9 +19,9 @@
 use nalgebra::DMatrix;
 use num_complex::Complex64;
 
+use super::pairs::Pairs;
 use super::spectrum::Spectrum;
 use super::variance::{delay_order, Chain, I};
-use super::pairs::Pairs;
 use super::weighted::{filter_for, Filter};
 use super::{ModalForm, ZERO};
 use crate::system::DynSystem;
