@@ -109,22 +109,15 @@ impl Resolver<'_> {
 
     /// `inertance`, not negative; zero without one.
     fn inertance(&mut self, e: &ast::ElementDecl) -> Option<Poly> {
-        let Some(key) = &e.inertance else {
-            return Some(Poly::zero());
-        };
-        let b = self.poly(&key.value)?;
         let unit = match e.kind {
             ElementKind::Rotational => "kg m^2",
             _ => "kg",
         };
-        self.checks.push(Check {
-            poly: b.clone(),
-            span: key.value.span,
-            what: format!("inertance of `{}`", e.name.text),
+        self.coefficient(
+            &e.inertance,
+            format!("inertance of `{}`", e.name.text),
             unit,
-            allow_zero: true,
-        });
-        Some(b)
+        )
     }
 
     /// `series_stiffness`, positive, with a positive damping to be in series with; `Some(None)`
@@ -216,44 +209,40 @@ impl Resolver<'_> {
         positions.into_iter().collect()
     }
 
-    /// Stiffness and damping, with their sign checks.
+    /// Stiffness and damping, with their sign checks; each zero when absent.
     fn element_coefficients(&mut self, e: &ast::ElementDecl) -> (Option<Poly>, Option<Poly>) {
         let (k_unit, c_unit) = match e.kind {
             ElementKind::Rotational => ("N m/rad", "N m s/rad"),
             _ => ("N/m", "N s/m"),
         };
-        let k = self.required(
+        let k = self.coefficient(
             &e.stiffness,
-            &e.name,
-            "stiffness",
-            "write `stiffness = EXPR`",
+            format!("stiffness of `{}`", e.name.text),
+            k_unit,
         );
-        if let (Some(kp), Some(key)) = (&k, &e.stiffness) {
-            self.checks.push(Check {
-                poly: kp.clone(),
-                span: key.value.span,
-                what: format!("stiffness of `{}`", e.name.text),
-                unit: k_unit,
-                allow_zero: true,
-            });
-        }
-        let c = match &e.damping {
-            Some(d) => {
-                let c = self.poly(&d.value);
-                if let Some(cp) = &c {
-                    self.checks.push(Check {
-                        poly: cp.clone(),
-                        span: d.value.span,
-                        what: format!("damping of `{}`", e.name.text),
-                        unit: c_unit,
-                        allow_zero: true,
-                    });
-                }
-                c
-            }
-            None => Some(Poly::zero()),
-        };
+        let c = self.coefficient(&e.damping, format!("damping of `{}`", e.name.text), c_unit);
         (k, c)
+    }
+
+    /// A coefficient that must not be negative; zero when absent.
+    fn coefficient(
+        &mut self,
+        key: &Option<ast::Keyed<Expr>>,
+        what: String,
+        unit: &'static str,
+    ) -> Option<Poly> {
+        let Some(key) = key else {
+            return Some(Poly::zero());
+        };
+        let poly = self.poly(&key.value)?;
+        self.checks.push(Check {
+            poly: poly.clone(),
+            span: key.value.span,
+            what,
+            unit,
+            allow_zero: true,
+        });
+        Some(poly)
     }
 
     /// The two ends: each a body or (for a vertical element) an input; one body twice only
