@@ -249,10 +249,23 @@ fn structural_mistakes() {
         &with("param L = 10", "param pi = 3\nparam L = 10"),
         "`pi` is reserved",
     );
-    single(
-        &with("mode T { order = 1", "mode T { order = 0"),
-        "expected a mode order",
-    );
+    for bad in ["0", "1.5", "-1", "4294967296", "1e300"] {
+        single(
+            &with("mode T { order = 1", &format!("mode T {{ order = {bad}")),
+            "expected a mode order",
+        );
+    }
+    // Every order that is a positive integer reaches the check of the supported ones.
+    for unsupported in ["31", "99", "100", "4294967295"] {
+        let r = single(
+            &with(
+                "mode T { order = 1",
+                &format!("mode T {{ order = {unsupported}"),
+            ),
+            &format!("mode order {unsupported} is not supported"),
+        );
+        assert!(r.contains("error[E0028]"), "{r}");
+    }
     single(
         &with("output centre on car at 0", "output centre on w1 at 0"),
         "output `centre` is on input `w1`",

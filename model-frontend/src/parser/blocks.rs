@@ -175,7 +175,8 @@ impl Parser<'_> {
                 p.expect_punct('=')?;
                 let t = p.peek().clone();
                 match t.tok {
-                    Tok::Number(v) if v >= 1.0 && v.fract() == 0.0 && v < 100.0 => {
+                    // Any order that fits reaches the resolver's check of the supported ones.
+                    Tok::Number(v) if v >= 1.0 && v.fract() == 0.0 && v <= f64::from(u32::MAX) => {
                         p.bump();
                         p.set_once(&mut m.order, key, span, (v as u32, t.span));
                         Ok(())
