@@ -89,9 +89,11 @@ pub const MAX_COORDINATES: usize = 256;
 /// that a model at both limits takes about 100 MB and a second to check.
 pub const MAX_ELEMENTS: usize = 10_000;
 
-/// The text of a vehicle file read as bytes: UTF-8, or a diagnostic at the first bad byte
-/// (`invalid UTF-8 (byte 0xE4)`, with its line and column).
+/// The text of a vehicle file read as bytes, a byte-order mark at its start skipped: UTF-8,
+/// or a diagnostic at the first bad byte (`invalid UTF-8 (byte 0xE4)`, with its line and
+/// column).
 pub fn decode<'b>(file_name: &str, bytes: &'b [u8]) -> Result<&'b str, Diagnostics> {
+    let bytes = bytes.strip_prefix("\u{FEFF}".as_bytes()).unwrap_or(bytes);
     std::str::from_utf8(bytes).map_err(|e| {
         let at = e.valid_up_to();
         let error = Diagnostic::error(

@@ -503,3 +503,37 @@ fn a_base_over_the_size_limit_is_refused_like_the_file_itself() {
     assert!(r.contains("vehicle files may be at most 1048576"), "{r}");
     assert!(r.contains("--> huge.rv:1:1"), "{r}");
 }
+
+#[test]
+fn a_byte_order_mark_at_the_start_of_any_file_is_skipped() {
+    const BOM: &str = "\u{FEFF}";
+    let variant = format!("{BOM}vehicle v \"a variant\"\nextends \"bom.rv\"\nparam ks = 6e5\n");
+    let base = format!("{BOM}{BASE}");
+    let m = ok("v.rv", &variant, &[("bom.rv", &base)]);
+    assert_eq!(m.vehicle.name, "v");
+    // Columns are counted from after the mark.
+    let d = errors("v.rv", &format!("{BOM}vehicl v \"\"\n"), &[]);
+    assert!(d.render(&d.errors[0]).contains("--> v.rv:1:1"), "{d}");
+    let bases = [("bom.rv", base.as_str())];
+    let d = errors(
+        "v.rv",
+        &variant.replace("param ks", "param ks = 1 kss"),
+        &bases,
+    );
+    assert!(d.to_string().contains("--> v.rv:3:"), "{d}");
+    // Anywhere else it is a character no token starts with.
+    let d = errors(
+        "v.rv",
+        &variant.replace("param ks", &format!("{BOM}param ks")),
+        &bases,
+    );
+    assert_eq!(d.errors.len(), 1, "{d}");
+    assert!(d.errors[0].message.contains("unexpected character"), "{d}");
+    assert!(d.to_string().contains("--> v.rv:3:1"), "{d}");
+    // Read as bytes, the mark is skipped before decoding, and an invalid byte after it is
+    // placed without it.
+    let bytes = format!("{BOM}vehicle").into_bytes();
+    assert_eq!(model_frontend::decode("v.rv", &bytes).unwrap(), "vehicle");
+    let d = model_frontend::decode("v.rv", b"\xEF\xBB\xBFab\xE4").unwrap_err();
+    assert!(d.to_string().contains("--> v.rv:1:3"), "{d}");
+}

@@ -120,6 +120,7 @@ impl Entry {
 
 impl Composer<'_> {
     fn file(&mut self, name: &str, text: &str) -> Flat {
+        let text = without_bom(text);
         let base = self.sources.add_file(name, text);
         if text.len() > crate::MAX_FILE_BYTES {
             self.errors
@@ -129,10 +130,12 @@ impl Composer<'_> {
         let ast = parser::parse(text, base, self.errors);
         self.stack.push(name.to_string());
         // The base first, wherever its `extends` is (a second one is a syntax error).
-        let mut flat = match ast.items.iter().find_map(|i| match i {
+        let extends = ast.items.iter().find_map(|i| match i {
             Item::Extends(x) => Some(x),
             _ => None,
-        }) {
+        });
+        let has_base = extends.is_some();
+        let mut flat = match extends {
             Some(x) => self.base(name, x),
             None => Flat::default(),
         };
@@ -147,7 +150,12 @@ impl Composer<'_> {
         self.stack.pop();
         let base_len = flat.items.len();
         let mut entries: Vec<Entry> = flat.items.drain(..).map(Entry::new).collect();
-        let (slots, removed) = self.without(&mut entries, &own);
+        let (slots, removed) = if has_base {
+            self.without(&mut entries, &own)
+        } else {
+            self.without_base(&own);
+            Default::default()
+        };
         let mut instances = HashMap::new();
         for item in own {
             match item {
@@ -304,6 +312,30 @@ impl Composer<'_> {
         (slots, removed)
     }
 
+    /// Reports each `without` of a file that extends nothing.
+    fn without_base(&mut self, own: &[Item]) {
+        for names in own.iter().filter_map(|i| match i {
+            Item::Without(names) => Some(names),
+            _ => None,
+        }) {
+            let (Some(first), Some(last)) = (names.first(), names.last()) else {
+                continue;
+            };
+            let listed: Vec<&str> = names.iter().map(|n| n.text.as_str()).collect();
+            self.errors.push(
+                Diagnostic::error(
+                    Code::Without,
+                    first.span.to(last.span),
+                    format!(
+                        "`without {}` in a file with no base: it has no `extends`",
+                        listed.join(", ")
+                    ),
+                )
+                .with_help("`without` removes items of the base named by `extends`"),
+            );
+        }
+    }
+
     fn unknown_removal(&mut self, entries: &[Entry], n: &Name) {
         let names: Vec<&str> = entries
             .iter()
@@ -421,4 +453,9 @@ fn overridden(base: Option<Item>, mut p: ParamDecl) -> Item {
         p.doc = p.doc.or(old.doc);
     }
     Item::Param(p)
+}
+
+/// `text` without a UTF-8 byte-order mark at its start (one elsewhere stays an error).
+pub(crate) fn without_bom(text: &str) -> &str {
+    text.strip_prefix('\u{FEFF}').unwrap_or(text)
 }
