@@ -59,7 +59,7 @@ codes! {
     E0011 NotInAssembly "a declaration that an assembly cannot hold",
     E0012 LimitExceeded "a file, expression or expansion beyond railvib's limits",
     E0013 DuplicateName "a name declared twice",
-    E0014 ReservedName "a parameter named like a keyword, a constant or a function",
+    E0014 ReservedName "a keyword used as a name, or a parameter named like a constant or a function",
     E0015 UnknownParameter "an expression names no parameter",
     E0016 UnknownFunction "a call to no known function",
     E0017 FunctionArity "a function called with the wrong number of arguments",

@@ -5,13 +5,13 @@ use super::*;
 impl Parser<'_> {
     /// `assembly NAME(ARG, ..) { ITEMS }` after its keyword.
     pub(super) fn assembly(&mut self, kw_span: Span) -> PResult<AssemblyDecl> {
-        let name = self.name("the assembly's name")?;
+        let name = self.name("the assembly's name", "an assembly")?;
         let open = self.expect_punct('(')?;
         let mut args = Vec::new();
         if !self.is_punct(')') {
-            args.push(self.name("an argument's name")?);
+            args.push(self.name("an argument's name", "an argument")?);
             while self.eat_punct(',') {
-                args.push(self.name("an argument's name")?);
+                args.push(self.name("an argument's name", "an argument")?);
             }
         }
         self.expect_close(open, ')', "assembly's arguments")?;
@@ -44,13 +44,13 @@ impl Parser<'_> {
 
     /// `use ASSEMBLY INSTANCE(ARG = EXPR, ..)` after its keyword.
     pub(super) fn use_decl(&mut self, kw_span: Span) -> PResult<UseDecl> {
-        let assembly = self.name("the assembly's name")?;
-        let instance = self.name("the instance's name")?;
+        let assembly = self.name("the assembly's name", "an assembly")?;
+        let instance = self.name("the instance's name", "an instance")?;
         let open = self.expect_punct('(')?;
         let mut args = Vec::new();
         if !self.is_punct(')') {
             loop {
-                let name = self.name("an argument's name")?;
+                let name = self.name("an argument's name", "an argument")?;
                 self.expect_punct('=')?;
                 let value = self.expr()?;
                 args.push((name, value));

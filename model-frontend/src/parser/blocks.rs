@@ -86,8 +86,7 @@ impl Parser<'_> {
     }
 
     fn keyed_expr(&mut self, slot: &mut Option<Keyed<Expr>>, key: &str, span: Span) -> PResult<()> {
-        self.expect_punct('=')?;
-        let value = self.expr()?;
+        let value = self.eq_value(key, key)?;
         self.set_once(slot, key, span, value);
         Ok(())
     }
@@ -115,7 +114,7 @@ impl Parser<'_> {
     }
 
     pub(super) fn body(&mut self) -> PResult<BodyDecl> {
-        let name = self.name("a body name")?;
+        let name = self.name("a body name", "a body")?;
         self.expect_punct(':')?;
         let kind = match self.peek_ident() {
             Some("rigid") => BodyKind::Rigid,
@@ -140,12 +139,12 @@ impl Parser<'_> {
             "at" => p.keyed_expr(&mut b.at, key, span),
             "length" => p.keyed_expr(&mut b.length, key, span),
             "bounce" => {
-                let n = p.name("the bounce coordinate's name")?;
+                let n = p.name("the bounce coordinate's name", "a coordinate")?;
                 p.set_name_once(&mut b.bounce, key, span, n);
                 Ok(())
             }
             "pitch" => {
-                let n = p.name("the pitch coordinate's name")?;
+                let n = p.name("the pitch coordinate's name", "a coordinate")?;
                 p.set_name_once(&mut b.pitch, key, span, n);
                 Ok(())
             }
@@ -159,7 +158,7 @@ impl Parser<'_> {
     }
 
     fn mode(&mut self) -> PResult<ModeDecl> {
-        let dof = self.name("the modal coordinate's name")?;
+        let dof = self.name("the modal coordinate's name", "a coordinate")?;
         let mut m = ModeDecl {
             dof,
             order: None,
@@ -190,7 +189,7 @@ impl Parser<'_> {
             "zeta" => p.keyed_expr(&mut m.zeta, key, span),
             _ => {
                 p.expect_keyword("as")?;
-                let n = p.name("a name for the derived parameter")?;
+                let n = p.name("a name for the derived parameter", "a parameter")?;
                 if key == "modal_mass" {
                     p.set_name_once(&mut m.modal_mass, key, span, n);
                 } else {
@@ -203,7 +202,7 @@ impl Parser<'_> {
     }
 
     pub(super) fn element(&mut self, kind: ElementKind) -> PResult<ElementDecl> {
-        let name = self.name("an element name")?;
+        let name = self.name("an element name", "an element")?;
         let mut e = ElementDecl {
             kind,
             name,
@@ -233,7 +232,7 @@ impl Parser<'_> {
 
     /// `NAME [at EXPR] [height EXPR]`, the two in either order, each at most once.
     fn end(&mut self) -> PResult<End> {
-        let name = self.name("a body or input name")?;
+        let name = self.name("a body or input name", "a body or input")?;
         let mut end = End {
             name,
             at: None,

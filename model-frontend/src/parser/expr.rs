@@ -117,6 +117,15 @@ impl Parser<'_> {
                     })
                 }
             }
+            // A keyword on the line of its expression, stood in for by its name.
+            Tok::Ident(name) if !self.starts_line() => {
+                self.bump();
+                self.keyword_in_expression(&name, t.span);
+                Ok(Expr {
+                    kind: ExprKind::Name(name),
+                    span: t.span,
+                })
+            }
             Tok::Punct('(') => {
                 let open = self.bump().span;
                 let inner = self.expr()?;

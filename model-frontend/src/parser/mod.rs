@@ -39,6 +39,8 @@ pub fn parse(text: &str, base: usize, errors: &mut Vec<Diagnostic>) -> File {
     let toks = lex(text, base, errors);
     let mut p = Parser {
         toks,
+        text,
+        base,
         pos: 0,
         errors,
         depth: 0,
@@ -49,6 +51,9 @@ pub fn parse(text: &str, base: usize, errors: &mut Vec<Diagnostic>) -> File {
 
 struct Parser<'e> {
     toks: Vec<Token>,
+    /// The file's text, and the offset of its first byte in the spans.
+    text: &'e str,
+    base: usize,
     pos: usize,
     errors: &'e mut Vec<Diagnostic>,
     /// Nesting depth of the expression being parsed.
@@ -69,6 +74,7 @@ type PResult<T> = Result<T, Failed>;
 mod assembly;
 mod blocks;
 mod expr;
+mod slips;
 
 impl Parser<'_> {
     fn peek(&self) -> &Token {
@@ -138,8 +144,19 @@ impl Parser<'_> {
         }
     }
 
-    fn name(&mut self, what: &str) -> PResult<Name> {
+    /// A name, `what` in "expected ..", naming `noun` ("a body"). A keyword on the line
+    /// of the declaration is an error but stands as the name, so nothing cascades; one that
+    /// starts a line starts the next declaration.
+    fn name(&mut self, what: &str, noun: &str) -> PResult<Name> {
         match self.peek().tok.clone() {
+            Tok::Ident(text) if ITEMS.contains(&text.as_str()) => {
+                if self.starts_line() {
+                    return self.fail(what);
+                }
+                let span = self.bump().span;
+                self.keyword_as_name(&text, span, noun);
+                Ok(Name { text, span })
+            }
             Tok::Ident(text) => {
                 let span = self.bump().span;
                 Ok(Name { text, span })
@@ -234,7 +251,7 @@ impl Parser<'_> {
             return Ok(());
         }
         let kw_span = self.bump().span;
-        let name = self.name("the vehicle's name")?;
+        let name = self.name("the vehicle's name", "a vehicle")?;
         let doc = self.opt_str();
         if file.vehicle.is_some() {
             self.errors.push(
@@ -274,9 +291,8 @@ impl Parser<'_> {
         let kw_span = self.bump().span;
         Ok(match kw.as_str() {
             "param" | "let" => {
-                let name = self.name("a parameter name")?;
-                self.expect_punct('=')?;
-                let value = self.expr()?;
+                let name = self.name("a parameter name", "a parameter")?;
+                let value = self.eq_value(&name.text, &format!("{kw} {}", name.text))?;
                 let unit = self.opt_unit();
                 let doc = self.opt_str();
                 Item::Param(ParamDecl {
@@ -289,18 +305,20 @@ impl Parser<'_> {
             }
             "body" => Item::Body(Box::new(self.body()?)),
             "input" => {
-                let name = self.name("an input name")?;
+                let name = self.name("an input name", "an input")?;
                 self.expect_keyword("at")?;
                 let at = self.expr()?;
+                self.after_value(at.span);
                 let doc = self.opt_str();
                 Item::Input(InputDecl { name, at, doc })
             }
             "output" => {
-                let name = self.name("an output name")?;
+                let name = self.name("an output name", "an output")?;
                 self.expect_keyword("on")?;
-                let body = self.name("a body name")?;
+                let body = self.name("a body name", "a body")?;
                 self.expect_keyword("at")?;
                 let at = self.expr()?;
+                self.after_value(at.span);
                 let doc = self.opt_str();
                 Item::Output(OutputDecl {
                     name,
@@ -320,9 +338,9 @@ impl Parser<'_> {
                 _ => return self.fail("the base file's path in quotes (`\"rigid.rv\"`)"),
             },
             "without" => {
-                let mut names = vec![self.name("the name of an item of the base")?];
+                let mut names = vec![self.name("the name of an item of the base", "an item")?];
                 while self.eat_punct(',') {
-                    names.push(self.name("the name of an item of the base")?);
+                    names.push(self.name("the name of an item of the base", "an item")?);
                 }
                 Item::Without(names)
             }

@@ -110,3 +110,139 @@ fn duplicate_keys_are_errors() {
     assert_eq!(e.len(), 1);
     assert!(e[0].message.contains("`mass` given twice"));
 }
+
+/// The messages of `text`'s errors, and their helps.
+fn messages(text: &str) -> Vec<(String, String)> {
+    errs(text)
+        .into_iter()
+        .map(|d| (d.message, d.help.unwrap_or_default()))
+        .collect()
+}
+
+#[test]
+fn a_keyword_as_any_name_is_one_error_and_stands_as_the_name() {
+    for (text, noun) in [
+        ("body body: rigid { mass = 1 bounce z }", "a body"),
+        ("param use = 1", "a parameter"),
+        ("input output at 0", "an input"),
+        ("output vertical on car at 0", "an output"),
+        ("body car: rigid { mass = 1 bounce body }", "a coordinate"),
+        ("vertical let { between car and w at = 0 }", "an element"),
+        ("assembly without(x) { }", "an assembly"),
+        ("assembly q(x, body) { }", "an argument"),
+        ("use q input(x = 1)", "an instance"),
+        (
+            "vertical s { between body and w at = 0 }",
+            "a body or input",
+        ),
+    ] {
+        let e = messages(&format!("{text}\nparam after = 1\n"));
+        let kw = text
+            .split(|c: char| !c.is_alphanumeric())
+            .filter(|w| ITEMS.contains(w))
+            .nth(1)
+            .unwrap();
+        assert_eq!(e.len(), 1, "{text}: {e:?}");
+        assert_eq!(
+            e[0].0,
+            format!("`{kw}` is a keyword and cannot name {noun}")
+        );
+        assert!(
+            e[0].1.starts_with("choose another name, such as `"),
+            "{e:?}"
+        );
+    }
+    let e = errs("body body: beam { mass = 1 }");
+    assert_eq!(e[0].code, Code::ReservedName);
+    assert!(e[0].help.as_ref().unwrap().contains("`carbody`"));
+    // At the start of a line a keyword starts the next declaration: the name is missing.
+    let e = messages("output top on\nbody car: rigid { mass = 1 }");
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert_eq!(e[0].0, "expected a body name, found `body`");
+}
+
+#[test]
+fn a_keyword_in_an_expression_says_it_is_one() {
+    let e = errs("use bogie front(x = 2, car = body, lead = w1)\nparam p = 1\n");
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert_eq!(e[0].code, Code::ReservedName);
+    assert_eq!(
+        e[0].message,
+        "`body` is a keyword and cannot appear in an expression"
+    );
+    // Alone on its line it is the next declaration, as before.
+    let e = messages("param a =\nbody x: rigid { mass = 1 }");
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert!(e[0].0.starts_with("expected an expression"), "{e:?}");
+}
+
+#[test]
+fn an_exponent_after_a_space_is_one_error_showing_the_number() {
+    for (text, exponent, fixed) in [
+        ("param k = 3.5 e6 [N/m]", "e6", "3.5e6"),
+        ("param k = 3.5 E+6", "E+6", "3.5E+6"),
+        ("param k = 2 e - 3", "e-3", "2e-3"),
+        ("body car: rigid { mass = 3.6 E4 bounce z }", "E4", "3.6E4"),
+    ] {
+        let e = messages(&format!("{text}\nparam after = 1\n"));
+        assert_eq!(e.len(), 1, "{text}: {e:?}");
+        assert!(
+            e[0].0.contains(&format!("and its exponent `{exponent}`")),
+            "{e:?}"
+        );
+        assert_eq!(
+            e[0].1,
+            format!("write the exponent without a space: `{fixed}`")
+        );
+    }
+    // A name after an operator is no exponent.
+    assert!(errs("let k = 3.5 * e6").is_empty());
+}
+
+#[test]
+fn a_unit_without_brackets_is_one_error_showing_them() {
+    for (text, unit, fixed) in [
+        ("param k = 3.5e6 N/m \"stiffness\"", "N/m", "3.5e6 [N/m]"),
+        ("param J = 2 * 1e3 kg m^2", "kg m^2", "2 * 1e3 [kg m^2]"),
+        ("param c = 1e4 N s/m", "N s/m", "1e4 [N s/m]"),
+        ("param f = 8 Hz", "Hz", "8 [Hz]"),
+        (
+            "body car: rigid { mass = 36000 kg bounce z }",
+            "kg",
+            "36000 [kg]",
+        ),
+        ("input w1 at 9.5 m", "m", "9.5 [m]"),
+    ] {
+        let e = messages(&format!("{text}\nparam after = 1\n"));
+        assert_eq!(e.len(), 1, "{text}: {e:?}");
+        assert_eq!(e[0].0, format!("a unit without brackets: `{unit}`"));
+        assert_eq!(e[0].1, format!("write units in brackets: `{fixed}`"));
+    }
+}
+
+#[test]
+fn a_missing_equals_sign_shows_the_fixed_text() {
+    for (text, key, fixed) in [
+        ("param k 3", "k", "param k = 3"),
+        ("let c 2 * k", "c", "let c = 2 * k"),
+        (
+            "body car: rigid { mass 36000 bounce z }",
+            "mass",
+            "mass = 36000",
+        ),
+        (
+            "vertical s { between car and w at = 0 stiffness 1e6 damping = 2 }",
+            "stiffness",
+            "stiffness = 1e6",
+        ),
+    ] {
+        let e = messages(&format!("{text}\nparam after = 1\n"));
+        assert_eq!(e.len(), 1, "{text}: {e:?}");
+        assert_eq!(e[0].0, format!("expected `=` after `{key}`"));
+        assert_eq!(e[0].1, format!("write `{fixed}`"));
+    }
+    // Nothing like a value after the key: the plain error.
+    let e = messages("body car: rigid { mass }");
+    assert_eq!(e.len(), 1, "{e:?}");
+    assert_eq!(e[0].0, "expected `=` after `mass`, found `}`");
+}

@@ -28,8 +28,8 @@ impl Resolver<'_> {
     }
 
     pub(super) fn declare_param(&mut self, names: &mut HashMap<String, Span>, name: &Name) {
-        let keyword = crate::parser::ITEMS.contains(&name.text.as_str());
-        if keyword || RESERVED.contains(&name.text.as_str()) || name.text.starts_with("__") {
+        // A declaration keyword is refused by the parser, wherever it names something.
+        if RESERVED.contains(&name.text.as_str()) || name.text.starts_with("__") {
             self.err(
                 Code::ReservedName,
                 name.span,
