@@ -40,6 +40,8 @@ pub mod suggest;
 pub mod tape;
 pub mod values;
 
+use std::collections::HashMap;
+
 pub use assemble::{SymMatrix, SymbolicSystem};
 pub use codes::Code;
 pub use compose::{Composed, FsLoader, Loader, MemoryLoader};
@@ -166,6 +168,7 @@ fn finish(composed: Composed, mut errors: Vec<Diagnostic>) -> Result<CheckedMode
             Ok(CheckedModel { vehicle, symbolic })
         }
         _ => {
+            let mut errors = merge_repeated(&composed.sources, errors);
             errors.sort_by_key(|d| d.span.start);
             Err(Diagnostics {
                 sources: composed.sources,
@@ -173,4 +176,45 @@ fn finish(composed: Composed, mut errors: Vec<Diagnostic>) -> Result<CheckedMode
             })
         }
     }
+}
+
+/// One diagnostic per mistake: those of one code and message at one place of the text (in
+/// an assembly, once per instance and per use of an argument) become the first, which then,
+/// if they were in several instances, stands at the definition with a note naming them.
+fn merge_repeated(sources: &SourceMap, errors: Vec<Diagnostic>) -> Vec<Diagnostic> {
+    let mut first: HashMap<(Code, String, usize, usize), usize> = HashMap::new();
+    let mut merged: Vec<(Diagnostic, Vec<(String, String)>)> = Vec::new();
+    for d in errors {
+        let start = sources.unshifted(d.span.start);
+        let key = (d.code, d.message.clone(), start, d.span.end - d.span.start);
+        let instance = sources.locate(d.span.start).and_then(|l| {
+            l.chain
+                .last()
+                .map(|f| (f.instance.clone(), f.assembly.clone()))
+        });
+        let at = *first.entry(key).or_insert_with(|| {
+            merged.push((d, Vec::new()));
+            merged.len() - 1
+        });
+        let instances = &mut merged[at].1;
+        if let Some(i) = instance.filter(|i| !instances.contains(i)) {
+            instances.push(i);
+        }
+    }
+    merged
+        .into_iter()
+        .map(|(mut d, instances)| {
+            if instances.len() > 1 {
+                let start = sources.unshifted(d.span.start);
+                d.span = Span::new(start, start + (d.span.end - d.span.start));
+                let names: Vec<String> = instances.iter().map(|(i, _)| format!("`{i}`")).collect();
+                d.notes.push(format!(
+                    "in instances {} of `{}`",
+                    names.join(", "),
+                    instances[0].1
+                ));
+            }
+            d
+        })
+        .collect()
 }

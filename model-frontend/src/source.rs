@@ -54,6 +54,8 @@ pub struct Location<'m> {
 #[derive(Debug, Clone, Default)]
 pub struct SourceMap {
     files: Vec<SourceFile>,
+    /// The offset of each file's own region.
+    file_starts: Vec<usize>,
     regions: Vec<Region>,
     next: usize,
 }
@@ -73,7 +75,9 @@ impl SourceMap {
             name: name.to_string(),
             text: text.to_string(),
         });
-        self.region(text.len(), file, 0, None, None)
+        let start = self.region(text.len(), file, 0, None, None);
+        self.file_starts.push(start);
+        start
     }
 
     /// A new region holding a copy of `definition` for an instance (`frame`); returns the
@@ -146,6 +150,15 @@ impl SourceMap {
         })
     }
 
+    /// The offset of the text at `at` in its file's own region: in an instance's copy of a
+    /// definition, the definition's.
+    pub fn unshifted(&self, at: usize) -> usize {
+        match self.find(at) {
+            Some(r) if r.frame.is_some() => self.file_starts[r.file] + r.offset + (at - r.start),
+            _ => at,
+        }
+    }
+
     /// `file:line:col` of an offset.
     pub fn position(&self, at: usize) -> String {
         match self.locate(at) {
@@ -203,5 +216,7 @@ mod tests {
         assert_eq!(&l.file.text[l.offset..l.offset + 1], "w");
         assert_eq!(l.chain, vec![&frame]);
         assert!(!map.same_place(b + 17, at));
+        assert_eq!(map.unshifted(at), b + 17);
+        assert_eq!(map.unshifted(5), 5);
     }
 }

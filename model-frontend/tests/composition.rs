@@ -366,15 +366,16 @@ fn an_error_inside_an_assembly_shows_the_chain_of_instances() {
         "stiffness = ks damping = cs",
         "stiffness = kss damping = cs",
     );
-    // One error per instance, each with its own chain.
-    assert_eq!(d.errors.len(), 2, "{d}");
-    let r = d.render(&d.errors[1]);
+    // One error for the one mistake, naming the instances it is in.
+    assert_eq!(d.errors.len(), 1, "{d}");
+    let r = d.render(&d.errors[0]);
     assert!(r.contains("unknown parameter `kss`"), "{r}");
     assert!(r.contains("--> base.rv:18:"), "{r}");
     assert!(
-        r.contains("= note: in instance rear of bogie, at base.rv:21:1"),
+        r.contains("= note: in instances `front`, `rear` of `bogie`"),
         "{r}"
     );
+    assert!(!r.contains("in instance "), "{r}");
 
     // Nested: the innermost instance first.
     let bad = BASE.replacen(
@@ -536,4 +537,43 @@ fn a_byte_order_mark_at_the_start_of_any_file_is_skipped() {
     assert_eq!(model_frontend::decode("v.rv", &bytes).unwrap(), "vehicle");
     let d = model_frontend::decode("v.rv", b"\xEF\xBB\xBFab\xE4").unwrap_err();
     assert!(d.to_string().contains("--> v.rv:1:3"), "{d}");
+}
+
+#[test]
+fn a_mistake_reached_many_times_is_one_error_per_place() {
+    // `x` is used four times in the assembly: one error at the argument's value.
+    let d = base_with(
+        "use bogie front(x = a, car = carbody)",
+        "use bogie front(x = acc, car = carbody)",
+    );
+    assert_eq!(d.errors.len(), 1, "{d}");
+    assert!(
+        d.errors[0].message.contains("unknown parameter `acc`"),
+        "{d}"
+    );
+    assert!(d.to_string().contains("--> base.rv:20:21"), "{d}");
+    // A body argument misspelt in both uses: two places, two errors, in source order.
+    let d = base_with(
+        "car = carbody)\nuse bogie rear(x = -a, car = carbody)",
+        "car = carbdy)\nuse bogie rear(x = -a, car = carbdy)",
+    );
+    let lines: Vec<String> = d.errors.iter().map(|e| d.location(e)).collect();
+    assert_eq!(lines, ["base.rv:20:30", "base.rv:21:30"], "{d}");
+    assert!(
+        d.errors.iter().all(|e| e.message.contains("`carbdy`")),
+        "{d}"
+    );
+    // Two mistakes in both instances: two errors, each once.
+    let d2 = base_with(
+        "at = x stiffness = ks damping = cs",
+        "at = x stiffness = kq damping = cq",
+    );
+    assert_eq!(d2.errors.len(), 2, "{d2}");
+    for e in &d2.errors {
+        assert!(
+            d2.render(e)
+                .contains("in instances `front`, `rear` of `bogie`"),
+            "{d2}"
+        );
+    }
 }
