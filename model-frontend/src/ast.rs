@@ -76,9 +76,9 @@ pub enum Item {
     Extends(Extends),
     /// `without NAME, NAME, ..`: items of the base removed by name.
     Without(Vec<Name>),
-    /// `assembly NAME(ARG, ..) { ITEMS }`: a template.
+    /// `assembly NAME(ARG, ARG = DEFAULT, ..) { ITEMS }`: a template.
     Assembly(Box<AssemblyDecl>),
-    /// `use ASSEMBLY INSTANCE(ARG = EXPR, ..)`: an instance of a template.
+    /// `use ASSEMBLY INSTANCE(EXPR, .., ARG = EXPR, ..)`: an instance of a template.
     Use(UseDecl),
 }
 
@@ -131,8 +131,9 @@ pub struct Extends {
 pub struct AssemblyDecl {
     /// Its name.
     pub name: Name,
-    /// The arguments' names, in order.
-    pub args: Vec<Name>,
+    /// The arguments' names, in order, each with its default (an expression in the
+    /// vehicle's scope, substituted like a value given).
+    pub args: Vec<(Name, Option<Expr>)>,
     /// Bodies, inputs, elements, outputs and nested `use`s.
     pub items: Vec<Item>,
     /// From `assembly` to the closing `}`.
@@ -146,8 +147,8 @@ pub struct UseDecl {
     pub assembly: Name,
     /// The instance's name: the prefix of its items.
     pub instance: Name,
-    /// The arguments, as written.
-    pub args: Vec<(Name, Expr)>,
+    /// The arguments, as written: by position (no name) or by name.
+    pub args: Vec<(Option<Name>, Expr)>,
     /// From `use` to the closing `)`.
     pub span: Span,
 }

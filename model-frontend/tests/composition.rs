@@ -577,3 +577,92 @@ fn a_mistake_reached_many_times_is_one_error_per_place() {
         );
     }
 }
+
+/// `BASE` with its bogie given a default secondary stiffness, and `front` and `rear` used as
+/// `uses` say.
+fn with_defaults(uses: &str) -> String {
+    BASE.replace(
+        "assembly bogie(x, car) {",
+        "assembly bogie(x, car, kz = 2 * ks, cz = cs) {",
+    )
+    .replace("stiffness = ks damping = cs", "stiffness = kz damping = cz")
+    .replace(
+        "use bogie front(x = a, car = carbody)\nuse bogie rear(x = -a, car = carbody)\n",
+        uses,
+    )
+}
+
+#[test]
+fn arguments_go_by_position_or_name_and_defaults_fill_the_rest() {
+    let plain = ok("base.rv", BASE, &[]);
+    // Defaults, in the vehicle's scope: `kz = 2 * ks` given as `ks` by one instance.
+    let text = with_defaults(
+        "use bogie front(a, carbody, kz = ks)\nuse bogie rear(car = carbody, x = -a, kz = ks)\n",
+    );
+    let m = ok("base.rv", &text, &[]);
+    assert_eq!(names(&m), names(&plain));
+    assert_eq!(m.symbolic_text(), plain.symbolic_text());
+    let doubled = ok(
+        "base.rv",
+        &with_defaults("use bogie front(a, carbody)\nuse bogie rear(-a, carbody, ks, cs)\n"),
+        &[],
+    );
+    let k = |m: &CheckedModel| m.symbolic.k.get(0, 0).eval(&m.defaults());
+    // The carbody's bounce stiffness: two secondaries of ks each, or 2 ks and ks.
+    assert_eq!(k(&plain), 2.0 * 5e5);
+    assert_eq!(k(&doubled), 3.0 * 5e5);
+    // `expand` substitutes the defaults and computes the same.
+    let flat = expand("base.rv", &text, &mut loader(&[])).unwrap();
+    let again = ok("flat.rv", &flat, &[]);
+    assert_eq!(again.symbolic_text(), m.symbolic_text());
+    let flat = expand(
+        "base.rv",
+        &with_defaults("use bogie front(a, carbody)\nuse bogie rear(-a, carbody, ks, cs)\n"),
+        &mut loader(&[]),
+    )
+    .unwrap();
+    assert!(flat.contains("stiffness = 2 * ks damping = cs"), "{flat}");
+    assert_eq!(k(&ok("flat.rv", &flat, &[])), k(&doubled));
+}
+
+#[test]
+fn misplaced_repeated_and_missing_arguments_are_errors() {
+    for (uses, message, at) in [
+        (
+            "use bogie front(x = a, carbody)",
+            "an argument by position after `x`, given by name",
+            "base.rv:20:24",
+        ),
+        (
+            "use bogie front(a, carbody, ks, cs, 1, 2)",
+            "6 arguments by position for the 4 of `bogie`",
+            "base.rv:20:37",
+        ),
+        (
+            "use bogie front(a, carbody, x = 1)",
+            "argument `x` given twice: by position and by name",
+            "base.rv:20:29",
+        ),
+        (
+            "use bogie front(a, kz = ks)",
+            "instance `front` of `bogie` is missing argument `car`",
+            "base.rv:20:11",
+        ),
+    ] {
+        let text = with_defaults(&format!("{uses}\nuse bogie rear(-a, carbody)\n"));
+        let d = errors("base.rv", &text, &[]);
+        assert_eq!(d.errors.len(), 1, "{d}");
+        assert_eq!(d.errors[0].message, message, "{d}");
+        assert_eq!(d.location(&d.errors[0]), at, "{d}");
+    }
+    let d = errors(
+        "base.rv",
+        &with_defaults("use bogie front(a)\nuse bogie rear(-a, carbody)\n"),
+        &[],
+    );
+    assert_eq!(
+        d.errors[0].help.as_deref(),
+        Some("write `use bogie front(x = .., car = ..)`"),
+        "{d}"
+    );
+}

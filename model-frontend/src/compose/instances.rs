@@ -243,13 +243,40 @@ impl Composer<'_> {
         out
     }
 
-    /// The arguments of a `use` by name, or `None` after reporting unknown, repeated and
-    /// missing ones.
+    /// The arguments of a `use` by name (given by position, then by name, else their
+    /// defaults), or `None` after reporting unknown, misplaced, repeated and missing ones.
     fn arguments(&mut self, a: &AssemblyDecl, u: &UseDecl) -> Option<HashMap<String, Expr>> {
         let before = self.errors.len();
-        let expected: Vec<&str> = a.args.iter().map(|n| n.text.as_str()).collect();
+        let expected: Vec<&str> = a.args.iter().map(|(n, _)| n.text.as_str()).collect();
         let mut args = HashMap::new();
+        let mut by_position = 0;
+        let mut first_named: Option<&Name> = None;
+        let mut extra: Vec<&Expr> = Vec::new();
         for (name, value) in &u.args {
+            let Some(name) = name else {
+                if let Some(named) = first_named {
+                    self.errors.push(
+                        Diagnostic::error(
+                            Code::Arguments,
+                            value.span,
+                            format!(
+                                "an argument by position after `{}`, given by name",
+                                named.text
+                            ),
+                        )
+                        .with_help(
+                            "give the arguments by position first, then by name (`NAME = EXPR`)",
+                        ),
+                    );
+                } else if let Some(arg) = expected.get(by_position) {
+                    args.insert(arg.to_string(), value.clone());
+                    by_position += 1;
+                } else {
+                    extra.push(value);
+                }
+                continue;
+            };
+            first_named.get_or_insert(name);
             if !expected.contains(&name.text.as_str()) {
                 let help = if expected.is_empty() {
                     format!("`{}` takes no arguments", a.name.text)
@@ -265,14 +292,43 @@ impl Composer<'_> {
                     .suggesting(&name.text, &expected, help),
                 );
             } else if args.insert(name.text.clone(), value.clone()).is_some() {
+                let positional = expected[..by_position].contains(&name.text.as_str());
                 self.errors.push(
                     Diagnostic::error(
                         Code::Arguments,
                         name.span,
-                        format!("argument `{}` given twice", name.text),
+                        format!(
+                            "argument `{}` given twice{}",
+                            name.text,
+                            if positional {
+                                ": by position and by name"
+                            } else {
+                                ""
+                            }
+                        ),
                     )
                     .with_help("give each argument once"),
                 );
+            }
+        }
+        if let (Some(first), Some(last)) = (extra.first(), extra.last()) {
+            self.errors.push(
+                Diagnostic::error(
+                    Code::Arguments,
+                    first.span.to(last.span),
+                    format!(
+                        "{} arguments by position for the {} of `{}`",
+                        expected.len() + extra.len(),
+                        expected.len(),
+                        a.name.text
+                    ),
+                )
+                .with_help(format!("its arguments: {}", expected.join(", "))),
+            );
+        }
+        for (name, default) in &a.args {
+            if let (false, Some(d)) = (args.contains_key(&name.text), default) {
+                args.insert(name.text.clone(), d.clone());
             }
         }
         let missing: Vec<&str> = expected
@@ -280,7 +336,8 @@ impl Composer<'_> {
             .copied()
             .filter(|n| !args.contains_key(*n))
             .collect();
-        if !missing.is_empty() {
+        // After a misplaced or unknown argument, one missing is that same mistake.
+        if !missing.is_empty() && self.errors.len() == before {
             self.errors.push(
                 Diagnostic::error(
                     Code::Arguments,
@@ -301,9 +358,10 @@ impl Composer<'_> {
                     "write `use {} {}({})`",
                     a.name.text,
                     u.instance.text,
-                    expected
+                    a.args
                         .iter()
-                        .map(|n| format!("{n} = .."))
+                        .filter(|(_, default)| default.is_none())
+                        .map(|(n, _)| format!("{} = ..", n.text))
                         .collect::<Vec<_>>()
                         .join(", ")
                 )),

@@ -78,7 +78,14 @@ fn item_text(out: &mut String, item: &Item) {
             let _ = writeln!(out, "without {}", names.join(", "));
         }
         Item::Assembly(a) => {
-            let args: Vec<&str> = a.args.iter().map(|n| n.text.as_str()).collect();
+            let args: Vec<String> = a
+                .args
+                .iter()
+                .map(|(n, default)| match default {
+                    Some(d) => format!("{} = {}", n.text, expr(d)),
+                    None => n.text.clone(),
+                })
+                .collect();
             let _ = writeln!(out, "assembly {}({}) {{", a.name.text, args.join(", "));
             for i in &a.items {
                 item_text(out, i);
@@ -89,7 +96,10 @@ fn item_text(out: &mut String, item: &Item) {
             let args: Vec<String> = u
                 .args
                 .iter()
-                .map(|(n, e)| format!("{} = {}", n.text, expr(e)))
+                .map(|(n, e)| match n {
+                    Some(n) => format!("{} = {}", n.text, expr(e)),
+                    None => expr(e),
+                })
                 .collect();
             let _ = writeln!(
                 out,

@@ -78,8 +78,11 @@ pub(crate) fn walk_item<V: VisitMut + ?Sized>(v: &mut V, item: &mut Item) {
         Item::Assembly(a) => {
             v.span(&mut a.name.span);
             v.span(&mut a.span);
-            for n in &mut a.args {
+            for (n, default) in &mut a.args {
                 v.span(&mut n.span);
+                if let Some(d) = default {
+                    v.expr(d);
+                }
             }
             for i in &mut a.items {
                 walk_item(v, i);
@@ -90,7 +93,9 @@ pub(crate) fn walk_item<V: VisitMut + ?Sized>(v: &mut V, item: &mut Item) {
             v.span(&mut u.instance.span);
             v.span(&mut u.span);
             for (n, e) in &mut u.args {
-                v.span(&mut n.span);
+                if let Some(n) = n {
+                    v.span(&mut n.span);
+                }
                 v.expr(e);
             }
         }

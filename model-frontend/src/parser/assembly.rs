@@ -3,15 +3,23 @@
 use super::*;
 
 impl Parser<'_> {
-    /// `assembly NAME(ARG, ..) { ITEMS }` after its keyword.
+    /// `assembly NAME(ARG, ARG = DEFAULT, ..) { ITEMS }` after its keyword.
     pub(super) fn assembly(&mut self, kw_span: Span) -> PResult<AssemblyDecl> {
         let name = self.name("the assembly's name", "an assembly")?;
         let open = self.expect_punct('(')?;
         let mut args = Vec::new();
         if !self.is_punct(')') {
-            args.push(self.name("an argument's name", "an argument")?);
-            while self.eat_punct(',') {
-                args.push(self.name("an argument's name", "an argument")?);
+            loop {
+                let name = self.name("an argument's name", "an argument")?;
+                let default = if self.eat_punct('=') {
+                    Some(self.expr()?)
+                } else {
+                    None
+                };
+                args.push((name, default));
+                if !self.eat_punct(',') {
+                    break;
+                }
             }
         }
         self.expect_close(open, ')', "assembly's arguments")?;
@@ -42,7 +50,7 @@ impl Parser<'_> {
         })
     }
 
-    /// `use ASSEMBLY INSTANCE(ARG = EXPR, ..)` after its keyword.
+    /// `use ASSEMBLY INSTANCE(EXPR, .., ARG = EXPR, ..)` after its keyword.
     pub(super) fn use_decl(&mut self, kw_span: Span) -> PResult<UseDecl> {
         let assembly = self.name("the assembly's name", "an assembly")?;
         let instance = self.name("the instance's name", "an instance")?;
@@ -50,8 +58,15 @@ impl Parser<'_> {
         let mut args = Vec::new();
         if !self.is_punct(')') {
             loop {
-                let name = self.name("an argument's name", "an argument")?;
-                self.expect_punct('=')?;
+                // `NAME = EXPR` by name, else an expression by position.
+                let name = match self.peek_ident() {
+                    Some(_) if self.next_is_punct('=') => {
+                        let name = self.name("an argument's name", "an argument")?;
+                        self.bump();
+                        Some(name)
+                    }
+                    _ => None,
+                };
                 let value = self.expr()?;
                 args.push((name, value));
                 if !self.eat_punct(',') {

@@ -246,3 +246,31 @@ fn a_missing_equals_sign_shows_the_fixed_text() {
     assert_eq!(e.len(), 1, "{e:?}");
     assert_eq!(e[0].0, "expected `=` after `mass`, found `}`");
 }
+
+#[test]
+fn arguments_have_defaults_and_go_by_position_or_name() {
+    let f = ok("assembly b(x, car, kz = 2 * k, trail) { }\nuse b front(2.5, carbody, kz = 2e6)");
+    let Item::Assembly(a) = &f.items[0] else {
+        panic!()
+    };
+    let defaults: Vec<bool> = a.args.iter().map(|(_, d)| d.is_some()).collect();
+    assert_eq!(defaults, [false, false, true, false]);
+    let Item::Use(u) = &f.items[1] else { panic!() };
+    let named: Vec<Option<&str>> = u
+        .args
+        .iter()
+        .map(|(n, _)| n.as_ref().map(|n| n.text.as_str()))
+        .collect();
+    assert_eq!(named, [None, None, Some("kz")]);
+    // Printed back, they parse to the same.
+    let printed = crate::compose::print(&f, "");
+    assert!(
+        printed.contains("assembly b(x, car, kz = 2 * k, trail) {"),
+        "{printed}"
+    );
+    assert!(
+        printed.contains("use b front(2.5, carbody, kz = 2000000)"),
+        "{printed}"
+    );
+    assert_eq!(crate::compose::print(&ok(&printed), ""), printed);
+}
