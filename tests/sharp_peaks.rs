@@ -33,7 +33,7 @@ fn is_undamped_mode(e: &AnalysisError) -> bool {
     matches!(
         e,
         AnalysisError::Unbounded(Unbounded::UndampedMode { dof, output, .. })
-            if dof == "z" && output == "body"
+            if dof == "z" && output == "top"
     )
 }
 
@@ -74,7 +74,7 @@ fn an_undamped_mode_is_unbounded_under_every_method_and_analysis() {
         &[],
         "c",
         (0.0, 10.0),
-        "body",
+        "top",
         kmh(100.0),
         &OreB176::default(),
         &RmsOptions::default(),
@@ -167,7 +167,7 @@ fn the_quadrature_refuses_what_double_precision_cannot_give_it() {
     let model = sdof();
     let e = rms(&model, 1e-7, &opts(RmsMethod::Quadrature)).unwrap_err();
     assert!(
-        matches!(e, AnalysisError::NotConverged { ref output, .. } if output == "body"),
+        matches!(e, AnalysisError::NotConverged { ref output, .. } if output == "top"),
         "{e}"
     );
     assert_eq!(e.kind(), ErrorKind::Analysis);

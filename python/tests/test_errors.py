@@ -23,7 +23,7 @@ def test_a_bad_file_raises_model_error_with_the_rendered_diagnostics(tmp_path, c
         "body car: rigid { bounce z }\n"
         "input track at 0\n"
         "vertical spring { between car and track at = 0 stiffness = 1e5 }\n"
-        "output body on car at 0\n"
+        "output top on car at 0\n"
     )
     with pytest.raises(railvib.ModelError) as e:
         railvib.load(bad)
@@ -116,5 +116,5 @@ def test_an_unconverged_quadrature_raises_unless_allowed(cli):
     m = railvib.load(SDOF)
     with pytest.raises(railvib.AnalysisError, match="did not converge"):
         m.rms(100.0, set={"c": 1e-6}, method="quadrature")
-    value = m.rms(100.0, set={"c": 1e-6}, method="quadrature", allow_unconverged=True)["body"]
+    value = m.rms(100.0, set={"c": 1e-6}, method="quadrature", allow_unconverged=True)["top"]
     assert abs(value / 4703.064 - 1.0) < 1e-5, value

@@ -66,8 +66,6 @@ impl Parser<'_> {
         }
     }
 
-    /// A token where one of `allowed` should be: "did you mean" for a near-miss word, else
-
     fn recover_in_block(&mut self, keys: &[&str]) {
         let mut depth = 0usize;
         loop {

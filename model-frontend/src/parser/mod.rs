@@ -365,6 +365,7 @@ impl Parser<'_> {
         Err(Failed)
     }
 
+    /// A token where one of `allowed` should be: "did you mean" for a near-miss word, else
     /// the `listed` valid ones.
     fn misplaced(
         &mut self,
