@@ -186,7 +186,12 @@ fn merge_repeated(sources: &SourceMap, errors: Vec<Diagnostic>) -> Vec<Diagnosti
     let mut merged: Vec<(Diagnostic, Vec<(String, String)>)> = Vec::new();
     for d in errors {
         let start = sources.unshifted(d.span.start);
-        let key = (d.code, d.message.clone(), start, d.span.end - d.span.start);
+        let key = (
+            d.code,
+            d.message.clone(),
+            start,
+            d.span.end.saturating_sub(d.span.start),
+        );
         let instance = sources.locate(d.span.start).and_then(|l| {
             l.chain
                 .last()
@@ -206,7 +211,7 @@ fn merge_repeated(sources: &SourceMap, errors: Vec<Diagnostic>) -> Vec<Diagnosti
         .map(|(mut d, instances)| {
             if instances.len() > 1 {
                 let start = sources.unshifted(d.span.start);
-                d.span = Span::new(start, start + (d.span.end - d.span.start));
+                d.span = Span::new(start, start + d.span.end.saturating_sub(d.span.start));
                 let names: Vec<String> = instances.iter().map(|(i, _)| format!("`{i}`")).collect();
                 d.notes.push(format!(
                     "in instances {} of `{}`",
