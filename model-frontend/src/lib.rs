@@ -41,6 +41,8 @@ pub mod tape;
 pub mod units;
 pub mod values;
 
+use std::collections::HashMap;
+
 pub use assemble::{SymMatrix, SymbolicSystem};
 pub use codes::Code;
 pub use compose::{Composed, FsLoader, Loader, MemoryLoader};
@@ -90,9 +92,11 @@ pub const MAX_COORDINATES: usize = 256;
 /// that a model at both limits takes about 100 MB and a second to check.
 pub const MAX_ELEMENTS: usize = 10_000;
 
-/// The text of a vehicle file read as bytes: UTF-8, or a diagnostic at the first bad byte
-/// (`invalid UTF-8 (byte 0xE4)`, with its line and column).
+/// The text of a vehicle file read as bytes, a byte-order mark at its start skipped: UTF-8,
+/// or a diagnostic at the first bad byte (`invalid UTF-8 (byte 0xE4)`, with its line and
+/// column).
 pub fn decode<'b>(file_name: &str, bytes: &'b [u8]) -> Result<&'b str, Diagnostics> {
+    let bytes = bytes.strip_prefix("\u{FEFF}".as_bytes()).unwrap_or(bytes);
     std::str::from_utf8(bytes).map_err(|e| {
         let at = e.valid_up_to();
         let error = Diagnostic::error(
@@ -165,6 +169,7 @@ fn finish(composed: Composed, mut errors: Vec<Diagnostic>) -> Result<CheckedMode
             Ok(CheckedModel { vehicle, symbolic })
         }
         _ => {
+            let mut errors = merge_repeated(&composed.sources, errors);
             errors.sort_by_key(|d| d.span.start);
             Err(Diagnostics {
                 sources: composed.sources,
@@ -172,4 +177,50 @@ fn finish(composed: Composed, mut errors: Vec<Diagnostic>) -> Result<CheckedMode
             })
         }
     }
+}
+
+/// One diagnostic per mistake: those of one code and message at one place of the text (in
+/// an assembly, once per instance and per use of an argument) become the first, which then,
+/// if they were in several instances, stands at the definition with a note naming them.
+fn merge_repeated(sources: &SourceMap, errors: Vec<Diagnostic>) -> Vec<Diagnostic> {
+    let mut first: HashMap<(Code, String, usize, usize), usize> = HashMap::new();
+    let mut merged: Vec<(Diagnostic, Vec<(String, String)>)> = Vec::new();
+    for d in errors {
+        let start = sources.unshifted(d.span.start);
+        let key = (
+            d.code,
+            d.message.clone(),
+            start,
+            d.span.end.saturating_sub(d.span.start),
+        );
+        let instance = sources.locate(d.span.start).and_then(|l| {
+            l.chain
+                .last()
+                .map(|f| (f.instance.clone(), f.assembly.clone()))
+        });
+        let at = *first.entry(key).or_insert_with(|| {
+            merged.push((d, Vec::new()));
+            merged.len() - 1
+        });
+        let instances = &mut merged[at].1;
+        if let Some(i) = instance.filter(|i| !instances.contains(i)) {
+            instances.push(i);
+        }
+    }
+    merged
+        .into_iter()
+        .map(|(mut d, instances)| {
+            if instances.len() > 1 {
+                let start = sources.unshifted(d.span.start);
+                d.span = Span::new(start, start + d.span.end.saturating_sub(d.span.start));
+                let names: Vec<String> = instances.iter().map(|(i, _)| format!("`{i}`")).collect();
+                d.notes.push(format!(
+                    "in instances {} of `{}`",
+                    names.join(", "),
+                    instances[0].1
+                ));
+            }
+            d
+        })
+        .collect()
 }

@@ -366,15 +366,16 @@ fn an_error_inside_an_assembly_shows_the_chain_of_instances() {
         "stiffness = ks damping = cs",
         "stiffness = kss damping = cs",
     );
-    // One error per instance, each with its own chain.
-    assert_eq!(d.errors.len(), 2, "{d}");
-    let r = d.render(&d.errors[1]);
+    // One error for the one mistake, naming the instances it is in.
+    assert_eq!(d.errors.len(), 1, "{d}");
+    let r = d.render(&d.errors[0]);
     assert!(r.contains("unknown parameter `kss`"), "{r}");
     assert!(r.contains("--> base.rv:18:"), "{r}");
     assert!(
-        r.contains("= note: in instance rear of bogie, at base.rv:21:1"),
+        r.contains("= note: in instances `front`, `rear` of `bogie`"),
         "{r}"
     );
+    assert!(!r.contains("in instance "), "{r}");
 
     // Nested: the innermost instance first.
     let bad = BASE.replacen(
@@ -502,4 +503,166 @@ fn a_base_over_the_size_limit_is_refused_like_the_file_itself() {
     let r = d.render(&d.errors[0]);
     assert!(r.contains("vehicle files may be at most 1048576"), "{r}");
     assert!(r.contains("--> huge.rv:1:1"), "{r}");
+}
+
+#[test]
+fn a_byte_order_mark_at_the_start_of_any_file_is_skipped() {
+    const BOM: &str = "\u{FEFF}";
+    let variant = format!("{BOM}vehicle v \"a variant\"\nextends \"bom.rv\"\nparam ks = 6e5\n");
+    let base = format!("{BOM}{BASE}");
+    let m = ok("v.rv", &variant, &[("bom.rv", &base)]);
+    assert_eq!(m.vehicle.name, "v");
+    // Columns are counted from after the mark.
+    let d = errors("v.rv", &format!("{BOM}vehicl v \"\"\n"), &[]);
+    assert!(d.render(&d.errors[0]).contains("--> v.rv:1:1"), "{d}");
+    let bases = [("bom.rv", base.as_str())];
+    let d = errors(
+        "v.rv",
+        &variant.replace("param ks", "param ks = 1 kss"),
+        &bases,
+    );
+    assert!(d.to_string().contains("--> v.rv:3:"), "{d}");
+    // Anywhere else it is a character no token starts with.
+    let d = errors(
+        "v.rv",
+        &variant.replace("param ks", &format!("{BOM}param ks")),
+        &bases,
+    );
+    assert_eq!(d.errors.len(), 1, "{d}");
+    assert!(d.errors[0].message.contains("unexpected character"), "{d}");
+    assert!(d.to_string().contains("--> v.rv:3:1"), "{d}");
+    // Read as bytes, the mark is skipped before decoding, and an invalid byte after it is
+    // placed without it.
+    let bytes = format!("{BOM}vehicle").into_bytes();
+    assert_eq!(model_frontend::decode("v.rv", &bytes).unwrap(), "vehicle");
+    let d = model_frontend::decode("v.rv", b"\xEF\xBB\xBFab\xE4").unwrap_err();
+    assert!(d.to_string().contains("--> v.rv:1:3"), "{d}");
+}
+
+#[test]
+fn a_mistake_reached_many_times_is_one_error_per_place() {
+    // `x` is used four times in the assembly: one error at the argument's value.
+    let d = base_with(
+        "use bogie front(x = a, car = carbody)",
+        "use bogie front(x = acc, car = carbody)",
+    );
+    assert_eq!(d.errors.len(), 1, "{d}");
+    assert!(
+        d.errors[0].message.contains("unknown parameter `acc`"),
+        "{d}"
+    );
+    assert!(d.to_string().contains("--> base.rv:20:21"), "{d}");
+    // A body argument misspelt in both uses: two places, two errors, in source order.
+    let d = base_with(
+        "car = carbody)\nuse bogie rear(x = -a, car = carbody)",
+        "car = carbdy)\nuse bogie rear(x = -a, car = carbdy)",
+    );
+    let lines: Vec<String> = d.errors.iter().map(|e| d.location(e)).collect();
+    assert_eq!(lines, ["base.rv:20:30", "base.rv:21:30"], "{d}");
+    assert!(
+        d.errors.iter().all(|e| e.message.contains("`carbdy`")),
+        "{d}"
+    );
+    // Two mistakes in both instances: two errors, each once.
+    let d2 = base_with(
+        "at = x stiffness = ks damping = cs",
+        "at = x stiffness = kq damping = cq",
+    );
+    assert_eq!(d2.errors.len(), 2, "{d2}");
+    for e in &d2.errors {
+        assert!(
+            d2.render(e)
+                .contains("in instances `front`, `rear` of `bogie`"),
+            "{d2}"
+        );
+    }
+}
+
+/// `BASE` with its bogie given a default secondary stiffness, and `front` and `rear` used as
+/// `uses` say.
+fn with_defaults(uses: &str) -> String {
+    BASE.replace(
+        "assembly bogie(x, car) {",
+        "assembly bogie(x, car, kz = 2 * ks, cz = cs) {",
+    )
+    .replace("stiffness = ks damping = cs", "stiffness = kz damping = cz")
+    .replace(
+        "use bogie front(x = a, car = carbody)\nuse bogie rear(x = -a, car = carbody)\n",
+        uses,
+    )
+}
+
+#[test]
+fn arguments_go_by_position_or_name_and_defaults_fill_the_rest() {
+    let plain = ok("base.rv", BASE, &[]);
+    // Defaults, in the vehicle's scope: `kz = 2 * ks` given as `ks` by one instance.
+    let text = with_defaults(
+        "use bogie front(a, carbody, kz = ks)\nuse bogie rear(car = carbody, x = -a, kz = ks)\n",
+    );
+    let m = ok("base.rv", &text, &[]);
+    assert_eq!(names(&m), names(&plain));
+    assert_eq!(m.symbolic_text(), plain.symbolic_text());
+    let doubled = ok(
+        "base.rv",
+        &with_defaults("use bogie front(a, carbody)\nuse bogie rear(-a, carbody, ks, cs)\n"),
+        &[],
+    );
+    let k = |m: &CheckedModel| m.symbolic.k.get(0, 0).eval(&m.defaults());
+    // The carbody's bounce stiffness: two secondaries of ks each, or 2 ks and ks.
+    assert_eq!(k(&plain), 2.0 * 5e5);
+    assert_eq!(k(&doubled), 3.0 * 5e5);
+    // `expand` substitutes the defaults and computes the same.
+    let flat = expand("base.rv", &text, &mut loader(&[])).unwrap();
+    let again = ok("flat.rv", &flat, &[]);
+    assert_eq!(again.symbolic_text(), m.symbolic_text());
+    let flat = expand(
+        "base.rv",
+        &with_defaults("use bogie front(a, carbody)\nuse bogie rear(-a, carbody, ks, cs)\n"),
+        &mut loader(&[]),
+    )
+    .unwrap();
+    assert!(flat.contains("stiffness = 2 * ks damping = cs"), "{flat}");
+    assert_eq!(k(&ok("flat.rv", &flat, &[])), k(&doubled));
+}
+
+#[test]
+fn misplaced_repeated_and_missing_arguments_are_errors() {
+    for (uses, message, at) in [
+        (
+            "use bogie front(x = a, carbody)",
+            "an argument by position after `x`, given by name",
+            "base.rv:20:24",
+        ),
+        (
+            "use bogie front(a, carbody, ks, cs, 1, 2)",
+            "6 arguments by position for the 4 of `bogie`",
+            "base.rv:20:37",
+        ),
+        (
+            "use bogie front(a, carbody, x = 1)",
+            "argument `x` given twice: by position and by name",
+            "base.rv:20:29",
+        ),
+        (
+            "use bogie front(a, kz = ks)",
+            "instance `front` of `bogie` is missing argument `car`",
+            "base.rv:20:11",
+        ),
+    ] {
+        let text = with_defaults(&format!("{uses}\nuse bogie rear(-a, carbody)\n"));
+        let d = errors("base.rv", &text, &[]);
+        assert_eq!(d.errors.len(), 1, "{d}");
+        assert_eq!(d.errors[0].message, message, "{d}");
+        assert_eq!(d.location(&d.errors[0]), at, "{d}");
+    }
+    let d = errors(
+        "base.rv",
+        &with_defaults("use bogie front(a)\nuse bogie rear(-a, carbody)\n"),
+        &[],
+    );
+    assert_eq!(
+        d.errors[0].help.as_deref(),
+        Some("write `use bogie front(x = .., car = ..)`"),
+        "{d}"
+    );
 }
