@@ -1,6 +1,8 @@
-//! Error codes: one per kind of mistake, shown as `error[E0015]` and explained at length by
-//! `railvib explain E0015` (a paragraph, an erroneous example and its correction, each
-//! example checked by the tests to raise the code, or to check cleanly).
+//! Diagnostic codes: one per kind of mistake, shown as `error[E0015]` (or, for what is valid but
+//! likely unintended, `warning[W0001]`) and explained at length by `railvib explain E0015` (a
+//! paragraph, an erroneous example and its correction, each example checked by the tests to
+//! raise the code, or to check cleanly). The errors are numbered `E0001..` and the warnings
+//! `W0001..`, each list from one in declaration order.
 
 use std::fmt;
 
@@ -83,20 +85,67 @@ codes! {
     E0035 UnknownAssembly "`use` of no declared assembly",
     E0036 AssemblyCycle "an assembly that uses itself",
     E0037 Arguments "an instance's arguments that do not match its assembly",
+    W0001 Unused "a parameter or `let` that nothing uses",
+    W0002 InputUnreached "an input that no element reaches",
+    W0003 Unmoved "a body that no chain of elements connects to an input",
+    W0004 OutputUnmoved "an output on a body that no input moves",
+    W0005 UnitOverride "a parameter overriding the base's under another unit",
+    W0006 ZeroElement "an element whose coefficients are all zero",
+}
+
+/// How serious a diagnostic is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Severity {
+    /// The model is refused.
+    Error,
+    /// The model is valid but likely not what was meant (`--deny warnings` refuses it).
+    Warning,
+}
+
+impl Severity {
+    /// `error` or `warning`, as rendered and in JSON.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+        }
+    }
 }
 
 impl Code {
-    /// The code named `E0015` (any case; the `E` and leading zeros may be left out).
+    /// The severity of the code's diagnostics: a warning for the `W` codes.
+    pub fn severity(self) -> Severity {
+        if self.id().starts_with('W') {
+            Severity::Warning
+        } else {
+            Severity::Error
+        }
+    }
+
+    /// The codes of one severity, in numeric order.
+    pub fn of(severity: Severity) -> impl Iterator<Item = Code> {
+        Code::ALL
+            .iter()
+            .copied()
+            .filter(move |c| c.severity() == severity)
+    }
+
+    /// The code named `E0015` or `W0001` (any case; leading zeros may be left out, and the
+    /// `E` of an error).
     pub fn parse(text: &str) -> Option<Code> {
-        let digits = text
-            .strip_prefix(['E', 'e'])
-            .unwrap_or(text)
-            .trim_start_matches('0');
+        let (severity, rest) = match text.strip_prefix(['W', 'w']) {
+            Some(rest) => (Severity::Warning, rest),
+            None => (
+                Severity::Error,
+                text.strip_prefix(['E', 'e']).unwrap_or(text),
+            ),
+        };
+        let digits = rest.trim_start_matches('0');
         if !digits.bytes().all(|b| b.is_ascii_digit()) {
             return None;
         }
         let n: usize = digits.parse().ok()?;
-        Code::ALL.get(n.checked_sub(1)?).copied()
+        Code::of(severity).nth(n.checked_sub(1)?)
     }
 }
 
@@ -112,13 +161,25 @@ mod tests {
 
     #[test]
     fn codes_are_numbered_in_order_from_one() {
-        for (i, c) in Code::ALL.iter().enumerate() {
-            assert_eq!(c.id(), format!("E{:04}", i + 1));
-            assert_eq!(Code::parse(c.id()), Some(*c));
+        for (severity, letter) in [(Severity::Error, 'E'), (Severity::Warning, 'W')] {
+            for (i, c) in Code::of(severity).enumerate() {
+                assert_eq!(c.id(), format!("{letter}{:04}", i + 1));
+                assert_eq!(Code::parse(c.id()), Some(c));
+            }
         }
+        // The errors come first, the warnings after them.
+        let first_warning = Code::ALL
+            .iter()
+            .position(|c| c.severity() == Severity::Warning);
+        assert!(Code::ALL[first_warning.unwrap()..]
+            .iter()
+            .all(|c| c.severity() == Severity::Warning));
         assert_eq!(Code::parse("e15"), Some(Code::UnknownParameter));
         assert_eq!(Code::parse("15"), Some(Code::UnknownParameter));
-        for bad in ["", "E", "E0", "E0999", "X0001", "E00-1", "E+1", "E1.0"] {
+        assert_eq!(Code::parse("w1"), Some(Code::Unused));
+        for bad in [
+            "", "E", "E0", "E0999", "X0001", "E00-1", "E+1", "E1.0", "W", "W0999", "WE1",
+        ] {
             assert_eq!(Code::parse(bad), None, "{bad}");
         }
     }

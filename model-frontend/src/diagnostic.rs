@@ -1,8 +1,8 @@
-//! Diagnostics: source spans, error messages with help, and their caret rendering.
+//! Diagnostics: source spans, error and warning messages with help, and their caret rendering.
 
 use std::fmt;
 
-use crate::codes::Code;
+use crate::codes::{Code, Severity};
 use crate::source::SourceMap;
 
 /// A byte range in a source file.
@@ -35,11 +35,13 @@ pub struct Label {
     pub message: String,
 }
 
-/// One error found in a DSL file.
+/// One error or warning found in a DSL file.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Diagnostic {
     /// Its kind, explained by `railvib explain CODE`.
     pub code: Code,
+    /// An error, or a warning (its code's severity unless denied: [`Diagnostic::denied`]).
+    pub severity: Severity,
     /// What is wrong.
     pub message: String,
     /// Where.
@@ -57,15 +59,35 @@ pub struct Diagnostic {
 impl Diagnostic {
     /// An error of kind `code` at `span`.
     pub fn error(code: Code, span: Span, message: impl Into<String>) -> Self {
+        Self::new(code, Severity::Error, span, message.into())
+    }
+
+    /// A warning of kind `code` (a `W` code) at `span`.
+    pub fn warning(code: Code, span: Span, message: impl Into<String>) -> Self {
+        Self::new(code, Severity::Warning, span, message.into())
+    }
+
+    fn new(code: Code, severity: Severity, span: Span, message: String) -> Self {
         Diagnostic {
             code,
-            message: message.into(),
+            severity,
+            message,
             span,
             help: None,
             labels: Vec::new(),
             notes: Vec::new(),
             suggestion: None,
         }
+    }
+
+    /// A warning made an error by `--deny warnings`, which a note says.
+    pub fn denied(mut self) -> Self {
+        if self.severity == Severity::Warning {
+            self.severity = Severity::Error;
+            self.notes
+                .push("`--deny warnings` makes every warning an error".to_string());
+        }
+        self
     }
 
     /// Adds a secondary label: another place the error involves.
@@ -131,12 +153,14 @@ fn floor_char_boundary(text: &str, mut offset: usize) -> usize {
     offset
 }
 
-/// All errors of one model (its file and every file it extends), rendered together.
+/// All errors of one model (its file and every file it extends), or all its warnings,
+/// rendered together.
 #[derive(Debug, Clone)]
 pub struct Diagnostics {
     /// The files read, to quote the offending lines.
     pub sources: SourceMap,
-    /// The errors, in source order.
+    /// The diagnostics, in source order: the errors of a model refused, or the warnings of
+    /// one checked ([`crate::CheckedModel::warnings`]).
     pub errors: Vec<Diagnostic>,
 }
 
@@ -161,8 +185,9 @@ impl Diagnostics {
         let full = self.render(d);
         let snippet: Vec<&str> = full.lines().skip(2).collect();
         format!(
-            "{}: error[{}]: {}\n{}",
+            "{}: {}[{}]: {}\n{}",
             self.location(d),
+            d.severity.as_str(),
             d.code,
             d.message,
             snippet.join("\n")
@@ -176,12 +201,17 @@ impl Diagnostics {
     }
 
     /// [`Diagnostics::render`] in `style`: with [`Style::Colour`], the ANSI colours of
-    /// rustc (the error and its carets red, the gutter and secondary labels blue, bold).
+    /// rustc (an error and its carets red, a warning's yellow, the gutter and secondary
+    /// labels blue, bold).
     pub fn render_styled(&self, d: &Diagnostic, style: Style) -> String {
         let paint = |code: &str, text: &str| style.paint(code, text);
-        let (red, blue, bold) = ("1;31", "1;34", "1");
-        let heading = format!("error[{}]", d.code);
-        let (Some(at), Some(main)) = (self.sources.locate(d.span.start), self.snippet(d.span))
+        let (blue, bold) = ("1;34", "1");
+        let red = match d.severity {
+            Severity::Error => "1;31",
+            Severity::Warning => "1;33",
+        };
+        let heading = format!("{}[{}]", d.severity.as_str(), d.code);
+        let (Some(_), Some(main)) = (self.sources.locate(d.span.start), self.snippet(d.span))
         else {
             return format!("{}: {}\n", paint(red, &heading), paint(bold, &d.message));
         };
@@ -233,16 +263,30 @@ impl Diagnostics {
         if let Some(help) = &d.help {
             out.push_str(&format!("{pad} {eq} {}: {help}\n", paint(bold, "help")));
         }
-        for frame in at.chain.iter().rev() {
-            out.push_str(&format!(
-                "{pad} {eq} {}: in instance {} of {}, at {}\n",
-                paint(bold, "note"),
-                frame.instance,
-                frame.assembly,
-                self.sources.position(frame.at.start)
-            ));
+        for note in self.instance_notes(d) {
+            out.push_str(&format!("{pad} {eq} {}: {note}\n", paint(bold, "note")));
         }
         out
+    }
+
+    /// For an item of an assembly, the instances it was reached by, innermost first:
+    /// `in instance front of bogie, at FILE:LINE:COL`.
+    pub fn instance_notes(&self, d: &Diagnostic) -> Vec<String> {
+        let Some(at) = self.sources.locate(d.span.start) else {
+            return Vec::new();
+        };
+        at.chain
+            .iter()
+            .rev()
+            .map(|frame| {
+                format!(
+                    "in instance {} of {}, at {}",
+                    frame.instance,
+                    frame.assembly,
+                    self.sources.position(frame.at.start)
+                )
+            })
+            .collect()
     }
 
     /// Every diagnostic rendered in `style`, then the count and the codes that
@@ -255,27 +299,52 @@ impl Diagnostics {
             }
             out.push_str(&self.render_styled(d, style));
         }
-        let n = self.errors.len();
-        out.push_str(&format!(
-            "\n{n} error{} in {}",
-            if n == 1 { "" } else { "s" },
-            self.file()
-        ));
+        out.push_str(&format!("\n{} in {}", self.count(), self.file()));
         let mut codes: Vec<Code> = self.errors.iter().map(|d| d.code).collect();
         codes.sort();
         codes.dedup();
+        let noun = match self.errors.iter().all(|d| d.severity == Severity::Warning) {
+            true => "warning",
+            false => "error",
+        };
         if let Some(first) = codes.first() {
             let listed: Vec<&str> = codes.iter().map(|c| c.id()).collect();
             out.push_str(&format!(
                 "\nFor more on {}, try `railvib explain {first}`.",
                 if codes.len() == 1 {
-                    format!("this error ({first})")
+                    format!("this {noun} ({first})")
                 } else {
-                    format!("these errors ({})", listed.join(", "))
+                    format!("these {noun}s ({})", listed.join(", "))
                 }
             ));
         }
         out
+    }
+
+    /// `2 errors`, `1 warning`, or `1 error and 2 warnings`.
+    pub fn count(&self) -> String {
+        let count = |severity: Severity| {
+            let n = self
+                .errors
+                .iter()
+                .filter(|d| d.severity == severity)
+                .count();
+            let s = if n == 1 { "" } else { "s" };
+            (n, format!("{n} {}{s}", severity.as_str()))
+        };
+        match (count(Severity::Error), count(Severity::Warning)) {
+            ((_, errors), (0, _)) => errors,
+            ((0, _), (_, warnings)) => warnings,
+            ((_, errors), (_, warnings)) => format!("{errors} and {warnings}"),
+        }
+    }
+
+    /// Every diagnostic made an error: the warnings of a model under `--deny warnings`.
+    pub fn denied(self) -> Self {
+        Diagnostics {
+            sources: self.sources,
+            errors: self.errors.into_iter().map(Diagnostic::denied).collect(),
+        }
     }
 
     /// Where a span is: its file, the 1-based line and column (in characters) of its start,

@@ -39,9 +39,10 @@ pub mod source;
 pub mod suggest;
 pub mod tape;
 pub mod values;
+mod warnings;
 
 pub use assemble::{SymMatrix, SymbolicSystem};
-pub use codes::Code;
+pub use codes::{Code, Severity};
 pub use compose::{Composed, FsLoader, Loader, MemoryLoader};
 pub use diagnostic::{Diagnostic, Diagnostics, Label, Place, Span, Style};
 pub use ir::Vehicle;
@@ -51,13 +52,18 @@ pub use read::{read_file, read_file_at_most, read_text, read_text_at_most, ReadE
 pub use source::SourceMap;
 pub use values::{ValueError, Values};
 
-/// A checked vehicle and its symbolic equations of motion.
+/// A checked vehicle, its symbolic equations of motion and its warnings.
 #[derive(Debug, Clone)]
 pub struct CheckedModel {
     /// The checked model.
     pub vehicle: Vehicle,
     /// Its symbolic matrices.
     pub symbolic: SymbolicSystem,
+    /// What is valid but likely unintended (`W` codes, severity [`Severity::Warning`]), in
+    /// source order, over the files read: rendered like errors, and none of them changes a
+    /// result. A model with errors has no warnings: they are looked for after a successful
+    /// check only.
+    pub warnings: Diagnostics,
 }
 
 impl CheckedModel {
@@ -161,7 +167,20 @@ fn finish(composed: Composed, mut errors: Vec<Diagnostic>) -> Result<CheckedMode
     match vehicle {
         Some(vehicle) if errors.is_empty() => {
             let symbolic = assemble::assemble(&vehicle);
-            Ok(CheckedModel { vehicle, symbolic })
+            let found = warnings::find(&warnings::Model {
+                file: &composed.file,
+                vehicle: &vehicle,
+                sources: &composed.sources,
+                overrides: &composed.overrides,
+            });
+            Ok(CheckedModel {
+                vehicle,
+                symbolic,
+                warnings: Diagnostics {
+                    sources: composed.sources,
+                    errors: found,
+                },
+            })
         }
         _ => {
             errors.sort_by_key(|d| d.span.start);

@@ -168,6 +168,12 @@ impl SourceMap {
         }
     }
 
+    /// The index in [`SourceMap::files`] of the file an offset is in. A file's base (the file
+    /// it `extends`) is read after it, so has a greater index.
+    pub fn file_index(&self, at: usize) -> Option<usize> {
+        self.find(at).map(|r| r.file)
+    }
+
     /// 1-based line of an offset within its file.
     pub fn line(&self, at: usize) -> usize {
         self.locate(at)
@@ -202,6 +208,10 @@ mod tests {
         assert_eq!(l.file.name, "b.rv");
         assert_eq!(&l.file.text[l.offset..l.offset + 1], "w");
         assert_eq!(l.chain, vec![&frame]);
+        assert_eq!(
+            (map.file_index(5), map.file_index(b + 4), map.file_index(at)),
+            (Some(0), Some(1), Some(1))
+        );
         assert!(!map.same_place(b + 17, at));
     }
 }

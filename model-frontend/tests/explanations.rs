@@ -1,8 +1,9 @@
-//! Every error code's explanation (`railvib explain CODE`): its heading names the code and
-//! its title, its erroneous example raises that code and no other, and its corrected example
-//! checks cleanly; the base files the examples extend are blocks of their own.
+//! Every code's explanation (`railvib explain CODE`): its heading names the code and its
+//! title, its erroneous example (`rv error`, or `rv warning` for a warning's code) raises
+//! that code and no other, and its corrected example checks with no error and no warning;
+//! the base files the examples extend are blocks of their own.
 
-use model_frontend::{Code, MemoryLoader};
+use model_frontend::{Code, MemoryLoader, Severity};
 
 /// A fenced block of an explanation: its info string and its text.
 struct Block {
@@ -34,14 +35,16 @@ fn blocks(markdown: &str) -> Vec<Block> {
     out
 }
 
-/// The codes of the diagnostics of `text` (none when it checks), with the base files `files`.
-fn codes_of(code: Code, text: &str, files: &[(&str, &str)]) -> Vec<Code> {
+/// The codes of the errors of `text`, or of its warnings when it checks, with the base files
+/// `files`.
+fn codes_of(code: Code, text: &str, files: &[(&str, &str)]) -> Vec<(Code, Severity)> {
     let mut loader = MemoryLoader::new(files.iter().copied());
     let file = format!("{}.rv", code.id());
-    match model_frontend::check_with(&file, text, &mut loader) {
-        Ok(_) => Vec::new(),
-        Err(d) => d.errors.iter().map(|e| e.code).collect(),
-    }
+    let found = match model_frontend::check_with(&file, text, &mut loader) {
+        Ok(m) => m.warnings.errors,
+        Err(d) => d.errors,
+    };
+    found.iter().map(|e| (e.code, e.severity)).collect()
 }
 
 #[test]
@@ -63,10 +66,14 @@ fn every_code_has_an_explanation_whose_examples_check() {
         let (mut erroneous, mut corrected) = (0, 0);
         for b in &blocks {
             let found = codes_of(code, &b.text, &files);
+            let expected = match code.severity() {
+                Severity::Error => "rv error",
+                Severity::Warning => "rv warning",
+            };
             match b.info.as_str() {
-                "rv error" => {
+                info if info == expected => {
                     erroneous += 1;
-                    if found.is_empty() || found.iter().any(|c| *c != code) {
+                    if found.is_empty() || found.iter().any(|c| *c != (code, code.severity())) {
                         problems.push(format!("{code}: the erroneous example raises {found:?}"));
                     }
                 }

@@ -26,7 +26,8 @@ mod visit;
 pub use instances::{MAX_ITEMS, MAX_NESTING};
 pub use loader::{joined, FsLoader, Loader, MemoryLoader};
 pub use print::print;
-use visit::{declared_names, references};
+use visit::declared_names;
+pub(crate) use visit::references;
 
 /// The deepest chain of `extends`.
 pub const MAX_EXTENDS: usize = 32;
@@ -38,6 +39,17 @@ pub struct Composed {
     pub file: File,
     /// Every file read (the one checked first), and the regions of its instances.
     pub sources: SourceMap,
+    /// The base's parameters that a variant overrides (for the warnings).
+    pub overrides: Vec<Override>,
+}
+
+/// A parameter of a base that a variant declares again.
+#[derive(Debug, Clone)]
+pub struct Override {
+    /// The base's declaration.
+    pub base: ParamDecl,
+    /// The variant's, as written (its unit and doc not yet taken from the base's).
+    pub variant: ParamDecl,
 }
 
 /// Composes the file `name` (its text given) with the files it extends, read by `loader`;
@@ -54,6 +66,7 @@ pub fn compose(
         errors,
         stack: Vec::new(),
         expanded: 0,
+        overrides: Vec::new(),
     };
     let flat = c.file(name, text);
     Composed {
@@ -62,6 +75,7 @@ pub fn compose(
             items: flat.items,
         },
         sources: c.sources,
+        overrides: c.overrides,
     }
 }
 
@@ -73,6 +87,7 @@ pub(crate) struct Composer<'l> {
     stack: Vec<String>,
     /// Declarations expanded from assemblies so far.
     pub(crate) expanded: usize,
+    overrides: Vec<Override>,
 }
 
 /// A file's declarations after composition, and the assemblies it and its bases declare.
@@ -165,6 +180,12 @@ impl Composer<'_> {
                 Item::Param(p) => {
                     if let Some(i) = param_index(&entries[..base_len], &p.name.text) {
                         let old = entries[i].item.take();
+                        if let Some(Item::Param(base)) = &old {
+                            self.overrides.push(Override {
+                                base: base.clone(),
+                                variant: p.clone(),
+                            });
+                        }
                         entries[i].item = Some(overridden(old, p));
                     } else {
                         let at = slots.get(&p.name.text).copied().or_else(|| {
