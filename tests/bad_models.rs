@@ -2,7 +2,8 @@
 //! diagnostic its first line expects (`# expect: TEXT`), rendered with file, line, column and
 //! caret, and with as many errors as it has mistakes (`# errors: N` on its second line when
 //! more than one); the renderings are snapshots. The corpus covers every diagnostic of the
-//! compiler and every error code.
+//! compiler and every error code. Its `warnings/` are valid files, each with the one warning
+//! its first line expects, and cover every warning.
 
 use std::path::Path;
 
@@ -11,8 +12,12 @@ fn corpus_dir() -> std::path::PathBuf {
 }
 
 fn corpus() -> Vec<(String, String)> {
-    let dir = corpus_dir();
-    let mut files: Vec<(String, String)> = std::fs::read_dir(&dir)
+    corpus_in(&corpus_dir())
+}
+
+/// The `.rv` files of `dir` (not of its subdirectories), by name.
+fn corpus_in(dir: &Path) -> Vec<(String, String)> {
+    let mut files: Vec<(String, String)> = std::fs::read_dir(dir)
         .unwrap()
         .map(|e| e.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "rv"))
@@ -73,10 +78,73 @@ fn every_bad_file_fails_with_its_diagnostic() {
     }
     // Every error code is raised by some file, except invalid UTF-8 (the corpus is text; its
     // test is in `tests/cli.rs`).
-    for code in model_frontend::Code::ALL {
+    for code in &model_frontend::Code::of(model_frontend::Severity::Error).collect::<Vec<_>>() {
         if !raised.contains(code) && *code != model_frontend::Code::InvalidUtf8 {
             problems.push(format!("no corpus file raises {code} ({})", code.title()));
         }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn every_warned_file_checks_with_its_one_warning() {
+    use model_frontend::Severity;
+    let mut problems = Vec::new();
+    let mut raised = std::collections::BTreeSet::new();
+    let files = corpus_in(&corpus_dir().join("warnings"));
+    for (name, text) in &files {
+        let expect = text
+            .lines()
+            .next()
+            .and_then(|l| l.strip_prefix("# expect: "))
+            .unwrap_or_else(|| panic!("{name}: first line must be `# expect: TEXT`"));
+        let file = format!("{name}.rv");
+        let mut loader = model_frontend::FsLoader::new(corpus_dir().join("warnings"));
+        let warnings = match model_frontend::check_with(&file, text, &mut loader) {
+            Ok(m) => m.warnings,
+            Err(d) => {
+                problems.push(format!("{name} does not check:\n{d}"));
+                continue;
+            }
+        };
+        let rendered = warnings.to_string();
+        raised.extend(warnings.errors.iter().map(|w| w.code));
+        let severities: Vec<Severity> = warnings.errors.iter().map(|w| w.severity).collect();
+        if severities != [Severity::Warning] {
+            problems.push(format!(
+                "{name}: {severities:?} for one warning:\n{rendered}"
+            ));
+        }
+        // Each warning is located and says the fix.
+        if !(rendered.contains(expect)
+            && rendered.contains(&format!("--> {file}:"))
+            && rendered.contains('^')
+            && rendered.contains("= help: "))
+        {
+            problems.push(format!(
+                "{name}: expected `{expect}`, a location and a help in\n{rendered}"
+            ));
+        }
+        insta::assert_snapshot!(format!("warn_{name}"), rendered);
+    }
+    for code in model_frontend::Code::of(Severity::Warning) {
+        if !raised.contains(&code) {
+            problems.push(format!("no corpus file warns {code} ({})", code.title()));
+        }
+    }
+    // A file for every place a warning is raised.
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("model-frontend/src/warnings");
+    let mut sites = 0;
+    for e in std::fs::read_dir(src).unwrap() {
+        let text = std::fs::read_to_string(e.unwrap().path()).unwrap();
+        sites += text.matches("Diagnostic::warning(").count();
+    }
+    assert!(sites >= 6, "{sites}");
+    if files.len() < sites {
+        problems.push(format!(
+            "{} warned files for {sites} warning sites",
+            files.len()
+        ));
     }
     assert!(problems.is_empty(), "{}", problems.join("\n"));
 }

@@ -134,6 +134,15 @@ pub fn check_with(
 /// The model flattened into plain declarations (`railvib expand`), as text that checks and
 /// computes exactly like the original; the model is checked first.
 pub fn expand(file_name: &str, text: &str, loader: &mut dyn Loader) -> Result<String, Diagnostics> {
+    expand_checked(file_name, text, loader).map(|(text, _)| text)
+}
+
+/// [`expand`], with the model checked (and its warnings).
+pub fn expand_checked(
+    file_name: &str,
+    text: &str,
+    loader: &mut dyn Loader,
+) -> Result<(String, CheckedModel), Diagnostics> {
     let (composed, errors) = composed(file_name, text, loader);
     let header = format!(
         "{file_name}, expanded by `railvib expand`: no `extends`, `assembly` or `use` left.\nFiles: {}",
@@ -146,7 +155,7 @@ pub fn expand(file_name: &str, text: &str, loader: &mut dyn Loader) -> Result<St
             .join(", ")
     );
     let text = compose::print(&composed.file, &header);
-    finish(composed, errors).map(|_| text)
+    finish(composed, errors).map(|m| (text, m))
 }
 
 /// Composes a model, with the errors of composition (syntax, sizes, `extends`, instances).

@@ -28,6 +28,58 @@ pub struct ModelArgs {
     /// Set a primary parameter, NAME=VALUE (SI units); repeatable. Derived ones follow.
     #[arg(long = "set", value_name = "NAME=VALUE")]
     pub set: Vec<String>,
+    #[command(flatten)]
+    pub lints: LintArgs,
+}
+
+impl ModelArgs {
+    /// The model named by `--model`; a vehicle file's warnings printed to standard error, or
+    /// under `--deny warnings` its errors. A compiled model's were the macro's to report,
+    /// which cannot (see `model-macro`).
+    pub fn load(&self) -> Result<spec::ModelRef, CliError> {
+        let model = spec::model(&self.model)?;
+        if let spec::ModelRef::Loaded(m) = &model {
+            self.lints.report(&m.checked().warnings)?;
+        }
+        Ok(model)
+    }
+}
+
+/// What the diagnostics a valid model file may have, its warnings, do to a command.
+#[derive(Debug, Args)]
+pub struct LintArgs {
+    /// `--deny warnings`: a vehicle file's warnings are errors (exit 1).
+    #[arg(long, value_enum, value_name = "LINTS")]
+    pub deny: Option<Lints>,
+}
+
+/// The diagnostics `--deny` names.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Lints {
+    /// Every warning (W0001..).
+    Warnings,
+}
+
+impl LintArgs {
+    /// Whether the warnings are errors.
+    pub fn denied(&self) -> bool {
+        self.deny == Some(Lints::Warnings)
+    }
+
+    /// Prints `warnings` to standard error (coloured on a terminal), or, denied, returns
+    /// them as errors.
+    pub fn report(&self, warnings: &model_frontend::Diagnostics) -> Result<(), CliError> {
+        if warnings.errors.is_empty() {
+            return Ok(());
+        }
+        if self.denied() {
+            return Err(CliError::Invalid(warnings.clone().denied()));
+        }
+        use std::io::IsTerminal;
+        let style = model_frontend::Style::for_terminal(std::io::stderr().is_terminal());
+        eprintln!("{}", warnings.render_all(style));
+        Ok(())
+    }
 }
 
 /// The track spectrum.

@@ -7,19 +7,22 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use model_frontend::FsLoader;
 
-use super::args::Format;
+use super::args::{Format, LintArgs};
 use super::error::CliError;
 use super::loaded::print;
 
-/// Parse and check a vehicle file; print every diagnostic (exit 1 on errors).
+/// Parse and check a vehicle file; print every diagnostic, errors or else warnings (exit 1
+/// on errors).
 #[derive(Debug, Args)]
 pub struct CheckArgs {
     /// The vehicle file.
     pub file: PathBuf,
-    /// `table`: the diagnostics as text (coloured on a terminal unless NO_COLOR is set);
-    /// `json`: one document on standard output for editors and scripts.
+    /// `table`: the diagnostics as text on standard error (coloured on a terminal unless
+    /// NO_COLOR is set); `json`: one document on standard output for editors and scripts.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+    #[command(flatten)]
+    pub lints: LintArgs,
 }
 
 /// Reads a vehicle file given on the command line: its name as shown and its text. A file
@@ -41,13 +44,16 @@ fn read(file: &Path) -> Result<(String, String), CliError> {
 pub struct ExpandArgs {
     /// The vehicle file.
     pub file: PathBuf,
+    #[command(flatten)]
+    pub lints: LintArgs,
 }
 
 impl ExpandArgs {
     /// Runs the command.
     pub fn run(&self) -> Result<(), CliError> {
         let (shown, text) = read(&self.file)?;
-        let flat = model_frontend::expand(&shown, &text, &mut FsLoader::new(""))?;
+        let (flat, m) = model_frontend::expand_checked(&shown, &text, &mut FsLoader::new(""))?;
+        self.lints.report(&m.warnings)?;
         print(&flat)
     }
 }
@@ -60,22 +66,38 @@ impl CheckArgs {
                 "check prints text or JSON (--format table|json), not CSV",
             ));
         }
-        let (shown, text) = read(&self.file)?;
         let json = self.format == Format::Json;
-        match model_frontend::check(&shown, &text) {
+        let (shown, text) = match read(&self.file) {
+            Ok(read) => read,
+            Err(CliError::Invalid(d)) if json => return print_json(&d.file().to_string(), &d),
+            Err(e) => return Err(e),
+        };
+        let m = match model_frontend::check(&shown, &text) {
+            Ok(m) if self.lints.denied() && !m.warnings.errors.is_empty() => {
+                Err(m.warnings.denied())
+            }
+            checked => checked,
+        };
+        match m {
             Ok(m) if json => {
                 let v = &m.vehicle;
                 let doc = serde_json::json!({"file": shown, "ok": true, "vehicle": v.name,
-                    "coordinates": v.dofs.len(), "errors": []});
+                    "coordinates": v.dofs.len(), "errors": [],
+                    "warnings": diagnostics_json(&m.warnings)});
                 print(&format!(
                     "{}\n",
                     serde_json::to_string_pretty(&doc).unwrap_or_default()
                 ))
             }
             Ok(m) => {
+                self.lints.report(&m.warnings)?;
                 let v = &m.vehicle;
+                let warned = match m.warnings.errors.len() {
+                    0 => String::new(),
+                    _ => format!("; {}", m.warnings.count()),
+                };
                 print(&format!(
-                    "{shown}: ok: vehicle `{}` with {} coordinates, {} inputs, {} outputs, {} parameters\n",
+                    "{shown}: ok: vehicle `{}` with {} coordinates, {} inputs, {} outputs, {} parameters{warned}\n",
                     v.name,
                     v.dofs.len(),
                     v.inputs.len(),
@@ -83,24 +105,29 @@ impl CheckArgs {
                     v.params.len()
                 ))
             }
-            Err(d) if json => {
-                let doc =
-                    serde_json::json!({"file": shown, "ok": false, "errors": diagnostics_json(&d)});
-                print(&format!(
-                    "{}\n",
-                    serde_json::to_string_pretty(&doc).unwrap_or_default()
-                ))?;
-                Err(CliError::Reported)
-            }
+            Err(d) if json => print_json(&shown, &d),
             Err(d) => Err(d.into()),
         }
     }
 }
 
-/// The `errors` of `check --format json` (and Python's `ModelError.diagnostics`): for each
-/// diagnostic, its `code`, `message`, `severity`, the `primary` span and the `secondary` ones
-/// (`file`, `line`, `column` 1-based, byte offsets `start`/`end` within the file, and a
-/// secondary's `message`), `notes`, `help`, `suggestion`.
+/// The JSON document of a file refused, then exit 1.
+fn print_json(shown: &str, d: &model_frontend::Diagnostics) -> Result<(), CliError> {
+    let doc = serde_json::json!({"file": shown, "ok": false, "errors": diagnostics_json(d),
+        "warnings": []});
+    print(&format!(
+        "{}\n",
+        serde_json::to_string_pretty(&doc).unwrap_or_default()
+    ))?;
+    Err(CliError::Reported)
+}
+
+/// The `errors` or `warnings` of `check --format json` (and Python's
+/// `ModelError.diagnostics`): for each diagnostic, its `code`, `message`, `severity`
+/// (`error` or `warning`), the `primary` span and the `secondary` ones (`file`, `line`,
+/// `column` 1-based, byte offsets `start`/`end` within the file, and a secondary's
+/// `message`), `notes` (the rendering's, the instances an item of an assembly was reached
+/// by last), `help`, `suggestion`.
 pub fn diagnostics_json(all: &model_frontend::Diagnostics) -> serde_json::Value {
     all.errors.iter().map(|e| diagnostic_json(all, e)).collect()
 }
@@ -123,9 +150,11 @@ fn diagnostic_json(
             v
         })
         .collect();
-    serde_json::json!({"code": d.code.id(), "message": d.message, "severity": "error",
-        "primary": span(d.span),
-        "secondary": secondary, "notes": d.notes, "help": d.help, "suggestion": d.suggestion})
+    let mut notes = d.notes.clone();
+    notes.extend(all.instance_notes(d));
+    serde_json::json!({"code": d.code.id(), "message": d.message,
+        "severity": d.severity.as_str(), "primary": span(d.span),
+        "secondary": secondary, "notes": notes, "help": d.help, "suggestion": d.suggestion})
 }
 
 /// `railvib models`.

@@ -15,7 +15,7 @@ pub(crate) struct Loaded {
 
 impl Loaded {
     pub(crate) fn new(args: &ModelArgs) -> Result<Self, CliError> {
-        let model = spec::model(&args.model)?;
+        let model = args.load()?;
         let set = args
             .set
             .iter()

@@ -77,7 +77,7 @@ impl SimulateArgs {
             ..Default::default()
         };
         opts.profile.seed = r.seed;
-        let model = spec::model(&r.model.model)?;
+        let model = r.model.load()?;
         let v = kmh(speed);
         if r.out.is_some() {
             check_csv_size(r, v, model.get().info())?;

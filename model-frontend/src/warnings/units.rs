@@ -22,7 +22,7 @@ pub(super) fn unit_overrides(overrides: &[Override]) -> Vec<Diagnostic> {
                     Code::UnitOverride,
                     o.variant.name.span,
                     format!(
-                        "parameter `{name}` overrides the base's in `[{variant}]`, not in the base's `[{base}]`"
+                        "parameter `{name}` is given in `[{variant}]`, but the base's `{name}` is in `[{base}]`"
                     ),
                 )
                 .with_label(o.base.name.span, format!("the base declares `{name}` in `[{base}]`"))
@@ -70,7 +70,7 @@ mod tests {
         assert_eq!(w[0].0, Code::UnitOverride);
         assert_eq!(
             w[0].1,
-            "parameter `k` overrides the base's in `[kN/m]`, not in the base's `[N/m]`"
+            "parameter `k` is given in `[kN/m]`, but the base's `k` is in `[N/m]`"
         );
         for same in ["[N / m]", ""] {
             assert_eq!(warned(&variant(same), QUARTER), [], "{same}");
