@@ -67,6 +67,9 @@ fn expand(call: &Call) -> proc_macro2::TokenStream {
     };
     let mut loader = model_frontend::FsLoader::new(manifest_dir());
     match model_frontend::check_with(&rel, &text, &mut loader) {
+        // `model.warnings` are dropped: a proc macro cannot emit a warning on stable Rust
+        // (`proc_macro::Diagnostic` is unstable), and `compile_error!` would refuse the
+        // model. `railvib check` shows them.
         Ok(model) => {
             let abs = full.to_string_lossy().into_owned();
             let opts = model_codegen::EmitOptions {

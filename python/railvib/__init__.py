@@ -104,6 +104,13 @@ class Model:
         return list(self._m.outputs)
 
     @property
+    def warnings(self) -> List[dict]:
+        """A vehicle file's warnings (``W0001``: an unused parameter, ..), as dicts like those
+        of ``railvib check --format json`` (``code``, ``message``, ``severity``, ``primary``,
+        ``help``, ..); empty for a compiled model. Loading prints nothing."""
+        return json.loads(self._m.warnings_json)
+
+    @property
     def params(self) -> Dict[str, float]:
         """Every parameter, primary and derived, with its value at the defaults (SI units)."""
         return {name: value for name, value, _unit, _derived in self._m.params}

@@ -140,6 +140,17 @@ impl NativeModel {
         self.model().info().outputs.clone()
     }
 
+    /// A vehicle file's warnings as the JSON list of `check --format json` (none for a
+    /// compiled model: its file's were the macro's, which drops them).
+    #[getter]
+    fn warnings_json(&self) -> String {
+        match &self.inner {
+            ModelRef::Loaded(m) => railvib::cli::check::diagnostics_json(&m.checked().warnings),
+            ModelRef::Compiled(_) => serde_json::json!([]),
+        }
+        .to_string()
+    }
+
     /// `(name, value at the defaults, unit, derived)` of every parameter.
     #[getter]
     fn params(&self) -> Vec<(String, f64, String, bool)> {

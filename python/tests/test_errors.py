@@ -118,3 +118,15 @@ def test_an_unconverged_quadrature_raises_unless_allowed(cli):
         m.rms(100.0, set={"c": 1e-6}, method="quadrature")
     value = m.rms(100.0, set={"c": 1e-6}, method="quadrature", allow_unconverged=True)["body"]
     assert abs(value / 4703.064 - 1.0) < 1e-5, value
+
+
+def test_a_files_warnings_are_those_of_check(cli):
+    root = pathlib.Path(__file__).resolve().parents[2]
+    path = str(root / "tests/bad_models/warnings/unused_parameter.rv")
+    model = railvib.load(path)
+    done = cli.run("check", path, "--format", "json")
+    assert done.returncode == 0, done.stderr
+    assert model.warnings == json.loads(done.stdout)["warnings"]
+    (only,) = model.warnings
+    assert (only["code"], only["severity"], only["primary"]["line"]) == ("W0001", "warning", 7)
+    assert railvib.load("rigid").warnings == []
