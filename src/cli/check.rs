@@ -69,7 +69,7 @@ impl CheckArgs {
         let json = self.format == Format::Json;
         let (shown, text) = match read(&self.file) {
             Ok(read) => read,
-            Err(CliError::Invalid(d)) if json => return print_json(&d.file().to_string(), &d),
+            Err(CliError::Invalid(d)) if json => return print_json(d.file(), &d),
             Err(e) => return Err(e),
         };
         let m = match model_frontend::check(&shown, &text) {
