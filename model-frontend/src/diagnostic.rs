@@ -206,14 +206,14 @@ impl Diagnostics {
     pub fn render_styled(&self, d: &Diagnostic, style: Style) -> String {
         let paint = |code: &str, text: &str| style.paint(code, text);
         let (blue, bold) = ("1;34", "1");
-        let red = match d.severity {
+        // Red for an error, yellow for a warning.
+        let accent = match d.severity {
             Severity::Error => "1;31",
             Severity::Warning => "1;33",
         };
         let heading = format!("{}[{}]", d.severity.as_str(), d.code);
-        let (Some(_), Some(main)) = (self.sources.locate(d.span.start), self.snippet(d.span))
-        else {
-            return format!("{}: {}\n", paint(red, &heading), paint(bold, &d.message));
+        let Some(main) = self.snippet(d.span) else {
+            return format!("{}: {}\n", paint(accent, &heading), paint(bold, &d.message));
         };
         // Secondary labels widen the gutter to their own line numbers.
         let placed: Vec<(&Label, Snippet)> = d
@@ -232,7 +232,7 @@ impl Diagnostics {
         let number = |line: usize| paint(blue, &format!("{line:>gutter$}"));
         let mut out = format!(
             "{}: {}\n{pad}{} {}:{}:{}\n{pad} {bar}\n{} {bar} {}\n{pad} {bar} {}{}\n",
-            paint(red, &heading),
+            paint(accent, &heading),
             paint(bold, &d.message),
             paint(blue, "-->"),
             main.file,
@@ -241,7 +241,7 @@ impl Diagnostics {
             number(main.line),
             main.text,
             " ".repeat(main.caret - 1),
-            paint(red, &"^".repeat(main.width)),
+            paint(accent, &"^".repeat(main.width)),
         );
         for (label, s) in &placed {
             out.push_str(&format!(

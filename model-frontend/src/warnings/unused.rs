@@ -148,6 +148,11 @@ mod tests {
              |       ^^\n  = help: the base declares `k`; did you mean to override it?\n\n\
              1 warning in v.rv\nFor more on this warning (W0001), try `railvib explain W0001`."
         );
+        let coloured = m.warnings.render_all(crate::Style::Colour);
+        assert!(
+            coloured.contains("\x1b[1;33mwarning[W0001]\x1b[0m"),
+            "{coloured}"
+        );
         let denied = m.warnings.denied();
         assert!(denied.to_string().starts_with("error[W0001]"), "{denied}");
         assert!(denied.to_string().contains("1 error in v.rv"), "{denied}");
