@@ -40,11 +40,12 @@ pub mod suggest;
 pub mod tape;
 pub mod units;
 pub mod values;
+mod warnings;
 
 use std::collections::HashMap;
 
 pub use assemble::{SymMatrix, SymbolicSystem};
-pub use codes::Code;
+pub use codes::{Code, Severity};
 pub use compose::{Composed, FsLoader, Loader, MemoryLoader};
 pub use diagnostic::{Diagnostic, Diagnostics, Label, Place, Span, Style};
 pub use ir::Vehicle;
@@ -54,13 +55,18 @@ pub use read::{read_file, read_file_at_most, read_text, read_text_at_most, ReadE
 pub use source::SourceMap;
 pub use values::{ValueError, Values};
 
-/// A checked vehicle and its symbolic equations of motion.
+/// A checked vehicle, its symbolic equations of motion and its warnings.
 #[derive(Debug, Clone)]
 pub struct CheckedModel {
     /// The checked model.
     pub vehicle: Vehicle,
     /// Its symbolic matrices.
     pub symbolic: SymbolicSystem,
+    /// What is valid but likely unintended (`W` codes, severity [`Severity::Warning`]), in
+    /// source order, over the files read: rendered like errors, and none of them changes a
+    /// result. A model with errors has no warnings: they are looked for after a successful
+    /// check only.
+    pub warnings: Diagnostics,
 }
 
 impl CheckedModel {
@@ -133,6 +139,15 @@ pub fn check_with(
 /// The model flattened into plain declarations (`railvib expand`), as text that checks and
 /// computes exactly like the original; the model is checked first.
 pub fn expand(file_name: &str, text: &str, loader: &mut dyn Loader) -> Result<String, Diagnostics> {
+    expand_checked(file_name, text, loader).map(|(text, _)| text)
+}
+
+/// [`expand`], with the model checked (and its warnings).
+pub fn expand_checked(
+    file_name: &str,
+    text: &str,
+    loader: &mut dyn Loader,
+) -> Result<(String, CheckedModel), Diagnostics> {
     let (composed, errors) = composed(file_name, text, loader);
     let header = format!(
         "{file_name}, expanded by `railvib expand`: no `extends`, `assembly` or `use` left.\nFiles: {}",
@@ -145,7 +160,7 @@ pub fn expand(file_name: &str, text: &str, loader: &mut dyn Loader) -> Result<St
             .join(", ")
     );
     let text = compose::print(&composed.file, &header);
-    finish(composed, errors).map(|_| text)
+    finish(composed, errors).map(|m| (text, m))
 }
 
 /// Composes a model, with the errors of composition (syntax, sizes, `extends`, instances).
@@ -166,7 +181,20 @@ fn finish(composed: Composed, mut errors: Vec<Diagnostic>) -> Result<CheckedMode
     match vehicle {
         Some(vehicle) if errors.is_empty() => {
             let symbolic = assemble::assemble(&vehicle);
-            Ok(CheckedModel { vehicle, symbolic })
+            let found = warnings::find(&warnings::Model {
+                file: &composed.file,
+                vehicle: &vehicle,
+                sources: &composed.sources,
+                overrides: &composed.overrides,
+            });
+            Ok(CheckedModel {
+                vehicle,
+                symbolic,
+                warnings: Diagnostics {
+                    sources: composed.sources,
+                    errors: found,
+                },
+            })
         }
         _ => {
             let mut errors = merge_repeated(&composed.sources, errors);
