@@ -47,9 +47,17 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
                 quote! { Some(#text.into()) }
             }
         };
+        let written = match &p.written {
+            Some((value, unit)) => {
+                let value = literal_signed(*value);
+                quote! { Some((#value, #unit.into())) }
+            }
+            None => quote! { None },
+        };
         quote! {
             ::model_runtime::ParamSpec {
-                name: #name.into(), unit: #unit.into(), doc: #doc.into(), default: #default, definition: #definition,
+                name: #name.into(), unit: #unit.into(), doc: #doc.into(), default: #default,
+                definition: #definition, written: #written,
             },
         }
     });

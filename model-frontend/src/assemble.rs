@@ -143,7 +143,8 @@ pub fn assemble(v: &Vehicle) -> SymbolicSystem {
     }
 }
 
-/// The symbolic form as text: coordinates, derived parameters, shape functions, then the
+/// The symbolic form as text: coordinates, parameters (defaults in SI, with their units and
+/// the default as written where it was not SI; derived ones' definitions), shape functions, then the
 /// non-zero entries of each matrix (upper triangle for the symmetric M, C, K).
 pub fn symbolic_text(v: &Vehicle, s: &SymbolicSystem) -> String {
     let mut t = String::new();
@@ -162,8 +163,16 @@ pub fn symbolic_text(v: &Vehicle, s: &SymbolicSystem) -> String {
         let _ = writeln!(t, "position of {} = {p}", inp.name);
     }
     for p in &v.params {
-        if let ParamValue::Derived(e) = &p.value {
-            let _ = writeln!(t, "{} = {e}", p.name);
+        let unit = match p.unit.as_str() {
+            "" => String::new(),
+            u => format!(" [{u}]"),
+        };
+        match (&p.value, &p.written) {
+            (ParamValue::Derived(e), _) => _ = writeln!(t, "let {} = {e}{unit}", p.name),
+            (ParamValue::Primary(x), None) => _ = writeln!(t, "param {} = {x}{unit}", p.name),
+            (ParamValue::Primary(x), Some((w, u))) => {
+                _ = writeln!(t, "param {} = {x}{unit} (written {w} [{u}])", p.name)
+            }
         }
     }
     for mode in &v.modes {

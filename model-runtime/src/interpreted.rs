@@ -59,6 +59,7 @@ impl Interpreted {
                     model_frontend::ir::ParamValue::Derived(e) => Some(e.to_string()),
                     model_frontend::ir::ParamValue::Primary(_) => None,
                 },
+                written: p.written.clone(),
             })
             .collect();
         let info = ModelInfo {

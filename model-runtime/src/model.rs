@@ -19,6 +19,8 @@ pub struct ParamSpec {
     pub default: f64,
     /// For a derived parameter, its definition.
     pub definition: Option<String>,
+    /// The default as written in the file when its unit is not SI (`(36.0, "t")`).
+    pub written: Option<(f64, String)>,
 }
 
 impl ParamSpec {

@@ -198,9 +198,10 @@ pub fn models() -> Result<(), CliError> {
         let _ = writeln!(t, "  outputs: {}", info.outputs.join(", "));
         let _ = writeln!(t, "  parameters:");
         for p in &info.params {
-            let kind = match &p.definition {
-                Some(d) => format!("derived = {d}"),
-                None => "primary".to_string(),
+            let kind = match (&p.definition, &p.written) {
+                (Some(d), _) => format!("derived = {d}"),
+                (None, Some((value, unit))) => format!("primary, written {value} {unit}"),
+                (None, None) => "primary".to_string(),
             };
             let _ = writeln!(
                 t,
