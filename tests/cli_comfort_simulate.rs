@@ -1,34 +1,16 @@
 //! End-to-end tests of `railvib comfort`, `railvib simulate` and the track options: the JSON
 //! contracts against the library, tabulated tracks, time histories and usage errors.
 
-use std::process::{Command, Output};
+mod common;
+use common::cli::{json, railvib};
 
 use railvib::model_runtime::comfort::comfort;
 use railvib::model_runtime::track::FraClass;
 use railvib::model_runtime::{kmh, Prepared, Weighting};
-use serde_json::Value;
 
-fn railvib(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_railvib"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("binary runs")
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = railvib(args);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(out.status.success(), "{args:?} failed: {stderr}");
-    serde_json::from_slice(&out.stdout).expect("valid JSON")
-}
-
+/// Runs a command that must be refused as a usage error (exit 2).
 fn fails(args: &[&str]) -> String {
-    let out = railvib(args);
-    let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
-    assert!(!stderr.contains("panicked"), "{stderr}");
-    stderr
+    common::cli::fails(args, 2)
 }
 
 #[test]

@@ -1,15 +1,8 @@
 //! Units on the command line: `check` shows parameters converted to SI in both units, and
 //! `--set` takes a value with a unit, converted and checked against the parameter's.
 
-use std::process::{Command, Output};
-
-fn railvib(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_railvib"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("binary runs")
-}
+mod common;
+use common::cli::railvib;
 
 /// A quarter car written in t, kN/m and kN s/m.
 fn quarter_in_kilo_units() -> std::path::PathBuf {

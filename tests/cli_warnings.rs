@@ -3,33 +3,17 @@
 //! makes them errors; and `check --format json`'s diagnostics: their severity, every note,
 //! and a file that is not UTF-8.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
+mod common;
+use common::cli::{railvib, temp_dir};
 use serde_json::Value;
 
 const UNUSED: &str = "tests/bad_models/warnings/unused_parameter.rv";
-
-fn railvib(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_railvib"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("binary runs")
-}
 
 /// The exit status, standard output and standard error.
 fn run(args: &[&str]) -> (Option<i32>, String, String) {
     let out = railvib(args);
     let text = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
     (out.status.code(), text(&out.stdout), text(&out.stderr))
-}
-
-fn temp_dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("railvib-warn-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 #[test]

@@ -1,5 +1,7 @@
 //! Helpers shared by the integration tests.
 
+pub mod cli;
+
 /// SplitMix64: a small seeded generator, so random cases are the same on every run.
 #[allow(dead_code)]
 pub struct Rng(pub u64);
