@@ -30,16 +30,20 @@ fn corpus_in(dir: &Path) -> Vec<(String, String)> {
     files
 }
 
+/// What a corpus file's first line, `# expect: TEXT`, says its diagnostic is.
+fn expected<'t>(name: &str, text: &'t str) -> &'t str {
+    text.lines()
+        .next()
+        .and_then(|l| l.strip_prefix("# expect: "))
+        .unwrap_or_else(|| panic!("{name}: first line must be `# expect: TEXT`"))
+}
+
 #[test]
 fn every_bad_file_fails_with_its_diagnostic() {
     let mut problems = Vec::new();
     let mut raised = std::collections::BTreeSet::new();
     for (name, text) in corpus() {
-        let expect = text
-            .lines()
-            .next()
-            .and_then(|l| l.strip_prefix("# expect: "))
-            .unwrap_or_else(|| panic!("{name}: first line must be `# expect: TEXT`"));
+        let expect = expected(&name, &text);
         let file = format!("{name}.rv");
         // Base files are read relative to the corpus (`bases/`).
         let mut loader = model_frontend::FsLoader::new(corpus_dir());
@@ -93,11 +97,7 @@ fn every_warned_file_checks_with_its_one_warning() {
     let mut raised = std::collections::BTreeSet::new();
     let files = corpus_in(&corpus_dir().join("warnings"));
     for (name, text) in &files {
-        let expect = text
-            .lines()
-            .next()
-            .and_then(|l| l.strip_prefix("# expect: "))
-            .unwrap_or_else(|| panic!("{name}: first line must be `# expect: TEXT`"));
+        let expect = expected(name, text);
         let file = format!("{name}.rv");
         let mut loader = model_frontend::FsLoader::new(corpus_dir().join("warnings"));
         let warnings = match model_frontend::check_with(&file, text, &mut loader) {
