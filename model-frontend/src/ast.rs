@@ -70,7 +70,7 @@ pub enum Item {
     Input(InputDecl),
     /// `output NAME on BODY at EXPR`.
     Output(OutputDecl),
-    /// `vertical|longitudinal|rotational NAME { .. }`.
+    /// `vertical|longitudinal|rotational NAME { .. }` ([`ElementKind`]).
     Element(Box<ElementDecl>),
     /// `extends "PATH"`: every item of that file.
     Extends(Extends),
@@ -96,24 +96,122 @@ impl Item {
         }
     }
 
+    /// The declaration the item is.
+    pub fn decl(&self) -> Decl {
+        match self {
+            Item::Param(p) if p.derived => Decl::Let,
+            Item::Param(_) => Decl::Param,
+            Item::Body(_) => Decl::Body,
+            Item::Input(_) => Decl::Input,
+            Item::Output(_) => Decl::Output,
+            Item::Element(e) => Decl::Element(e.kind),
+            Item::Extends(_) => Decl::Extends,
+            Item::Without(_) => Decl::Without,
+            Item::Assembly(_) => Decl::Assembly,
+            Item::Use(_) => Decl::Use,
+        }
+    }
+
     /// The keyword that starts the item.
     pub fn keyword(&self) -> &'static str {
+        self.decl().keyword()
+    }
+}
+
+/// A keyword that starts a declaration; reserved, it never names anything.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Decl {
+    /// `vehicle`.
+    Vehicle,
+    /// `param`.
+    Param,
+    /// `let`.
+    Let,
+    /// `body`.
+    Body,
+    /// `input`.
+    Input,
+    /// `output`.
+    Output,
+    /// An element, by its kind's keyword.
+    Element(ElementKind),
+    /// `extends`.
+    Extends,
+    /// `without`.
+    Without,
+    /// `assembly`.
+    Assembly,
+    /// `use`.
+    Use,
+}
+
+impl Decl {
+    /// Every declaration, in the order diagnostics list them.
+    pub fn all() -> impl Iterator<Item = Decl> {
+        use Decl::*;
+        [Vehicle, Param, Let, Body, Input, Output]
+            .into_iter()
+            .chain(ElementKind::ALL.map(Element))
+            .chain([Extends, Without, Assembly, Use])
+    }
+
+    /// The declaration `word` starts, if it is a keyword.
+    pub fn from_keyword(word: &str) -> Option<Decl> {
+        Decl::all().find(|d| d.keyword() == word)
+    }
+
+    /// Its keyword.
+    pub fn keyword(self) -> &'static str {
         match self {
-            Item::Param(p) if p.derived => "let",
-            Item::Param(_) => "param",
-            Item::Body(_) => "body",
-            Item::Input(_) => "input",
-            Item::Output(_) => "output",
-            Item::Element(e) => match e.kind {
-                ElementKind::Vertical => "vertical",
-                ElementKind::Longitudinal => "longitudinal",
-                ElementKind::Rotational => "rotational",
-            },
-            Item::Extends(_) => "extends",
-            Item::Without(_) => "without",
-            Item::Assembly(_) => "assembly",
-            Item::Use(_) => "use",
+            Decl::Vehicle => "vehicle",
+            Decl::Param => "param",
+            Decl::Let => "let",
+            Decl::Body => "body",
+            Decl::Input => "input",
+            Decl::Output => "output",
+            Decl::Element(kind) => kind.keyword(),
+            Decl::Extends => "extends",
+            Decl::Without => "without",
+            Decl::Assembly => "assembly",
+            Decl::Use => "use",
         }
+    }
+
+    /// Allowed at the top level only, not in an assembly.
+    pub fn top_level_only(self) -> bool {
+        match self {
+            Decl::Vehicle
+            | Decl::Param
+            | Decl::Let
+            | Decl::Extends
+            | Decl::Without
+            | Decl::Assembly => true,
+            Decl::Body | Decl::Input | Decl::Output | Decl::Element(_) | Decl::Use => false,
+        }
+    }
+
+    /// The same declaration, every element kind counting as one.
+    pub fn like(self, other: Decl) -> bool {
+        self == other || matches!((self, other), (Decl::Element(_), Decl::Element(_)))
+    }
+}
+
+/// `words` as "`a`, `b` or `c`" (quoted in backticks when `quoted`).
+pub fn either<'a>(words: impl IntoIterator<Item = &'a str>, quoted: bool) -> String {
+    let words: Vec<String> = words
+        .into_iter()
+        .map(|w| {
+            if quoted {
+                format!("`{w}`")
+            } else {
+                w.to_string()
+            }
+        })
+        .collect();
+    match words.split_last() {
+        Some((last, [])) => last.clone(),
+        Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+        None => String::new(),
     }
 }
 
@@ -168,13 +266,31 @@ pub struct ParamDecl {
     pub doc: Option<String>,
 }
 
-/// Kind of body.
+/// Kind of body: the word after `body NAME:`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BodyKind {
     /// Rigid: bounce and pitch.
     Rigid,
     /// Free-free Euler-Bernoulli beam: bounce, pitch and bending modes.
     Beam,
+}
+
+impl BodyKind {
+    /// Every kind, in the order diagnostics list them.
+    pub const ALL: [BodyKind; 2] = [BodyKind::Rigid, BodyKind::Beam];
+
+    /// Its keyword.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            BodyKind::Rigid => "rigid",
+            BodyKind::Beam => "beam",
+        }
+    }
+
+    /// The kind `word` names.
+    pub fn from_keyword(word: &str) -> Option<BodyKind> {
+        BodyKind::ALL.into_iter().find(|k| k.keyword() == word)
+    }
 }
 
 /// A key of a block and its value, with the key's span.
@@ -254,7 +370,10 @@ pub struct OutputDecl {
     pub doc: Option<String>,
 }
 
-/// Kind of Kelvin-Voigt element.
+/// Kind of Kelvin-Voigt element: what its deflection is, and its keyword.
+///
+/// The one place a kind is added (a `lateral` element, rotations `about` other axes): the
+/// parser, printer and resolver match on it exhaustively.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ElementKind {
     /// Relative vertical displacement.
@@ -263,6 +382,62 @@ pub enum ElementKind {
     Longitudinal,
     /// Relative rotation (slope).
     Rotational,
+}
+
+/// What an element's deflection measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Deflection {
+    /// A length: coefficients in N/m, N s/m, kg.
+    Translation,
+    /// An angle: coefficients in N m/rad, N m s/rad, kg m^2.
+    Rotation,
+}
+
+impl ElementKind {
+    /// Every kind, in the order diagnostics list them.
+    pub const ALL: [ElementKind; 3] = [
+        ElementKind::Vertical,
+        ElementKind::Longitudinal,
+        ElementKind::Rotational,
+    ];
+
+    /// Its keyword.
+    pub fn keyword(self) -> &'static str {
+        match self {
+            ElementKind::Vertical => "vertical",
+            ElementKind::Longitudinal => "longitudinal",
+            ElementKind::Rotational => "rotational",
+        }
+    }
+
+    /// The kind `word` declares.
+    pub fn from_keyword(word: &str) -> Option<ElementKind> {
+        ElementKind::ALL.into_iter().find(|k| k.keyword() == word)
+    }
+
+    /// What its deflection measures.
+    pub fn deflection(self) -> Deflection {
+        match self {
+            ElementKind::Vertical | ElementKind::Longitudinal => Deflection::Translation,
+            ElementKind::Rotational => Deflection::Rotation,
+        }
+    }
+
+    /// Whether an end may be a track input (inputs move vertically).
+    pub fn takes_inputs(self) -> bool {
+        match self {
+            ElementKind::Vertical => true,
+            ElementKind::Longitudinal | ElementKind::Rotational => false,
+        }
+    }
+
+    /// Whether its ends' `height` (elevation) matters.
+    pub fn uses_heights(self) -> bool {
+        match self {
+            ElementKind::Longitudinal => true,
+            ElementKind::Vertical | ElementKind::Rotational => false,
+        }
+    }
 }
 
 /// One end of an element: a body or input, with an elevation for longitudinal links.
@@ -295,4 +470,38 @@ pub struct ElementDecl {
     pub series_stiffness: Option<Keyed<Expr>>,
     /// `inertance = EXPR`: an inerter in parallel.
     pub inertance: Option<Keyed<Expr>>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keywords_read_back_as_their_kinds() {
+        for d in Decl::all() {
+            assert_eq!(Decl::from_keyword(d.keyword()), Some(d));
+        }
+        for k in ElementKind::ALL {
+            assert_eq!(ElementKind::from_keyword(k.keyword()), Some(k));
+        }
+        for k in BodyKind::ALL {
+            assert_eq!(BodyKind::from_keyword(k.keyword()), Some(k));
+        }
+        assert_eq!(Decl::from_keyword("rigid"), None);
+    }
+
+    #[test]
+    fn declarations_are_listed_in_the_order_diagnostics_give() {
+        let all: Vec<&str> = Decl::all().map(Decl::keyword).collect();
+        assert_eq!(
+            all.join(" "),
+            "vehicle param let body input output vertical longitudinal rotational \
+             extends without assembly use"
+        );
+        assert_eq!(
+            either(ElementKind::ALL.map(ElementKind::keyword), false),
+            "vertical, longitudinal or rotational"
+        );
+        assert_eq!(either(["rigid", "beam"], true), "`rigid` or `beam`");
+    }
 }

@@ -6,7 +6,7 @@ use crate::diagnostic::{Diagnostic, Span};
 /// Kinds of token.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Tok {
-    /// A name or keyword (the declaration keywords, `parser::ITEMS`, are reserved).
+    /// A name or keyword (the declaration keywords, `ast::Decl`, are reserved).
     Ident(String),
     /// A number literal.
     Number(f64),

@@ -118,7 +118,7 @@ impl Assemblies {
 /// A place in a file under composition: an item of the base (`None` once removed) and the
 /// new items placed after it.
 struct Entry {
-    keyword: &'static str,
+    decl: Decl,
     item: Option<Item>,
     after: Vec<Item>,
 }
@@ -126,7 +126,7 @@ struct Entry {
 impl Entry {
     fn new(item: Item) -> Self {
         Entry {
-            keyword: item.keyword(),
+            decl: item.decl(),
             item: Some(item),
             after: Vec::new(),
         }
@@ -197,7 +197,7 @@ impl Composer<'_> {
                         entries[i].item = Some(overridden(old, p));
                     } else {
                         let at = slots.get(&p.name.text).copied().or_else(|| {
-                            last_of(&entries[..base_len], Item::Param(p.clone()).keyword())
+                            last_of(&entries[..base_len], Item::Param(p.clone()).decl())
                         });
                         place(&mut entries, at, vec![Item::Param(p)]);
                     }
@@ -210,7 +210,7 @@ impl Composer<'_> {
                         let at = slots
                             .get(&n.text)
                             .copied()
-                            .or_else(|| last_of(&entries[..base_len], other.keyword()));
+                            .or_else(|| last_of(&entries[..base_len], other.decl()));
                         place(&mut entries, at, vec![other]);
                     }
                 }
@@ -455,10 +455,8 @@ fn place(entries: &mut Vec<Entry>, at: Option<usize>, items: Vec<Item>) {
 }
 
 /// The base's last entry of a kind (`param`, `let`, `body`, .. ; any element for an element).
-fn last_of(base: &[Entry], keyword: &str) -> Option<usize> {
-    let element = |k: &str| matches!(k, "vertical" | "longitudinal" | "rotational");
-    base.iter()
-        .rposition(|e| e.keyword == keyword || (element(e.keyword) && element(keyword)))
+fn last_of(base: &[Entry], decl: Decl) -> Option<usize> {
+    base.iter().rposition(|e| e.decl.like(decl))
 }
 
 /// The base's `param` or `let` named `name`.

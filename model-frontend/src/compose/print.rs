@@ -14,21 +14,22 @@ pub fn print(file: &File, header: &str) -> String {
     if let Some((name, doc)) = &file.vehicle {
         let _ = writeln!(out, "vehicle {}{}", name.text, doc_text(doc));
     }
-    let mut last = "";
+    let mut last = None;
     for item in &file.items {
-        let kw = item.keyword();
-        let group = match kw {
-            "let" => "param",
-            "longitudinal" | "rotational" => "vertical",
-            k => k,
-        };
-        if group != last || matches!(item, Item::Body(_)) {
+        let decl = item.decl();
+        if !last.is_some_and(|l| same_group(l, decl)) || matches!(item, Item::Body(_)) {
             out.push('\n');
         }
-        last = group;
+        last = Some(decl);
         item_text(&mut out, item);
     }
     out
+}
+
+/// Declarations printed together, without a blank line: parameters (`param` and `let`),
+/// elements of any kind, or declarations of one keyword.
+fn same_group(a: Decl, b: Decl) -> bool {
+    a.like(b) || matches!((a, b), (Decl::Param | Decl::Let, Decl::Param | Decl::Let))
 }
 
 fn doc_text(doc: &Option<String>) -> String {
@@ -122,10 +123,7 @@ fn keyed(out: &mut String, key: &str, k: &Option<Keyed<Expr>>) {
 }
 
 fn body_text(out: &mut String, b: &BodyDecl) {
-    let kind = match b.kind {
-        BodyKind::Rigid => "rigid",
-        BodyKind::Beam => "beam",
-    };
+    let kind = b.kind.keyword();
     let _ = write!(out, "body {}: {kind} {{", b.name.text);
     keyed(out, "mass", &b.mass);
     keyed(out, "inertia", &b.inertia);

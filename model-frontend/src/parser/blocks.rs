@@ -44,7 +44,7 @@ impl Parser<'_> {
                 // A declaration's keyword (or the end) where the block should go on: its
                 // `}` is missing. Said once, at the `{`; the block ends here and the next
                 // declaration is read as such, so nothing cascades.
-                Tok::Ident(k) if ITEMS.contains(&k.as_str()) => {
+                Tok::Ident(k) if is_keyword(k) => {
                     self.unclosed(open, what, &t);
                     return Ok(());
                 }
@@ -76,7 +76,7 @@ impl Parser<'_> {
                 Tok::Punct('}') => depth -= 1,
                 Tok::Ident(s) if depth == 0 && keys.contains(&s.as_str()) => return,
                 // The next declaration: the block's loop reports its missing `}` there.
-                Tok::Ident(s) if depth == 0 && ITEMS.contains(&s.as_str()) => return,
+                Tok::Ident(s) if depth == 0 && is_keyword(s) => return,
                 _ => {}
             }
             self.bump();
@@ -114,10 +114,9 @@ impl Parser<'_> {
     pub(super) fn body(&mut self) -> PResult<BodyDecl> {
         let name = self.name("a body name", "a body")?;
         self.expect_punct(':')?;
-        let kind = match self.peek_ident() {
-            Some("rigid") => BodyKind::Rigid,
-            Some("beam") => BodyKind::Beam,
-            _ => return self.fail("a body kind (`rigid` or `beam`)"),
+        let Some(kind) = self.peek_ident().and_then(BodyKind::from_keyword) else {
+            let kinds = either(BodyKind::ALL.map(BodyKind::keyword), true);
+            return self.fail(&format!("a body kind ({kinds})"));
         };
         self.bump();
         let mut b = BodyDecl {

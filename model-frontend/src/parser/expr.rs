@@ -90,7 +90,7 @@ impl Parser<'_> {
                     span: t.span,
                 })
             }
-            Tok::Ident(name) if !ITEMS.contains(&name.as_str()) => {
+            Tok::Ident(name) if !is_keyword(&name) => {
                 self.bump();
                 if self.is_punct('(') {
                     let open = self.bump().span;

@@ -5,31 +5,16 @@ use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::lexer::{lex, Tok, Token};
 
-/// Words that start a declaration; they cannot appear in expressions.
-pub const ITEMS: &[&str] = &[
-    "vehicle",
-    "param",
-    "let",
-    "body",
-    "input",
-    "output",
-    "vertical",
-    "longitudinal",
-    "rotational",
-    "extends",
-    "without",
-    "assembly",
-    "use",
-];
-/// The declarations of [`ITEMS`] an assembly may not hold.
-const TOP_LEVEL_ONLY: &[&str] = &["vehicle", "param", "let", "extends", "without", "assembly"];
+/// Whether `word` starts a declaration ([`Decl`]); such words cannot appear in expressions.
+pub fn is_keyword(word: &str) -> bool {
+    Decl::from_keyword(word).is_some()
+}
 
-/// The declarations allowed at the top level, or in an assembly.
+/// The keywords of the declarations allowed at the top level, or in an assembly.
 fn allowed(in_assembly: bool) -> Vec<&'static str> {
-    ITEMS
-        .iter()
-        .copied()
-        .filter(|k| !in_assembly || !TOP_LEVEL_ONLY.contains(k))
+    Decl::all()
+        .filter(|d| !in_assembly || !d.top_level_only())
+        .map(Decl::keyword)
         .collect()
 }
 
@@ -149,7 +134,7 @@ impl Parser<'_> {
     /// starts a line starts the next declaration.
     fn name(&mut self, what: &str, noun: &str) -> PResult<Name> {
         match self.peek().tok.clone() {
-            Tok::Ident(text) if ITEMS.contains(&text.as_str()) => {
+            Tok::Ident(text) if is_keyword(&text) => {
                 if self.starts_line() {
                     return self.fail(what);
                 }
@@ -219,7 +204,7 @@ impl Parser<'_> {
                         return;
                     }
                 }
-                Tok::Ident(s) if depth == 0 && ITEMS.contains(&s.as_str()) => return,
+                Tok::Ident(s) if depth == 0 && is_keyword(s) => return,
                 _ => {}
             }
             self.bump();
@@ -227,7 +212,7 @@ impl Parser<'_> {
     }
 
     fn item(&mut self, file: &mut File) -> PResult<()> {
-        if self.peek_ident() != Some("vehicle") {
+        if self.peek_ident() != Some(Decl::Vehicle.keyword()) {
             let item = self.declaration(false)?;
             if let Item::Extends(x) = &item {
                 if file.vehicle.is_none() {
@@ -267,30 +252,28 @@ impl Parser<'_> {
     /// One declaration of the kinds allowed at the top level or in an assembly.
     fn declaration(&mut self, in_assembly: bool) -> PResult<Item> {
         let allowed = allowed(in_assembly);
-        let Some(kw) = self.peek_ident().map(str::to_string) else {
+        let Some(decl) = self.peek_ident().and_then(Decl::from_keyword) else {
             return self.fail_item(&allowed);
         };
-        if !allowed.contains(&kw.as_str()) {
-            if ITEMS.contains(&kw.as_str()) {
-                let span = self.bump().span;
-                self.errors.push(
-                    Diagnostic::error(
-                        Code::NotInAssembly,
-                        span,
-                        format!("`{kw}` cannot appear in an assembly"),
-                    )
-                    .with_help(format!(
-                        "an assembly holds {}; it uses the vehicle's parameters and takes values as arguments",
-                        allowed.join(", ")
-                    )),
-                );
-                return Err(Failed);
-            }
-            return self.fail_item(&allowed);
+        let kw = decl.keyword();
+        if in_assembly && decl.top_level_only() {
+            let span = self.bump().span;
+            self.errors.push(
+                Diagnostic::error(
+                    Code::NotInAssembly,
+                    span,
+                    format!("`{kw}` cannot appear in an assembly"),
+                )
+                .with_help(format!(
+                    "an assembly holds {}; it uses the vehicle's parameters and takes values as arguments",
+                    allowed.join(", ")
+                )),
+            );
+            return Err(Failed);
         }
         let kw_span = self.bump().span;
-        Ok(match kw.as_str() {
-            "param" | "let" => {
+        Ok(match decl {
+            Decl::Param | Decl::Let => {
                 let name = self.name("a parameter name", "a parameter")?;
                 let value = self.eq_value(&name.text, &format!("{kw} {}", name.text))?;
                 let unit = self.opt_unit();
@@ -298,13 +281,13 @@ impl Parser<'_> {
                 Item::Param(ParamDecl {
                     name,
                     value,
-                    derived: kw == "let",
+                    derived: decl == Decl::Let,
                     unit,
                     doc,
                 })
             }
-            "body" => Item::Body(Box::new(self.body()?)),
-            "input" => {
+            Decl::Body => Item::Body(Box::new(self.body()?)),
+            Decl::Input => {
                 let name = self.name("an input name", "an input")?;
                 self.expect_keyword("at")?;
                 let at = self.expr()?;
@@ -312,7 +295,7 @@ impl Parser<'_> {
                 let doc = self.opt_str();
                 Item::Input(InputDecl { name, at, doc })
             }
-            "output" => {
+            Decl::Output => {
                 let name = self.name("an output name", "an output")?;
                 self.expect_keyword("on")?;
                 let body = self.name("a body name", "a body")?;
@@ -327,7 +310,7 @@ impl Parser<'_> {
                     doc,
                 })
             }
-            "extends" => match self.peek().tok.clone() {
+            Decl::Extends => match self.peek().tok.clone() {
                 Tok::Str(path) => {
                     let end = self.bump().span;
                     Item::Extends(Extends {
@@ -337,23 +320,18 @@ impl Parser<'_> {
                 }
                 _ => return self.fail("the base file's path in quotes (`\"rigid.rv\"`)"),
             },
-            "without" => {
+            Decl::Without => {
                 let mut names = vec![self.name("the name of an item of the base", "an item")?];
                 while self.eat_punct(',') {
                     names.push(self.name("the name of an item of the base", "an item")?);
                 }
                 Item::Without(names)
             }
-            "assembly" => Item::Assembly(Box::new(self.assembly(kw_span)?)),
-            "use" => Item::Use(self.use_decl(kw_span)?),
-            _ => {
-                let kind = match kw.as_str() {
-                    "vertical" => ElementKind::Vertical,
-                    "longitudinal" => ElementKind::Longitudinal,
-                    _ => ElementKind::Rotational,
-                };
-                Item::Element(Box::new(self.element(kind)?))
-            }
+            Decl::Assembly => Item::Assembly(Box::new(self.assembly(kw_span)?)),
+            Decl::Use => Item::Use(self.use_decl(kw_span)?),
+            Decl::Element(kind) => Item::Element(Box::new(self.element(kind)?)),
+            // `item` reads the `vehicle` line before a declaration is looked for.
+            Decl::Vehicle => return self.fail_item(&allowed),
         })
     }
 

@@ -91,7 +91,7 @@ impl Parser<'_> {
         }
         match &self.peek().tok {
             Tok::Number(_) | Tok::Punct('(') | Tok::Punct('-') => true,
-            Tok::Ident(w) => !ITEMS.contains(&w.as_str()) && !self.next_is_punct('='),
+            Tok::Ident(w) => !is_keyword(w) && !self.next_is_punct('='),
             _ => false,
         }
     }

@@ -139,7 +139,7 @@ fn a_keyword_as_any_name_is_one_error_and_stands_as_the_name() {
         let e = messages(&format!("{text}\nparam after = 1\n"));
         let kw = text
             .split(|c: char| !c.is_alphanumeric())
-            .filter(|w| ITEMS.contains(w))
+            .filter(|w| is_keyword(w))
             .nth(1)
             .unwrap();
         assert_eq!(e.len(), 1, "{text}: {e:?}");

@@ -166,13 +166,13 @@ fn constant(e: &Expr) -> Option<f64> {
 
 /// What an element's stiffness, damping and inertance are in.
 fn element_dims(kind: ElementKind) -> (Dim, Dim, Dim) {
-    match kind {
-        ElementKind::Rotational => (
+    match kind.deflection() {
+        Deflection::Translation => (Dim::STIFFNESS, Dim::DAMPING, Dim::MASS),
+        Deflection::Rotation => (
             Dim::ROTATIONAL_STIFFNESS,
             Dim::ROTATIONAL_DAMPING,
             Dim::INERTIA,
         ),
-        _ => (Dim::STIFFNESS, Dim::DAMPING, Dim::MASS),
     }
 }
 

@@ -39,7 +39,10 @@ impl Resolver<'_> {
                     Code::Unattached,
                     b.name.span,
                     format!("body `{}` is attached to no element", b.name.text),
-                    "its stiffness matrix would be singular: connect it with a vertical, longitudinal or rotational element",
+                    format!(
+                        "its stiffness matrix would be singular: connect it with a {} element",
+                        either(ElementKind::ALL.map(ElementKind::keyword), false)
+                    ),
                 );
             }
         }
@@ -109,9 +112,9 @@ impl Resolver<'_> {
 
     /// `inertance`, not negative; zero without one.
     fn inertance(&mut self, e: &ast::ElementDecl) -> Option<Poly> {
-        let unit = match e.kind {
-            ElementKind::Rotational => "kg m^2",
-            _ => "kg",
+        let unit = match e.kind.deflection() {
+            Deflection::Translation => "kg",
+            Deflection::Rotation => "kg m^2",
         };
         self.coefficient(
             &e.inertance,
@@ -126,9 +129,9 @@ impl Resolver<'_> {
         let Some(key) = &e.series_stiffness else {
             return Some(None);
         };
-        let unit = match e.kind {
-            ElementKind::Rotational => "N m/rad",
-            _ => "N/m",
+        let unit = match e.kind.deflection() {
+            Deflection::Translation => "N/m",
+            Deflection::Rotation => "N m/rad",
         };
         let ks = self.poly(&key.value)?;
         self.positive(
@@ -140,9 +143,9 @@ impl Resolver<'_> {
         match &e.damping {
             Some(d) => {
                 let c = self.poly(&d.value)?;
-                let unit = match e.kind {
-                    ElementKind::Rotational => "N m s/rad",
-                    _ => "N s/m",
+                let unit = match e.kind.deflection() {
+                    Deflection::Translation => "N s/m",
+                    Deflection::Rotation => "N m s/rad",
                 };
                 self.positive(
                     &c,
@@ -211,9 +214,9 @@ impl Resolver<'_> {
 
     /// Stiffness and damping, with their sign checks; each zero when absent.
     fn element_coefficients(&mut self, e: &ast::ElementDecl) -> (Option<Poly>, Option<Poly>) {
-        let (k_unit, c_unit) = match e.kind {
-            ElementKind::Rotational => ("N m/rad", "N m s/rad"),
-            _ => ("N/m", "N s/m"),
+        let (k_unit, c_unit) = match e.kind.deflection() {
+            Deflection::Translation => ("N/m", "N s/m"),
+            Deflection::Rotation => ("N m/rad", "N m s/rad"),
         };
         let k = self.coefficient(
             &e.stiffness,
@@ -253,11 +256,7 @@ impl Resolver<'_> {
         scene: &Scene,
         attached: &mut [bool],
     ) -> Option<Vec<Option<Node>>> {
-        let kind_name = match e.kind {
-            ElementKind::Vertical => "vertical",
-            ElementKind::Longitudinal => "longitudinal",
-            ElementKind::Rotational => "rotational",
-        };
+        let kind_name = e.kind.keyword();
         let Some(between) = &e.between else {
             self.err(
                 Code::MissingProperty,
@@ -287,7 +286,7 @@ impl Resolver<'_> {
             match scene.nodes.get(&end.name.text) {
                 Some(Node::Body(i)) => ends.push(Some(Node::Body(*i))),
                 Some(Node::Input(i)) => {
-                    if e.kind != ElementKind::Vertical {
+                    if !e.kind.takes_inputs() {
                         self.err(Code::ElementEnds, end.name.span, format!("a {kind_name} element cannot attach to input `{}`", end.name.text), "track inputs move vertically only: attach it to a body, or make it `vertical`");
                         ends.push(None);
                     } else {
@@ -307,7 +306,7 @@ impl Resolver<'_> {
                 }
             }
             if let Some(h) = &end.height {
-                if e.kind != ElementKind::Longitudinal {
+                if !e.kind.uses_heights() {
                     self.err(
                         Code::ConflictingProperties,
                         h.span,

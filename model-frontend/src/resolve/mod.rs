@@ -9,7 +9,9 @@
 use crate::codes::Code;
 use std::collections::{HashMap, HashSet};
 
-use crate::ast::{self, BinOp, BodyKind, ElementKind, Expr, ExprKind, Item, Name};
+use crate::ast::{
+    self, either, BinOp, BodyKind, Deflection, ElementKind, Expr, ExprKind, Item, Name,
+};
 use crate::beam::FreeFreeMode;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::ir::*;
