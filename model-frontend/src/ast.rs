@@ -291,6 +291,14 @@ impl BodyKind {
     pub fn from_keyword(word: &str) -> Option<BodyKind> {
         BodyKind::ALL.into_iter().find(|k| k.keyword() == word)
     }
+
+    /// Whether it has bending modes (and needs one).
+    pub fn bends(self) -> bool {
+        match self {
+            BodyKind::Rigid => false,
+            BodyKind::Beam => true,
+        }
+    }
 }
 
 /// A key of a block and its value, with the key's span.
@@ -470,6 +478,97 @@ pub struct ElementDecl {
     pub series_stiffness: Option<Keyed<Expr>>,
     /// `inertance = EXPR`: an inerter in parallel.
     pub inertance: Option<Keyed<Expr>>,
+}
+
+/// The keys of a `{ KEY = VALUE .. }` block, each an enum variant written as one word.
+pub trait Key: Copy + 'static {
+    /// Every key, in the order diagnostics list them.
+    const ALL: &'static [Self];
+    /// The key as written.
+    fn keyword(self) -> &'static str;
+    /// The key `word` is.
+    fn from_keyword(word: &str) -> Option<Self> {
+        Self::ALL.iter().copied().find(|k| k.keyword() == word)
+    }
+}
+
+/// Declares a block's keys: an enum and its [`Key`] impl.
+macro_rules! keys {
+    ($(#[$doc:meta])* $name:ident { $($(#[$vdoc:meta])* $variant:ident = $text:literal,)* }) => {
+        $(#[$doc])*
+        #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+        pub enum $name {
+            $($(#[$vdoc])* $variant,)*
+        }
+
+        impl Key for $name {
+            const ALL: &'static [Self] = &[$($name::$variant,)*];
+
+            fn keyword(self) -> &'static str {
+                match self {
+                    $($name::$variant => $text,)*
+                }
+            }
+        }
+    };
+}
+
+keys! {
+    /// A key of a body block ([`BodyDecl`]).
+    BodyKey {
+        /// `mass = EXPR`.
+        Mass = "mass",
+        /// `inertia = EXPR`.
+        Inertia = "inertia",
+        /// `at = EXPR`.
+        At = "at",
+        /// `length = EXPR`.
+        Length = "length",
+        /// `bounce NAME`.
+        Bounce = "bounce",
+        /// `pitch NAME`.
+        Pitch = "pitch",
+        /// `mode NAME { .. }`.
+        Mode = "mode",
+    }
+}
+
+keys! {
+    /// A key of a mode block ([`ModeDecl`]).
+    ModeKey {
+        /// `order = N`.
+        Order = "order",
+        /// `frequency = EXPR`.
+        Frequency = "frequency",
+        /// `ei = EXPR`.
+        Ei = "ei",
+        /// `damping = EXPR`.
+        Damping = "damping",
+        /// `zeta = EXPR`.
+        Zeta = "zeta",
+        /// `modal_mass as NAME`.
+        ModalMass = "modal_mass",
+        /// `modal_stiffness as NAME`.
+        ModalStiffness = "modal_stiffness",
+    }
+}
+
+keys! {
+    /// A key of an element block ([`ElementDecl`]).
+    ElementKey {
+        /// `between A and B`.
+        Between = "between",
+        /// `at = EXPR`.
+        At = "at",
+        /// `stiffness = EXPR`.
+        Stiffness = "stiffness",
+        /// `damping = EXPR`.
+        Damping = "damping",
+        /// `series_stiffness = EXPR`.
+        SeriesStiffness = "series_stiffness",
+        /// `inertance = EXPR`.
+        Inertance = "inertance",
+    }
 }
 
 #[cfg(test)]

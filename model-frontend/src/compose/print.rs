@@ -116,19 +116,19 @@ fn item_text(out: &mut String, item: &Item) {
     }
 }
 
-fn keyed(out: &mut String, key: &str, k: &Option<Keyed<Expr>>) {
+fn keyed(out: &mut String, key: impl Key, k: &Option<Keyed<Expr>>) {
     if let Some(k) = k {
-        let _ = write!(out, " {key} = {}", expr(&k.value));
+        let _ = write!(out, " {} = {}", key.keyword(), expr(&k.value));
     }
 }
 
 fn body_text(out: &mut String, b: &BodyDecl) {
     let kind = b.kind.keyword();
     let _ = write!(out, "body {}: {kind} {{", b.name.text);
-    keyed(out, "mass", &b.mass);
-    keyed(out, "inertia", &b.inertia);
-    keyed(out, "length", &b.length);
-    keyed(out, "at", &b.at);
+    keyed(out, BodyKey::Mass, &b.mass);
+    keyed(out, BodyKey::Inertia, &b.inertia);
+    keyed(out, BodyKey::Length, &b.length);
+    keyed(out, BodyKey::At, &b.at);
     if let Some(n) = &b.bounce {
         let _ = write!(out, " bounce {}", n.text);
     }
@@ -140,10 +140,10 @@ fn body_text(out: &mut String, b: &BodyDecl) {
         if let Some(o) = &m.order {
             let _ = write!(out, " order = {}", o.value.0);
         }
-        keyed(out, "frequency", &m.frequency);
-        keyed(out, "ei", &m.ei);
-        keyed(out, "damping", &m.damping);
-        keyed(out, "zeta", &m.zeta);
+        keyed(out, ModeKey::Frequency, &m.frequency);
+        keyed(out, ModeKey::Ei, &m.ei);
+        keyed(out, ModeKey::Damping, &m.damping);
+        keyed(out, ModeKey::Zeta, &m.zeta);
         if let Some(n) = &m.modal_mass {
             let _ = write!(out, " modal_mass as {}", n.text);
         }
@@ -165,11 +165,11 @@ fn element_text(out: &mut String, kw: &str, e: &ElementDecl) {
         let (a, b) = &between.value;
         let _ = write!(out, " between {} and {}", end_text(a), end_text(b));
     }
-    keyed(out, "at", &e.at);
-    keyed(out, "stiffness", &e.stiffness);
-    keyed(out, "damping", &e.damping);
-    keyed(out, "series_stiffness", &e.series_stiffness);
-    keyed(out, "inertance", &e.inertance);
+    keyed(out, ElementKey::At, &e.at);
+    keyed(out, ElementKey::Stiffness, &e.stiffness);
+    keyed(out, ElementKey::Damping, &e.damping);
+    keyed(out, ElementKey::SeriesStiffness, &e.series_stiffness);
+    keyed(out, ElementKey::Inertance, &e.inertance);
     out.push_str(" }\n");
 }
 

@@ -2,33 +2,14 @@
 
 use super::*;
 
-const BODY_KEYS: &[&str] = &["mass", "inertia", "at", "length", "bounce", "pitch", "mode"];
-const MODE_KEYS: &[&str] = &[
-    "order",
-    "frequency",
-    "ei",
-    "damping",
-    "zeta",
-    "modal_mass",
-    "modal_stiffness",
-];
-const ELEMENT_KEYS: &[&str] = &[
-    "between",
-    "at",
-    "stiffness",
-    "damping",
-    "series_stiffness",
-    "inertance",
-];
-
 impl Parser<'_> {
     /// Runs `f` for each key of a `{ .. }` block, recovering at the next key after an error.
-    fn block(
+    fn block<K: Key>(
         &mut self,
-        keys: &[&str],
         what: &str,
-        mut f: impl FnMut(&mut Self, &str, Span) -> PResult<()>,
+        mut f: impl FnMut(&mut Self, K, Span) -> PResult<()>,
     ) -> PResult<()> {
+        let keys: Vec<&str> = K::ALL.iter().map(|k| k.keyword()).collect();
         let open = self.expect_punct('{')?;
         loop {
             while self.eat_punct(',') || self.eat_punct(';') {}
@@ -36,32 +17,32 @@ impl Parser<'_> {
                 return Ok(());
             }
             let t = self.peek().clone();
-            let ok = match &t.tok {
-                Tok::Ident(k) if keys.contains(&k.as_str()) => {
+            let ok = match (&t.tok, self.peek_ident().and_then(K::from_keyword)) {
+                (_, Some(key)) => {
                     self.bump();
-                    f(self, k, t.span)
+                    f(self, key, t.span)
                 }
                 // A declaration's keyword (or the end) where the block should go on: its
                 // `}` is missing. Said once, at the `{`; the block ends here and the next
                 // declaration is read as such, so nothing cascades.
-                Tok::Ident(k) if is_keyword(k) => {
+                (Tok::Ident(k), None) if is_keyword(k) => {
                     self.unclosed(open, what, &t);
                     return Ok(());
                 }
-                Tok::Eof => {
+                (Tok::Eof, None) => {
                     self.unclosed(open, what, &t);
                     return Err(Failed);
                 }
                 _ => {
                     let message = format!("unexpected {} in {what}", describe(&t.tok));
                     let listed = format!("valid here: {}", keys.join(", "));
-                    self.misplaced(Code::UnknownProperty, &t, message, keys, listed);
+                    self.misplaced(Code::UnknownProperty, &t, message, &keys, listed);
                     self.bump();
                     Err(Failed)
                 }
             };
             if ok.is_err() {
-                self.recover_in_block(keys);
+                self.recover_in_block(&keys);
             }
         }
     }
@@ -83,7 +64,13 @@ impl Parser<'_> {
         }
     }
 
-    fn keyed_expr(&mut self, slot: &mut Option<Keyed<Expr>>, key: &str, span: Span) -> PResult<()> {
+    fn keyed_expr(
+        &mut self,
+        slot: &mut Option<Keyed<Expr>>,
+        key: impl Key,
+        span: Span,
+    ) -> PResult<()> {
+        let key = key.keyword();
         let value = self.eq_value(key, key)?;
         self.set_once(slot, key, span, value);
         Ok(())
@@ -130,22 +117,22 @@ impl Parser<'_> {
             pitch: None,
             modes: Vec::new(),
         };
-        self.block(BODY_KEYS, "body", |p, key, span| match key {
-            "mass" => p.keyed_expr(&mut b.mass, key, span),
-            "inertia" => p.keyed_expr(&mut b.inertia, key, span),
-            "at" => p.keyed_expr(&mut b.at, key, span),
-            "length" => p.keyed_expr(&mut b.length, key, span),
-            "bounce" => {
+        self.block("body", |p, key: BodyKey, span| match key {
+            BodyKey::Mass => p.keyed_expr(&mut b.mass, key, span),
+            BodyKey::Inertia => p.keyed_expr(&mut b.inertia, key, span),
+            BodyKey::At => p.keyed_expr(&mut b.at, key, span),
+            BodyKey::Length => p.keyed_expr(&mut b.length, key, span),
+            BodyKey::Bounce => {
                 let n = p.name("the bounce coordinate's name", "a coordinate")?;
-                p.set_name_once(&mut b.bounce, key, span, n);
+                p.set_name_once(&mut b.bounce, key.keyword(), span, n);
                 Ok(())
             }
-            "pitch" => {
+            BodyKey::Pitch => {
                 let n = p.name("the pitch coordinate's name", "a coordinate")?;
-                p.set_name_once(&mut b.pitch, key, span, n);
+                p.set_name_once(&mut b.pitch, key.keyword(), span, n);
                 Ok(())
             }
-            _ => {
+            BodyKey::Mode => {
                 let m = p.mode()?;
                 b.modes.push(m);
                 Ok(())
@@ -166,32 +153,33 @@ impl Parser<'_> {
             modal_mass: None,
             modal_stiffness: None,
         };
-        self.block(MODE_KEYS, "mode", |p, key, span| match key {
-            "order" => {
+        self.block("mode", |p, key: ModeKey, span| match key {
+            ModeKey::Order => {
                 p.expect_punct('=')?;
                 let t = p.peek().clone();
                 match t.tok {
                     // Any order that fits reaches the resolver's check of the supported ones.
                     Tok::Number(v) if v >= 1.0 && v.fract() == 0.0 && v <= f64::from(u32::MAX) => {
                         p.bump();
-                        p.set_once(&mut m.order, key, span, (v as u32, t.span));
+                        p.set_once(&mut m.order, key.keyword(), span, (v as u32, t.span));
                         Ok(())
                     }
                     _ => p.fail("a mode order (1 for the first bending mode, 2, 3, ..)"),
                 }
             }
-            "frequency" => p.keyed_expr(&mut m.frequency, key, span),
-            "ei" => p.keyed_expr(&mut m.ei, key, span),
-            "damping" => p.keyed_expr(&mut m.damping, key, span),
-            "zeta" => p.keyed_expr(&mut m.zeta, key, span),
-            _ => {
+            ModeKey::Frequency => p.keyed_expr(&mut m.frequency, key, span),
+            ModeKey::Ei => p.keyed_expr(&mut m.ei, key, span),
+            ModeKey::Damping => p.keyed_expr(&mut m.damping, key, span),
+            ModeKey::Zeta => p.keyed_expr(&mut m.zeta, key, span),
+            ModeKey::ModalMass | ModeKey::ModalStiffness => {
                 p.expect_keyword("as")?;
                 let n = p.name("a name for the derived parameter", "a parameter")?;
-                if key == "modal_mass" {
-                    p.set_name_once(&mut m.modal_mass, key, span, n);
+                let slot = if key == ModeKey::ModalMass {
+                    &mut m.modal_mass
                 } else {
-                    p.set_name_once(&mut m.modal_stiffness, key, span, n);
-                }
+                    &mut m.modal_stiffness
+                };
+                p.set_name_once(slot, key.keyword(), span, n);
                 Ok(())
             }
         })?;
@@ -210,19 +198,19 @@ impl Parser<'_> {
             series_stiffness: None,
             inertance: None,
         };
-        self.block(ELEMENT_KEYS, "element", |p, key, span| match key {
-            "between" => {
+        self.block("element", |p, key: ElementKey, span| match key {
+            ElementKey::Between => {
                 let a = p.end()?;
                 p.expect_keyword("and")?;
                 let b = p.end()?;
-                p.set_once(&mut e.between, key, span, (a, b));
+                p.set_once(&mut e.between, key.keyword(), span, (a, b));
                 Ok(())
             }
-            "at" => p.keyed_expr(&mut e.at, key, span),
-            "stiffness" => p.keyed_expr(&mut e.stiffness, key, span),
-            "series_stiffness" => p.keyed_expr(&mut e.series_stiffness, key, span),
-            "inertance" => p.keyed_expr(&mut e.inertance, key, span),
-            _ => p.keyed_expr(&mut e.damping, key, span),
+            ElementKey::At => p.keyed_expr(&mut e.at, key, span),
+            ElementKey::Stiffness => p.keyed_expr(&mut e.stiffness, key, span),
+            ElementKey::Damping => p.keyed_expr(&mut e.damping, key, span),
+            ElementKey::SeriesStiffness => p.keyed_expr(&mut e.series_stiffness, key, span),
+            ElementKey::Inertance => p.keyed_expr(&mut e.inertance, key, span),
         })?;
         Ok(e)
     }

@@ -13,10 +13,10 @@ impl Resolver<'_> {
     ) -> Body {
         let name = &b.name.text;
         let mass = self
-            .required(&b.mass, &b.name, "mass", "write `mass = EXPR` (kg)")
+            .required(&b.mass, &b.name, BodyKey::Mass, "write `mass = EXPR` (kg)")
             .unwrap_or_default();
         if let Some(k) = &b.mass {
-            self.positive(&mass, k.value.span, format!("mass of `{name}`"), "kg");
+            self.positive(&mass, k.value.span, What::of("mass", name), "kg");
         }
         let at = match &b.at {
             Some(k) => self.poly(&k.value).unwrap_or_default(),
@@ -69,12 +69,7 @@ impl Resolver<'_> {
         match (&b.inertia, &b.pitch) {
             (Some(k), Some(_)) => {
                 let p = self.poly(&k.value).unwrap_or_default();
-                self.positive(
-                    &p,
-                    k.value.span,
-                    format!("pitch inertia of `{name}`"),
-                    "kg m^2",
-                );
+                self.positive(&p, k.value.span, What::of("pitch inertia", name), "kg m^2");
                 Some(p)
             }
             (None, Some(pitch)) => {
@@ -107,11 +102,11 @@ impl Resolver<'_> {
                 let l = self.required(
                     &b.length,
                     &b.name,
-                    "length",
+                    BodyKey::Length,
                     "a beam needs `length = EXPR` (m)",
                 );
                 if let (Some(l), Some(k)) = (&l, &b.length) {
-                    self.positive(l, k.value.span, format!("length of `{name}`"), "m");
+                    self.positive(l, k.value.span, What::of("length", name), "m");
                 }
                 l
             }
@@ -119,7 +114,7 @@ impl Resolver<'_> {
             (BodyKind::Rigid, Some(k)) => {
                 let l = self.poly(&k.value);
                 if let Some(l) = &l {
-                    self.positive(l, k.value.span, format!("length of `{name}`"), "m");
+                    self.positive(l, k.value.span, What::of("length", name), "m");
                 }
                 l
             }

@@ -86,11 +86,11 @@ impl Resolver<'_> {
         self.err(
             Code::OutOfRange,
             c.span,
-            format!("{} is {x} {} at the defaults", c.what, c.unit).replace("  ", " "),
-            format!(
-                "a {} {need}",
-                c.what.split(" of ").next().unwrap_or("value")
-            ),
+            match c.unit {
+                "" => format!("{} is {x} at the defaults", c.what),
+                unit => format!("{} is {x} {unit} at the defaults", c.what),
+            },
+            format!("a {} {need}", c.what.quantity),
         );
         true
     }

@@ -290,27 +290,27 @@ impl Resolver<'_> {
             }
         }
         for body in &items.bodies {
-            let of = |key: &str| format!("the `{key}` of `{}`", body.name.text);
+            let of = |key: BodyKey| format!("the `{}` of `{}`", key.keyword(), body.name.text);
             for (slot, key, dim) in [
-                (&body.mass, "mass", Dim::MASS),
-                (&body.inertia, "inertia", Dim::INERTIA),
-                (&body.at, "at", Dim::LENGTH),
-                (&body.length, "length", Dim::LENGTH),
+                (&body.mass, BodyKey::Mass, Dim::MASS),
+                (&body.inertia, BodyKey::Inertia, Dim::INERTIA),
+                (&body.at, BodyKey::At, Dim::LENGTH),
+                (&body.length, BodyKey::Length, Dim::LENGTH),
             ] {
                 if let Some(k) = slot {
                     b.property(&k.value, dim, of(key));
                 }
             }
             for m in &body.modes {
-                let of = |key: &str| format!("the `{key}` of mode `{}`", m.dof.text);
+                let of = |key: ModeKey| format!("the `{}` of mode `{}`", key.keyword(), m.dof.text);
                 if let Some(k) = &m.frequency {
-                    let f = b.property(&k.value, Dim::FREQUENCY, of("frequency"));
+                    let f = b.property(&k.value, Dim::FREQUENCY, of(ModeKey::Frequency));
                     b.frequencies.push((f, k.value.span, m.dof.text.clone()));
                 }
                 for (slot, key, dim) in [
-                    (&m.ei, "ei", Dim::BENDING_STIFFNESS),
-                    (&m.damping, "damping", Dim::DAMPING),
-                    (&m.zeta, "zeta", Dim::NONE),
+                    (&m.ei, ModeKey::Ei, Dim::BENDING_STIFFNESS),
+                    (&m.damping, ModeKey::Damping, Dim::DAMPING),
+                    (&m.zeta, ModeKey::Zeta, Dim::NONE),
                 ] {
                     if let Some(k) = slot {
                         b.property(&k.value, dim, of(key));
@@ -335,7 +335,7 @@ impl Resolver<'_> {
         for e in &items.elements {
             let of = |key: &str| format!("the `{key}` of `{}`", e.name.text);
             if let Some(k) = &e.at {
-                b.property(&k.value, Dim::LENGTH, of("at"));
+                b.property(&k.value, Dim::LENGTH, of(ElementKey::At.keyword()));
             }
             if let Some(between) = &e.between {
                 let (x, y) = &between.value;
@@ -353,13 +353,13 @@ impl Resolver<'_> {
             }
             let (k, c, inertance) = element_dims(e.kind);
             for (slot, key, dim) in [
-                (&e.stiffness, "stiffness", k),
-                (&e.series_stiffness, "series_stiffness", k),
-                (&e.damping, "damping", c),
-                (&e.inertance, "inertance", inertance),
+                (&e.stiffness, ElementKey::Stiffness, k),
+                (&e.series_stiffness, ElementKey::SeriesStiffness, k),
+                (&e.damping, ElementKey::Damping, c),
+                (&e.inertance, ElementKey::Inertance, inertance),
             ] {
                 if let Some(v) = slot {
-                    b.property(&v.value, dim, of(key));
+                    b.property(&v.value, dim, of(key.keyword()));
                 }
             }
         }

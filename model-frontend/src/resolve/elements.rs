@@ -116,11 +116,7 @@ impl Resolver<'_> {
             Deflection::Translation => "kg",
             Deflection::Rotation => "kg m^2",
         };
-        self.coefficient(
-            &e.inertance,
-            format!("inertance of `{}`", e.name.text),
-            unit,
-        )
+        self.coefficient(&e.inertance, What::of("inertance", &e.name.text), unit)
     }
 
     /// `series_stiffness`, positive, with a positive damping to be in series with; `Some(None)`
@@ -137,7 +133,7 @@ impl Resolver<'_> {
         self.positive(
             &ks,
             key.value.span,
-            format!("series stiffness of `{}`", e.name.text),
+            What::of("series stiffness", &e.name.text),
             unit,
         );
         match &e.damping {
@@ -147,12 +143,7 @@ impl Resolver<'_> {
                     Deflection::Translation => "N s/m",
                     Deflection::Rotation => "N m s/rad",
                 };
-                self.positive(
-                    &c,
-                    d.value.span,
-                    format!("damping of `{}`", e.name.text),
-                    unit,
-                );
+                self.positive(&c, d.value.span, What::of("damping", &e.name.text), unit);
             }
             None => {
                 self.err(
@@ -218,12 +209,8 @@ impl Resolver<'_> {
             Deflection::Translation => ("N/m", "N s/m"),
             Deflection::Rotation => ("N m/rad", "N m s/rad"),
         };
-        let k = self.coefficient(
-            &e.stiffness,
-            format!("stiffness of `{}`", e.name.text),
-            k_unit,
-        );
-        let c = self.coefficient(&e.damping, format!("damping of `{}`", e.name.text), c_unit);
+        let k = self.coefficient(&e.stiffness, What::of("stiffness", &e.name.text), k_unit);
+        let c = self.coefficient(&e.damping, What::of("damping", &e.name.text), c_unit);
         (k, c)
     }
 
@@ -231,7 +218,7 @@ impl Resolver<'_> {
     fn coefficient(
         &mut self,
         key: &Option<ast::Keyed<Expr>>,
-        what: String,
+        what: What,
         unit: &'static str,
     ) -> Option<Poly> {
         let Some(key) = key else {

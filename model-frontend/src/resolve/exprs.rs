@@ -87,7 +87,7 @@ impl Resolver<'_> {
         &mut self,
         e: &Option<ast::Keyed<Expr>>,
         owner: &Name,
-        key: &str,
+        key: impl ast::Key,
         help: &str,
     ) -> Option<Poly> {
         match e {
@@ -96,7 +96,7 @@ impl Resolver<'_> {
                 self.err(
                     Code::MissingProperty,
                     owner.span,
-                    format!("`{}` has no `{key}`", owner.text),
+                    format!("`{}` has no `{}`", owner.text, key.keyword()),
                     help.to_string(),
                 );
                 None
@@ -104,7 +104,7 @@ impl Resolver<'_> {
         }
     }
 
-    pub(super) fn positive(&mut self, poly: &Poly, span: Span, what: String, unit: &'static str) {
+    pub(super) fn positive(&mut self, poly: &Poly, span: Span, what: What, unit: &'static str) {
         self.checks.push(Check {
             poly: poly.clone(),
             span,

@@ -10,7 +10,8 @@ use crate::codes::Code;
 use std::collections::{HashMap, HashSet};
 
 use crate::ast::{
-    self, either, BinOp, BodyKind, Deflection, ElementKind, Expr, ExprKind, Item, Name,
+    self, either, BinOp, BodyKey, BodyKind, Deflection, ElementKey, ElementKind, Expr, ExprKind,
+    Item, Key, ModeKey, Name,
 };
 use crate::beam::FreeFreeMode;
 use crate::diagnostic::{Diagnostic, Span};
@@ -67,9 +68,39 @@ pub fn resolve(
 struct Check {
     poly: Poly,
     span: Span,
-    what: String,
+    what: What,
     unit: &'static str,
     allow_zero: bool,
+}
+
+/// What a [`Check`] is of: a quantity ("mass") and its owner ("`car`", "mode `T`").
+struct What {
+    quantity: &'static str,
+    owner: String,
+}
+
+impl What {
+    /// The `quantity` of the item `name`.
+    fn of(quantity: &'static str, name: &str) -> What {
+        What {
+            quantity,
+            owner: format!("`{name}`"),
+        }
+    }
+
+    /// The `quantity` of the bending mode whose coordinate is `dof`.
+    fn of_mode(quantity: &'static str, dof: &str) -> What {
+        What {
+            quantity,
+            owner: format!("mode `{dof}`"),
+        }
+    }
+}
+
+impl std::fmt::Display for What {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} of {}", self.quantity, self.owner)
+    }
 }
 
 struct Resolver<'a> {
@@ -194,7 +225,7 @@ impl Resolver<'_> {
                 .iter()
                 .map(|c| Constraint {
                     poly: c.poly.clone(),
-                    what: c.what.clone(),
+                    what: c.what.to_string(),
                     unit: c.unit.to_string(),
                     allow_zero: c.allow_zero,
                 })

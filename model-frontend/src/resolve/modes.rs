@@ -15,7 +15,7 @@ impl Resolver<'_> {
         params: &mut Vec<Param>,
     ) {
         let name = &b.name.text;
-        if b.kind == BodyKind::Rigid && !b.modes.is_empty() {
+        if !b.kind.bends() && !b.modes.is_empty() {
             let m = &b.modes[0];
             self.err(
                 Code::BendingMode,
@@ -24,7 +24,7 @@ impl Resolver<'_> {
                 format!("only beams bend: write `body {name}: beam {{ .. }}`"),
             );
         }
-        if b.kind == BodyKind::Beam && b.modes.is_empty() {
+        if b.kind.bends() && b.modes.is_empty() {
             self.err(
                 Code::BendingMode,
                 b.name.span,
@@ -34,7 +34,7 @@ impl Resolver<'_> {
         }
         let mut orders_seen: HashMap<u32, Span> = HashMap::new();
         for (k, m) in b.modes.iter().enumerate() {
-            if b.kind != BodyKind::Beam {
+            if !b.kind.bends() {
                 break;
             }
             let (order, order_span) = m
@@ -147,7 +147,7 @@ impl Resolver<'_> {
                     self.positive(
                         fp,
                         k.value.span,
-                        format!("frequency of mode `{}`", m.dof.text),
+                        What::of_mode("frequency", &m.dof.text),
                         "Hz",
                     );
                 }
@@ -160,12 +160,7 @@ impl Resolver<'_> {
             (None, Some(ei)) => {
                 let e = self.poly(&ei.value);
                 if let Some(e) = &e {
-                    self.positive(
-                        e,
-                        ei.value.span,
-                        format!("EI of mode `{}`", m.dof.text),
-                        "N m^2",
-                    );
+                    self.positive(e, ei.value.span, What::of_mode("EI", &m.dof.text), "N m^2");
                 }
                 e.map(|e| {
                     e.mul(&l.powi(-3))
@@ -197,7 +192,7 @@ impl Resolver<'_> {
                     self.checks.push(Check {
                         poly: cp.clone(),
                         span: k.value.span,
-                        what: format!("damping of mode `{}`", m.dof.text),
+                        what: What::of_mode("damping", &m.dof.text),
                         unit: "N s/m",
                         allow_zero: true,
                     });
@@ -209,7 +204,7 @@ impl Resolver<'_> {
                 self.checks.push(Check {
                     poly: z.clone(),
                     span: key.value.span,
-                    what: format!("damping ratio of mode `{}`", m.dof.text),
+                    what: What::of_mode("damping ratio", &m.dof.text),
                     unit: "",
                     allow_zero: true,
                 });
