@@ -39,7 +39,10 @@ impl Resolver<'_> {
                     Code::Unattached,
                     b.name.span,
                     format!("body `{}` is attached to no element", b.name.text),
-                    "its stiffness matrix would be singular: connect it with a vertical, longitudinal or rotational element",
+                    format!(
+                        "its stiffness matrix would be singular: connect it with a {} element",
+                        either(ElementKind::ALL.map(ElementKind::keyword), false)
+                    ),
                 );
             }
         }
@@ -109,15 +112,11 @@ impl Resolver<'_> {
 
     /// `inertance`, not negative; zero without one.
     fn inertance(&mut self, e: &ast::ElementDecl) -> Option<Poly> {
-        let unit = match e.kind {
-            ElementKind::Rotational => "kg m^2",
-            _ => "kg",
+        let unit = match e.kind.deflection() {
+            Deflection::Translation => "kg",
+            Deflection::Rotation => "kg m^2",
         };
-        self.coefficient(
-            &e.inertance,
-            format!("inertance of `{}`", e.name.text),
-            unit,
-        )
+        self.coefficient(&e.inertance, What::of("inertance", &e.name.text), unit)
     }
 
     /// `series_stiffness`, positive, with a positive damping to be in series with; `Some(None)`
@@ -126,30 +125,25 @@ impl Resolver<'_> {
         let Some(key) = &e.series_stiffness else {
             return Some(None);
         };
-        let unit = match e.kind {
-            ElementKind::Rotational => "N m/rad",
-            _ => "N/m",
+        let unit = match e.kind.deflection() {
+            Deflection::Translation => "N/m",
+            Deflection::Rotation => "N m/rad",
         };
         let ks = self.poly(&key.value)?;
         self.positive(
             &ks,
             key.value.span,
-            format!("series stiffness of `{}`", e.name.text),
+            What::of("series stiffness", &e.name.text),
             unit,
         );
         match &e.damping {
             Some(d) => {
                 let c = self.poly(&d.value)?;
-                let unit = match e.kind {
-                    ElementKind::Rotational => "N m s/rad",
-                    _ => "N s/m",
+                let unit = match e.kind.deflection() {
+                    Deflection::Translation => "N s/m",
+                    Deflection::Rotation => "N m s/rad",
                 };
-                self.positive(
-                    &c,
-                    d.value.span,
-                    format!("damping of `{}`", e.name.text),
-                    unit,
-                );
+                self.positive(&c, d.value.span, What::of("damping", &e.name.text), unit);
             }
             None => {
                 self.err(
@@ -211,16 +205,12 @@ impl Resolver<'_> {
 
     /// Stiffness and damping, with their sign checks; each zero when absent.
     fn element_coefficients(&mut self, e: &ast::ElementDecl) -> (Option<Poly>, Option<Poly>) {
-        let (k_unit, c_unit) = match e.kind {
-            ElementKind::Rotational => ("N m/rad", "N m s/rad"),
-            _ => ("N/m", "N s/m"),
+        let (k_unit, c_unit) = match e.kind.deflection() {
+            Deflection::Translation => ("N/m", "N s/m"),
+            Deflection::Rotation => ("N m/rad", "N m s/rad"),
         };
-        let k = self.coefficient(
-            &e.stiffness,
-            format!("stiffness of `{}`", e.name.text),
-            k_unit,
-        );
-        let c = self.coefficient(&e.damping, format!("damping of `{}`", e.name.text), c_unit);
+        let k = self.coefficient(&e.stiffness, What::of("stiffness", &e.name.text), k_unit);
+        let c = self.coefficient(&e.damping, What::of("damping", &e.name.text), c_unit);
         (k, c)
     }
 
@@ -228,7 +218,7 @@ impl Resolver<'_> {
     fn coefficient(
         &mut self,
         key: &Option<ast::Keyed<Expr>>,
-        what: String,
+        what: What,
         unit: &'static str,
     ) -> Option<Poly> {
         let Some(key) = key else {
@@ -253,11 +243,7 @@ impl Resolver<'_> {
         scene: &Scene,
         attached: &mut [bool],
     ) -> Option<Vec<Option<Node>>> {
-        let kind_name = match e.kind {
-            ElementKind::Vertical => "vertical",
-            ElementKind::Longitudinal => "longitudinal",
-            ElementKind::Rotational => "rotational",
-        };
+        let kind_name = e.kind.keyword();
         let Some(between) = &e.between else {
             self.err(
                 Code::MissingProperty,
@@ -287,7 +273,7 @@ impl Resolver<'_> {
             match scene.nodes.get(&end.name.text) {
                 Some(Node::Body(i)) => ends.push(Some(Node::Body(*i))),
                 Some(Node::Input(i)) => {
-                    if e.kind != ElementKind::Vertical {
+                    if !e.kind.takes_inputs() {
                         self.err(Code::ElementEnds, end.name.span, format!("a {kind_name} element cannot attach to input `{}`", end.name.text), "track inputs move vertically only: attach it to a body, or make it `vertical`");
                         ends.push(None);
                     } else {
@@ -307,7 +293,7 @@ impl Resolver<'_> {
                 }
             }
             if let Some(h) = &end.height {
-                if e.kind != ElementKind::Longitudinal {
+                if !e.kind.uses_heights() {
                     self.err(
                         Code::ConflictingProperties,
                         h.span,
