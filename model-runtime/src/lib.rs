@@ -1,36 +1,21 @@
 //! railvib runtime: the [`Model`] interface of compiled and interpreted vehicles, their system
 //! matrices, and the analyses: frequency response, PSD, RMS, modes, sweeps and optimisation.
 
-pub mod analysis;
-pub mod bounded;
-pub mod cluster;
-pub mod comfort;
-pub mod components;
-pub mod error;
-pub mod hqr;
-pub mod interpreted;
-mod invit;
-pub mod jet;
-pub mod modal;
-pub mod model;
-pub mod modes;
-mod nullvec;
-pub mod optimize;
-mod oscillation;
-pub mod peaks;
-pub mod quadrature;
-pub mod response;
-pub mod rms;
-pub mod sensitivity;
-pub mod shapes;
-pub mod sparse;
-pub mod state;
-pub mod sweep;
+// Floors, from the ground up: each folder imports only from those above it in this list.
+mod eigen;
+mod frequency;
+mod ground;
+mod spectra;
+mod studies;
 pub mod system;
-pub mod tape;
-pub mod timedomain;
-pub mod track;
-pub mod weighting;
+
+// The modules at their paths of old, for the crates, tests and bindings that name them.
+pub use eigen::{cluster, components, modes, shapes};
+pub use frequency::{bounded, modal, peaks, response, rms};
+pub use ground::{error, hqr, jet, quadrature};
+pub use spectra::{track, weighting};
+pub use studies::{analysis, comfort, optimize, sensitivity, sweep};
+pub use system::{interpreted, model, sparse, state, tape, timedomain};
 
 pub use analysis::{Prepared, RmsGradient};
 pub use error::{AnalysisError, ErrorKind};

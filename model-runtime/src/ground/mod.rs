@@ -1,0 +1,9 @@
+//! Ground floor: the errors of every analysis and the dense numerics that know nothing of
+//! vehicles (Hessenberg QR, jets, quadrature, oscillatory integrals).
+
+pub mod error;
+pub mod hqr;
+pub mod jet;
+pub(crate) mod oscillation;
+pub mod quadrature;
+pub mod rms_method;

@@ -1,0 +1,474 @@
+//! One vehicle at one parameter set, checked, with its modes and pole-residue form: the entry
+//! point of the analyses (RMS, PSD, modes) for compiled and interpreted models alike.
+
+use model_frontend::MatrixKind;
+
+use crate::eigen::modes::{check, eigen, modes, Eigen, Mode};
+use crate::frequency::bounded::check_bounded;
+use crate::frequency::modal::{ModalCheck, ModalForm};
+use crate::frequency::response::{psd, Quantity};
+use crate::frequency::rms::{exact_result, exact_rms, rms, RmsMethod, RmsOptions, RmsResult};
+use crate::ground::error::{check_result, check_speed, AnalysisError, ExactRequirement, Unbounded};
+use crate::spectra::track::TrackSpectrum;
+use crate::system::model::{Model, ModelInfo};
+use crate::system::{DynSystem, LinearSystem};
+use std::sync::OnceLock;
+
+/// A checked system with its modes and its receptances in pole-residue form, computed once
+/// per parameter set and shared by every speed.
+pub struct Prepared<'m> {
+    model: &'m dyn Model,
+    info: std::borrow::Cow<'m, ModelInfo>,
+    system: Box<dyn LinearSystem>,
+    overrides: Vec<(String, f64)>,
+    /// The matrices with dynamic sizes, which the pole-residue form is built from.
+    dense: DynSystem,
+    eig: Eigen,
+    modes: Vec<Mode>,
+    /// The pole-residue form and its self-check, built on first use (the quadrature and the
+    /// modes do not need them).
+    form: OnceLock<Form>,
+}
+
+/// The RMS of every output and its derivatives, [`Prepared::rms_gradient`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct RmsGradient {
+    /// The parameters differentiated by.
+    pub params: Vec<String>,
+    /// RMS of each output (exact).
+    pub rms: Vec<f64>,
+    /// `[parameter][output]`: dRMS/dp, in the output's unit per the parameter's unit.
+    pub gradient: Vec<Vec<f64>>,
+    /// How the gradient was obtained: [`RmsMethod::Exact`] (residues) or
+    /// [`RmsMethod::Quadrature`].
+    pub method: RmsMethod,
+}
+
+/// A pole-residue form with the result of its self-check.
+struct Form {
+    modal: ModalForm,
+    check: ModalCheck,
+}
+
+impl std::fmt::Debug for Prepared<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Prepared")
+            .field("model", &self.info.name)
+            .field("overrides", &self.overrides)
+            .field("outputs", &self.info.outputs)
+            .field("modes", &self.modes.len())
+            .finish_non_exhaustive()
+    }
+}
+
+impl<'m> Prepared<'m> {
+    /// Builds `model` at the defaults with `overrides`, checks it and decomposes it.
+    pub fn new(model: &'m dyn Model, overrides: &[(&str, f64)]) -> Result<Self, AnalysisError> {
+        let info = model.info();
+        let system = model.build(overrides)?;
+        let dense = system.to_dyn();
+        check(&dense, &info.dofs, &info.inputs, &info.outputs).map_err(|e| match e {
+            AnalysisError::Singular { matrix, dof, .. } if matrix == MatrixKind::K => {
+                AnalysisError::Singular {
+                    matrix,
+                    dof,
+                    zero_stiffness: model
+                        .layout(overrides)
+                        .map(|l| l.zero_stiffness())
+                        .unwrap_or_default(),
+                }
+            }
+            e => e,
+        })?;
+        let eig = eigen(&dense, &info.dofs)?;
+        let modes = modes(&dense, &eig, &info.dofs)?;
+        Ok(Prepared {
+            model,
+            info: std::borrow::Cow::Borrowed(info),
+            system,
+            overrides: overrides.iter().map(|(n, v)| (n.to_string(), *v)).collect(),
+            dense,
+            eig,
+            modes,
+            form: OnceLock::new(),
+        })
+    }
+
+    /// The same vehicle observed at other outputs: `rows` (one per name, over the coordinates)
+    /// replace the output matrix; the decomposition is reused.
+    pub fn with_outputs(
+        &self,
+        names: Vec<String>,
+        rows: nalgebra::DMatrix<f64>,
+    ) -> Result<Prepared<'m>, AnalysisError> {
+        let mut dense = self.system.to_dyn();
+        let finite = rows.iter().all(|x| x.is_finite());
+        if rows.ncols() != dense.m.ncols() || rows.nrows() != names.len() || !finite {
+            return Err(AnalysisError::BadOutputRows {
+                rows: rows.nrows(),
+                cols: rows.ncols(),
+                finite,
+                need_rows: names.len(),
+                need_cols: dense.m.ncols(),
+            });
+        }
+        dense.out = rows;
+        let mut info = self.info.clone().into_owned();
+        info.outputs = names;
+        Ok(Prepared {
+            model: self.model,
+            info: std::borrow::Cow::Owned(info),
+            system: Box::new(crate::system::sparse::SparseSystem {
+                program: std::sync::Arc::new(crate::system::sparse::numeric_program(&dense)),
+                system: dense.clone(),
+            }),
+            overrides: self.overrides.clone(),
+            dense,
+            eig: self.eig.clone(),
+            modes: self.modes.clone(),
+            form: OnceLock::new(),
+        })
+    }
+
+    /// The parameter overrides it was built with.
+    pub fn overrides(&self) -> &[(String, f64)] {
+        &self.overrides
+    }
+
+    /// Names and parameters (the outputs those given to [`Prepared::with_outputs`]).
+    pub fn info(&self) -> &ModelInfo {
+        &self.info
+    }
+
+    /// The vehicle's geometry at these parameters.
+    pub fn layout(&self) -> Result<model_frontend::Layout, AnalysisError> {
+        let overrides: Vec<(&str, f64)> = self
+            .overrides
+            .iter()
+            .map(|(n, v)| (n.as_str(), *v))
+            .collect();
+        Ok(self.model.layout(&overrides)?)
+    }
+
+    /// The matrices.
+    pub fn system(&self) -> &dyn LinearSystem {
+        self.system.as_ref()
+    }
+
+    /// The modes, by natural frequency.
+    pub fn modes(&self) -> &[Mode] {
+        &self.modes
+    }
+
+    /// The receptances in pole-residue form, once they passed the self-check against the
+    /// direct solve ([`ModalForm::check`]); otherwise the error naming the modes concerned.
+    pub fn modal(&self) -> Result<&ModalForm, AnalysisError> {
+        let form = self.form();
+        if form.check.passed() {
+            Ok(&form.modal)
+        } else {
+            Err(self.not_exact(None))
+        }
+    }
+
+    /// The result of the pole-residue form's self-check.
+    pub fn modal_check(&self) -> &ModalCheck {
+        &self.form().check
+    }
+
+    /// The pole-residue form and its self-check against this system's own solve.
+    fn form(&self) -> &Form {
+        self.form.get_or_init(|| {
+            let modal = ModalForm::new(&self.dense, &self.eig);
+            let check = modal.check(self.system.as_ref());
+            Form { modal, check }
+        })
+    }
+
+    /// Why the exact method cannot answer: `reason`, or the self-check's failure.
+    fn not_exact(&self, reason: Option<&str>) -> AnalysisError {
+        let named = |m: &Mode| format!("{:.4} Hz ({})", m.frequency_hz, self.info.dofs[m.dominant]);
+        let mut modes: Vec<String> = self
+            .modes
+            .iter()
+            .filter(|m| m.multiplicity > 1)
+            .map(named)
+            .collect();
+        let reason = match reason {
+            Some(r) => r.to_string(),
+            None if self.dense.has_track_inertance() => {
+                "an inerter with a track end passes the track's acceleration on: the \
+                 receptances have a direct term the poles do not carry"
+                    .to_string()
+            }
+            None if !self.modal_check().complete => {
+                "the invariant subspace of a cluster of poles did not converge".to_string()
+            }
+            None => format!(
+                "its pole-residue form differs from the direct solve by {:.1e} (relative) at \
+                 {:.4} Hz, beyond {:.0e}",
+                self.modal_check().max_error,
+                self.modal_check().at_hz,
+                ModalCheck::TOLERANCE
+            ),
+        };
+        if modes.is_empty() {
+            let at = self.modal_check().at_hz;
+            let distance = |m: &Mode| (m.damped_hz.max(0.0) - at).abs();
+            if let Some(m) = self
+                .modes
+                .iter()
+                .min_by(|a, b| distance(a).total_cmp(&distance(b)))
+            {
+                modes.push(named(m));
+            }
+        }
+        AnalysisError::NotExact { reason, modes }
+    }
+
+    /// RMS of every output at speed `v` (m/s), by the method of `opts`; the result says which
+    /// method produced it. `Auto` is exact where the spectrum and weighting are rational, the
+    /// band is the whole axis, the pole-residue form passed its self-check and the rounding
+    /// bound is within `rel_tol`; otherwise it is the quadrature.
+    pub fn rms(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        opts: &RmsOptions,
+    ) -> Result<RmsResult, AnalysisError> {
+        opts.validate()?;
+        if opts.quantity == Quantity::Acceleration
+            && opts.weighting.is_none()
+            && opts.band().is_none()
+            && self.dense.has_track_inertance()
+        {
+            return Err(AnalysisError::Unbounded(Unbounded::TrackInertance {
+                elements: self.layout()?.inerters_to_track(),
+            }));
+        }
+        check_bounded(
+            &self.dense,
+            &self.modes,
+            &self.info.dofs,
+            &self.info.outputs,
+            track,
+            v,
+            opts,
+        )?;
+        if let Some(r) = track.rational(v) {
+            let from_zero = opts.band().map_or(true, |(lo, _)| lo == 0.0);
+            if opts.quantity.w_power() < r.zero_order && from_zero {
+                return Err(AnalysisError::InfiniteAtZero(track.describe()));
+            }
+        }
+        let result = match opts.method {
+            RmsMethod::Quadrature => rms(self.system.as_ref(), &self.modes, track, v, opts)?,
+            RmsMethod::Modal => {
+                let modal = self.modal()?;
+                RmsResult {
+                    method: RmsMethod::Modal,
+                    ..rms(modal, &self.modes, track, v, opts)?
+                }
+            }
+            RmsMethod::Exact => {
+                self.exact_applies(track, v, opts)?;
+                self.modal()?;
+                self.exact(track, v, opts)?.ok_or_else(|| {
+                    self.not_exact(Some(
+                        "the Taylor series of a cluster of poles does not converge at this speed",
+                    ))
+                })?
+            }
+            RmsMethod::Auto => {
+                let exact = match self.exact_applies(track, v, opts) {
+                    Ok(()) if self.modal_check().passed() => self.exact(track, v, opts)?,
+                    _ => None,
+                };
+                let within = |r: &RmsResult| {
+                    r.error
+                        .iter()
+                        .zip(&r.rms)
+                        .all(|(e, x)| *e <= opts.rel_tol * x)
+                };
+                match exact {
+                    Some(r) if within(&r) => r,
+                    _ => rms(self.system.as_ref(), &self.modes, track, v, opts)?,
+                }
+            }
+        };
+        check_result("RMS", &result.rms)?;
+        check_result("RMS error estimate", &result.error)?;
+        if let Some(o) = result.output_converged.iter().position(|c| !c) {
+            if !opts.allow_unconverged {
+                return Err(AnalysisError::NotConverged {
+                    output: self.info.outputs[o].clone(),
+                    rms: result.rms[o],
+                    error: result.error[o],
+                    method: result.method,
+                    tolerance: opts.rel_tol,
+                });
+            }
+        }
+        Ok(result)
+    }
+
+    /// Whether the exact method applies to this track and these options.
+    fn exact_applies(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        opts: &RmsOptions,
+    ) -> Result<(), AnalysisError> {
+        if track.rational(v).is_none() {
+            return Err(AnalysisError::ExactNeeds(ExactRequirement::RationalTrack));
+        }
+        if opts.band().is_some() {
+            return Err(AnalysisError::ExactNeeds(ExactRequirement::WholeAxis));
+        }
+        match opts.weighting {
+            Some(_) if opts.quantity != Quantity::Acceleration => Err(AnalysisError::ExactNeeds(
+                ExactRequirement::WeightedAcceleration,
+            )),
+            Some(w) if w.sections().is_none() => Err(AnalysisError::ExactNeeds(
+                ExactRequirement::RationalWeighting(w.to_string()),
+            )),
+            _ => Ok(()),
+        }
+    }
+
+    /// The exact RMS (where [`Prepared::exact_applies`]); `None` when a cluster's series does
+    /// not converge.
+    fn exact(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        opts: &RmsOptions,
+    ) -> Result<Option<RmsResult>, AnalysisError> {
+        let Some(spectrum) = track.rational(v) else {
+            return Ok(None);
+        };
+        match opts.weighting {
+            None => exact_rms(&self.form().modal, &spectrum, v, opts.quantity),
+            Some(w) => {
+                check_speed(v)?;
+                Ok(self
+                    .form()
+                    .modal
+                    .exact_weighted_variance(&spectrum, v, w)
+                    .map(|(var, err)| exact_result(&var, &err)))
+            }
+        }
+    }
+
+    /// The RMS of every output at speed `v` (m/s) (as [`Prepared::rms`] gives it) and its
+    /// derivatives with respect to each of `params` (primary parameters), plain or weighted
+    /// (`opts.weighting`), `dRMS/dp = d(variance)/dp / (2 RMS)`: exact by residues (in reverse mode,
+    /// [`ModalForm::exact_variance_gradient`]) on a rational track over the whole axis for a
+    /// form of simple poles that passed its self-check;
+    /// otherwise by quadrature of the differentiated integrand over the band (`opts`'s, or a
+    /// band-limited track's), each derivative to `opts.rel_tol` of `RMS / |x|`. The result
+    /// says which.
+    pub fn rms_gradient(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        opts: &RmsOptions,
+        params: &[&str],
+    ) -> Result<RmsGradient, AnalysisError> {
+        opts.validate()?;
+        let overrides: Vec<(&str, f64)> = self
+            .overrides
+            .iter()
+            .map(|(n, x)| (n.as_str(), *x))
+            .collect();
+        let derivatives = params
+            .iter()
+            .map(|p| self.model.derivative(&overrides, p))
+            .collect::<Result<Vec<_>, _>>()?;
+        let v = check_speed(v)?;
+        let result = self.rms(track, v, opts)?;
+        let exact = match (self.exact_applies(track, v, opts), track.rational(v)) {
+            (Ok(()), Some(spectrum)) if result.method == RmsMethod::Exact => {
+                self.modal()?.exact_variance_gradient(
+                    &spectrum,
+                    v,
+                    opts.quantity.w_power(),
+                    opts.weighting,
+                    &derivatives,
+                )
+            }
+            _ => None,
+        };
+        let (dvar, method) = match exact {
+            Some(d) => (d, RmsMethod::Exact),
+            None => {
+                let band = opts.band().or_else(|| {
+                    let two_pi = 2.0 * std::f64::consts::PI;
+                    track.band().map(|(a, b)| (a * v / two_pi, b * v / two_pi))
+                });
+                let Some(band) = band else {
+                    let why = match self.exact_applies(track, v, opts) {
+                        Err(e) => e.to_string(),
+                        Ok(()) => "the residue form is not differentiated here (a cluster of \
+                                   repeated eigenvalues, an inerter to the track, or a result \
+                                   not exact)"
+                            .to_string(),
+                    };
+                    return Err(AnalysisError::GradientNeedsBand(why));
+                };
+                let values: Vec<f64> = params
+                    .iter()
+                    .map(|p| {
+                        let spec = self.info.params.iter().find(|q| q.name == *p);
+                        let set = self.overrides.iter().rev().find(|(n, _)| n == p);
+                        set.map(|(_, x)| *x)
+                            .or(spec.map(|q| q.default))
+                            .unwrap_or(1.0)
+                    })
+                    .collect();
+                let variance: Vec<f64> = result.rms.iter().map(|r| r * r).collect();
+                let d = crate::studies::sensitivity::variance_gradient(
+                    &self.dense,
+                    &derivatives,
+                    &values,
+                    &variance,
+                    &self.modes,
+                    track,
+                    v,
+                    opts,
+                    band,
+                )?;
+                (d, RmsMethod::Quadrature)
+            }
+        };
+        check_result("RMS gradient", &dvar.concat())?;
+        let gradient = dvar
+            .iter()
+            .map(|d| {
+                d.iter()
+                    .zip(&result.rms)
+                    .map(|(dv, r)| dv / (2.0 * r))
+                    .collect()
+            })
+            .collect();
+        Ok(RmsGradient {
+            params: params.iter().map(|p| p.to_string()).collect(),
+            rms: result.rms,
+            gradient,
+            method,
+        })
+    }
+
+    /// One-sided PSD per Hz of every output at speed `v` (m/s) on `freqs_hz`.
+    pub fn psd(
+        &self,
+        track: &dyn TrackSpectrum,
+        v: f64,
+        freqs_hz: &[f64],
+        quantity: Quantity,
+    ) -> Result<Vec<Vec<f64>>, AnalysisError> {
+        let q = psd(self.system.as_ref(), track, v, freqs_hz, quantity)?;
+        check_result("PSD", &q.concat())?;
+        Ok(q)
+    }
+}

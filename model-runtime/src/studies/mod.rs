@@ -1,0 +1,8 @@
+//! Analyses on top of everything: prepared RMS analyses and their gradients, sensitivities,
+//! ride comfort, speed and parameter sweeps, and optimisation.
+
+pub mod analysis;
+pub mod comfort;
+pub mod optimize;
+pub mod sensitivity;
+pub mod sweep;

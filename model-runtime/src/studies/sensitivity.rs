@@ -1,0 +1,124 @@
+//! The RMS gradient by quadrature of the differentiated integrand, where the residue form does
+//! not apply (a band-limited track or band, a cluster of repeated eigenvalues). With
+//! `D = K - w^2 M + i w C`, `F = -(Ku + i w Cu - w^2 Mu)`, `Hq = D^-1 F`, `Y = O Hq`,
+//! `y = Y e` (`e_j = exp(-i w tau_j)`):
+//! `d(variance)/dp = (1/pi) int G w^p W(w) 2 Re(conj(y) dy) dw` with
+//! `dy = (O D^-1 (dF - dD Hq) + dO Hq) e + Y de`, `de_j = -i w dtau_j e_j`.
+//!
+//! The components are integrated together, each gradient scaled by its parameter's value and
+//! its output's variance (a dimensionless relative sensitivity), so that one tolerance holds
+//! them all: each derivative to `rel_tol` of `RMS / |x|`.
+
+use nalgebra::DMatrix;
+use num_complex::Complex64;
+
+use crate::eigen::modes::Mode;
+use crate::frequency::peaks::{breakpoints, peaks};
+use crate::frequency::rms::RmsOptions;
+use crate::ground::error::AnalysisError;
+use crate::ground::quadrature::integrate;
+use crate::spectra::track::TrackSpectrum;
+use crate::system::DynSystem;
+
+type C = Complex64;
+
+/// `d(variance)/dp` of every output (`[parameter][output]`) over the band `(lo, hi)` (Hz), for
+/// the variances `variance` (the same band's), the parameters' values `values` and their
+/// matrix derivatives `derivatives`.
+#[allow(clippy::too_many_arguments)]
+pub fn variance_gradient(
+    sys: &DynSystem,
+    derivatives: &[DynSystem],
+    values: &[f64],
+    variance: &[f64],
+    modes: &[Mode],
+    track: &dyn TrackSpectrum,
+    v: f64,
+    opts: &RmsOptions,
+    (lo, hi): (f64, f64),
+) -> Result<Vec<Vec<f64>>, AnalysisError> {
+    let (n, ni, no) = (sys.m.nrows(), sys.ku.ncols(), sys.out.nrows());
+    let np = derivatives.len();
+    let positions = sys.input_positions.as_slice();
+    let tau = crate::frequency::response::delays(positions, v);
+    let dtau: Vec<Vec<f64>> = derivatives
+        .iter()
+        .map(|d| {
+            crate::frequency::response::delay_derivatives(
+                positions,
+                d.input_positions.as_slice(),
+                v,
+            )
+        })
+        .collect();
+    let scale: Vec<f64> = values
+        .iter()
+        .map(|x| if *x == 0.0 { 1.0 } else { x.abs() })
+        .collect();
+    let power = opts.quantity.w_power();
+    let inv_pi = 1.0 / std::f64::consts::PI;
+    let o_c = sys.out.map(|x| C::new(x, 0.0));
+    let singular = std::cell::Cell::new(false);
+    let mut integrand = |w: f64, out: &mut [f64]| {
+        let iw = C::new(0.0, w);
+        let d = DMatrix::from_fn(n, n, |i, j| {
+            sys.k[(i, j)] - w * w * sys.m[(i, j)] + iw * sys.c[(i, j)]
+        });
+        let f = DMatrix::from_fn(n, ni, |i, j| {
+            -(sys.ku[(i, j)] + iw * sys.cu[(i, j)] - w * w * sys.mu[(i, j)])
+        });
+        let lu = d.lu();
+        let Some(hq) = lu.solve(&f) else {
+            singular.set(true);
+            out.fill(0.0);
+            return;
+        };
+        let y = &o_c * &hq;
+        let e: Vec<C> = tau.iter().map(|t| C::from_polar(1.0, -w * t)).collect();
+        let yo: Vec<C> = (0..no)
+            .map(|o| (0..ni).map(|j| y[(o, j)] * e[j]).sum())
+            .collect();
+        let g = inv_pi
+            * track.angular_psd_times_w_power(w, v, power)
+            * opts.weighting.map_or(1.0, |wt| wt.power(w));
+        for o in 0..no {
+            out[o] = g * yo[o].norm_sqr() / variance[o];
+        }
+        for (k, dm) in derivatives.iter().enumerate() {
+            let dd = DMatrix::from_fn(n, n, |i, j| {
+                dm.k[(i, j)] - w * w * dm.m[(i, j)] + iw * dm.c[(i, j)]
+            });
+            let df = DMatrix::from_fn(n, ni, |i, j| {
+                -(dm.ku[(i, j)] + iw * dm.cu[(i, j)] - w * w * dm.mu[(i, j)])
+            });
+            let rhs = df - &dd * &hq;
+            let x = lu.solve(&rhs).unwrap_or_else(|| DMatrix::zeros(n, ni));
+            let dy = &o_c * x + dm.out.map(|z| C::new(z, 0.0)) * &hq;
+            for o in 0..no {
+                let dyo: C = (0..ni)
+                    .map(|j| dy[(o, j)] * e[j] + y[(o, j)] * (-iw * dtau[k][j]) * e[j])
+                    .sum();
+                out[(1 + k) * no + o] = g * 2.0 * (yo[o].conj() * dyo).re * scale[k] / variance[o];
+            }
+        }
+    };
+    let bp = breakpoints(lo, hi, &peaks(modes, track, v));
+    let q = integrate(
+        &mut integrand,
+        &bp,
+        no * (1 + np),
+        opts.rel_tol,
+        1.0,
+        opts.max_evaluations,
+    );
+    if singular.get() {
+        return Err(AnalysisError::SingularAt { hz: None });
+    }
+    Ok((0..np)
+        .map(|k| {
+            (0..no)
+                .map(|o| q.values[(1 + k) * no + o] * variance[o] / scale[k])
+                .collect()
+        })
+        .collect())
+}

@@ -1,0 +1,190 @@
+//! The one interface of a vehicle model, [`Model`]: compiled by `vehicle!` or loaded from a
+//! file ([`crate::Interpreted`]), reached alike as `&dyn Model`.
+
+use model_frontend::Layout;
+
+use super::linear::LinearSystem;
+use model_frontend::ValueError as ParamError;
+
+/// One parameter as declared in the model file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamSpec {
+    /// Name, as in the file.
+    pub name: String,
+    /// Unit (empty for dimensionless).
+    pub unit: String,
+    /// One-line doc.
+    pub doc: String,
+    /// Default value (for a derived parameter: its value at the defaults).
+    pub default: f64,
+    /// For a derived parameter, its definition.
+    pub definition: Option<String>,
+    /// The default as written in the file when its unit is not SI (`(36.0, "t")`).
+    pub written: Option<(f64, String)>,
+}
+
+impl ParamSpec {
+    /// True when computed from other parameters.
+    pub fn is_derived(&self) -> bool {
+        self.definition.is_some()
+    }
+}
+
+/// Description of a vehicle: names, parameters, symbolic form and source.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelInfo {
+    /// Name from the file's `vehicle` line.
+    pub name: String,
+    /// Description from the `vehicle` line.
+    pub doc: String,
+    /// Coordinate names, in matrix order.
+    pub dofs: Vec<String>,
+    /// Input names, in column order of Ku and Cu.
+    pub inputs: Vec<String>,
+    /// Output names, in row order of O.
+    pub outputs: Vec<String>,
+    /// Parameters, ordered so that each follows its dependencies.
+    pub params: Vec<ParamSpec>,
+    /// The symbolic matrices as text.
+    pub symbolic: String,
+    /// The model file's text.
+    pub source: String,
+}
+
+impl ModelInfo {
+    /// Names of the parameters that can be set.
+    pub fn primary_names(&self) -> Vec<&str> {
+        self.params
+            .iter()
+            .filter(|p| !p.is_derived())
+            .map(|p| p.name.as_str())
+            .collect()
+    }
+
+    /// Index of an output by name, or an error listing the valid ones.
+    pub fn output_index(&self, name: &str) -> Result<usize, crate::ground::error::AnalysisError> {
+        self.outputs.iter().position(|o| o == name).ok_or_else(|| {
+            crate::ground::error::AnalysisError::UnknownOutput {
+                name: name.to_string(),
+                valid: self.outputs.clone(),
+            }
+        })
+    }
+}
+
+/// A parameter set: get and set by name; derived values follow the primary ones.
+pub trait ParamSet: Clone + Default + Send + Sync + 'static {
+    /// Value of a parameter, primary or derived.
+    fn get(&self, name: &str) -> Result<f64, ParamError>;
+    /// Sets a primary parameter; derived ones and non-finite values are refused.
+    fn set(&mut self, name: &str, value: f64) -> Result<(), ParamError>;
+    /// Checks the whole set: every value (derived included) finite, every mass, length,
+    /// stiffness, damping and frequency of the file of the right sign.
+    fn check(&self) -> Result<(), ParamError> {
+        Ok(())
+    }
+
+    /// The defaults with `overrides` applied in order, checked.
+    fn from_overrides(overrides: &[(&str, f64)]) -> Result<Self, ParamError> {
+        let mut p = Self::default();
+        for (name, value) in overrides {
+            p.set(name, *value)?;
+        }
+        p.check()?;
+        Ok(p)
+    }
+}
+
+/// A sign condition as the generated code states it: the quantity's value, what it is, its
+/// unit, whether zero is allowed, and the primary parameters it depends on.
+pub type Constraint = (
+    f64,
+    &'static str,
+    &'static str,
+    bool,
+    &'static [&'static str],
+);
+
+/// Checks a generated parameter set, in the order of [`model_frontend::Values::check`]: wrong
+/// signs of finite values, then non-finite parameters (`values`, by name), then quantities
+/// made non-finite.
+pub fn check_constraints(
+    values: &[(&str, f64)],
+    constraints: &[Constraint],
+) -> Result<(), ParamError> {
+    let failing = |finite: bool| {
+        constraints.iter().find(|(x, _, _, allow_zero, _)| {
+            let holds = x.is_finite() && if *allow_zero { *x >= 0.0 } else { *x > 0.0 };
+            x.is_finite() == finite && !holds
+        })
+    };
+    let found = match failing(true) {
+        Some(c) => Some(c),
+        None => {
+            if let Some((name, value)) = values.iter().find(|(_, x)| !x.is_finite()) {
+                return Err(ParamError::NotFinite {
+                    name: name.to_string(),
+                    value: *value,
+                });
+            }
+            failing(false)
+        }
+    };
+    match found {
+        Some(&(value, what, unit, allow_zero, params)) => Err(ParamError::Constraint {
+            what: what.to_string(),
+            value,
+            unit: unit.to_string(),
+            allow_zero,
+            params: params.iter().map(|p| p.to_string()).collect(),
+        }),
+        None => Ok(()),
+    }
+}
+
+/// A vehicle model. Compiled models (the unit types `vehicle!` generates) build their
+/// generated fixed-size matrices with the solver planned for their sparsity; files
+/// ([`crate::Interpreted`]) evaluate their symbolic matrices with dynamic sizes. Both give the
+/// same numbers, and every analysis takes `&dyn Model`.
+pub trait Model: Send + Sync {
+    /// Names, parameters and symbolic form.
+    fn info(&self) -> &ModelInfo;
+
+    /// The matrices at the defaults with `overrides` applied in order, after checking every
+    /// parameter ([`ParamSet::check`]).
+    fn build(&self, overrides: &[(&str, f64)]) -> Result<Box<dyn LinearSystem>, ParamError>;
+
+    /// The geometry at the same parameters: bodies, the meaning of their coordinates along
+    /// them, element stiffnesses.
+    fn layout(&self, overrides: &[(&str, f64)]) -> Result<Layout, ParamError>;
+
+    /// The derivatives of the matrices and input positions (the fields of the result) with
+    /// respect to the primary parameter `param`, at the defaults with `overrides` applied;
+    /// symbolic, chained through the derived parameters, evaluated (no differences). An
+    /// unknown or derived `param` is refused.
+    fn derivative(
+        &self,
+        overrides: &[(&str, f64)],
+        param: &str,
+    ) -> Result<super::matrices::DynSystem, ParamError>;
+
+    /// The same derivatives in symbolic form, as text (`railvib matrices --symbolic --wrt`).
+    fn symbolic_derivative(&self, param: &str) -> Result<String, ParamError>;
+
+    /// Builds and checks the matrices at `overrides`, then simulates `length` metres at `v`
+    /// (m/s) on a realisation of `track` ([`crate::timedomain`]): compiled models on their
+    /// generated fixed-size matrices, files on the same integrator with dynamic sizes.
+    fn simulate(
+        &self,
+        overrides: &[(&str, f64)],
+        track: &dyn crate::spectra::track::TrackSpectrum,
+        v: f64,
+        length: f64,
+        opts: &super::timedomain::SimulationOptions,
+    ) -> Result<super::timedomain::Simulation, crate::ground::error::AnalysisError> {
+        let sys = self.build(overrides)?;
+        let info = self.info();
+        super::check::check(&sys.to_dyn(), &info.dofs, &info.inputs, &info.outputs)?;
+        sys.simulate(track, v, length, opts)
+    }
+}
