@@ -17,7 +17,7 @@ use model_frontend::poly::Atom;
 use model_frontend::tape::Tape;
 use model_frontend::{CheckedModel, SymbolicSystem};
 
-use crate::emit::{ident, literal_signed, poly_tokens, rust_name, usize_lit, ShapeNames};
+use crate::tokens::{ident, literal_signed, poly_tokens, rust_name, usize_lit, ShapeNames};
 
 /// `derivative_at` and `symbolic_derivative_text` for the model's `impl` block: straight-line
 /// functions, one per primary parameter, or above [`STRAIGHT_LINE_LIMIT`] entries tapes.

@@ -7,7 +7,7 @@ use quote::quote;
 
 use model_frontend::ir::Vehicle;
 
-use crate::emit::{literal_signed, poly_tokens, usize_lit, ShapeNames};
+use crate::tokens::{literal_signed, poly_tokens, usize_lit, ShapeNames};
 
 /// The expression of the layout, reading the parameters as local variables.
 pub(crate) fn layout_tokens(v: &Vehicle, shapes: &ShapeNames) -> TokenStream {

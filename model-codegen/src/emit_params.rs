@@ -4,9 +4,24 @@
 use proc_macro2::{Ident, TokenStream};
 use quote::quote;
 
-use model_frontend::ir::ParamValue;
+use model_frontend::ir::{ParamValue, Vehicle};
+use model_frontend::values::Values;
 
-use crate::emit::{field_doc, ident, literal, poly_tokens, usize_lit, Params};
+use crate::tokens::{field_doc, ident, literal, poly_tokens, usize_lit, ShapeNames};
+
+/// What the parameter struct's code is made from.
+pub(crate) struct Params<'a> {
+    pub vehicle: &'a Vehicle,
+    pub shapes: &'a ShapeNames<'a>,
+    pub defaults: &'a Values<'a>,
+    pub vis: &'a TokenStream,
+    pub ty: &'a Ident,
+    pub params_ty: &'a Ident,
+    /// `let NAME = params.NAME;` for each primary parameter.
+    pub unpack: &'a [TokenStream],
+    /// `let NAME = EXPR;` for each derived parameter, in dependency order.
+    pub derive: &'a [TokenStream],
+}
 
 /// The struct, its `Default` and its `ParamSet` implementation.
 pub(crate) fn params_items(p: &Params) -> TokenStream {

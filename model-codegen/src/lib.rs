@@ -9,5 +9,6 @@ mod emit_layout;
 mod emit_params;
 pub mod emit_solver;
 mod emit_tables;
+mod tokens;
 
 pub use emit::{emit, EmitOptions};
