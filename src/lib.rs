@@ -1,5 +1,6 @@
 //! railvib: the reference vehicles of Dumitriu & Dihoru (2021), compiled from `models/`, a
-//! registry of compiled vehicles by name, the reference study and the command line.
+//! registry of compiled vehicles by name, the reference study, and the requests and JSON
+//! documents the command line (the binary's `src/cli/`) and the Python package share.
 
 pub use model_runtime;
 
@@ -7,13 +8,14 @@ pub use model_runtime;
 #[doc = include_str!("../README.md")]
 struct ReadmeExamples;
 
-pub mod cli;
 pub mod comfort_figures;
 pub mod figures;
 pub mod joint_damping;
+pub mod json;
 pub mod output;
 pub mod plot;
 pub mod report;
+pub mod request;
 pub mod study;
 
 /// The compiled vehicle models of `models/`.

@@ -71,8 +71,8 @@ class Model:
 
     Every analysis takes ``set``, a dict of primary parameter values (SI units) overriding
     the defaults; derived parameters follow. An unknown or derived name, or a speed outside
-    the allowed range, raises ``ValueError`` with the command line's message; a model that
-    cannot be analysed raises :class:`AnalysisError`.
+    the allowed range, raises ``ValueError`` with the command line's message (values named as
+    this API's arguments); a model that cannot be analysed raises :class:`AnalysisError`.
     """
 
     __slots__ = ("_m",)

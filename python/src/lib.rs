@@ -1,20 +1,18 @@
-//! `railvib._native`: the runtime's analyses for Python. Each function parses its arguments
-//! with the command line's own parsers (same messages), calls the same runtime functions as
-//! the matching command (same results, bit for bit), releases the GIL while it computes, and
+//! `railvib._native`: the runtime's analyses for Python. Each function checks its arguments
+//! with the library's requests (`railvib::request`, which the command line uses too: the same
+//! messages, values named as Python's arguments), calls the same runtime functions as the
+//! matching command (same results, bit for bit), releases the GIL while it computes, and
 //! returns plain Python values; the `railvib` package around it turns them into numpy arrays.
 
 use std::fmt::Display;
 
-use clap::ValueEnum;
 use model_runtime::sweep::{sweep as run_sweep, Axis};
 use model_runtime::timedomain::SimulationOptions;
 use model_runtime::{kmh, MatrixKind, Model, Prepared, Quantity, RmsOptions};
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use railvib::cli::args::{Method, WeightingArg};
-use railvib::cli::error::CliError;
-use railvib::cli::spec::{self, ModelRef};
+use railvib::request::{self, Choice, ComfortWeighting, Error, Method, ModelRef};
 
 create_exception!(
     railvib,
@@ -31,24 +29,24 @@ create_exception!(
     "A model that cannot be analysed, or an analysis that failed (exit status 1 on the CLI)."
 );
 
-/// The command line's error as the matching Python exception: a file's diagnostics or an
+/// The library's error as the matching Python exception: a file's diagnostics or an
 /// unreadable file `ModelError`, a wrong request `ValueError`, a failed analysis
 /// `AnalysisError`.
-fn py_err(e: CliError) -> PyErr {
+fn py_err(e: Error) -> PyErr {
     match e {
-        CliError::Load(_) | CliError::Invalid(_) => model_err(&e),
-        _ if e.code() == 2 => PyValueError::new_err(e.to_string()),
+        Error::Load(_) | Error::Invalid(_) => model_err(&e),
+        _ if e.is_usage() => PyValueError::new_err(e.to_string()),
         _ => AnalysisError::new_err(e.to_string()),
     }
 }
 
 /// A `ModelError` whose `diagnostics` are those of `check --format json` (none for a file
 /// that could not be read).
-fn model_err(e: &CliError) -> PyErr {
+fn model_err(e: &Error) -> PyErr {
     let err = ModelError::new_err(e.to_string());
     let listed = e
         .diagnostics()
-        .map_or(serde_json::json!([]), railvib::cli::check::diagnostics_json);
+        .map_or(serde_json::json!([]), railvib::json::diagnostics);
     Python::attach(|py| {
         let diagnostics = py
             .import("json")
@@ -60,18 +58,14 @@ fn model_err(e: &CliError) -> PyErr {
     })
 }
 
-fn analysis_err(e: impl Into<CliError>) -> PyErr {
+fn analysis_err(e: impl Into<Error>) -> PyErr {
     py_err(e.into())
 }
 
-/// A value of one of the command line's enumerations (`--method`, `--weighting`), or the
-/// command line's message listing the allowed ones.
-fn choice<T: ValueEnum>(what: &str, text: &str) -> PyResult<T> {
-    T::from_str(text, false).map_err(|_| {
-        let allowed: Vec<String> = T::value_variants()
-            .iter()
-            .filter_map(|v| v.to_possible_value().map(|p| p.get_name().to_string()))
-            .collect();
+/// A method or weighting by name, or a message listing the allowed ones.
+fn choice<T: Choice>(what: &str, text: &str) -> PyResult<T> {
+    T::from_name(text).ok_or_else(|| {
+        let allowed: Vec<&str> = T::ALL.iter().map(|c| c.name()).collect();
         PyValueError::new_err(format!(
             "invalid value '{text}' for '{what}': possible values: {}",
             allowed.join(", ")
@@ -97,7 +91,7 @@ impl NativeModel {
     }
 
     /// The model prepared at `set` (an unknown or derived name, or values that do not build,
-    /// refused with the command line's message).
+    /// refused with the runtime's message).
     fn prepared(&self, set: &Set) -> PyResult<Prepared<'_>> {
         Prepared::new(self.model(), &overrides(set)).map_err(analysis_err)
     }
@@ -108,11 +102,11 @@ fn overrides(set: &Set) -> Vec<(&str, f64)> {
 }
 
 fn track(text: &str) -> PyResult<Box<dyn model_runtime::TrackSpectrum>> {
-    spec::track(text).map_err(py_err)
+    request::track(text).map_err(py_err)
 }
 
 fn speed(kmh_value: f64) -> PyResult<f64> {
-    spec::speed_kmh(kmh_value).map_err(py_err)
+    request::speed_kmh(kmh_value).map_err(py_err)
 }
 
 /// `(rows, columns, values row by row)` of a matrix.
@@ -145,7 +139,7 @@ impl NativeModel {
     #[getter]
     fn warnings_json(&self) -> String {
         match &self.inner {
-            ModelRef::Loaded(m) => railvib::cli::check::diagnostics_json(&m.checked().warnings),
+            ModelRef::Loaded(m) => railvib::json::diagnostics(&m.checked().warnings),
             ModelRef::Compiled(_) => serde_json::json!([]),
         }
         .to_string()
@@ -223,11 +217,11 @@ impl NativeModel {
         let track = track(track_name)?;
         let method: Method = choice("method", method)?;
         let weighting = weighting
-            .map(|w| choice::<WeightingArg>("weighting", w))
+            .map(|w| choice::<ComfortWeighting>("weighting", w))
             .transpose()?;
         let p = self.prepared(&set)?;
         let opts = RmsOptions {
-            weighting: weighting.map(WeightingArg::weighting),
+            weighting: weighting.map(ComfortWeighting::weighting),
             allow_unconverged,
             ..method.options()
         };
@@ -250,7 +244,7 @@ impl NativeModel {
     ) -> PyResult<(Vec<f64>, Vec<Vec<f64>>)> {
         let speed = speed(speed_kmh)?;
         let track = track(track_name)?;
-        let freqs = railvib::cli::psd::frequencies(fmax, df).map_err(py_err)?;
+        let freqs = request::frequencies(fmax, df).map_err(py_err)?;
         let p = self.prepared(&set)?;
         let q = py
             .detach(|| p.psd(track.as_ref(), kmh(speed), &freqs, Quantity::Acceleration))
@@ -309,12 +303,12 @@ impl NativeModel {
         track_name: &str,
         points: usize,
     ) -> PyResult<String> {
-        let weighting: WeightingArg = choice("weighting", weighting)?;
+        let weighting: ComfortWeighting = choice("weighting", weighting)?;
         let track = track(track_name)?;
         let p = self.prepared(&set)?;
         let doc = py
             .detach(|| {
-                railvib::cli::comfort::comfort_document(
+                railvib::json::comfort_document(
                     &p,
                     speed_kmh,
                     weighting.weighting(),
@@ -341,7 +335,7 @@ impl NativeModel {
         track_name: &str,
     ) -> PyResult<(Vec<f64>, Vec<Vec<f64>>, Vec<Vec<f64>>)> {
         let speed = speed(speed_kmh)?;
-        railvib::cli::simulate::check_length(length_m).map_err(py_err)?;
+        request::track_length(length_m).map_err(py_err)?;
         let track = track(track_name)?;
         let mut opts = SimulationOptions::default();
         opts.profile.seed = seed;
@@ -361,7 +355,7 @@ impl NativeModel {
 /// A compiled model by name (`rigid`, `flexible`, every registered one) or a vehicle file.
 #[pyfunction]
 fn load(name_or_path: &str) -> PyResult<NativeModel> {
-    spec::model(name_or_path)
+    request::model(name_or_path)
         .map(|inner| NativeModel { inner })
         .map_err(py_err)
 }

@@ -64,9 +64,10 @@ def test_unknown_model_names_the_compiled_ones():
         (lambda m: m.rms(100.0, set={"czc": 1.0}), ["rms", "--speed", "100", "--set", "czc=1"], "derived"),
         (lambda m: m.rms(100.0, track="bumpy"), ["rms", "--speed", "100", "--track", "bumpy"], "unknown track `bumpy`"),
         (lambda m: m.rms(100.0, track="fra-4", method="exact"), ["rms", "--speed", "100", "--track", "fra-4", "--method", "exact"], "rational track"),
-        (lambda m: m.psd(100.0, fmax=-1.0), ["psd", "--speed", "100", "--fmax", "-1"], "need 0 < fmax"),
-        (lambda m: m.simulate(100.0, -3.0), ["simulate", "--speed", "100", "--length", "-3"], "a positive track length"),
+        (lambda m: m.psd(100.0, fmax=-1.0), ["psd", "--speed", "100", "--fmax", "-1"], "fmax -1, df 0.01: need 0 < fmax"),
+        (lambda m: m.simulate(100.0, -3.0), ["simulate", "--speed", "100", "--length", "-3"], "length_m -3: a positive track length"),
         (lambda m: m.sweep([100.0, 0.0]), ["sweep", "--speed", "0:100:100"], "speed must be positive"),
+        (lambda m: m.comfort(100.0, points=2), ["comfort", "--speed", "100", "--points", "2"], "points 2: between 3 and 10000"),
     ],
 )
 def test_bad_arguments_raise_value_error_with_the_cli_message(call, cli_args, needle, cli):
@@ -76,9 +77,13 @@ def test_bad_arguments_raise_value_error_with_the_cli_message(call, cli_args, ne
     assert not isinstance(e.value, (railvib.ModelError, railvib.AnalysisError))
     message = str(e.value)
     assert needle in message, message
+    # Python names its own arguments (`fmax`, `length_m`), the command line its flags; what
+    # is wrong, after the first colon, is said the same.
+    assert "--" not in message, message
     done = cli.run(cli_args[0], "--model", "rigid", *cli_args[1:])
     assert done.returncode == 2
-    assert message in done.stderr, (message, done.stderr)
+    reason = message.split(": ", 1)[-1]
+    assert reason in done.stderr, (message, done.stderr)
 
 
 def test_bad_choices_list_the_allowed_values():

@@ -75,7 +75,7 @@ impl LintArgs {
             return Ok(());
         }
         if self.denied() {
-            return Err(CliError::Invalid(warnings.clone().denied()));
+            return Err(warnings.clone().denied().into());
         }
         use std::io::IsTerminal;
         let style = model_frontend::Style::for_terminal(std::io::stderr().is_terminal());
@@ -104,7 +104,7 @@ impl TrackArgs {
     pub fn spectrum(&self) -> Result<Box<dyn model_runtime::TrackSpectrum>, CliError> {
         match &self.track_file {
             Some(path) => spec::track_file(path),
-            None => spec::track(&self.track),
+            None => Ok(spec::track(&self.track)?),
         }
     }
 }
@@ -135,7 +135,7 @@ impl AnalysisArgs {
     }
 }
 
-/// How the RMS is computed.
+/// How the RMS is computed: [`railvib::request::Method`] as a `--method` value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Method {
     /// Exact residues on rational tracks (ORE B176, white acceleration), else quadrature (the
@@ -150,20 +150,18 @@ pub enum Method {
 impl Method {
     /// The runtime's RMS options for this method.
     pub fn options(self) -> model_runtime::RmsOptions {
-        use model_runtime::RmsMethod;
-        let method = match self {
-            Method::Auto => RmsMethod::Auto,
-            Method::Exact => RmsMethod::Exact,
-            Method::Quadrature => RmsMethod::Quadrature,
-        };
-        model_runtime::RmsOptions {
-            method,
-            ..Default::default()
+        use railvib::request::Method as M;
+        match self {
+            Method::Auto => M::Auto,
+            Method::Exact => M::Exact,
+            Method::Quadrature => M::Quadrature,
         }
+        .options()
     }
 }
 
-/// Comfort weightings on the command line.
+/// Comfort weightings on the command line: [`railvib::request::ComfortWeighting`] as a
+/// `--weighting` value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum WeightingArg {
     /// Wb of EN 12299 (railway comfort index N_MV).
@@ -181,12 +179,13 @@ pub enum WeightingArg {
 impl WeightingArg {
     /// The runtime's weighting.
     pub fn weighting(self) -> model_runtime::Weighting {
-        use model_runtime::Weighting as W;
+        use railvib::request::ComfortWeighting as W;
         match self {
             WeightingArg::WbEn12299 => W::WbEn12299,
             WeightingArg::WbIso8041 => W::WbIso8041,
             WeightingArg::Wk => W::Wk,
             WeightingArg::Wd => W::Wd,
         }
+        .weighting()
     }
 }

@@ -6,6 +6,8 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use model_frontend::FsLoader;
+use railvib::json::diagnostics as diagnostics_json;
+use railvib::request;
 
 use super::args::{Format, LintArgs};
 use super::error::CliError;
@@ -31,7 +33,7 @@ pub struct CheckArgs {
 fn read(file: &Path) -> Result<(String, String), CliError> {
     let shown = file.display().to_string();
     let bytes = model_frontend::read_file(file).map_err(|e| match e.diagnostics(&shown) {
-        Some(d) => CliError::Invalid(d),
+        Some(d) => d.into(),
         None => CliError::usage(format!("cannot read model file `{shown}`: {e}")),
     })?;
     let text = model_frontend::decode(&shown, &bytes)?.to_string();
@@ -69,7 +71,9 @@ impl CheckArgs {
         let json = self.format == Format::Json;
         let (shown, text) = match read(&self.file) {
             Ok(read) => read,
-            Err(CliError::Invalid(d)) if json => return print_json(d.file(), &d),
+            Err(CliError::Request(request::Error::Invalid(d))) if json => {
+                return print_json(d.file(), &d)
+            }
             Err(e) => return Err(e),
         };
         let m = match model_frontend::check(&shown, &text) {
@@ -123,41 +127,6 @@ fn print_json(shown: &str, d: &model_frontend::Diagnostics) -> Result<(), CliErr
     Err(CliError::Reported)
 }
 
-/// The `errors` or `warnings` of `check --format json` (and Python's
-/// `ModelError.diagnostics`): for each diagnostic, its `code`, `message`, `severity`
-/// (`error` or `warning`), the `primary` span and the `secondary` ones (`file`, `line`,
-/// `column` 1-based, byte offsets `start`/`end` within the file, and a secondary's
-/// `message`), `notes` (the rendering's, the instances an item of an assembly was reached
-/// by last), `help`, `suggestion`.
-pub fn diagnostics_json(all: &model_frontend::Diagnostics) -> serde_json::Value {
-    all.errors.iter().map(|e| diagnostic_json(all, e)).collect()
-}
-
-fn diagnostic_json(
-    all: &model_frontend::Diagnostics,
-    d: &model_frontend::Diagnostic,
-) -> serde_json::Value {
-    let span = |s: model_frontend::Span| {
-        let p = all.place(s).unwrap_or_default();
-        serde_json::json!({"file": p.file, "line": p.line, "column": p.column,
-            "start": p.bytes.0, "end": p.bytes.1})
-    };
-    let secondary: Vec<serde_json::Value> = d
-        .labels
-        .iter()
-        .map(|l| {
-            let mut v = span(l.span);
-            v["message"] = serde_json::json!(l.message);
-            v
-        })
-        .collect();
-    let mut notes = d.notes.clone();
-    notes.extend(all.instance_notes(d));
-    serde_json::json!({"code": d.code.id(), "message": d.message,
-        "severity": d.severity.as_str(), "primary": span(d.span),
-        "secondary": secondary, "notes": notes, "help": d.help, "suggestion": d.suggestion})
-}
-
 /// A line per parameter whose default is not in SI, with both values:
 /// `  kz = 3500 kN/m = 3.5e6 N/m`.
 fn converted(v: &model_frontend::Vehicle) -> String {
@@ -190,7 +159,7 @@ fn converted_json(v: &model_frontend::Vehicle) -> serde_json::Value {
 /// `railvib models`.
 pub fn models() -> Result<(), CliError> {
     let mut t = String::new();
-    for m in crate::models::registry() {
+    for m in railvib::models::registry() {
         let info = m.info();
         let _ = writeln!(t, "{}: {}", info.name, info.doc);
         let _ = writeln!(t, "  coordinates: {}", info.dofs.join(", "));

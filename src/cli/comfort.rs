@@ -3,9 +3,8 @@
 use std::fmt::Write as _;
 
 use clap::Args;
-use model_runtime::comfort::{comfort, profile, ComfortIndices, ComfortProfile};
-use model_runtime::{kmh, Prepared, TrackSpectrum, Weighting};
-use serde_json::json;
+use railvib::json::{comfort_indices, comfort_json};
+use railvib::request;
 
 use super::args::{Format, ModelArgs, TrackArgs, WeightingArg};
 use super::error::CliError;
@@ -49,16 +48,17 @@ impl ComfortArgs {
             self.format,
         );
         let speed = spec::speed_kmh(speed)?;
-        check_points(points)?;
+        request::comfort_points(points)?;
         let track = track.spectrum()?;
         let l = Loaded::new(args)?;
         let p = l.prepared()?;
-        let (at_outputs, along) = indices(&p, speed, weighting, track.as_ref(), body, points)?;
+        let (at_outputs, along) =
+            comfort_indices(&p, speed, weighting, track.as_ref(), body, points)?;
         let info = p.info();
         let (worst_x, worst) = along.worst;
         let text = match format {
             Format::Json => {
-                let doc = document(&p, speed, weighting, track.as_ref(), &at_outputs, &along);
+                let doc = comfort_json(&p, speed, weighting, track.as_ref(), &at_outputs, &along);
                 format!(
                     "{}\n",
                     serde_json::to_string_pretty(&doc).unwrap_or_default()
@@ -108,77 +108,4 @@ impl ComfortArgs {
         };
         print(&text)
     }
-}
-
-/// Comfort at the outputs and along a body at `speed_kmh` as `comfort --format json` gives it
-/// (and the Python package's `Model.comfort`); `points` evenly spaced points along `body`
-/// (default: the first output's).
-pub fn comfort_document(
-    p: &Prepared,
-    speed_kmh: f64,
-    weighting: Weighting,
-    track: &dyn TrackSpectrum,
-    body: Option<&str>,
-    points: usize,
-) -> Result<serde_json::Value, CliError> {
-    let speed = spec::speed_kmh(speed_kmh)?;
-    check_points(points)?;
-    let (at_outputs, along) = indices(p, speed, weighting, track, body, points)?;
-    Ok(document(p, speed, weighting, track, &at_outputs, &along))
-}
-
-fn check_points(points: usize) -> Result<(), CliError> {
-    if (3..=10_000).contains(&points) {
-        return Ok(());
-    }
-    Err(CliError::usage(format!(
-        "--points {points}: between 3 and 10000 points along the body"
-    )))
-}
-
-/// The indices at the outputs and along the body.
-fn indices(
-    p: &Prepared,
-    speed: f64,
-    weighting: Weighting,
-    track: &dyn TrackSpectrum,
-    body: Option<&str>,
-    points: usize,
-) -> Result<(Vec<ComfortIndices>, ComfortProfile), CliError> {
-    let v = kmh(speed);
-    let at_outputs = comfort(p, track, v, weighting)?;
-    let along = profile(p, body, points, track, v, weighting)?;
-    Ok((at_outputs, along))
-}
-
-fn document(
-    p: &Prepared,
-    speed: f64,
-    weighting: Weighting,
-    track: &dyn TrackSpectrum,
-    at_outputs: &[ComfortIndices],
-    along: &ComfortProfile,
-) -> serde_json::Value {
-    let info = p.info();
-    let (worst_x, worst) = &along.worst;
-    let mut pts = serde_json::Map::new();
-    for (name, c) in info.outputs.iter().zip(at_outputs) {
-        pts.insert(
-            name.clone(),
-            json!({"rms": c.rms, "weighted_rms": c.weighted_rms, "error": c.weighted_error,
-                   "converged": c.converged, "n_mv": c.n_mv, "wz": c.wz, "a_p95": c.a_p95,
-                   "bandwidth_hz": c.bandwidth_hz}),
-        );
-    }
-    json!({
-        "model": info.name,
-        "speed_kmh": speed,
-        "weighting": weighting.name(),
-        "method": at_outputs.first().map_or("exact", |c| c.method.name()),
-        "track": track.describe(),
-        "points": pts,
-        "worst": {"body": along.body, "position_m": worst_x,
-                  "weighted_rms": worst.weighted_rms, "rms": worst.rms,
-                  "n_mv": worst.n_mv, "wz": worst.wz},
-    })
 }

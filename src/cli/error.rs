@@ -1,7 +1,8 @@
 //! CLI errors, typed; the exit status follows the kind: 2 for a wrong request (a file that
 //! cannot be read among them), 1 for an invalid model file or a failed analysis.
 
-use model_runtime::{AnalysisError, ErrorKind, LoadError};
+use model_runtime::{AnalysisError, LoadError};
+use railvib::request::{self, Arg};
 
 /// An error that ends the command.
 #[derive(Debug, thiserror::Error)]
@@ -9,18 +10,13 @@ pub enum CliError {
     /// The arguments are wrong (exit 2).
     #[error("{0}")]
     Usage(String),
-    /// An analysis refused the request (exit 2) or could not be done (exit 1).
-    #[error("{0}")]
-    Analysis(#[from] AnalysisError),
-    /// A model file could not be read (exit 2) or has errors (exit 1).
-    #[error("{0}")]
-    Load(#[from] LoadError),
-    /// A file's diagnostics, rendered with their `error:` lines (exit 1).
-    #[error("{0}")]
-    Invalid(#[from] model_frontend::Diagnostics),
+    /// A request the library refused (exit 2) or could not answer (exit 1); values out of
+    /// range are named by their flags.
+    #[error("{}", message(.0))]
+    Request(#[from] request::Error),
     /// An output could not be written (exit 1); the error names it.
     #[error("{0}")]
-    Output(#[from] crate::output::OutputError),
+    Output(#[from] railvib::output::OutputError),
     /// The command could not complete (exit 1).
     #[error("{0}")]
     Failure(String),
@@ -28,6 +24,30 @@ pub enum CliError {
     /// with nothing more to say.
     #[error("")]
     Reported,
+}
+
+/// The library's message, values out of range named by their flags:
+/// `--fmax -1 --df 0.01: need ..`.
+fn message(e: &request::Error) -> String {
+    match e {
+        request::Error::OutOfRange { values, need } => {
+            let given: Vec<String> = values
+                .iter()
+                .map(|(a, v)| format!("{} {v}", flag(*a)))
+                .collect();
+            format!("{}: {need}", given.join(" "))
+        }
+        e => e.to_string(),
+    }
+}
+
+fn flag(a: Arg) -> &'static str {
+    match a {
+        Arg::Fmax => "--fmax",
+        Arg::Df => "--df",
+        Arg::Length => "--length",
+        Arg::Points => "--points",
+    }
 }
 
 impl CliError {
@@ -44,28 +64,41 @@ impl CliError {
     /// The exit status: 2 for a wrong request, 1 otherwise.
     pub fn code(&self) -> i32 {
         match self {
-            CliError::Usage(_) | CliError::Load(LoadError::Io { .. }) => 2,
-            CliError::Analysis(e) if e.kind() == ErrorKind::Usage => 2,
+            CliError::Usage(_) => 2,
+            CliError::Request(e) if e.is_usage() => 2,
             _ => 1,
         }
-    }
-
-    /// Whether the message already carries its own `error:` lines (DSL diagnostics).
-    pub fn rendered(&self) -> bool {
-        self.diagnostics().is_some()
     }
 
     /// A file's diagnostics, if that is the error.
     pub fn diagnostics(&self) -> Option<&model_frontend::Diagnostics> {
         match self {
-            CliError::Invalid(d) | CliError::Load(LoadError::Invalid(d)) => Some(d),
+            CliError::Request(e) => e.diagnostics(),
             _ => None,
         }
     }
 }
 
+impl From<AnalysisError> for CliError {
+    fn from(e: AnalysisError) -> Self {
+        CliError::Request(e.into())
+    }
+}
+
+impl From<LoadError> for CliError {
+    fn from(e: LoadError) -> Self {
+        CliError::Request(e.into())
+    }
+}
+
+impl From<model_frontend::Diagnostics> for CliError {
+    fn from(e: model_frontend::Diagnostics) -> Self {
+        CliError::Request(e.into())
+    }
+}
+
 impl From<model_runtime::ParamError> for CliError {
     fn from(e: model_runtime::ParamError) -> Self {
-        CliError::Analysis(e.into())
+        CliError::Request(e.into())
     }
 }

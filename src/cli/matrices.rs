@@ -32,7 +32,10 @@ impl MatricesArgs {
     /// Runs the command.
     pub fn run(&self) -> Result<(), CliError> {
         let (args, symbolic, format) = (&self.model, self.symbolic, self.format);
-        let l = Loaded::new(args)?;
+        let l = match (symbolic, &self.wrt) {
+            (false, None) => Loaded::new(args)?,
+            _ => Loaded::checked(args)?,
+        };
         let info = l.get().info();
         if symbolic {
             if format == Format::Json {
@@ -47,7 +50,7 @@ impl MatricesArgs {
         }
         let sys = match &self.wrt {
             Some(p) => l.get().derivative(&l.overrides(), p)?,
-            None => l.get().build(&l.overrides())?.to_dyn(),
+            None => l.system()?.to_dyn(),
         };
         let labels = |kind: MatrixKind| kind.labels(&info.dofs, &info.inputs, &info.outputs);
         if format == Format::Json {

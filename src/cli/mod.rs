@@ -1,5 +1,6 @@
-//! The `railvib` command line: one module per subcommand, each with its arguments and `run()`;
-//! the shared argument groups in `args`.
+//! The `railvib` command line, a module of the binary: one module per subcommand, each with
+//! its arguments (clap) and `run()`; the shared argument groups in `args`. What Python shares
+//! with it is the library's ([`railvib::request`], [`railvib::json`]).
 
 pub mod args;
 pub mod check;
@@ -20,7 +21,6 @@ pub mod sweep;
 
 use clap::{Parser, Subcommand};
 
-pub use args::{AnalysisArgs, Format, Method, ModelArgs, TrackArgs, WeightingArg};
 pub use error::CliError;
 
 /// railvib: vertical ride dynamics of railway vehicles declared in a DSL.

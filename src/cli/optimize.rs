@@ -87,7 +87,7 @@ impl OptimizeArgs {
         let speed = spec::speed_kmh(speed)?;
         let (track, format, output) = (self.setup.track.spectrum()?, self.format, &self.output);
         let range = spec::range(range)?;
-        let l = Loaded::new(&self.setup.model)?;
+        let l = Loaded::checked(&self.setup.model)?;
         let info = l.get().info();
         info.output_index(output)?;
         check_primary(info, param)?;
@@ -124,7 +124,7 @@ impl OptimizeArgs {
             .collect::<Result<Vec<_>, _>>()?;
         let speeds = speeds(&self.speed)?;
         let track = self.setup.track.spectrum()?;
-        let l = Loaded::new(&self.setup.model)?;
+        let l = Loaded::checked(&self.setup.model)?;
         let info = l.get().info();
         for (k, (name, _, _)) in params.iter().enumerate() {
             check_primary(info, name)?;
@@ -267,7 +267,10 @@ fn speeds(text: &str) -> Result<Vec<f64>, CliError> {
     } else {
         vec![spec::number(text, "--speed")?]
     };
-    speeds.into_iter().map(spec::speed_kmh).collect()
+    Ok(speeds
+        .into_iter()
+        .map(spec::speed_kmh)
+        .collect::<Result<_, _>>()?)
 }
 
 fn check_primary(info: &model_runtime::ModelInfo, param: &str) -> Result<(), CliError> {

@@ -9,8 +9,9 @@ use model_runtime::{kmh, Quantity};
 use super::args::{ModelArgs, TrackArgs};
 use super::error::CliError;
 use super::loaded::Loaded;
-use super::spec::{self, show};
-use crate::output::emit;
+use super::spec;
+use railvib::output::emit;
+use railvib::request::frequencies;
 
 /// CSV of the acceleration PSD at every output: one-sided, (m/s^2)^2/Hz, over Hz.
 #[derive(Debug, Args)]
@@ -61,19 +62,4 @@ impl PsdArgs {
         }
         Ok(emit(out, &t)?)
     }
-}
-
-/// The PSD's frequency grid `0, df, .., fmax` (Hz), checked.
-pub fn frequencies(fmax: f64, df: f64) -> Result<Vec<f64>, CliError> {
-    let top = model_runtime::rms::MAX_BAND_HZ;
-    if !(fmax > 0.0 && fmax <= top && df >= 1e-6 && df <= fmax && fmax / df <= 1e6) {
-        return Err(CliError::usage(format!(
-            "--fmax {} --df {}: need 0 < fmax <= {top} Hz, 1e-6 Hz <= df <= fmax, at most 1e6 \
-             points",
-            show(fmax),
-            show(df)
-        )));
-    }
-    let n = (fmax / df + 1e-9).floor() as usize;
-    Ok((0..=n).map(|i| i as f64 * df).collect())
 }

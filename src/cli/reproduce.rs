@@ -8,8 +8,8 @@ use std::time::Instant;
 
 use super::progress::Progress;
 use super::CliError;
-use crate::output::{write_set, OutputError};
-use crate::study::{Study, STEPS};
+use railvib::output::{write_set, OutputError};
+use railvib::study::{Study, STEPS};
 
 /// Regenerate the paper's Figures 2 to 10, two comfort figures (SVG and CSV) and report.md.
 #[derive(Debug, Args)]
@@ -36,13 +36,13 @@ fn write_all(out: &Path) -> Result<(), CliError> {
     let progress = Progress::on_terminal();
     let last = STEPS.len() - 1;
     let study = Study::compute(&mut |k| progress.show(k as f64 / last as f64, STEPS[k]))?;
-    let comfort = crate::comfort_figures::ComfortStudy::compute()?;
-    let joint = crate::joint_damping::JointDamping::compute()?;
+    let comfort = railvib::comfort_figures::ComfortStudy::compute()?;
+    let joint = railvib::joint_damping::JointDamping::compute()?;
     // Everything is rendered before the first file is written, so that an interruption
     // during the computation leaves the previous results as they were.
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     let mut listed = Vec::new();
-    let mut figures = crate::figures::figures(&study);
+    let mut figures = railvib::figures::figures(&study);
     figures.extend(comfort.figures());
     figures.push(joint.figure());
     for fig in figures {
@@ -51,20 +51,20 @@ fn write_all(out: &Path) -> Result<(), CliError> {
         } else {
             (560, 480)
         };
-        let svg = crate::plot::render(&fig.title, &fig.panels, size)
+        let svg = railvib::plot::render(&fig.title, &fig.panels, size)
             .map_err(|e| CliError::failure(format!("figure {}: {e}", fig.name)))?;
         let svg_name = format!("{}.svg", fig.name);
         files.push((svg_name.clone(), svg.into_bytes()));
         files.push((format!("{}.csv", fig.name), fig.csv.into_bytes()));
         listed.push((svg_name, fig.title));
     }
-    let claims = crate::report::claims(&study);
+    let claims = railvib::report::claims(&study);
     let agree = claims
         .iter()
-        .filter(|c| c.status == crate::report::Status::Agrees)
+        .filter(|c| c.status == railvib::report::Status::Agrees)
         .count();
     let mut report =
-        crate::report::markdown(&study, &claims, &listed, start.elapsed().as_secs_f64());
+        railvib::report::markdown(&study, &claims, &listed, start.elapsed().as_secs_f64());
     report.push_str(&comfort.report_section());
     report.push_str(&joint.report_section());
     files.push(("report.md".into(), report.into_bytes()));

@@ -13,7 +13,7 @@ use super::args::{Format, ModelArgs, TrackArgs};
 use super::error::CliError;
 use super::loaded::print;
 use super::spec;
-use crate::output::emit;
+use railvib::output::emit;
 
 /// Time-domain simulation on a seeded random track: RMS summary and time histories (CSV).
 #[derive(Debug, Args)]
@@ -50,7 +50,7 @@ impl SimulateArgs {
     pub fn run(&self) -> Result<(), CliError> {
         let r = self;
         let speed = spec::speed_kmh(r.speed)?;
-        check_length(r.length)?;
+        railvib::request::track_length(r.length)?;
         if !(r.dt.is_finite() && r.dt > 0.0 && r.dt <= 0.01) {
             return Err(CliError::usage(format!(
                 "--dt {}: a time step in seconds, 0 < dt <= 0.01",
@@ -183,14 +183,4 @@ fn check_csv_size(
         )));
     }
     Ok(())
-}
-
-/// The recorded track length (m): positive and at most 1e7.
-pub fn check_length(length: f64) -> Result<(), CliError> {
-    if length.is_finite() && length > 0.0 && length <= 1e7 {
-        return Ok(());
-    }
-    Err(CliError::usage(format!(
-        "--length {length}: a positive track length in metres, at most 1e7"
-    )))
 }

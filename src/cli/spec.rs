@@ -1,58 +1,13 @@
-//! Parsing of the CLI's value syntaxes (`NAME=VALUE`, `A:B:STEP`, `A:B`) and of `--model`.
+//! Parsing of the CLI's value syntaxes (`NAME=VALUE`, `A:B:STEP`, `A:B`) and of
+//! `--track-file`; `--model`, `--track` and the numbers are the library's ([`railvib::request`]).
 
 use std::path::Path;
 
-use model_runtime::track::{TableSpectrum, WhiteAcceleration};
-use model_runtime::{Interpreted, Model, OreB176, TrackSpectrum};
+use model_runtime::track::TableSpectrum;
+use model_runtime::{Model, TrackSpectrum};
+pub use railvib::request::{model, number, speed_kmh, track, ModelRef};
 
 use super::error::CliError;
-
-/// A model given by compiled name or by file path.
-pub enum ModelRef {
-    /// A compiled model from the registry.
-    Compiled(&'static dyn Model),
-    /// A DSL file loaded at run time.
-    Loaded(Box<Interpreted>),
-}
-
-impl ModelRef {
-    /// The model behind one vtable.
-    pub fn get(&self) -> &dyn Model {
-        match self {
-            ModelRef::Compiled(m) => *m,
-            ModelRef::Loaded(m) => m.as_ref(),
-        }
-    }
-}
-
-/// `--model`: a compiled name (`rigid`, `flexible`) or a path to a `.rv` file (anything at
-/// that path, or a name with a directory or an extension: a missing file is then said so).
-pub fn model(spec: &str) -> Result<ModelRef, CliError> {
-    if let Some(m) = crate::models::find(spec) {
-        return Ok(ModelRef::Compiled(m));
-    }
-    let path = Path::new(spec);
-    if path.symlink_metadata().is_ok() || path.extension().is_some() || spec.contains('/') {
-        return match Interpreted::from_file(path) {
-            Ok(m) => Ok(ModelRef::Loaded(Box::new(m))),
-            Err(e) => Err(e.into()),
-        };
-    }
-    Err(CliError::usage(format!(
-        "unknown model `{spec}`: give a compiled model ({}) or the path of a vehicle file",
-        crate::models::names().join(", ")
-    )))
-}
-
-/// A finite number, or a usage error naming `what`.
-pub fn number(text: &str, what: &str) -> Result<f64, CliError> {
-    match text.trim().parse::<f64>() {
-        Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(CliError::usage(format!(
-            "{what}: `{text}` is not a finite number"
-        ))),
-    }
-}
 
 /// `NAME=VALUE`, the value in SI or followed by a unit (`kz=3500kN/m`, `kz=3500 [kN/m]`),
 /// converted to SI; a unit whose dimension is not the parameter's (in `model`) is an error.
@@ -144,66 +99,6 @@ pub fn steps(text: &str) -> Result<Vec<f64>, CliError> {
     Ok((0..n).map(|i| a + s * i as f64).collect())
 }
 
-/// A speed in km/h, which must be positive.
-pub fn speed_kmh(v: f64) -> Result<f64, CliError> {
-    if (MIN_KMH..=MAX_KMH).contains(&v) {
-        Ok(v)
-    } else {
-        Err(CliError::usage(format!(
-            "speed {} km/h: the speed must be positive, from {} to {} km/h",
-            show(v),
-            (MIN_KMH * 1e9).round() / 1e9,
-            (MAX_KMH * 1e9).round() / 1e9
-        )))
-    }
-}
-
-/// A number for a message: plain when moderate, scientific when tiny or huge.
-pub fn show(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() || (1e-4..1e9).contains(&x.abs()) {
-        format!("{x}")
-    } else {
-        format!("{x:e}")
-    }
-}
-
-/// The slowest speed accepted on the command line (km/h): the runtime's limit.
-pub const MIN_KMH: f64 = model_runtime::error::MIN_SPEED * 3.6;
-/// The fastest speed accepted on the command line (km/h): the runtime's limit.
-pub const MAX_KMH: f64 = model_runtime::error::MAX_SPEED * 3.6;
-
-/// `--track`: a preset name, `A=<value>` for an explicit ORE B176 roughness (m rad), or
-/// `white-acceleration:A=<value>` (rad^3/m).
-pub fn track(text: &str) -> Result<Box<dyn TrackSpectrum>, CliError> {
-    if let Some(t) = model_runtime::track::preset(text) {
-        return Ok(t);
-    }
-    if let Some(a) = text.strip_prefix("A=") {
-        let a = number(a, "track roughness A")?;
-        if a > 0.0 {
-            return Ok(Box::new(OreB176::new(a)));
-        }
-    }
-    let white = text
-        .strip_prefix(WhiteAcceleration::NAME)
-        .and_then(|rest| rest.strip_prefix(":A="));
-    if let Some(a) = white {
-        let a = number(a, "white-acceleration level A")?;
-        if a > 0.0 && a.is_finite() {
-            return Ok(Box::new(WhiteAcceleration { a }));
-        }
-        return Err(CliError::usage(format!(
-            "white-acceleration level A = {a}: must be positive (rad^3/m)"
-        )));
-    }
-    Err(CliError::usage(format!(
-        "unknown track `{text}`: use {}, A=<roughness in m rad> (ORE B176 form) or \
-         {}:A=<level in rad^3/m>",
-        model_runtime::track::preset_names().join(", "),
-        WhiteAcceleration::NAME
-    )))
-}
-
 /// The largest track file read (bytes): far more than a table of
 /// [`model_runtime::track::MAX_ROWS`] rows needs.
 const MAX_TRACK_FILE_BYTES: usize = 16 << 20;
@@ -242,7 +137,7 @@ mod tests {
 
     #[test]
     fn assignments_and_ranges() {
-        let rigid = crate::models::find("rigid").unwrap();
+        let rigid = railvib::models::find("rigid").unwrap();
         assert_eq!(
             assignment("mc=40000", rigid).unwrap(),
             ("mc".to_string(), 40000.0)
@@ -259,11 +154,7 @@ mod tests {
         assert_eq!(assignment("mc=40 Nm", rigid).unwrap_err().code(), 2);
         assert_eq!(range("0.5:0.1").unwrap_err().code(), 2);
         assert_eq!(range("0.1:0.5").unwrap(), (0.1, 0.5));
-        assert!(track("A=1e-6").is_ok());
-        assert!(track("fra-4").is_ok() && track("china-hsr").is_ok());
-        assert!(track("white-acceleration:A=1e-7").is_ok());
-        assert!(track("white-acceleration:A=-1").is_err_and(|e| e.code() == 2));
-        assert!(track("white-acceleration").is_err_and(|e| e.code() == 2));
-        assert!(track("bumpy").is_err_and(|e| e.code() == 2 && e.to_string().contains("fra-6")));
+        let e = CliError::from(track("bumpy").err().unwrap());
+        assert!(e.code() == 2 && e.to_string().contains("fra-6"), "{e}");
     }
 }

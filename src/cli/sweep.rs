@@ -13,7 +13,7 @@ use super::error::CliError;
 use super::loaded::Loaded;
 use super::rms::by_output;
 use super::spec;
-use crate::output::emit;
+use railvib::output::emit;
 
 /// CSV of the RMS at every output over a speed range or a parameter range.
 #[derive(Debug, Args)]
@@ -79,7 +79,7 @@ impl SweepArgs {
                 ))
             }
         };
-        let l = Loaded::new(args)?;
+        let l = Loaded::checked(args)?;
         let points = run_sweep(
             l.get(),
             &l.overrides(),

@@ -1,0 +1,17 @@
+//! Requests to the analyses as the command line and the Python package make them, parsed and
+//! checked once for both: the model (a registry name or a vehicle file), the track, speeds,
+//! the PSD grid, the simulated length, the comfort scan, the RMS method and the comfort
+//! weighting, with the [`Error`] that says what is wrong in the library's own terms. No
+//! command-line parsing here (`src/cli/`, the binary's, wraps these).
+
+mod choice;
+mod error;
+mod model;
+mod values;
+
+pub use choice::{Choice, ComfortWeighting, Method};
+pub use error::{Arg, Error};
+pub use model::{model, ModelRef};
+pub use values::{
+    comfort_points, frequencies, number, show, speed_kmh, track, track_length, MAX_KMH, MIN_KMH,
+};
