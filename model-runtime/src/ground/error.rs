@@ -158,6 +158,13 @@ pub enum AnalysisError {
         /// What failed.
         reason: &'static str,
     },
+    /// N_MV's gradient is asked on a track whose spectrum gives no exact percentile.
+    #[error(
+        "the gradient of N_MV is that of its exact percentiles, which need a rational track \
+         spectrum (ORE B176, white acceleration); a band-limited track gives the bandwidth \
+         approximation only"
+    )]
+    PercentileGradientNeedsRationalTrack,
     /// A comfort method needs a direction at a point that no output observes.
     #[error("the {role} `{point}` is not observed in {axis}: give it an output in that direction")]
     UnobservedDirection {
@@ -265,7 +272,8 @@ impl AnalysisError {
             | E::InfiniteAtZero(_)
             | E::BadSweep(_)
             | E::BadOutputRows { .. }
-            | E::UnobservedDirection { .. } => ErrorKind::Usage,
+            | E::UnobservedDirection { .. }
+            | E::PercentileGradientNeedsRationalTrack => ErrorKind::Usage,
             E::NoExtent(_)
             | E::NoOutputs
             | E::NotFinite { .. }

@@ -73,15 +73,38 @@ impl ChiSquareMix {
 
     /// `(P(Q <= x), the density at x)`: the density is
     /// `(1/2pi) int_0^inf cos(theta(u)) / rho(u) du`, the derivative of Imhof's integral.
-    fn distribution(&self, x: f64) -> (f64, f64) {
+    pub fn distribution(&self, x: f64) -> (f64, f64) {
         if x <= 0.0 {
             return (0.0, 0.0);
         }
+        let upper = self.upper_limit(x, 0.1 * CDF_TOLERANCE);
+        let phase = Phase::new(&self.weights, upper);
+        let integrand = |u: f64, out: &mut [f64]| {
+            if u == 0.0 {
+                out[0] = 0.5 * (self.mean() - x);
+                out[1] = 1.0;
+                return;
+            }
+            let (theta, log_rho) = phase.at(u, x);
+            let inv_rho = (-log_rho).exp();
+            out[0] = theta.sin() * inv_rho / u;
+            out[1] = theta.cos() * inv_rho;
+        };
+        let mut f = |u: f64, out: &mut [f64]| integrand(u, out);
+        // The integral is of order one: its error is held to CDF_TOLERANCE absolute.
+        let q = integrate(&mut f, &pieces(upper, x), 2, CDF_TOLERANCE, 1.0, 20_000_000);
+        let exceed = 0.5 + q.values[0] / std::f64::consts::PI;
+        let density = q.values[1] / (2.0 * std::f64::consts::PI);
+        ((1.0 - exceed).clamp(0.0, 1.0), density.max(0.0))
+    }
+
+    /// The upper limit `U` of Imhof's integral at `x` past which its tail is below `tail`.
+    /// Past `U` the envelope `g = 1 / (u rho(u))` falls at least as `g(U) (U/u)^(1 + m/2)`, m
+    /// the weights with `l U >= 1`, so the tail is at most `2 U g(U) / m`; or, where the
+    /// phase's rate `theta' = (1/2) sum l / (1 + l^2 u^2) - x/2` is below -x/4, at most
+    /// `2 g(U) / (x/4)` (second mean value theorem).
+    pub(crate) fn upper_limit(&self, x: f64, tail_bound: f64) -> f64 {
         let w = &self.weights;
-        // The upper limit `U`. Past it the envelope `g = 1 / (u rho(u))` falls at least as
-        // `g(U) (U/u)^(1 + m/2)`, m the weights with `l U >= 1`, so the tail is at most
-        // `2 U g(U) / m`; or, where the phase's rate `theta' = (1/2) sum l / (1 + l^2 u^2) -
-        // x/2` is below -x/4, at most `2 g(U) / (x/4)` (second mean value theorem).
         let envelope = |u: f64| -> f64 {
             let log_rho: f64 = w
                 .iter()
@@ -106,56 +129,10 @@ impl ChiSquareMix {
             plain.min(oscillating)
         };
         let mut upper = 1.0 / w[0];
-        while tail(upper) > 0.1 * CDF_TOLERANCE && upper < 1e9 / w[0] {
+        while tail(upper) > tail_bound && upper < 1e9 / w[0] {
             upper *= 1.25;
         }
-        // Weights with `l U < 0.01` enter through power sums: `atan(z) = z - z^3/3 + z^5/5`
-        // and `ln(1 + z^2) = z^2 - z^4/2 + z^6/3` to below 1e-15 relative.
-        let split = w.partition_point(|&l| l * upper >= SMALL);
-        let (large, small) = w.split_at(split);
-        let sums: [f64; 6] =
-            std::array::from_fn(|k| small.iter().map(|l| l.powi(k as i32 + 1)).sum());
-        // The large weights three at a time: `prod (1 + i l u)` of three has an argument in
-        // [0, 3 pi / 2), so one `atan2` (lifted past pi) and one `ln` serve three weights.
-        let integrand = |u: f64, out: &mut [f64]| {
-            if u == 0.0 {
-                out[0] = 0.5 * (self.mean() - x);
-                out[1] = 1.0;
-                return;
-            }
-            let (u2, u3) = (u * u, u * u * u);
-            let mut theta =
-                -0.5 * x * u + 0.5 * (sums[0] * u - sums[2] * u3 / 3.0 + sums[4] * u3 * u2 / 5.0);
-            let mut log_rho =
-                0.25 * (sums[1] * u2 - sums[3] * u2 * u2 / 2.0 + sums[5] * u3 * u3 / 3.0);
-            for group in large.chunks(3) {
-                let (mut re, mut im) = (1.0f64, 0.0f64);
-                for &l in group {
-                    let z = l * u;
-                    (re, im) = (re - im * z, im + re * z);
-                }
-                let mut arg = im.atan2(re);
-                if arg < 0.0 {
-                    arg += 2.0 * std::f64::consts::PI;
-                }
-                theta += 0.5 * arg;
-                log_rho += 0.25 * re.hypot(im).ln() * 2.0;
-            }
-            let inv_rho = (-log_rho).exp();
-            out[0] = theta.sin() * inv_rho / u;
-            out[1] = theta.cos() * inv_rho;
-        };
-        // Pieces of about a quarter of the phase's period `4 pi / x`.
-        let pieces = ((upper * x / std::f64::consts::PI).ceil() as usize).clamp(8, 200_000);
-        let breaks: Vec<f64> = (0..=pieces)
-            .map(|k| upper * k as f64 / pieces as f64)
-            .collect();
-        let mut f = |u: f64, out: &mut [f64]| integrand(u, out);
-        // The integral is of order one: its error is held to CDF_TOLERANCE absolute.
-        let q = integrate(&mut f, &breaks, 2, CDF_TOLERANCE, 1.0, 20_000_000);
-        let exceed = 0.5 + q.values[0] / std::f64::consts::PI;
-        let density = q.values[1] / (2.0 * std::f64::consts::PI);
-        ((1.0 - exceed).clamp(0.0, 1.0), density.max(0.0))
+        upper
     }
 
     /// The `p` quantile (0 < p < 1), to 1e-12 relative: Newton's method on the distribution
@@ -201,8 +178,58 @@ impl ChiSquareMix {
     }
 }
 
+/// `theta(u) + x u / 2` and `ln rho(u)` of Imhof's integrand for weights largest first, up
+/// to an upper limit: weights with `l U < 0.01` enter through power sums (`atan(z) = z -
+/// z^3/3 + z^5/5` and `ln(1 + z^2) = z^2 - z^4/2 + z^6/3`, to below 1e-15 relative); the
+/// large ones three at a time, since `prod (1 + i l u)` of three has an argument in
+/// `[0, 3 pi / 2)`: one `atan2` (lifted past pi) and one `ln` serve three weights.
+pub(crate) struct Phase<'w> {
+    large: &'w [f64],
+    sums: [f64; 6],
+}
+
+impl<'w> Phase<'w> {
+    pub(crate) fn new(weights: &'w [f64], upper: f64) -> Phase<'w> {
+        let split = weights.partition_point(|&l| l * upper >= SMALL);
+        let (large, small) = weights.split_at(split);
+        let sums = std::array::from_fn(|k| small.iter().map(|l| l.powi(k as i32 + 1)).sum());
+        Phase { large, sums }
+    }
+
+    /// `(theta(u), ln rho(u))` at `x`.
+    pub(crate) fn at(&self, u: f64, x: f64) -> (f64, f64) {
+        let sums = &self.sums;
+        let (u2, u3) = (u * u, u * u * u);
+        let mut theta =
+            -0.5 * x * u + 0.5 * (sums[0] * u - sums[2] * u3 / 3.0 + sums[4] * u3 * u2 / 5.0);
+        let mut log_rho = 0.25 * (sums[1] * u2 - sums[3] * u2 * u2 / 2.0 + sums[5] * u3 * u3 / 3.0);
+        for group in self.large.chunks(3) {
+            let (mut re, mut im) = (1.0f64, 0.0f64);
+            for &l in group {
+                let z = l * u;
+                (re, im) = (re - im * z, im + re * z);
+            }
+            let mut arg = im.atan2(re);
+            if arg < 0.0 {
+                arg += 2.0 * std::f64::consts::PI;
+            }
+            theta += 0.5 * arg;
+            log_rho += 0.25 * re.hypot(im).ln() * 2.0;
+        }
+        (theta, log_rho)
+    }
+}
+
+/// Breakpoints of `[0, upper]` about a quarter of the phase's period `4 pi / x` apart.
+pub(crate) fn pieces(upper: f64, x: f64) -> Vec<f64> {
+    let pieces = ((upper * x / std::f64::consts::PI).ceil() as usize).clamp(8, 200_000);
+    (0..=pieces)
+        .map(|k| upper * k as f64 / pieces as f64)
+        .collect()
+}
+
 /// Fourth-order end-corrected trapezoid weights of `n >= 6` nodes a step `h` apart.
-fn weights(n: usize, h: f64) -> Vec<f64> {
+pub(crate) fn weights(n: usize, h: f64) -> Vec<f64> {
     const ENDS: [f64; 3] = [3.0 / 8.0, 7.0 / 6.0, 23.0 / 24.0];
     let mut w = vec![h; n];
     for (k, e) in ENDS.iter().enumerate() {

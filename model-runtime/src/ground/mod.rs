@@ -6,6 +6,7 @@ pub mod error;
 pub mod hqr;
 pub mod jet;
 pub mod mean_square;
+pub mod mean_square_derivative;
 pub(crate) mod oscillation;
 pub mod quadrature;
 pub mod rms_method;

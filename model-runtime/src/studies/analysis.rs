@@ -524,24 +524,12 @@ impl<'m> Prepared<'m> {
             return Err(AnalysisError::GradientBySpeed);
         }
         opts.validate()?;
-        let overrides: Vec<(&str, f64)> = self
-            .overrides
-            .iter()
-            .map(|(n, x)| (n.as_str(), *x))
-            .collect();
-        let derivatives = params
-            .iter()
-            .map(|p| self.model.derivative(&overrides, p))
-            .collect::<Result<Vec<_>, _>>()?;
+        let derivatives = self.parameter_derivatives(params)?;
         let mut results = Vec::new();
         let mut dvar: Vec<Vec<f64>> = Vec::new();
         let mut method = RmsMethod::Exact;
         for (p, spectrum) in self.parts(track)? {
-            let seen = |d: &DynSystem| match p.channel {
-                Some(c) => channels::masked(d, &self.info.channels, c),
-                None => d.clone(),
-            };
-            let derivatives: Vec<DynSystem> = derivatives.iter().map(seen).collect();
+            let derivatives: Vec<DynSystem> = derivatives.iter().map(|d| p.seen(d)).collect();
             let (result, d, m) =
                 p.variance_gradient_channel(spectrum, v, opts, params, &derivatives)?;
             results.push(result);
@@ -561,6 +549,30 @@ impl<'m> Prepared<'m> {
             gradient,
             method,
         })
+    }
+
+    /// The matrices' derivatives by each of `params` (primary parameters) at this set.
+    pub(crate) fn parameter_derivatives(
+        &self,
+        params: &[&str],
+    ) -> Result<Vec<DynSystem>, AnalysisError> {
+        let overrides: Vec<(&str, f64)> = self.overrides.iter().map(|(n, x)| (n.as_str(), *x)).collect();
+        let d = params.iter().map(|p| self.model.derivative(&overrides, p));
+        Ok(d.collect::<Result<Vec<_>, _>>()?)
+    }
+
+    /// Matrices of the whole vehicle as this part sees them (its channel's inputs only), and
+    /// this part's own matrices.
+    pub(crate) fn seen(&self, d: &DynSystem) -> DynSystem {
+        match self.channel {
+            Some(c) => channels::masked(d, &self.info.channels, c),
+            None => d.clone(),
+        }
+    }
+
+    /// The matrices with dynamic sizes.
+    pub(crate) fn dense(&self) -> &DynSystem {
+        &self.dense
     }
 
     /// One spectrum's RMS, the derivatives of the variances by `params` (whose matrices'

@@ -200,7 +200,7 @@ pub fn comfort_exact(
 }
 
 /// The top of the band for an exact result: past every mode and the filters' 100 Hz limit.
-fn band_top(p: &Prepared) -> f64 {
+pub(crate) fn band_top(p: &Prepared) -> f64 {
     let top_mode = p.modes().iter().map(|m| m.damped_hz).fold(0.0, f64::max);
     200f64.max(3.0 * top_mode)
 }

@@ -9,6 +9,7 @@ pub mod mean_comfort;
 pub mod mean_profile;
 pub mod optimize;
 pub mod percentile;
+pub mod percentile_gradient;
 pub mod sensitivity;
 pub mod stability;
 pub mod sweep;

@@ -53,17 +53,7 @@ pub fn window_percentiles(
     upper_hz: f64,
 ) -> Result<Vec<WindowPercentiles>, AnalysisError> {
     let t = N_MV_AVERAGING_S;
-    // The slowest decay among the vehicle's modes sets how far the images must be.
-    let slowest = p
-        .modes()
-        .iter()
-        .map(|m| -m.eigenvalue.re)
-        .filter(|&d| d > 0.0)
-        .fold(f64::INFINITY, f64::min)
-        .min(TWO_PI * 0.08);
-    let span = delay_span(&delays(p.system().input_positions(), v));
-    // The images are checked at half the period: e^(-22.5) there, for the slowest mode.
-    let q = (((t + span + 45.0 / slowest) / t).ceil() as usize).max(4);
+    let q = period_multiple(p, v);
     let psd = weighted_psd(p, track, v, weighting, 1.0 / (q as f64 * t), upper_hz)?;
     (0..variance.len())
         .into_par_iter()
@@ -78,6 +68,43 @@ pub fn window_percentiles(
         .collect()
 }
 
+/// The covariance's period `P = q T` in windows `T`: long enough for the slowest decay among
+/// the vehicle's modes (and the inputs' delays) to reach e^(-22.5) at half the period, where
+/// the images are checked.
+pub(crate) fn period_multiple(p: &Prepared, v: f64) -> usize {
+    let t = N_MV_AVERAGING_S;
+    let slowest = p
+        .modes()
+        .iter()
+        .map(|m| -m.eigenvalue.re)
+        .filter(|&d| d > 0.0)
+        .fold(f64::INFINITY, f64::min)
+        .min(TWO_PI * 0.08);
+    let span = delay_span(&delays(p.system().input_positions(), v));
+    (((t + span + 45.0 / slowest) / t).ceil() as usize).max(4)
+}
+
+/// `R(k h)` for `k = 0 .. q (N - 1)`, `h = T / (N - 1)`, of the one-sided PSD samples
+/// `g[m] = G(m / (q T))`: the trapezoid sum `df (g_0 / 2 + sum_m g_m cos(2 pi m k / len))`,
+/// one inverse FFT with the bins folded by `m mod len`.
+pub(crate) fn covariance_lags(
+    planner: &mut FftPlanner<f64>,
+    g: &[f64],
+    q: usize,
+    t: f64,
+    nodes: usize,
+) -> Vec<f64> {
+    let df = 1.0 / (q as f64 * t);
+    let len = q * (nodes - 1);
+    let mut bins = vec![Complex64::new(0.0, 0.0); len];
+    for (m, &x) in g.iter().enumerate() {
+        let w = if m == 0 { 0.5 } else { 1.0 };
+        bins[m % len].re += w * x * df;
+    }
+    planner.plan_fft_inverse(len).process(&mut bins);
+    bins.iter().map(|c| c.re).collect()
+}
+
 /// The percentiles over a window of `t` s of a process with the one-sided PSD samples
 /// `g[m] = G(m / (q t))` (per Hz) and `(variance, its absolute error)`, or what did not
 /// converge.
@@ -90,21 +117,12 @@ pub fn percentiles_from_psd(
     if variance.is_nan() || variance <= 0.0 || variance.is_infinite() {
         return Err("the weighted variance is not positive");
     }
-    let df = 1.0 / (q as f64 * t);
     let mut planner = FftPlanner::<f64>::new();
     let mut nodes = 256usize;
     let mut last: Option<(f64, f64)> = None;
     while nodes <= MAX_NODES {
         let len = q * (nodes - 1);
-        // Trapezoid weights: half at f = 0; bins folded by m mod len (the lags are k h).
-        let mut bins = vec![Complex64::new(0.0, 0.0); len];
-        for (m, &x) in g.iter().enumerate() {
-            let w = if m == 0 { 0.5 } else { 1.0 };
-            bins[m % len].re += w * x * df;
-        }
-        planner.plan_fft_inverse(len).process(&mut bins);
-        // R(k h): the real part, `df (g_0 / 2 + sum_m g_m cos(2 pi m k / len))`.
-        let r: Vec<f64> = bins.iter().map(|c| c.re).collect();
+        let r = covariance_lags(&mut planner, g, q, t, nodes);
         let covariance = |k: usize| r[k];
         let lags: Vec<f64> = (0..nodes).map(covariance).collect();
         if (lags[0] - variance).abs() > 1e-8 * variance + 2.0 * variance_error {

@@ -37,7 +37,7 @@ pub fn variance_gradient(
     opts: &RmsOptions,
     (lo, hi): (f64, f64),
 ) -> Result<Vec<Vec<f64>>, AnalysisError> {
-    let (n, ni, no) = (sys.m.nrows(), sys.ku.ncols(), sys.out.nrows());
+    let no = sys.out.nrows();
     let np = derivatives.len();
     let positions = sys.input_positions.as_slice();
     let tau = crate::frequency::response::delays(positions, v);
@@ -57,48 +57,23 @@ pub fn variance_gradient(
         .collect();
     let power = opts.quantity.w_power();
     let inv_pi = 1.0 / std::f64::consts::PI;
-    let o_c = sys.out.map(|x| C::new(x, 0.0));
     let singular = std::cell::Cell::new(false);
     let mut integrand = |w: f64, out: &mut [f64]| {
-        let iw = C::new(0.0, w);
-        let d = DMatrix::from_fn(n, n, |i, j| {
-            sys.k[(i, j)] - w * w * sys.m[(i, j)] + iw * sys.c[(i, j)]
-        });
-        let f = DMatrix::from_fn(n, ni, |i, j| {
-            -(sys.ku[(i, j)] + iw * sys.cu[(i, j)] - w * w * sys.mu[(i, j)])
-        });
-        let lu = d.lu();
-        let Some(hq) = lu.solve(&f) else {
+        let Some((yo, dyo)) = response_and_derivatives(sys, derivatives, &tau, &dtau, w) else {
             singular.set(true);
             out.fill(0.0);
             return;
         };
-        let y = &o_c * &hq;
-        let e: Vec<C> = tau.iter().map(|t| C::from_polar(1.0, -w * t)).collect();
-        let yo: Vec<C> = (0..no)
-            .map(|o| (0..ni).map(|j| y[(o, j)] * e[j]).sum())
-            .collect();
         let g = inv_pi
             * track.angular_psd_times_w_power(w, v, power)
             * opts.weighting.map_or(1.0, |wt| wt.power(w));
         for o in 0..no {
             out[o] = g * yo[o].norm_sqr() / variance[o];
         }
-        for (k, dm) in derivatives.iter().enumerate() {
-            let dd = DMatrix::from_fn(n, n, |i, j| {
-                dm.k[(i, j)] - w * w * dm.m[(i, j)] + iw * dm.c[(i, j)]
-            });
-            let df = DMatrix::from_fn(n, ni, |i, j| {
-                -(dm.ku[(i, j)] + iw * dm.cu[(i, j)] - w * w * dm.mu[(i, j)])
-            });
-            let rhs = df - &dd * &hq;
-            let x = lu.solve(&rhs).unwrap_or_else(|| DMatrix::zeros(n, ni));
-            let dy = &o_c * x + dm.out.map(|z| C::new(z, 0.0)) * &hq;
+        for (k, dyo) in dyo.iter().enumerate() {
             for o in 0..no {
-                let dyo: C = (0..ni)
-                    .map(|j| dy[(o, j)] * e[j] + y[(o, j)] * (-iw * dtau[k][j]) * e[j])
-                    .sum();
-                out[(1 + k) * no + o] = g * 2.0 * (yo[o].conj() * dyo).re * scale[k] / variance[o];
+                out[(1 + k) * no + o] =
+                    g * 2.0 * (yo[o].conj() * dyo[o]).re * scale[k] / variance[o];
             }
         }
     };
@@ -121,4 +96,56 @@ pub fn variance_gradient(
                 .collect()
         })
         .collect())
+}
+
+/// Every output's response `y` to the track's level at `w` (rad/s) with the inputs' delays
+/// `tau`, and its derivative `dy` by each parameter (`[parameter][output]`) whose matrices'
+/// and delays' derivatives are `derivatives` and `dtau`; `None` where the system is singular.
+#[allow(clippy::type_complexity)]
+pub(crate) fn response_and_derivatives(
+    sys: &DynSystem,
+    derivatives: &[DynSystem],
+    tau: &[f64],
+    dtau: &[Vec<f64>],
+    w: f64,
+) -> Option<(Vec<C>, Vec<Vec<C>>)> {
+    let (n, ni, no) = (sys.m.nrows(), sys.ku.ncols(), sys.out.nrows());
+    let iw = C::new(0.0, w);
+    let d = DMatrix::from_fn(n, n, |i, j| {
+        sys.k[(i, j)] - w * w * sys.m[(i, j)] + iw * sys.c[(i, j)]
+    });
+    let f = DMatrix::from_fn(n, ni, |i, j| {
+        -(sys.ku[(i, j)] + iw * sys.cu[(i, j)] - w * w * sys.mu[(i, j)])
+    });
+    let lu = d.lu();
+    let hq = lu.solve(&f)?;
+    let o_c = sys.out.map(|x| C::new(x, 0.0));
+    let y = &o_c * &hq;
+    let e: Vec<C> = tau.iter().map(|t| C::from_polar(1.0, -w * t)).collect();
+    let yo: Vec<C> = (0..no)
+        .map(|o| (0..ni).map(|j| y[(o, j)] * e[j]).sum())
+        .collect();
+    let dyo = derivatives
+        .iter()
+        .zip(dtau)
+        .map(|(dm, dtau)| {
+            let dd = DMatrix::from_fn(n, n, |i, j| {
+                dm.k[(i, j)] - w * w * dm.m[(i, j)] + iw * dm.c[(i, j)]
+            });
+            let df = DMatrix::from_fn(n, ni, |i, j| {
+                -(dm.ku[(i, j)] + iw * dm.cu[(i, j)] - w * w * dm.mu[(i, j)])
+            });
+            let rhs = df - &dd * &hq;
+            let x = lu.solve(&rhs).unwrap_or_else(|| DMatrix::zeros(n, ni));
+            let dy = &o_c * x + dm.out.map(|z| C::new(z, 0.0)) * &hq;
+            (0..no)
+                .map(|o| {
+                    (0..ni)
+                        .map(|j| dy[(o, j)] * e[j] + y[(o, j)] * (-iw * dtau[j]) * e[j])
+                        .sum()
+                })
+                .collect()
+        })
+        .collect();
+    Some((yo, dyo))
 }
