@@ -8,6 +8,8 @@ use model_runtime::percentile_gradient::{mean_comfort_gradient, p95_gradient};
 use model_runtime::track::{FraClass, OreB176, OreDisturbance, TrackChannels};
 use model_runtime::{kmh, AnalysisError, Interpreted, Prepared, Weighting};
 
+mod common;
+
 fn load(path: &str) -> Interpreted {
     Interpreted::from_file(std::path::Path::new(path)).unwrap()
 }
@@ -31,7 +33,13 @@ fn a_p95_s_gradient_is_that_of_the_exact_percentile() {
     // The same percentile as `comfort` gives (its own spectrum, the same nodes).
     assert!((g[0].percentiles.p95 - exact).abs() <= 1e-9 * exact);
     for (k, name) in params.iter().enumerate() {
-        let x = p.info().params.iter().find(|q| q.name == *name).unwrap().default;
+        let x = p
+            .info()
+            .params
+            .iter()
+            .find(|q| q.name == *name)
+            .unwrap()
+            .default;
         let at = |value: f64| {
             let p = Prepared::new(&m, &[(name, value)]).unwrap();
             comfort_exact(&p, &track, v, Weighting::WbEn12299).unwrap()[centre].a_p95
@@ -41,7 +49,11 @@ fn a_p95_s_gradient_is_that_of_the_exact_percentile() {
         // (measured: 2e-12 and 3e-13).
         let d = central(&at, x, 1e-3);
         let rel = (g[0].gradient[k] - d).abs() / d.abs();
-        assert!(rel < 1e-8, "{name}: {} vs {d} ({rel:.1e})", g[0].gradient[k]);
+        assert!(
+            rel < 1e-8,
+            "{name}: {} vs {d} ({rel:.1e})",
+            g[0].gradient[k]
+        );
     }
 }
 
@@ -62,7 +74,13 @@ fn n_mv_s_gradient_in_three_directions_is_that_of_n_mv() {
     let centre = 0;
     assert_eq!(points[centre].name, "centre");
     for (k, name) in params.iter().enumerate() {
-        let x = p.info().params.iter().find(|q| q.name == *name).unwrap().default;
+        let x = p
+            .info()
+            .params
+            .iter()
+            .find(|q| q.name == *name)
+            .unwrap()
+            .default;
         let at = |value: f64| {
             let p = Prepared::at_speed(&m, &[(name, value)], v).unwrap();
             let f = mean_comfort(&p, &track, v, Weighting::WbEn12299, Percentile::Exact);
@@ -71,7 +89,11 @@ fn n_mv_s_gradient_in_three_directions_is_that_of_n_mv() {
         // Measured: 2e-13 (kyc) and 7e-12 (zeta_c).
         let d = central(&at, x, 1e-3);
         let rel = (g[centre].gradient[k] - d).abs() / d.abs();
-        assert!(rel < 1e-8, "{name}: {} vs {d} ({rel:.1e})", g[centre].gradient[k]);
+        assert!(
+            rel < 1e-8,
+            "{name}: {} vs {d} ({rel:.1e})",
+            g[centre].gradient[k]
+        );
     }
 }
 
@@ -80,9 +102,129 @@ fn a_band_limited_track_has_no_exact_percentile_gradient() {
     let m = load("models/flexible.rv");
     let p = Prepared::new(&m, &[]).unwrap();
     let track = FraClass::new(4).unwrap();
-    let e = p95_gradient(&p, &track, kmh(160.0), &[(0, Weighting::WbEn12299)], &["zeta_c"]);
+    let e = p95_gradient(
+        &p,
+        &track,
+        kmh(160.0),
+        &[(0, Weighting::WbEn12299)],
+        &["zeta_c"],
+    );
     assert!(matches!(
         e,
         Err(AnalysisError::PercentileGradientNeedsRationalTrack)
     ));
+}
+
+#[test]
+fn optimize_minimises_n_mv_and_reports_what_comfort_gives_there() {
+    use model_runtime::optimize::comfort_target::ComfortTarget;
+    use model_runtime::optimize::design::{Aggregate, Design, Target};
+    let m = load("models/flexible.rv");
+    let track = OreB176::default();
+    let design = Design {
+        model: &m,
+        base: Vec::new(),
+        params: vec![("zeta_c".to_string(), 0.05, 0.4)],
+        target: Target::MeanComfort(ComfortTarget {
+            point: Some("centre".to_string()),
+            body: None,
+            vertical: Weighting::WbEn12299,
+        }),
+        speeds: vec![kmh(160.0)],
+        aggregate: Aggregate::Max,
+        track: &track,
+        opts: Default::default(),
+        margin: None,
+    };
+    let o = design.optimise(&|_| {}).unwrap();
+    assert!(o.converged);
+    let x = o.optimum[0].1;
+    assert!(x > 0.05 && x < 0.4, "{x}");
+    // A minimum: below its neighbours and every point of a grid (N_MV at centre, exactly).
+    for u in (0..=14)
+        .map(|i| 0.05 + 0.35 * i as f64 / 14.0)
+        .chain([x - 1e-3, x + 1e-3])
+    {
+        let f = design.objective(&[u]).unwrap();
+        assert!(
+            o.objective <= f * (1.0 + 1e-6),
+            "{u}: {f} < {}",
+            o.objective
+        );
+    }
+    // The command says the same, and `comfort` there gives its objective.
+    let (code, out, err) = common::railvib(&[
+        "optimize",
+        "--model",
+        "models/flexible.rv",
+        "--param",
+        "zeta_c=0.05:0.4",
+        "--objective",
+        "n_mv",
+        "--output",
+        "centre",
+        "--speed",
+        "160",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["objective_kind"], "n_mv");
+    let cli = v["optimum"]["zeta_c"].as_f64().unwrap();
+    assert!((cli - x).abs() < 1e-9, "{cli} vs {x}");
+    let set = format!("zeta_c={cli}");
+    let (code, out, err) = common::railvib(&[
+        "comfort",
+        "--model",
+        "models/flexible.rv",
+        "--set",
+        &set,
+        "--speed",
+        "160",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let c: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let n = c["floor"]["centre"]["n_mv"].as_f64().unwrap();
+    let objective = v["objective"].as_f64().unwrap();
+    assert!((n - objective).abs() <= 1e-12 * n, "{n} vs {objective}");
+}
+
+#[test]
+fn n_mv_objective_requests_are_checked() {
+    let bad = |args: &[&str], needle: &str| {
+        let (code, _, err) = common::railvib(args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    };
+    let base = [
+        "optimize",
+        "--model",
+        "models/flexible.rv",
+        "--param",
+        "zeta_c=0.05:0.4",
+        "--speed",
+        "160",
+        "--objective",
+        "n_mv",
+    ];
+    bad(&base, "--output POINT");
+    bad(
+        &[&base[..], &["--output", "roof"]].concat(),
+        "valid outputs: centre, front, rear",
+    );
+    bad(
+        &[&base[..], &["--output", "max", "--along", "bogie9"]].concat(),
+        "unknown body `bogie9`",
+    );
+    bad(
+        &[&base[..], &["--output", "centre", "--along", "carbody"]].concat(),
+        "--along BODY goes with",
+    );
+    bad(
+        &[&base[..], &["--output", "centre", "--weighting", "wd"]].concat(),
+        "weights z by Wb",
+    );
 }

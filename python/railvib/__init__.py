@@ -395,15 +395,18 @@ class Model:
         objective: str = "rms",
         constraint: Optional[str] = None,
         threshold: float = 0.0,
+        along: Optional[str] = None,
     ) -> dict:
-        """The design parameters in a box that minimise an RMS or maximise the critical speed,
-        as ``railvib optimize --param NAME=A:B ..``.
+        """The design parameters in a box that minimise an RMS or N_MV or maximise the critical
+        speed, as ``railvib optimize --param NAME=A:B ..``.
 
         ``params``: ``{name: (low, high)}``. ``objective="rms"``: the RMS at ``output`` (or
         ``"max"``, the largest over the outputs) at ``speed_kmh`` (one speed or several,
         combined by ``aggregate``, ``max`` or ``mean``), plain or ``weighting``-weighted;
         ``objective="critical_speed"``: the critical speed maximised, ``speed_kmh`` the range
-        ``(A, B)`` searched. ``constraint="critical_speed >= KMH"``: a stability margin the
+        ``(A, B)`` searched; ``objective="n_mv"``: EN 12299's N_MV (exact percentiles) at the
+        floor point ``output`` or the worst (``"max"``, of the body ``along`` when given),
+        ``weighting`` Wb's variant on z. ``constraint="critical_speed >= KMH"``: a stability margin the
         optimum must meet (the critical speed defined by ``threshold``).
 
         A dict: ``optimum`` ``{name: value}``, ``objective`` (the RMS, m/s^2, or minus the
@@ -421,15 +424,15 @@ class Model:
             if len(speeds) != 2:
                 raise ValueError("speed_kmh: the range (A, B) the critical speed is searched over")
             search, speeds = (speeds[0], speeds[1]), []
-        elif objective == "rms":
+        elif objective in ("rms", "n_mv"):
             search = None
             if not speeds:
-                raise ValueError("speed_kmh: the speed (or speeds) of the RMS")
+                raise ValueError(f"speed_kmh: the speed (or speeds) of the {objective}")
         else:
-            raise ValueError(f"objective `{objective}`: `rms` or `critical_speed`")
+            raise ValueError(f"objective `{objective}`: `rms`, `n_mv` or `critical_speed`")
         optimum, value, evaluations, converged, vcrit, met = self._m.optimize(
             bounds, output, speeds, aggregate, _set(set), track, weighting, constraint,
-            float(threshold), search,
+            float(threshold), search, objective == "n_mv", along,
         )
         out = {
             "optimum": dict(optimum),

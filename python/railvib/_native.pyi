@@ -71,6 +71,8 @@ class NativeModel:
         constraint: Optional[str],
         threshold: float,
         search: Optional[Tuple[float, float]],
+        n_mv: bool,
+        along: Optional[str],
     ) -> Tuple[List[Tuple[str, float]], float, int, bool, Optional[float], Optional[bool]]: ...
 
 def load(name_or_path: str) -> NativeModel: ...

@@ -6,12 +6,13 @@
 
 use std::fmt::Display;
 
+use model_runtime::optimize::comfort_target::ComfortTarget;
 use model_runtime::optimize::design::{Aggregate, Design, Target};
 use model_runtime::optimize::margin::{CriticalSearch, StabilityMargin};
 use model_runtime::stability::{self, Critical};
 use model_runtime::sweep::{sweep as run_sweep, Axis};
 use model_runtime::timedomain::SimulationOptions;
-use model_runtime::{kmh, MatrixKind, Model, Prepared, Quantity, RmsOptions};
+use model_runtime::{kmh, MatrixKind, Model, Prepared, Quantity, RmsOptions, Weighting};
 use pyo3::create_exception;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -566,7 +567,7 @@ impl NativeModel {
     /// `aggregate`, or with `search` `(lo, hi)` km/h the critical speed maximised; with
     /// `constraint` (`critical_speed >= KMH`) a stability margin. Returns `(optimum,
     /// objective, evaluations, converged, critical_speed_kmh, margin_met)`.
-    #[pyo3(signature = (params, output, speeds_kmh, aggregate, set, track_name, weighting, constraint, threshold, search))]
+    #[pyo3(signature = (params, output, speeds_kmh, aggregate, set, track_name, weighting, constraint, threshold, search, n_mv, along))]
     #[allow(clippy::too_many_arguments, clippy::type_complexity)]
     fn optimize(
         &self,
@@ -581,6 +582,8 @@ impl NativeModel {
         constraint: Option<&str>,
         threshold: f64,
         search: Option<(f64, f64)>,
+        n_mv: bool,
+        along: Option<String>,
     ) -> PyResult<(
         Vec<(String, f64)>,
         f64,
@@ -597,7 +600,32 @@ impl NativeModel {
                 )));
             }
         }
+        let weighting = weighting
+            .map(|w| choice::<ComfortWeighting>("weighting", w))
+            .transpose()?;
+        if along.is_some() && !(n_mv && output.as_deref() == Some("max")) {
+            return Err(usage(
+                "along goes with objective=\"n_mv\" and output=\"max\" (the worst of its points)",
+            ));
+        }
         let target = match (search, output.as_deref()) {
+            (None, output) if n_mv => Target::MeanComfort(ComfortTarget {
+                point: match output {
+                    None => return Err(usage("output: the floor point whose N_MV is minimised, or `max`")),
+                    Some("max") => None,
+                    Some(o) => Some(o.to_string()),
+                },
+                body: along,
+                vertical: match weighting {
+                    None | Some(ComfortWeighting::WbEn12299) => Weighting::WbEn12299,
+                    Some(ComfortWeighting::WbIso8041) => Weighting::WbIso8041,
+                    Some(_) => {
+                        return Err(usage(
+                            "weighting: N_MV weights z by Wb (x and y by Wd): `wb-en12299` or `wb-iso8041`",
+                        ))
+                    }
+                },
+            }),
             (Some((lo, hi)), None) => Target::CriticalSpeed(CriticalSearch {
                 range: (kmh(speed(lo)?), kmh(speed(hi)?)),
                 threshold,
@@ -623,9 +651,6 @@ impl NativeModel {
             .map(|c| request::stability_margin(c).map_err(py_err))
             .transpose()?
             .map(|v| StabilityMargin::at_least(kmh(v), threshold));
-        let weighting = weighting
-            .map(|w| choice::<ComfortWeighting>("weighting", w))
-            .transpose()?;
         let track = track(track_name)?;
         let design = Design {
             model: self.model(),
@@ -636,7 +661,7 @@ impl NativeModel {
             aggregate,
             track: &track,
             opts: RmsOptions {
-                weighting: weighting.map(ComfortWeighting::weighting),
+                weighting: weighting.filter(|_| !n_mv).map(ComfortWeighting::weighting),
                 ..RmsOptions::default()
             },
             margin,

@@ -2,12 +2,14 @@
 //! (`--param NAME --range A:B`, the original form and JSON): grid and golden section. Several
 //! (`--param NAME=A:B`, repeatable): exact gradients and a projected quasi-Newton method from
 //! the best points of a coarse grid, at one output or the largest, at one speed or over a
-//! range (largest or mean).
+//! range (largest or mean); or N_MV at a floor point or the worst (`--objective n_mv`), or the
+//! critical speed (`--objective critical_speed`).
 
 use std::fmt::Write as _;
 
 use clap::{Args, ValueEnum};
 use model_runtime::kmh;
+use model_runtime::optimize::comfort_target::ComfortTarget;
 use model_runtime::optimize::design::{Aggregate, Design, DesignOptimum, Target};
 use model_runtime::optimize::margin::{CriticalSearch, StabilityMargin};
 use model_runtime::optimize::minimise;
@@ -31,15 +33,19 @@ pub struct OptimizeArgs {
     /// The range A:B of a single --param NAME (the one-parameter form).
     #[arg(long)]
     pub range: Option<String>,
-    /// The output whose RMS is minimised, or `max`: the largest over the outputs.
+    /// The output whose RMS is minimised, or `max`: the largest over the outputs; with
+    /// `--objective n_mv`, the floor point (as `comfort` names it) or `max`: the worst.
     #[arg(long)]
     pub output: Option<String>,
+    /// With `--objective n_mv --output max`: the worst of this body's floor points only.
+    #[arg(long, value_name = "BODY")]
+    pub along: Option<String>,
     /// Speed in km/h, or a range A:B:STEP (km/h) combined by --aggregate; with
     /// `--objective critical_speed`, the range A:B searched.
     #[arg(long, allow_negative_numbers = true)]
     pub speed: String,
-    /// What is optimised: the RMS (minimised), or the critical speed (maximised; a model on
-    /// wheelsets).
+    /// What is optimised: the RMS (minimised), EN 12299's N_MV (minimised, exact
+    /// percentiles), or the critical speed (maximised; a model on wheelsets).
     #[arg(long, value_enum, default_value_t = ObjectiveArg::Rms)]
     pub objective: ObjectiveArg,
     /// A stability margin the optimum must meet: "critical_speed >= KMH".
@@ -51,7 +57,8 @@ pub struct OptimizeArgs {
     /// How the speeds of a range combine: the largest (worst speed) or the mean.
     #[arg(long, value_enum, default_value_t = AggregateArg::Max)]
     pub aggregate: AggregateArg,
-    /// Minimise the frequency-weighted RMS (as in `comfort`).
+    /// Minimise the frequency-weighted RMS (as in `comfort`); with `--objective n_mv`, Wb's
+    /// variant on z (wb-en12299, the default, or wb-iso8041).
     #[arg(long, value_enum)]
     pub weighting: Option<WeightingArg>,
     /// Output format.
@@ -67,6 +74,9 @@ pub enum ObjectiveArg {
     /// The critical speed, maximised.
     #[value(name = "critical_speed")]
     CriticalSpeed,
+    /// EN 12299's mean comfort N_MV at `--output` (a floor point, or `max`), minimised.
+    #[value(name = "n_mv")]
+    NMv,
 }
 
 /// `--aggregate`.
@@ -82,12 +92,28 @@ impl OptimizeArgs {
     /// Runs the command.
     pub fn run(&self) -> Result<(), CliError> {
         let rms = self.objective == ObjectiveArg::Rms;
+        let comfort = self.objective == ObjectiveArg::NMv;
         if rms && self.output.is_none() {
             return Err(CliError::usage(
                 "--output NAME (or max) names the RMS minimised; or give --objective critical_speed",
             ));
         }
-        if !rms && self.output.is_some() {
+        if comfort && self.output.is_none() {
+            return Err(CliError::usage(
+                "--objective n_mv needs --output POINT (a floor point) or --output max (the worst)",
+            ));
+        }
+        if self.along.is_some() && !(comfort && self.output.as_deref() == Some("max")) {
+            return Err(CliError::usage(
+                "--along BODY goes with --objective n_mv --output max (the worst of its points)",
+            ));
+        }
+        if comfort && self.range.is_some() {
+            return Err(CliError::usage(
+                "--objective n_mv needs the --param NAME=A:B form",
+            ));
+        }
+        if !rms && !comfort && self.output.is_some() {
             return Err(CliError::usage(
                 "--output with --objective critical_speed: the critical speed has no output",
             ));
@@ -162,6 +188,7 @@ impl OptimizeArgs {
             .map(|p| bounded(p))
             .collect::<Result<Vec<_>, _>>()?;
         let critical = self.objective == ObjectiveArg::CriticalSpeed;
+        let comfort = self.objective == ObjectiveArg::NMv;
         let search = if critical {
             let (a, b) = spec::range(&self.speed)?;
             let (a, b) = (spec::speed_kmh(a)?, spec::speed_kmh(b)?);
@@ -201,6 +228,13 @@ impl OptimizeArgs {
         }
         let target = match (search, self.output.as_deref()) {
             (Some(search), _) => Target::CriticalSpeed(search),
+            (None, output) if self.objective == ObjectiveArg::NMv => {
+                Target::MeanComfort(ComfortTarget {
+                    point: output.filter(|o| *o != "max").map(str::to_string),
+                    body: self.along.clone(),
+                    vertical: self.comfort_weighting()?,
+                })
+            }
             (None, Some("max")) => Target::Max,
             (None, output) => {
                 let output = output.unwrap_or_default();
@@ -224,7 +258,10 @@ impl OptimizeArgs {
             },
             track: &track,
             opts: model_runtime::RmsOptions {
-                weighting: self.weighting.map(WeightingArg::weighting),
+                weighting: self
+                    .weighting
+                    .filter(|_| !comfort)
+                    .map(WeightingArg::weighting),
                 ..self.setup.options()
             },
             margin,
@@ -238,9 +275,12 @@ impl OptimizeArgs {
                     optimum.insert(n.clone(), json!(v));
                 }
                 let mut doc = json!({"model": info.name, "output": self.output,
-                    "objective_kind": if critical { "critical_speed" } else { "rms" },
+                    "objective_kind": objective_name(self.objective),
                     "speeds_kmh": speeds, "aggregate": aggregate_name(self.aggregate),
-                    "weighting": self.weighting.map(|w| w.weighting().name()),
+                    "weighting": match &design.target {
+                        Target::MeanComfort(c) => Some(c.vertical.name()),
+                        _ => self.weighting.map(|w| w.weighting().name()),
+                    },
                     "optimum": optimum, "objective": o.objective,
                     "evaluations": o.evaluations, "converged": o.converged,
                     "gradient_method": o.gradient_method.name()});
@@ -269,6 +309,18 @@ impl OptimizeArgs {
         print(&text)
     }
 
+    /// Wb's variant on z for `--objective n_mv`.
+    fn comfort_weighting(&self) -> Result<model_runtime::Weighting, CliError> {
+        match self.weighting {
+            None | Some(WeightingArg::WbEn12299) => Ok(model_runtime::Weighting::WbEn12299),
+            Some(WeightingArg::WbIso8041) => Ok(model_runtime::Weighting::WbIso8041),
+            Some(_) => Err(CliError::usage(
+                "--objective n_mv weights z by Wb (x and y by Wd): --weighting wb-en12299 or \
+                 wb-iso8041",
+            )),
+        }
+    }
+
     fn table(&self, model: &str, speeds: &[f64], o: &DesignOptimum) -> String {
         if self.objective == ObjectiveArg::CriticalSpeed {
             let mut t = format!(
@@ -295,15 +347,18 @@ impl OptimizeArgs {
             };
             return t;
         }
+        let comfort = self.objective == ObjectiveArg::NMv;
         let what = match self.weighting {
+            _ if comfort => "N_MV (EN 12299, exact percentiles)".to_string(),
             Some(w) => format!("{}-weighted RMS", w.weighting().name()),
             None => "RMS".to_string(),
         };
         let output = self.output.as_deref().unwrap_or_default();
-        let at = if output == "max" {
-            "the largest over the outputs".to_string()
-        } else {
-            format!("`{output}`")
+        let at = match (output, &self.along) {
+            ("max", Some(body)) => format!("the worst floor point of `{body}`"),
+            ("max", None) if comfort => "the worst floor point".to_string(),
+            ("max", None) => "the largest over the outputs".to_string(),
+            _ => format!("`{output}`"),
         };
         let over = match speeds {
             [v] => format!("at {v} km/h"),
@@ -339,8 +394,9 @@ impl OptimizeArgs {
         }
         let _ = writeln!(
             t,
-            "objective {:.6} m/s^2 after {} evaluations ({}; gradients {})",
+            "objective {:.6}{} after {} evaluations ({}; gradients {})",
             o.objective,
+            if comfort { "" } else { " m/s^2" },
             o.evaluations,
             if o.converged {
                 "converged"
@@ -348,11 +404,20 @@ impl OptimizeArgs {
                 "NOT converged: the tolerance was not met"
             },
             match o.gradient_method {
+                _ if comfort => "exact, through the percentiles' law",
                 model_runtime::RmsMethod::Exact => "exact, by residues",
                 _ => "by quadrature",
             }
         );
         t
+    }
+}
+
+fn objective_name(o: ObjectiveArg) -> &'static str {
+    match o {
+        ObjectiveArg::Rms => "rms",
+        ObjectiveArg::CriticalSpeed => "critical_speed",
+        ObjectiveArg::NMv => "n_mv",
     }
 }
 

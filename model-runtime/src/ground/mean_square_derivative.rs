@@ -152,7 +152,11 @@ mod tests {
             let y = x / l;
             let exact = y * (-0.5 * y).exp() / (4.0 * l);
             let d = cdf_derivative(&[l; 4], &[l; 4], x).unwrap();
-            assert!((d + x * exact).abs() < 1e-12, "x {x}: {d} vs {}", -x * exact);
+            assert!(
+                (d + x * exact).abs() < 1e-12,
+                "x {x}: {d} vs {}",
+                -x * exact
+            );
         }
     }
 
@@ -176,7 +180,10 @@ mod tests {
             let c = |h: f64| (at(h) - at(-h)) / (2.0 * h);
             let central = (4.0 * c(0.5 * h) - c(h)) / 3.0;
             let d = quantile_derivative(&l, &dir, q).unwrap();
-            assert!((d - central).abs() < 1e-6 * d.abs(), "k {k}: {d} vs {central}");
+            assert!(
+                (d - central).abs() < 1e-6 * d.abs(),
+                "k {k}: {d} vs {central}"
+            );
         }
     }
 
@@ -226,9 +233,8 @@ mod tests {
             .max_by(|&a, &b| values[a].total_cmp(&values[b]))
             .unwrap();
         let e = 1e-5;
-        let largest = |s: f64| {
-            super::super::mean_square::window_eigenvalues(&lags(s), h).unwrap()[0]
-        };
+        let largest =
+            |s: f64| super::super::mean_square::window_eigenvalues(&lags(s), h).unwrap()[0];
         let central = (largest(0.7 + e) - largest(0.7 - e)) / (2.0 * e);
         assert!((d[top] - central).abs() < 1e-8, "{} vs {central}", d[top]);
     }

@@ -556,7 +556,11 @@ impl<'m> Prepared<'m> {
         &self,
         params: &[&str],
     ) -> Result<Vec<DynSystem>, AnalysisError> {
-        let overrides: Vec<(&str, f64)> = self.overrides.iter().map(|(n, x)| (n.as_str(), *x)).collect();
+        let overrides: Vec<(&str, f64)> = self
+            .overrides
+            .iter()
+            .map(|(n, x)| (n.as_str(), *x))
+            .collect();
         let d = params.iter().map(|p| self.model.derivative(&overrides, p));
         Ok(d.collect::<Result<Vec<_>, _>>()?)
     }

@@ -58,7 +58,10 @@ pub fn p95_gradient(
     let mut variance = Vec::with_capacity(outputs.len());
     for &(o, weighting) in outputs {
         let c = comfort(&p.select_outputs(&[o])?, track, v, weighting)?[0];
-        variance.push((c.weighted_rms.powi(2), 2.0 * c.weighted_rms * c.weighted_error));
+        variance.push((
+            c.weighted_rms.powi(2),
+            2.0 * c.weighted_rms * c.weighted_error,
+        ));
     }
     let (t, q) = (N_MV_AVERAGING_S, period_multiple(p, v));
     let (g, dg) = weighted_spectra(p, track, v, outputs, 1.0 / (q as f64 * t), params)?;
@@ -67,13 +70,12 @@ pub fn p95_gradient(
         .enumerate()
         .map(|(i, &(o, _))| {
             let name = || p.info().outputs[o].clone();
-            let percentiles =
-                percentiles_from_psd(&g[i], q, t, variance[i]).map_err(|reason| {
-                    AnalysisError::PercentileNotConverged {
-                        output: name(),
-                        reason,
-                    }
-                })?;
+            let percentiles = percentiles_from_psd(&g[i], q, t, variance[i]).map_err(|reason| {
+                AnalysisError::PercentileNotConverged {
+                    output: name(),
+                    reason,
+                }
+            })?;
             let gradient = derivatives_at(&g[i], &dg[i], q, t, &percentiles).ok_or(
                 AnalysisError::PercentileNotConverged {
                     output: name(),
@@ -145,8 +147,11 @@ fn weighted_spectra(
             .collect();
         let at = |m: usize| {
             let w = TWO_PI * m as f64 * df;
-            let (y, dy) = response_and_derivatives(&sys, &ds, &tau, &dtau, w)
-                .ok_or(AnalysisError::SingularAt { hz: Some(m as f64 * df) })?;
+            let (y, dy) = response_and_derivatives(&sys, &ds, &tau, &dtau, w).ok_or(
+                AnalysisError::SingularAt {
+                    hz: Some(m as f64 * df),
+                },
+            )?;
             // One-sided per Hz (the variance is int_0^inf 2 S df).
             let level = 2.0 * spectrum.angular_psd_times_w_power(w, v, power);
             let terms: Vec<(f64, Vec<f64>)> = outputs
@@ -214,7 +219,9 @@ pub fn mean_comfort_gradient(
     Ok(points
         .iter()
         .map(|point| {
-            let a_p95 = point.outputs.map(|o| o.map_or(0.0, |o| of(o).percentiles.p95));
+            let a_p95 = point
+                .outputs
+                .map(|o| o.map_or(0.0, |o| of(o).percentiles.p95));
             let n_mv = 6.0 * a_p95.iter().map(|a| a * a).sum::<f64>().sqrt();
             let gradient = (0..params.len())
                 .map(|k| {

@@ -101,6 +101,8 @@ pub fn variance_gradient(
 /// Every output's response `y` to the track's level at `w` (rad/s) with the inputs' delays
 /// `tau`, and its derivative `dy` by each parameter (`[parameter][output]`) whose matrices'
 /// and delays' derivatives are `derivatives` and `dtau`; `None` where the system is singular.
+/// The inputs are combined first, `f = F e` (`e_j = exp(-i w tau_j)`): then `y = O D^-1 f`
+/// and `dy = O D^-1 (dF e + F de - dD D^-1 f) + dO D^-1 f`, one vector solve per parameter.
 #[allow(clippy::type_complexity)]
 pub(crate) fn response_and_derivatives(
     sys: &DynSystem,
@@ -109,42 +111,44 @@ pub(crate) fn response_and_derivatives(
     dtau: &[Vec<f64>],
     w: f64,
 ) -> Option<(Vec<C>, Vec<Vec<C>>)> {
-    let (n, ni, no) = (sys.m.nrows(), sys.ku.ncols(), sys.out.nrows());
+    let (n, ni) = (sys.m.nrows(), sys.ku.ncols());
     let iw = C::new(0.0, w);
-    let d = DMatrix::from_fn(n, n, |i, j| {
-        sys.k[(i, j)] - w * w * sys.m[(i, j)] + iw * sys.c[(i, j)]
-    });
-    let f = DMatrix::from_fn(n, ni, |i, j| {
-        -(sys.ku[(i, j)] + iw * sys.cu[(i, j)] - w * w * sys.mu[(i, j)])
-    });
-    let lu = d.lu();
-    let hq = lu.solve(&f)?;
-    let o_c = sys.out.map(|x| C::new(x, 0.0));
-    let y = &o_c * &hq;
+    let dynamic = |s: &DynSystem| {
+        DMatrix::from_fn(n, n, |i, j| {
+            s.k[(i, j)] - w * w * s.m[(i, j)] + iw * s.c[(i, j)]
+        })
+    };
+    // `F x` for the input weights `x`: `-(Ku + i w Cu - w^2 Mu) x`.
+    let forcing = |s: &DynSystem, x: &[C]| {
+        nalgebra::DVector::from_fn(n, |i, _| {
+            (0..ni)
+                .map(|j| -(s.ku[(i, j)] + iw * s.cu[(i, j)] - w * w * s.mu[(i, j)]) * x[j])
+                .sum::<C>()
+        })
+    };
+    let output = |s: &DynSystem, x: &nalgebra::DVector<C>| -> Vec<C> {
+        (0..s.out.nrows())
+            .map(|o| (0..n).map(|i| s.out[(o, i)] * x[i]).sum())
+            .collect()
+    };
     let e: Vec<C> = tau.iter().map(|t| C::from_polar(1.0, -w * t)).collect();
-    let yo: Vec<C> = (0..no)
-        .map(|o| (0..ni).map(|j| y[(o, j)] * e[j]).sum())
-        .collect();
+    let lu = dynamic(sys).lu();
+    let hq = lu.solve(&forcing(sys, &e))?;
+    let yo = output(sys, &hq);
     let dyo = derivatives
         .iter()
         .zip(dtau)
         .map(|(dm, dtau)| {
-            let dd = DMatrix::from_fn(n, n, |i, j| {
-                dm.k[(i, j)] - w * w * dm.m[(i, j)] + iw * dm.c[(i, j)]
-            });
-            let df = DMatrix::from_fn(n, ni, |i, j| {
-                -(dm.ku[(i, j)] + iw * dm.cu[(i, j)] - w * w * dm.mu[(i, j)])
-            });
-            let rhs = df - &dd * &hq;
-            let x = lu.solve(&rhs).unwrap_or_else(|| DMatrix::zeros(n, ni));
-            let dy = &o_c * x + dm.out.map(|z| C::new(z, 0.0)) * &hq;
-            (0..no)
-                .map(|o| {
-                    (0..ni)
-                        .map(|j| dy[(o, j)] * e[j] + y[(o, j)] * (-iw * dtau[j]) * e[j])
-                        .sum()
-                })
-                .collect()
+            let de: Vec<C> = e.iter().zip(dtau).map(|(e, t)| -iw * t * e).collect();
+            let rhs = forcing(dm, &e) + forcing(sys, &de) - dynamic(dm) * &hq;
+            let x = lu
+                .solve(&rhs)
+                .unwrap_or_else(|| nalgebra::DVector::zeros(n));
+            let mut dy = output(sys, &x);
+            dy.iter_mut()
+                .zip(output(dm, &hq))
+                .for_each(|(a, b)| *a += b);
+            dy
         })
         .collect();
     Some((yo, dyo))

@@ -1,5 +1,6 @@
 //! Multi-parameter design optimisation: the parameters in a box that minimise an RMS (plain
-//! or weighted) at one output or the largest over the outputs, at one speed or aggregated
+//! or weighted) at one output or the largest over the outputs, or EN 12299's N_MV at a floor
+//! point or the worst of them ([`super::comfort_target`]), at one speed or aggregated
 //! over several (the largest or the mean). Exact gradients ([`Prepared::rms_gradient`]) drive
 //! a projected quasi-Newton method ([`super::projected`]) from the best points of a coarse
 //! grid, so that a local minimum of the start does not end the search.
@@ -14,12 +15,14 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use rayon::prelude::*;
 
+use super::comfort_target::ComfortTarget;
 use super::margin::{infeasible, CriticalSearch, Lagrangian, StabilityMargin, MET, OUTER};
 use super::projected::{self, Tolerances};
 use crate::frequency::rms::{RmsMethod, RmsOptions};
 use crate::ground::error::{check_speed, AnalysisError};
 use crate::spectra::track::Track;
 use crate::studies::analysis::Prepared;
+use crate::studies::comfort::Percentile;
 use crate::system::model::Model;
 
 /// What is minimised at each speed, or maximised once.
@@ -31,6 +34,8 @@ pub enum Target {
     Max,
     /// The critical speed, maximised (the design's speeds are not used).
     CriticalSpeed(CriticalSearch),
+    /// EN 12299's N_MV at a floor point or the worst of them, by the exact percentiles.
+    MeanComfort(ComfortTarget),
 }
 
 /// How the speeds' values combine.
@@ -173,13 +178,18 @@ impl<'a> Design<'a> {
         Ok(match &self.target {
             Target::Output(o) => vec![info.output_index(o)?],
             Target::Max => (0..info.outputs.len()).collect(),
-            Target::CriticalSpeed(_) => Vec::new(),
+            Target::CriticalSpeed(_) | Target::MeanComfort(_) => Vec::new(),
         })
     }
 
     /// The objective at `x` (parameter values): the target at each speed, aggregated, as
     /// `Prepared::rms` gives each RMS.
     pub fn objective(&self, x: &[f64]) -> Result<f64, AnalysisError> {
+        self.objective_by(x, Percentile::Exact)
+    }
+
+    /// [`Self::objective`], N_MV's percentiles by `percentile`.
+    fn objective_by(&self, x: &[f64], percentile: Percentile) -> Result<f64, AnalysisError> {
         let outputs = self.outputs()?;
         let set = self.set(x);
         if let Target::CriticalSpeed(c) = &self.target {
@@ -200,6 +210,10 @@ impl<'a> Design<'a> {
                         &own
                     }
                 };
+                if let Target::MeanComfort(c) = &self.target {
+                    let values = c.values(p, self.track, v, percentile)?;
+                    return Ok(values.into_iter().fold(f64::NEG_INFINITY, f64::max));
+                }
                 let r = p.rms(self.track, v, &self.opts)?;
                 Ok(outputs
                     .iter()
@@ -244,6 +258,24 @@ impl<'a> Design<'a> {
             });
         }
         let shared = self.shared(&set)?;
+        if let Target::MeanComfort(c) = &self.target {
+            let per_speed = self
+                .speeds
+                .par_iter()
+                .map(|&v| {
+                    let (values, grads) = match &shared {
+                        Some(p) => c.gradients(p, self.track, v, &names)?,
+                        None => {
+                            let p = Prepared::at_speed(self.model, &set, v)?;
+                            c.gradients(&p, self.track, v, &names)?
+                        }
+                    };
+                    Ok(smooth_max(&values, &grads, t))
+                })
+                .collect::<Result<Vec<_>, AnalysisError>>()?;
+            let (f, g) = self.aggregate_smoothed(per_speed, t);
+            return Ok((f, g, RmsMethod::Exact));
+        }
         let grads = self
             .speeds
             .par_iter()
@@ -271,26 +303,35 @@ impl<'a> Design<'a> {
                 smooth_max(&values, &dvalues, t)
             })
             .collect();
+        let (f, g) = self.aggregate_smoothed(per_speed, t);
+        Ok((f, g, method))
+    }
+
+    /// The speeds' (value, gradient) combined: the smooth maximum at temperature `t`, or the
+    /// mean.
+    fn aggregate_smoothed(&self, per_speed: Vec<(f64, Vec<f64>)>, t: f64) -> (f64, Vec<f64>) {
+        let np = self.params.len();
         let (values, dvalues): (Vec<f64>, Vec<Vec<f64>>) = per_speed.into_iter().unzip();
-        Ok(match self.aggregate {
-            Aggregate::Max => {
-                let (f, g) = smooth_max(&values, &dvalues, t);
-                (f, g, method)
-            }
+        match self.aggregate {
+            Aggregate::Max => smooth_max(&values, &dvalues, t),
             Aggregate::Mean => {
                 let n = values.len() as f64;
                 let f = values.iter().sum::<f64>() / n;
                 let g = (0..np)
                     .map(|k| dvalues.iter().map(|d| d[k]).sum::<f64>() / n)
                     .collect();
-                (f, g, method)
+                (f, g)
             }
-        })
+        }
     }
 
     /// Whether a largest value over several terms is taken (and so smoothed).
     fn takes_max(&self) -> bool {
-        let several_outputs = self.target == Target::Max && self.model.info().outputs.len() > 1;
+        let several_outputs = match &self.target {
+            Target::Max => self.model.info().outputs.len() > 1,
+            Target::MeanComfort(c) => c.point.is_none(),
+            _ => false,
+        };
         let several_speeds = self.aggregate == Aggregate::Max && self.speeds.len() > 1;
         several_outputs || several_speeds
     }
@@ -343,11 +384,12 @@ impl<'a> Design<'a> {
         let grid = self.grid();
         let done = AtomicUsize::new(0);
         let total_grid = grid.len();
-        // Half the bar for the grid, half for the local searches.
+        // Half the bar for the grid, half for the local searches. The grid only ranks the
+        // starts: N_MV's percentiles there are the bandwidth's (within 2 % of the exact).
         let values = grid
             .par_iter()
             .map(|u| {
-                let f = match self.objective(&self.to_x(u)) {
+                let f = match self.objective_by(&self.to_x(u), Percentile::Bandwidth) {
                     Err(e) if infeasible(&e) => Ok(f64::INFINITY),
                     f => f,
                 };
@@ -382,8 +424,12 @@ impl<'a> Design<'a> {
         // first-order conditions can be met.
         let (_, _, method) = self.smoothed(&self.to_x(&grid[starts[0]]), 0.0)?;
         evaluations += 1;
+        // N_MV's percentiles are converged to 1e-6 (their nodes may change between points):
+        // first-order conditions tighter than that are noise.
         let tol = Tolerances {
-            gradient: if method == RmsMethod::Exact {
+            gradient: if matches!(self.target, Target::MeanComfort(_)) {
+                crate::studies::percentile::PERCENTILE_TOLERANCE
+            } else if method == RmsMethod::Exact {
                 1e-10
             } else {
                 10.0 * self.opts.rel_tol

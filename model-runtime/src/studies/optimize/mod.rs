@@ -3,6 +3,7 @@
 //! refined by golden section search. Several ([`design`]): exact gradients and a projected
 //! quasi-Newton method ([`projected`]) from the best points of a coarse grid.
 
+pub mod comfort_target;
 pub mod design;
 pub mod margin;
 pub mod projected;
