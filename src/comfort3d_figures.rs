@@ -38,7 +38,21 @@ fn label(name: &str) -> String {
 }
 
 /// The top of Figure 16's y axis: a multiple of 0.5 leaving at least its upper 3/8 to the legend.
-fn comfort_top(largest: f64) -> f64 {
+/// EN 12299's classes as a panel's bands.
+pub(crate) fn class_bands() -> Vec<(f64, f64, String)> {
+    ComfortClass::SCALE
+        .iter()
+        .enumerate()
+        .map(|(k, (class, low))| {
+            let high = ComfortClass::SCALE
+                .get(k + 1)
+                .map_or(f64::INFINITY, |c| c.1);
+            (*low, high, class.name().to_string())
+        })
+        .collect()
+}
+
+pub(crate) fn comfort_top(largest: f64) -> f64 {
     (3.2 * largest).ceil() / 2.0
 }
 
@@ -186,16 +200,7 @@ impl Comfort3dStudy {
     }
 
     fn mean_comfort_vs_speed(&self) -> Figure {
-        let bands: Vec<(f64, f64, String)> = ComfortClass::SCALE
-            .iter()
-            .enumerate()
-            .map(|(k, (class, low))| {
-                let high = ComfortClass::SCALE
-                    .get(k + 1)
-                    .map_or(f64::INFINITY, |c| c.1);
-                (*low, high, class.name().to_string())
-            })
-            .collect();
+        let bands = class_bands();
         let largest = self.by_speed.iter().flatten().flatten();
         let top = comfort_top(largest.fold(0.0, |a, c| c.n_mv.max(a)));
         let panels = (0..3)

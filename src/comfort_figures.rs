@@ -7,6 +7,7 @@ use model_runtime::comfort::{comfort, profile, ComfortIndices, ComfortProfile};
 use model_runtime::{kmh, AnalysisError, OreB176, Prepared, Weighting};
 use rayon::prelude::*;
 
+use crate::comfort3d_figures::{class_bands, comfort_top};
 use crate::figures::Figure;
 use crate::plot::{Panel, Series, Style};
 use crate::study::{POINTS, VARIANTS};
@@ -92,6 +93,8 @@ impl ComfortStudy {
             }
             csv.push('\n');
         }
+        let largest = self.by_speed.iter().flatten().flatten();
+        let top = comfort_top(largest.fold(0.0, |a, c| c.n_mv.max(a)));
         let panels = (0..3)
             .map(|p| {
                 let series = self
@@ -116,12 +119,14 @@ impl ComfortStudy {
                     "comfort index N_MV,z [-]",
                     series,
                 )
+                .bands(class_bands())
+                .y_range(0.0, top)
             })
             .collect();
         Figure {
             name: "fig11_comfort_vs_speed",
-            title: "Comfort index N_MV,z = 6 a_P95 (EN 12299 Wb) against speed, rigid carbody \
-                    against four bending frequencies"
+            title: "Figure 11 (beyond the paper): comfort index N_MV,z = 6 a_P95 (EN 12299, Wb) \
+                    against speed, rigid carbody and four bending frequencies, classes shaded"
                 .into(),
             panels,
             csv,
@@ -178,9 +183,9 @@ impl ComfortStudy {
         .marks(vec![(-ac, "rear bogie".into()), (ac, "front bogie".into())]);
         Figure {
             name: "fig12_comfort_along_carbody",
-            title:
-                "Wb-weighted RMS acceleration along the carbody (EN 12299), with the bogie pivots"
-                    .into(),
+            title: "Figure 12 (beyond the paper): Wb-weighted RMS acceleration along the carbody \
+                 (EN 12299), with the bogie pivots"
+                .into(),
             panels: vec![panel],
             csv,
         }

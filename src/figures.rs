@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use crate::plot::{key, Panel, Series, Style};
+use crate::plot::{key, share_y, Panel, Series, Style};
 use crate::study::{Study, POINTS, VARIANTS};
 
 /// One figure: file stem, title, panels and CSV.
@@ -85,16 +85,21 @@ fn per_point_panels(
 
 /// All nine figures.
 pub fn figures(s: &Study) -> Vec<Figure> {
+    // The panels of one comparison (the centre against the bogies) on one scale.
+    let shared = |mut f: Figure| {
+        share_y(&mut f.panels);
+        f
+    };
     vec![
-        fig02(s),
-        fig03(s),
-        fig04(s),
+        shared(fig02(s)),
+        shared(fig03(s)),
+        shared(fig04(s)),
         fig05(s),
-        fig06(s),
-        fig07(s),
+        shared(fig06(s)),
+        shared(fig07(s)),
         fig08(s),
-        fig09(s),
-        fig10(s),
+        shared(fig09(s)),
+        shared(fig10(s)),
     ]
 }
 
@@ -220,10 +225,9 @@ fn fig06(s: &Study) -> Figure {
                 }
             })
             .collect();
-        Panel::new(title, "speed [km/h]", RMS_Y, series).marks(vec![
-            (a, format!(" front critical from {a}")),
-            (b, format!(" to {b} km/h")),
-        ])
+        let title = format!("{title}: front critical {a}–{b} km/h");
+        Panel::new(title, "speed [km/h]", RMS_Y, series)
+            .marks(vec![(a, format!("{a} km/h")), (b, format!("{b} km/h"))])
     })
     .collect();
     Figure {
@@ -259,7 +263,6 @@ fn fig08(s: &Study) -> Figure {
     let fvbs: Vec<f64> = VARIANTS[1..].iter().filter_map(|v| v.fvb).collect();
     let published: [&[(f64, f64)]; 3] =
         [&[(6.0, 0.10), (12.0, 0.18)], &[(6.0, 0.30)], &[(6.0, 0.40)]];
-    let rigid_published = [0.20, 0.32, 0.43];
     let mut series = Vec::new();
     let mut columns = Vec::new();
     for p in 0..3 {
@@ -281,18 +284,18 @@ fn fig08(s: &Study) -> Figure {
             color: p + 1,
             style: Style::Dashed,
         });
-        let mut pubs = published[p].to_vec();
-        pubs.push((12.5, rigid_published[p]));
+        // The paper's readings where it publishes them (its rigid values have no bending
+        // frequency to stand at: the report compares them).
         series.push(Series {
             label: String::new(),
-            points: pubs,
+            points: published[p].to_vec(),
             color: p + 1,
             style: Style::Markers,
         });
     }
     series.push(key("flexible carbody", Style::Line));
     series.push(key("rigid carbody", Style::Dashed));
-    series.push(key("paper's reading (rigid at 12.5)", Style::Markers));
+    series.push(key("the paper's reading", Style::Markers));
     Figure {
         name: "fig08_optimal_zeta_c",
         title: "Figure 8: secondary damping ratio minimising the RMS acceleration at 200 km/h"

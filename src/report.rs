@@ -358,11 +358,12 @@ pub fn markdown(s: &Study, claims: &[Claim], figures: &[(String, String)], secon
         let _ = writeln!(t, "- **{}** ({}): {}", c.id, c.status.text(), c.note);
     }
     let _ = writeln!(t, "\n## Figures\n");
+    // Each figure shown where the report is read, its data beside it.
     for (file, title) in figures {
         let _ = writeln!(
             t,
-            "- [{file}]({file}) ({}): {title}",
-            file.replace(".svg", ".csv")
+            "![{title}]({file})\n\n*{title}* (data: [{csv}]({csv}))\n",
+            csv = file.replace(".svg", ".csv")
         );
     }
     let _ = writeln!(

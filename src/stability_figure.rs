@@ -4,19 +4,17 @@
 //! Sans; [`draw`] takes any plotters backend.
 
 use std::f64::consts::TAU;
-use std::sync::Once;
 
 use model_runtime::stability::{Critical, Crossing, StabilityPoint};
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
-use plotters::style::FontStyle;
 
 use crate::plot::PALETTE;
 
 /// The figure's size in pixels.
-pub const SIZE: (u32, u32) = (1240, 560);
+pub const SIZE: (u32, u32) = (1240, 640);
 /// Roots more damped than this do not widen the root locus's view of Re s.
 pub const VIEW_DAMPING: f64 = 0.5;
 /// The view's frequency cap: this many times the scan's highest least-damped frequency ...
@@ -24,10 +22,12 @@ pub const FREQ_FACTOR: f64 = 3.0;
 /// ... or this (Hz), whichever is higher.
 pub const MIN_FREQ_CAP_HZ: f64 = 30.0;
 
-const CAPTION_H: u32 = 52;
-const MARGIN: u32 = 12;
-const X_LABELS: u32 = 48;
-const BAR_W: u32 = 92;
+const CAPTION_H: f64 = 92.0;
+const MARGIN: f64 = 12.0;
+const X_LABELS: f64 = 80.0;
+const BAR_W: f64 = 124.0;
+/// Tick labels and notes (pt).
+const TICK: f64 = crate::plot::page::TICK_PT;
 const GREY: RGBColor = RGBColor(100, 100, 100);
 const UNSTABLE: RGBColor = PALETTE[1];
 
@@ -41,6 +41,8 @@ pub struct StabilityFigure<'a> {
     pub threshold: f64,
     /// The critical speed searched over the scan's range, if it was.
     pub critical: Option<&'a Critical>,
+    /// What goes before the title, e.g. `Figure 14`.
+    pub number: Option<&'a str>,
 }
 
 /// The root locus's view: its ranges and how many of the roots fall inside.
@@ -115,13 +117,20 @@ pub fn view(points: &[StabilityPoint]) -> View {
     v
 }
 
-fn register_font() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        let bytes: &'static [u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
-        // The font is bundled and valid; failure would only lose text measurement.
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, bytes);
-    });
+/// A length in the figure's layout pixels (of its [`SIZE`], 16 cm wide) as canvas units.
+fn u(px: f64) -> u32 {
+    (px * crate::plot::page::pt(crate::plot::page::WIDTH_PT) as f64 / SIZE.0 as f64).round() as u32
+}
+
+/// [`u`] as a signed offset.
+fn ui(px: f64) -> i32 {
+    let c = crate::plot::page::pt(crate::plot::page::WIDTH_PT) as f64 / SIZE.0 as f64;
+    (px * c).round() as i32
+}
+
+/// A font of `points` (canvas units).
+fn font(points: f64) -> f64 {
+    crate::plot::page::font(points)
 }
 
 /// Viridis from dark purple to green (its pale yellow end left out: unreadable on white),
@@ -165,11 +174,12 @@ fn colour_of(v: f64, (lo, hi): (f64, f64)) -> RGBColor {
 pub fn render_svg(fig: &StabilityFigure) -> Result<String, String> {
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
+        let size = (u(SIZE.0 as f64), u(SIZE.1 as f64));
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         draw(&root, fig)?;
         root.present().map_err(err)?;
     }
-    Ok(svg)
+    Ok(crate::plot::page::finish(&svg))
 }
 
 /// Draws the figure on `area` (white background, title, both panels).
@@ -180,7 +190,7 @@ pub fn draw<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    register_font();
+    crate::plot::page::register_font();
     area.fill(&WHITE).map_err(err)?;
     let (v0, v1) = speed_range(fig.points);
     let title = if v1 > v0 {
@@ -194,7 +204,15 @@ where
     } else {
         format!("Running stability of {} at {} km/h", fig.model, tick(v0))
     };
-    let body = area.titled(&title, ("sans-serif", 22)).map_err(err)?;
+    let title = match fig.number {
+        Some(n) => format!("{n}: {}{}", title[..1].to_lowercase(), &title[1..]),
+        None => title,
+    };
+    let page = crate::plot::page::TITLE_PT;
+    let width = area.dim_in_pixel().0 - u(40.0);
+    let lines = crate::plot::draw::wrap(&crate::plot::page::notation(&title), page, width);
+    let (top, body) = area.split_vertically(u(14.0 + 40.0 * lines.len() as f64));
+    crate::plot::draw::centred_lines(&top, &lines, page, (u(10.0), u(40.0)))?;
     let w = body.dim_in_pixel().0;
     let (left, right) = body.split_horizontally(w * 53 / 100);
     locus(&left, fig)?;
@@ -211,13 +229,25 @@ fn captioned<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let (top, rest) = area.split_vertically(CAPTION_H);
-    let cx = top.dim_in_pixel().0 as i32 / 2;
+    let (top, rest) = area.split_vertically(u(CAPTION_H));
+    let (w, _) = top.dim_in_pixel();
+    let cx = w as i32 / 2;
     let centre = Pos::new(HPos::Center, VPos::Top);
-    let font = ("sans-serif", 17).into_font().color(&BLACK).pos(centre);
-    top.draw_text(caption, &font, (cx, 4)).map_err(err)?;
-    let small = ("sans-serif", 13).into_font().color(&GREY).pos(centre);
-    top.draw_text(note, &small, (cx, 28)).map_err(err)?;
+    let big = ("sans-serif", font(crate::plot::page::CAPTION_PT))
+        .into_font()
+        .color(&BLACK)
+        .pos(centre);
+    top.draw_text(caption, &big, (cx, ui(4.0))).map_err(err)?;
+    let small = ("sans-serif", font(TICK))
+        .into_font()
+        .color(&GREY)
+        .pos(centre);
+    // The note in as many lines as the panel's width needs (two at most fit).
+    let lines = crate::plot::draw::wrap(note, TICK, w - u(20.0));
+    for (k, line) in lines.iter().take(2).enumerate() {
+        let y = ui(36.0) + k as i32 * ui(26.0);
+        top.draw_text(line, &small, (cx, y)).map_err(err)?;
+    }
     Ok(rest)
 }
 
@@ -240,12 +270,12 @@ where
     let note = clipped_note(fig.points, &v);
     let rest = captioned(area, "(a) root locus, coloured by speed", &note)?;
     let w = rest.dim_in_pixel().0;
-    let (plot_area, bar_area) = rest.split_horizontally(w - BAR_W);
+    let (plot_area, bar_area) = rest.split_horizontally(w - u(BAR_W));
     let mut chart = ChartBuilder::on(&plot_area)
-        .margin(MARGIN)
-        .margin_right(8)
-        .x_label_area_size(X_LABELS)
-        .y_label_area_size(64)
+        .margin(u(MARGIN))
+        .margin_right(u(8.0))
+        .x_label_area_size(u(X_LABELS))
+        .y_label_area_size(u(92.0))
         .build_cartesian_2d(v.re.0..v.re.1, v.freq.0..v.freq.1)
         .map_err(err)?;
     mesh(
@@ -272,13 +302,13 @@ where
             .map(|s| (s.re, hz(s.im)))
             .filter(|&(x, y)| v.contains(x, y));
         chart
-            .draw_series(pts.map(|q| Circle::new(q, 3, c.filled())))
+            .draw_series(pts.map(|q| Circle::new(q, u(3.5), c.filled())))
             .map_err(err)?;
     }
     chart
         .draw_series(LineSeries::new(
             vec![(0.0, f0), (0.0, f1)],
-            BLACK.stroke_width(2),
+            BLACK.stroke_width(u(2.0)),
         ))
         .map_err(err)?;
     // What the labels must not cover: the roots and the threshold's ray.
@@ -288,7 +318,7 @@ where
         .flat_map(|p| p.eigenvalues.iter().map(|s| (s.re, hz(s.im))))
         .filter(|&(x, y)| v.contains(x, y))
         .collect();
-    let small = ("sans-serif", 13).into_font();
+    let small = ("sans-serif", font(TICK)).into_font();
     let mut taken = Vec::new();
     let mut labels = vec![
         ("stable".to_string(), vec![((0.0, f1), false, true)], BLACK),
@@ -306,9 +336,9 @@ where
         chart
             .draw_series(DashedLineSeries::new(
                 vec![(0.0, 0.0), end],
-                7,
-                4,
-                GREY.stroke_width(2),
+                u(7.0),
+                u(4.0),
+                GREY.stroke_width(u(2.0)),
             ))
             .map_err(err)?;
         avoid.extend((0..=40).map(|k| (end.0 * f64::from(k) / 40.0, end.1 * f64::from(k) / 40.0)));
@@ -324,8 +354,13 @@ where
             .collect();
         labels.push((format!("ζ = {}", fig.threshold), spots, GREY));
     }
+    let (xr, _) = chart.plotting_area().get_pixel_range();
     for (text, spots, colour) in labels {
-        let (at, pos, offset, r) = place(&chart, &spots, (&small, &text), &avoid, &taken, 5);
+        let (at, pos, offset, r) = place(&chart, &spots, (&small, &text), &avoid, &taken, ui(5.0));
+        // A label with no room inside the view is left out (the shading says as much).
+        if r.0 < xr.start || r.2 > xr.end {
+            continue;
+        }
         taken.push(r);
         chart
             .draw_series(std::iter::once(
@@ -338,11 +373,12 @@ where
         if v.contains(s.0, s.1) {
             let label = format!("root at {:.1} km/h", c.speed * 3.6);
             let spots = corners(s, [UPPER_LEFT, LOWER_RIGHT, UPPER_RIGHT, LOWER_LEFT]);
-            let (_, pos, offset, _) = place(&chart, &spots, (&small, &label), &avoid, &taken, 11);
+            let (_, pos, offset, _) =
+                place(&chart, &spots, (&small, &label), &avoid, &taken, ui(13.0));
             chart
                 .draw_series(std::iter::once(
                     EmptyElement::at(s)
-                        + Circle::new((0, 0), 8, UNSTABLE.stroke_width(2))
+                        + Circle::new((0, 0), u(9.0), UNSTABLE.stroke_width(u(2.0)))
                         + Text::new(label, offset, small.color(&UNSTABLE).pos(pos)),
                 ))
                 .map_err(err)?;
@@ -365,11 +401,11 @@ where
         (lo - 1.0, lo + 1.0)
     };
     let mut chart = ChartBuilder::on(area)
-        .margin(MARGIN)
-        .margin_left(6)
-        .margin_right(4)
-        .x_label_area_size(X_LABELS)
-        .right_y_label_area_size(54)
+        .margin(u(MARGIN))
+        .margin_left(u(6.0))
+        .margin_right(u(4.0))
+        .x_label_area_size(u(X_LABELS))
+        .right_y_label_area_size(u(84.0))
         .build_cartesian_2d(0.0..1.0, lo_r..hi_r)
         .map_err(err)?;
     let n = 120;
@@ -387,8 +423,8 @@ where
         .disable_x_axis()
         .y_labels(6)
         .y_desc("speed [km/h]")
-        .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 15))
+        .label_style(("sans-serif", font(TICK)))
+        .axis_desc_style(("sans-serif", font(crate::plot::page::LABEL_PT)))
         .y_label_formatter(&|y| tick(*y))
         .draw()
         .map_err(err)?;
@@ -407,10 +443,14 @@ where
         .configure_mesh()
         .x_desc(x)
         .y_desc(y)
-        .label_style(("sans-serif", 13))
-        .axis_desc_style(("sans-serif", 15))
-        .light_line_style(RGBColor(238, 238, 238))
-        .bold_line_style(RGBColor(214, 214, 214))
+        .label_style(("sans-serif", font(TICK)))
+        .axis_desc_style(("sans-serif", font(crate::plot::page::LABEL_PT)))
+        .light_line_style(RGBColor(240, 240, 240).stroke_width(u(0.6)))
+        .bold_line_style(RGBColor(214, 214, 214).stroke_width(u(0.8)))
+        .axis_style(BLACK.stroke_width(u(1.2)))
+        .set_all_tick_mark_size(u(5.0))
+        .max_light_lines(1)
+        .x_labels(7)
         .x_label_formatter(&|v| tick(*v))
         .y_label_formatter(&|v| tick(*v))
         .draw()
@@ -456,10 +496,10 @@ where
     let pad = if v1 > v0 { 0.03 * (v1 - v0) } else { 5.0 };
     let (x0, x1) = (v0 - pad, v1 + pad);
     let mut chart = ChartBuilder::on(&rest)
-        .margin(MARGIN)
-        .margin_right(24)
-        .x_label_area_size(X_LABELS)
-        .y_label_area_size(72)
+        .margin(u(MARGIN))
+        .margin_right(u(24.0))
+        .x_label_area_size(u(X_LABELS))
+        .y_label_area_size(u(100.0))
         .build_cartesian_2d(x0..x1, y0..y1)
         .map_err(err)?;
     mesh(&mut chart, "speed [km/h]", "least damping ratio ζ [-]")?;
@@ -472,13 +512,13 @@ where
     chart
         .draw_series(DashedLineSeries::new(
             vec![(x0, thr), (x1, thr)],
-            7,
-            4,
-            GREY.stroke_width(2),
+            u(7.0),
+            u(4.0),
+            GREY.stroke_width(u(2.0)),
         ))
         .map_err(err)?;
     chart
-        .draw_series(LineSeries::new(pts.clone(), BLACK.stroke_width(1)))
+        .draw_series(LineSeries::new(pts.clone(), BLACK.stroke_width(u(1.2))))
         .map_err(err)?;
     // The curve, sampled between its markers, is what the labels must not cover.
     let curve: Vec<(f64, f64)> = pts
@@ -494,7 +534,7 @@ where
         })
         .chain(pts.last().copied())
         .collect();
-    let small = ("sans-serif", 13).into_font();
+    let small = ("sans-serif", font(TICK)).into_font();
     let mut taken = Vec::new();
     let below = if thr == 0.0 {
         "unstable"
@@ -510,9 +550,9 @@ where
                 ((x0, thr), true, false),
                 ((x0, thr), true, true),
             ],
-            5,
+            ui(5.0),
         ),
-        (below.to_string(), vec![((x0, y0), true, false)], 6),
+        (below.to_string(), vec![((x0, y0), true, false)], ui(6.0)),
     ];
     for (text, spots, gap) in labels {
         let (at, pos, offset, r) = place(&chart, &spots, (&small, &text), &curve, &taken, gap);
@@ -527,8 +567,8 @@ where
     chart
         .draw_series(pts.iter().map(|&(x, y)| {
             EmptyElement::at((x, y))
-                + Circle::new((0, 0), 4, colour_of(x, speeds).filled())
-                + Circle::new((0, 0), 4, BLACK.stroke_width(1))
+                + Circle::new((0, 0), u(4.5), colour_of(x, speeds).filled())
+                + Circle::new((0, 0), u(4.5), BLACK.stroke_width(u(1.0)))
         }))
         .map_err(err)?;
     if let Some(c) = crossing(fig) {
@@ -536,24 +576,24 @@ where
         chart
             .draw_series(DashedLineSeries::new(
                 vec![(vc, y0), (vc, thr)],
-                3,
-                3,
-                UNSTABLE.stroke_width(2),
+                u(3.0),
+                u(3.0),
+                UNSTABLE.stroke_width(u(2.0)),
             ))
             .map_err(err)?;
         let label = format!("critical speed {vc:.1} km/h");
-        let font = ("sans-serif", 15).into_font();
+        let font = ("sans-serif", font(crate::plot::page::LABEL_PT)).into_font();
         let spots = corners(
             (vc, thr),
             [UPPER_RIGHT, LOWER_LEFT, UPPER_LEFT, LOWER_RIGHT],
         );
-        let (_, pos, offset, _) = place(&chart, &spots, (&font, &label), &curve, &taken, 10);
+        let (_, pos, offset, _) = place(&chart, &spots, (&font, &label), &curve, &taken, ui(10.0));
         let style = font.color(&UNSTABLE).pos(pos);
         chart
             .draw_series(std::iter::once(
                 EmptyElement::at((vc, thr))
-                    + Circle::new((0, 0), 6, UNSTABLE.filled())
-                    + Circle::new((0, 0), 6, WHITE.stroke_width(1))
+                    + Circle::new((0, 0), u(6.5), UNSTABLE.filled())
+                    + Circle::new((0, 0), u(6.5), WHITE.stroke_width(u(1.0)))
                     + Text::new(label, offset, style),
             ))
             .map_err(err)?;
@@ -588,15 +628,18 @@ fn place<DB: DrawingBackend>(
     taken: &[Rect],
     gap: i32,
 ) -> ((f64, f64), Pos, (i32, i32), Rect) {
-    let (w, h) = font.box_size(text).unwrap_or((8 * text.len() as u32, 16));
+    let (w, h) = font
+        .box_size(text)
+        .unwrap_or((u(8.0) * text.len() as u32, u(16.0)));
     // The measured box is the glyphs' ink: a little more keeps neighbours apart.
-    let (w, h) = (w as i32 + 2, h as i32 + 5);
+    let (w, h) = (w as i32 + ui(2.0), h as i32 + ui(5.0));
     let (xr, yr) = chart.plotting_area().get_pixel_range();
     // Distinct pixels (2 px apart): a root that stays put over the scan counts once.
+    let two = ui(2.0);
     let mut pixels: Vec<(i32, i32)> = obstacles
         .iter()
         .map(|p| chart.backend_coord(p))
-        .map(|(x, y)| (x / 2 * 2, y / 2 * 2))
+        .map(|(x, y)| (x / two * two, y / two * two))
         .collect();
     pixels.sort_unstable();
     pixels.dedup();
@@ -609,8 +652,9 @@ fn place<DB: DrawingBackend>(
     let cost = |spot: &Spot| {
         let r = rect(spot);
         let inside = r.0 >= xr.start && r.2 <= xr.end && r.1 >= yr.start && r.3 <= yr.end;
+        let m = ui(5.0);
         let near =
-            |&(x, y): &(i32, i32)| x >= r.0 - 5 && x <= r.2 + 5 && y >= r.1 - 5 && y <= r.3 + 5;
+            |&(x, y): &(i32, i32)| x >= r.0 - m && x <= r.2 + m && y >= r.1 - m && y <= r.3 + m;
         let overlaps = taken
             .iter()
             .filter(|t| t.0 < r.2 && r.0 < t.2 && t.1 < r.3 && r.1 < t.3)

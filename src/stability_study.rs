@@ -12,6 +12,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use rayon::prelude::*;
 
+use crate::plot::{axes, draw, page};
 use crate::stability_figure::{render_svg, StabilityFigure};
 
 /// The scan's speeds (km/h): 100 to 500 in steps of 10.
@@ -109,6 +110,7 @@ impl StabilityStudy {
             points: &self.points,
             threshold: 0.0,
             critical: Some(&self.critical),
+            number: Some("Figure 14 (beyond the paper)"),
         })?;
         let mut scan_csv = "speed_kmh,min_damping_ratio,frequency_hz,dominant\n".to_string();
         for p in &self.points {
@@ -152,26 +154,51 @@ impl StabilityStudy {
         ])
     }
 
-    /// Figure 15: the critical speed against the primary yaw stiffness, and the elasticities.
+    /// Figure 15: the critical speed against the primary yaw stiffness, and the elasticities,
+    /// on the figures' page ([`crate::plot::page`]: 16 cm wide, 8 pt text, a 0.1 px grid).
     fn sensitivity_svg(&self) -> Result<String, String> {
         let err = |e: &dyn std::fmt::Display| e.to_string();
+        page::register_font();
         let mut svg = String::new();
         {
-            let root = SVGBackend::with_string(&mut svg, (1500, 620)).into_drawing_area();
+            let size = (page::pt(page::WIDTH_PT), page::pt(230.0));
+            let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
             root.fill(&WHITE).map_err(|e| err(&e))?;
             let title = match self.critical_kmh() {
-                Some(v) => format!("Critical speed of rigid3d: {v:.1} km/h at the defaults"),
-                None => "Critical speed of rigid3d".to_string(),
+                Some(v) => format!(
+                    "Figure 15 (beyond the paper): critical speed of rigid3d, {v:.1} km/h at the \
+                     defaults, and its sensitivities"
+                ),
+                None => "Figure 15 (beyond the paper): critical speed of rigid3d".to_string(),
             };
-            let body = root
-                .titled(&title, ("sans-serif", 24))
-                .map_err(|e| err(&e))?;
-            let (left, right) = body.split_horizontally(760);
+            let (top, body) = root.split_vertically(page::pt(24.0));
+            let lines = [page::notation(&title)];
+            draw::centred_lines(&top, &lines, page::TITLE_PT, (page::pt(5.0), 0))?;
+            let (left, right) = body.split_horizontally(size.0 * 52 / 100);
             self.yaw_panel(&left).map_err(|e| err(&e))?;
             self.bars_panel(&right).map_err(|e| err(&e))?;
             root.present().map_err(|e| err(&e))?;
         }
-        Ok(svg)
+        Ok(page::finish(&svg))
+    }
+
+    /// A panel's caption row; the area below it.
+    fn captioned<DB: DrawingBackend>(
+        area: &DrawingArea<DB, plotters::coord::Shift>,
+        caption: &str,
+    ) -> Result<DrawingArea<DB, plotters::coord::Shift>, DrawingAreaErrorKind<DB::ErrorType>> {
+        let (row, rest) = area.split_vertically(page::pt(page::CAPTION_PT * 1.24 + 4.0));
+        let (w, _) = row.dim_in_pixel();
+        let style = ("sans-serif", page::font(page::CAPTION_PT))
+            .into_font()
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Center, VPos::Top));
+        row.draw_text(
+            &page::notation(caption),
+            &style,
+            ((w / 2) as i32, page::pt(2.0) as i32),
+        )?;
+        Ok(rest)
     }
 
     fn yaw_panel<DB: DrawingBackend>(
@@ -185,36 +212,51 @@ impl StabilityStudy {
             .collect();
         let x1 = self.yaw.iter().map(|(k, _)| k / 1e6).fold(0.0, f64::max) * 1.05;
         let y1 = found.iter().map(|p| p.1).fold(0.0, f64::max) * 1.15;
-        let mut chart = ChartBuilder::on(area)
-            .caption(
-                "(a) critical speed against the primary yaw stiffness",
-                ("sans-serif", 18),
-            )
-            .margin(16)
-            .x_label_area_size(50)
-            .y_label_area_size(70)
+        let area = Self::captioned(area, "(a) critical speed against the primary yaw stiffness")?;
+        let mut chart = ChartBuilder::on(&area)
+            .margin(page::pt(3.0))
+            .margin_top(page::pt(5.0))
+            .margin_right(page::pt(7.0))
+            .x_label_area_size(page::pt(30.0))
+            .y_label_area_size(page::pt(44.0))
             .build_cartesian_2d(0.0..x1.max(1.0), 0.0..y1.max(1.0))?;
         chart
             .configure_mesh()
             .x_desc("primary yaw stiffness 2 kxp bp² per wheelset [MN m/rad]")
             .y_desc("critical speed [km/h]")
-            .label_style(("sans-serif", 15))
-            .axis_desc_style(("sans-serif", 16))
+            .label_style(("sans-serif", page::font(page::TICK_PT)))
+            .axis_desc_style(("sans-serif", page::font(page::LABEL_PT)))
+            .axis_style(BLACK.stroke_width(page::pt(0.6)))
+            .bold_line_style(RGBColor(222, 222, 222).stroke_width(page::pt(0.4)))
+            .max_light_lines(1)
+            .light_line_style(RGBColor(240, 240, 240).stroke_width(page::pt(0.3)))
+            .set_all_tick_mark_size(page::pt(2.5))
+            .x_labels(6)
+            .y_labels(6)
+            .x_label_formatter(&|x| axes::tick_label(*x))
+            .y_label_formatter(&|y| axes::tick_label(*y))
             .draw()?;
         let blue = RGBColor(0, 114, 178);
-        chart.draw_series(LineSeries::new(found.iter().copied(), blue.stroke_width(2)))?;
-        chart.draw_series(found.iter().map(|&p| Circle::new(p, 5, blue.filled())))?;
+        let line = blue.stroke_width(page::pt(1.0));
+        chart.draw_series(LineSeries::new(found.iter().copied(), line))?;
+        let dot = |p| Circle::new(p, page::pt(1.8), blue.filled());
+        chart.draw_series(found.iter().map(|&p| dot(p)))?;
         if let (Some(v), Some(&(k, _))) = (self.critical_kmh(), self.yaw.get(8)) {
             let orange = RGBColor(213, 94, 0);
+            let ring = orange.stroke_width(page::pt(1.0));
             chart.draw_series(std::iter::once(Circle::new(
                 (k / 1e6, v),
-                8,
-                orange.stroke_width(3),
+                page::pt(3.5),
+                ring,
             )))?;
+            let font = ("sans-serif", page::font(page::TICK_PT))
+                .into_font()
+                .color(&orange)
+                .pos(Pos::new(HPos::Left, VPos::Bottom));
             chart.draw_series(std::iter::once(Text::new(
                 format!("defaults: {v:.1} km/h"),
-                (k / 1e6, v * 1.05),
-                ("sans-serif", 15).into_font().color(&orange),
+                (k / 1e6, v * 1.04),
+                font,
             )))?;
         }
         Ok(())
@@ -227,23 +269,29 @@ impl StabilityStudy {
         let bars: Vec<&(String, f64, f64)> = self.elasticities.iter().take(BARS).collect();
         let top = bars.iter().map(|b| b.1.abs()).fold(0.0, f64::max).max(1e-3) * 1.25;
         let n = bars.len().max(1);
-        let mut chart = ChartBuilder::on(area)
-            .caption(
-                "(b) elasticities (p / V) dV_crit/dp, exact",
-                ("sans-serif", 18),
-            )
-            .margin(16)
-            .x_label_area_size(50)
-            .y_label_area_size(10)
+        let area = Self::captioned(area, "(b) elasticities (p / V_crit) dV_crit/dp, exact")?;
+        let mut chart = ChartBuilder::on(&area)
+            .margin(page::pt(3.0))
+            .margin_top(page::pt(5.0))
+            .margin_right(page::pt(7.0))
+            .x_label_area_size(page::pt(30.0))
+            .y_label_area_size(page::pt(4.0))
             .build_cartesian_2d(-top..top, 0.0..n as f64)?;
         chart
             .configure_mesh()
             .disable_y_mesh()
             .disable_y_axis()
-            .x_label_formatter(&|x| format!("{:.1}", (x * 10.0).round() / 10.0 + 0.0))
-            .x_desc("relative change of the critical speed per relative change of p")
-            .label_style(("sans-serif", 15))
-            .axis_desc_style(("sans-serif", 16))
+            .x_labels(6)
+            .x_label_formatter(&|x| axes::tick_label((x * 10.0).round() / 10.0 + 0.0))
+            .x_desc(page::notation(
+                "relative change of V_crit per relative change of p",
+            ))
+            .label_style(("sans-serif", page::font(page::TICK_PT)))
+            .axis_desc_style(("sans-serif", page::font(page::LABEL_PT)))
+            .axis_style(BLACK.stroke_width(page::pt(0.6)))
+            .bold_line_style(RGBColor(222, 222, 222).stroke_width(page::pt(0.4)))
+            .max_light_lines(0)
+            .set_all_tick_mark_size(page::pt(2.5))
             .draw()?;
         for (i, b) in bars.iter().enumerate() {
             let y = n as f64 - i as f64;
@@ -262,7 +310,7 @@ impl StabilityStudy {
             } else {
                 (0.02 * top, HPos::Left)
             };
-            let font = ("sans-serif", 15)
+            let font = ("sans-serif", page::font(page::TICK_PT))
                 .into_font()
                 .color(&BLACK)
                 .pos(Pos::new(h, VPos::Center));
@@ -270,7 +318,7 @@ impl StabilityStudy {
         }
         chart.draw_series(std::iter::once(PathElement::new(
             vec![(0.0, 0.0), (0.0, n as f64)],
-            BLACK.stroke_width(1),
+            BLACK.stroke_width(page::pt(0.6)),
         )))?;
         Ok(())
     }

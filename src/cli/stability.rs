@@ -151,6 +151,7 @@ impl StabilityArgs {
             points,
             threshold: self.threshold,
             critical: critical.as_ref(),
+            number: None,
         };
         render_svg(&fig).map_err(|e| CliError::failure(format!("--plot: {e}")))
     }
