@@ -183,7 +183,12 @@ where
     let ((x0, x1), (y0, y1)) = bounds(panel, legend_inside);
     // The caption in its own row, clear of the top tick label.
     let (caption, area) = area.split_vertically(pt(CAPTION_PT * 1.24 + 4.0));
-    centred_lines(&caption, &[panel.title.clone()], CAPTION_PT, (pt(2.0), 0))?;
+    centred_lines(
+        &caption,
+        std::slice::from_ref(&panel.title),
+        CAPTION_PT,
+        (pt(2.0), 0),
+    )?;
     let mut chart = ChartBuilder::on(&area)
         .margin(pt(3.0))
         .margin_top(pt(5.0))
