@@ -10,13 +10,13 @@ mod studies;
 pub mod system;
 
 // The modules at their paths of old, for the crates, tests and bindings that name them.
-pub use eigen::{cluster, components, modes, shapes};
+pub use eigen::{cluster, components, label, modes, shapes};
 pub use frequency::{bounded, modal, peaks, response, rms};
 pub use ground::{error, hqr, jet, mean_square, mean_square_derivative, quadrature};
 pub use spectra::{track, weighting};
 pub use studies::{
     analysis, comfort, complete_comfort, mean_comfort, mean_profile, optimize, percentile,
-    percentile_gradient, sensitivity, stability, sweep,
+    percentile_gradient, sensitivity, stability, sweep, transmissibility,
 };
 pub use system::{interpreted, model, sparse, state, tape, timedomain};
 

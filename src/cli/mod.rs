@@ -7,6 +7,7 @@ pub mod check;
 pub mod comfort;
 pub mod error;
 pub mod explain;
+pub mod frf;
 pub mod loaded;
 pub mod matrices;
 pub mod modes;
@@ -52,6 +53,8 @@ pub enum Command {
     Rms(rms::RmsArgs),
     /// CSV of the acceleration PSD at every output: one-sided, (m/s^2)^2/Hz, over Hz.
     Psd(psd::PsdArgs),
+    /// Frequency responses of every output: per input and, at a speed, to the whole track.
+    Frf(frf::FrfArgs),
     /// CSV of the RMS at every output over a speed range or a parameter range.
     Sweep(sweep::SweepArgs),
     /// Running stability on the wheelsets: the least damping ratio over speed, the critical
@@ -78,6 +81,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Modes(a) => a.run(),
         Command::Rms(a) => a.run(),
         Command::Psd(a) => a.run(),
+        Command::Frf(a) => a.run(),
         Command::Sweep(a) => a.run(),
         Command::Stability(a) => a.run(),
         Command::Optimize(a) => a.run(),

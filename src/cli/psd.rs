@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use clap::Args;
 use model_runtime::{kmh, Quantity};
 
-use super::args::{ModelArgs, TrackArgs};
+use super::args::{ModelArgs, TrackArgs, WeightingArg};
 use super::error::CliError;
 use super::loaded::Loaded;
 use super::spec;
@@ -29,6 +29,9 @@ pub struct PsdArgs {
     pub df: f64,
     #[command(flatten)]
     pub track: TrackArgs,
+    /// The PSD of the frequency-weighted acceleration: `|W(f)|²` times it (as in `comfort`).
+    #[arg(long, value_enum)]
+    pub weighting: Option<WeightingArg>,
     /// Write to this file (atomically) instead of standard output.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -50,7 +53,14 @@ impl PsdArgs {
         let freqs = frequencies(fmax, df)?;
         let l = Loaded::new(args)?.at_speed(Some(speed))?;
         let p = l.prepared()?;
-        let q = p.psd(&track, kmh(speed), &freqs, Quantity::Acceleration)?;
+        let mut q = p.psd(&track, kmh(speed), &freqs, Quantity::Acceleration)?;
+        if let Some(w) = self.weighting.map(WeightingArg::weighting) {
+            for row in &mut q {
+                for (x, f) in row.iter_mut().zip(&freqs) {
+                    *x *= w.power(2.0 * std::f64::consts::PI * f);
+                }
+            }
+        }
         let info = l.get().info();
         let labels: Vec<String> = (0..info.outputs.len())
             .map(|o| info.output_label(o))

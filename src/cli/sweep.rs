@@ -8,7 +8,9 @@ use model_runtime::kmh;
 use model_runtime::sweep::{sweep as run_sweep, Axis};
 use serde_json::json;
 
-use super::args::{AnalysisArgs, Format};
+use clap::ValueEnum;
+
+use super::args::{AnalysisArgs, WeightingArg};
 use super::error::CliError;
 use super::loaded::Loaded;
 use super::rms::by_output;
@@ -26,12 +28,24 @@ pub struct SweepArgs {
     /// Parameter range NAME=A:B:STEP.
     #[arg(long)]
     pub param: Option<String>,
-    /// Output format (csv by default; table is csv).
-    #[arg(long, value_enum, default_value_t = Format::Csv)]
-    pub format: Format,
+    /// The frequency-weighted RMS (as in `comfort`): the acceleration through this weighting.
+    #[arg(long, value_enum)]
+    pub weighting: Option<WeightingArg>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = SweepFormat::Csv)]
+    pub format: SweepFormat,
     /// Write to this file (atomically) instead of standard output.
     #[arg(long)]
     pub out: Option<PathBuf>,
+}
+
+/// The formats `sweep` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SweepFormat {
+    /// A row per point: the axis, each output's RMS, the method.
+    Csv,
+    /// `{"model", "rows": [..], "direction", "unit"}`.
+    Json,
 }
 
 impl SweepArgs {
@@ -86,7 +100,10 @@ impl SweepArgs {
             &[axis],
             fixed_speed,
             &track,
-            &self.setup.options(),
+            &model_runtime::RmsOptions {
+                weighting: self.weighting.map(WeightingArg::weighting),
+                ..self.setup.options()
+            },
         )?;
         let info = l.get().info();
         let x = |p: &model_runtime::sweep::SweepPoint| {
@@ -98,7 +115,7 @@ impl SweepArgs {
             (x * 1e9).round() / 1e9
         };
         let t = match format {
-            Format::Json => {
+            SweepFormat::Json => {
                 let rows: Vec<_> = points
                     .iter()
                     .map(|p| {
@@ -110,14 +127,17 @@ impl SweepArgs {
                     })
                     .collect();
                 let directions = by_output(&info.outputs, |o| json!(info.directions[o].keyword()));
-                let doc = json!({"model": info.name, "rows": rows, "direction": directions,
+                let mut doc = json!({"model": info.name, "rows": rows, "direction": directions,
                     "unit": "m/s^2"});
+                if let Some(w) = self.weighting {
+                    doc["weighting"] = json!(w.weighting().name());
+                }
                 format!(
                     "{}\n",
                     serde_json::to_string_pretty(&doc).unwrap_or_default()
                 )
             }
-            _ => {
+            SweepFormat::Csv => {
                 let labels: Vec<String> = (0..info.outputs.len())
                     .map(|o| info.output_label(o))
                     .collect();

@@ -4,6 +4,7 @@
 pub mod cluster;
 pub mod components;
 pub(crate) mod invit;
+pub mod label;
 pub mod modes;
 pub(crate) mod nullvec;
 pub mod shapes;

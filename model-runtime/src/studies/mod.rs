@@ -13,3 +13,4 @@ pub mod percentile_gradient;
 pub mod sensitivity;
 pub mod stability;
 pub mod sweep;
+pub mod transmissibility;
