@@ -15,6 +15,7 @@ pub mod comfort_map;
 pub mod figures;
 pub mod joint_damping;
 pub mod json;
+pub mod model_plots;
 pub mod output;
 pub mod plot;
 pub mod report;

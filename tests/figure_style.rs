@@ -125,3 +125,80 @@ fn a_stability_plot_of_ones_own_model_has_the_same_style() {
     check("bogie.svg", &std::fs::read_to_string(&fig).unwrap(), None);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn plots_of_any_model_have_the_same_style_as_svg_and_png() {
+    let dir = std::env::temp_dir().join(format!("railvib-figure-any-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let runs: [(&str, &[&str]); 5] = [
+        ("frf", &["--model", "models/flexible.rv", "--speed", "160"]),
+        (
+            "psd",
+            &["--model", "models/flexible3d.rv", "--speed", "200"],
+        ),
+        ("rms-speed", &["--model", "rigid", "--speed", "40:220:20"]),
+        (
+            "modes",
+            &["--model", "models/flexible3d.rv", "--speed", "200"],
+        ),
+        (
+            "comfort",
+            &["--model", "models/flexible3d.rv", "--speed", "200"],
+        ),
+    ];
+    for (kind, args) in runs {
+        let svg = dir.join(format!("{kind}.svg"));
+        let png = dir.join(format!("{kind}.png"));
+        for out in [&svg, &png] {
+            let mut all = vec!["plot", kind];
+            all.extend_from_slice(args);
+            all.extend_from_slice(&["--out", out.to_str().unwrap()]);
+            let (code, _, err) = railvib(&all);
+            assert_eq!(code, 0, "{kind}: {err}");
+            assert!(err.contains("wrote "), "{kind}: {err}");
+        }
+        check(
+            &format!("plot {kind}"),
+            &std::fs::read_to_string(&svg).unwrap(),
+            None,
+        );
+        // A PNG 16 cm wide at 300 dpi: 1890 px (its IHDR's width).
+        let bytes = std::fs::read(&png).unwrap();
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{kind}");
+        assert_eq!(
+            u32::from_be_bytes(bytes[16..20].try_into().unwrap()),
+            1890,
+            "{kind}"
+        );
+    }
+    // Another extension, a directory and a missing speed are usage errors.
+    for (args, needle) in [
+        (
+            vec![
+                "plot", "psd", "--model", "rigid", "--speed", "100", "--out", "x.pdf",
+            ],
+            ".svg or .png",
+        ),
+        (
+            vec![
+                "plot",
+                "psd",
+                "--model",
+                "rigid",
+                "--out",
+                dir.to_str().unwrap(),
+            ],
+            "a directory",
+        ),
+        (
+            vec!["plot", "psd", "--model", "rigid", "--out", "x.svg"],
+            "needs --speed",
+        ),
+    ] {
+        let (code, _, err) = railvib(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

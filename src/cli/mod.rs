@@ -12,6 +12,8 @@ pub mod loaded;
 pub mod matrices;
 pub mod modes;
 pub mod optimize;
+pub mod plot;
+pub mod png;
 pub mod progress;
 pub mod psd;
 pub mod reproduce;
@@ -55,6 +57,8 @@ pub enum Command {
     Psd(psd::PsdArgs),
     /// Frequency responses of every output: per input and, at a speed, to the whole track.
     Frf(frf::FrfArgs),
+    /// A figure of the vehicle (frf, psd, rms-speed, modes, comfort) as SVG or PNG.
+    Plot(plot::PlotArgs),
     /// CSV of the RMS at every output over a speed range or a parameter range.
     Sweep(sweep::SweepArgs),
     /// Running stability on the wheelsets: the least damping ratio over speed, the critical
@@ -82,6 +86,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Rms(a) => a.run(),
         Command::Psd(a) => a.run(),
         Command::Frf(a) => a.run(),
+        Command::Plot(a) => a.run(),
         Command::Sweep(a) => a.run(),
         Command::Stability(a) => a.run(),
         Command::Optimize(a) => a.run(),

@@ -181,14 +181,16 @@ where
     DB::ErrorType: 'static,
 {
     let ((x0, x1), (y0, y1)) = bounds(panel, legend_inside);
-    // The caption in its own row, clear of the top tick label.
-    let (caption, area) = area.split_vertically(pt(CAPTION_PT * 1.24 + 4.0));
-    centred_lines(
-        &caption,
-        std::slice::from_ref(&panel.title),
+    // The caption in its own rows (as many as its width needs), clear of the top tick label.
+    let lines = wrap(
+        &panel.title,
         CAPTION_PT,
-        (pt(2.0), 0),
-    )?;
+        area.dim_in_pixel().0.saturating_sub(pt(6.0)),
+    );
+    let leading = CAPTION_PT * 1.3;
+    let height = leading * (lines.len() as f64 - 1.0) + CAPTION_PT * 1.24 + 4.0;
+    let (caption, area) = area.split_vertically(pt(height));
+    centred_lines(&caption, &lines, CAPTION_PT, (pt(2.0), pt(leading)))?;
     let mut chart = ChartBuilder::on(&area)
         .margin(pt(3.0))
         .margin_top(pt(5.0))
@@ -242,8 +244,14 @@ where
                 Style::Dashed => (len * 2 / 5, len * 3 / 5),
                 _ => (len / 2, len / 2),
             };
+            let dot = if kind == Style::LineMarkers {
+                pt(1.8)
+            } else {
+                0
+            };
             e + PathElement::new(vec![(0, 0), (a, 0)], line)
                 + PathElement::new(vec![(b, 0), (len, 0)], line)
+                + Circle::new((len / 2, 0), dot, color.filled())
         };
         let inside: Vec<(f64, f64)> = pieces.iter().flatten().copied().collect();
         match s.style {

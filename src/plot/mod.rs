@@ -160,8 +160,12 @@ pub fn key(label: &str, style: Style) -> Series {
     }
 }
 
-/// Renders `panels` side by side under `title` into an SVG document 16 cm wide, each panel
-/// of the aspect ratio `panel_size` (width, height) within 140 to 210 pt of height.
+/// The most panels side by side in a row.
+pub const PER_ROW: usize = 3;
+
+/// Renders `panels` under `title` into an SVG document 16 cm wide, in rows of at most
+/// [`PER_ROW`], each panel of the aspect ratio `panel_size` (width, height) within 140 to
+/// 210 pt of height.
 pub fn render(title: &str, panels: &[Panel], panel_size: (u32, u32)) -> Result<String, String> {
     page::register_font();
     let title = page::notation(title);
@@ -174,15 +178,21 @@ pub fn render(title: &str, panels: &[Panel], panel_size: (u32, u32)) -> Result<S
                 .iter()
                 .all(|p| (p.y_range, &p.y_label) == (*range, label))
     });
-    if shared_axis && panels.len() > 1 {
-        panels.iter_mut().skip(1).for_each(|p| p.y_label.clear());
+    if shared_axis {
+        // The axis title on the first panel of each row.
+        let later = panels
+            .iter_mut()
+            .enumerate()
+            .filter(|(i, _)| i % PER_ROW != 0);
+        later.for_each(|(_, p)| p.y_label.clear());
     }
     let panels = &panels[..];
     let mut svg = String::new();
     {
         let n = panels.len().max(1);
+        let (columns, rows) = (n.min(PER_ROW), n.div_ceil(PER_ROW));
         let shared = draw::shared_legend(panels);
-        let panel_w = page::WIDTH_PT / n as f64;
+        let panel_w = page::WIDTH_PT / columns as f64;
         let aspect = f64::from(panel_size.1) / f64::from(panel_size.0.max(1));
         let panel_h = (panel_w * aspect).clamp(140.0, 210.0);
         let lines = draw::wrap(&title, page::TITLE_PT, page::pt(page::WIDTH_PT - 20.0));
@@ -196,7 +206,7 @@ pub fn render(title: &str, panels: &[Panel], panel_size: (u32, u32)) -> Result<S
             legend_leading * legend_rows as f64 + if legend_rows > 0 { 3.0 } else { 0.0 };
         let size = (
             page::pt(page::WIDTH_PT),
-            page::pt(panel_h + title_h + legend_h),
+            page::pt(panel_h * rows as f64 + title_h + legend_h),
         );
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
@@ -215,7 +225,7 @@ pub fn render(title: &str, panels: &[Panel], panel_size: (u32, u32)) -> Result<S
             }
             None => body,
         };
-        for (area, panel) in body.split_evenly((1, n)).iter().zip(panels) {
+        for (area, panel) in body.split_evenly((rows, columns)).iter().zip(panels) {
             draw::panel(area, panel, shared.is_none())?;
         }
         root.present().map_err(|e| e.to_string())?;
