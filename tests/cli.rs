@@ -18,10 +18,24 @@ fn library_rms(model: &str, set: &[(&str, f64)], v_kmh: f64) -> Vec<f64> {
 
 #[test]
 fn models_lists_vehicles_and_parameters() {
+    // One line per vehicle; one vehicle's parameters by name.
     let t = ok(&["models"]);
-    assert!(t.contains("rigid:") && t.contains("flexible:"));
-    assert!(t.contains("zeta_c") && t.contains("derived = 0.5*zeta_c*sqrt(4*kzc*mc)"));
-    assert!(t.contains("kmc") && t.contains("N/m"));
+    assert_eq!(
+        t.lines().filter(|l| l.starts_with("rigid ")).count(),
+        1,
+        "{t}"
+    );
+    assert!(t.lines().count() < 15, "{t}");
+    assert!(
+        t.contains("(6 coordinates, 3 outputs, 19 parameters)"),
+        "{t}"
+    );
+    let rigid = ok(&["models", "rigid"]);
+    assert!(rigid.starts_with("rigid: "), "{rigid}");
+    assert!(rigid.contains("zeta_c") && rigid.contains("derived = 0.5*zeta_c*sqrt(4*kzc*mc)"));
+    assert!(ok(&["models", "flexible"]).contains("kmc"));
+    let e = fails(&["models", "rigd"], 2);
+    assert!(e.contains("did you mean `rigid`?"), "{e}");
 }
 
 #[test]
@@ -84,8 +98,11 @@ fn modes_json_matches_the_library() {
     assert!(f.windows(2).all(|w| w[0] <= w[1]), "sorted by frequency");
     assert_eq!(modes[0]["dominant"], "zc");
     assert!(ok(&["modes", "--model", "rigid"]).contains("thc"));
-    assert!(ok(&["modes", "--model", "rigid", "--format", "csv"])
-        .starts_with("frequency_hz,damped_hz,damping_ratio,dominant,multiplicity,defective\n"));
+    assert!(
+        ok(&["modes", "--model", "rigid", "--format", "csv"]).starts_with(
+            "frequency_hz,damped_hz,damping_ratio,dominant,multiplicity,defective,label\n"
+        )
+    );
 }
 
 #[test]
@@ -566,7 +583,7 @@ fn the_element_library_is_compiled_in() {
         "equipment",
         "articulated",
     ] {
-        assert!(listed.contains(&format!("{name}: ")), "{name}");
+        assert!(listed.contains(&format!("{name} ")), "{name}");
         let rms = json(&["rms", "--model", name, "--speed", "160", "--format", "json"]);
         assert_eq!(rms["method"], "exact", "{name}");
     }

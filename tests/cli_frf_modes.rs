@@ -202,3 +202,54 @@ fn modes_name_every_coordinate_they_move() {
         "{table}"
     );
 }
+
+#[test]
+fn one_cli_says_the_same_things_the_same_way() {
+    // Asked for JSON, an error is JSON on standard output too (exit status unchanged).
+    let out = common::cli::railvib(&["check", "--format", "json", "nosuch.rv"]);
+    assert_eq!(out.status.code(), Some(2));
+    let doc: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(doc["error"]["kind"], "usage");
+    assert!(doc["error"]["message"]
+        .as_str()
+        .unwrap()
+        .contains("no such file"));
+    let out = common::cli::railvib(&["rms", "--model", "rigid", "--format", "json", "--bogus"]);
+    assert_eq!(out.status.code(), Some(2));
+    let doc: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(doc["error"]["message"]
+        .as_str()
+        .unwrap()
+        .contains("--bogus"));
+    // Did you mean, on enumerated values and names.
+    let e = fails(
+        &[
+            "rms", "--model", "rigid", "--speed", "100", "--track", "fra4",
+        ],
+        2,
+    );
+    assert!(e.contains("did you mean `fra-4`?"), "{e}");
+    let e = fails(&["rms", "--model", "rigd", "--speed", "100"], 2);
+    assert!(e.contains("did you mean `rigid`?"), "{e}");
+    // A speed too high is said as such; the bounds as shown are allowed.
+    let e = fails(&["rms", "--model", "rigid", "--speed", "2000"], 2);
+    assert!(
+        e.contains("outside the railway speeds") && e.contains("1080 km/h"),
+        "{e}"
+    );
+    ok(&["rms", "--model", "rigid", "--speed", "0.036"]);
+    ok(&["rms", "--model", "rigid", "--speed", "1080"]);
+    // A range whose step does not reach its end says so.
+    let out = common::cli::railvib(&["sweep", "--model", "rigid", "--speed", "100:200:30"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("ends at 190"), "{err}");
+    // Counts agree with their nouns.
+    let t = ok(&["check", "tests/models/sdof.rv"]);
+    assert!(
+        t.contains("1 coordinate, 1 input, 1 output, 3 parameters"),
+        "{t}"
+    );
+    // Completions and the manual page come from the same definition.
+    assert!(ok(&["completions", "bash"]).contains("railvib"));
+    assert!(ok(&["man"]).contains(".TH railvib 1"));
+}

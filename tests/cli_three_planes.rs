@@ -8,7 +8,7 @@ use common::cli::{fails, json, ok, temp_dir};
 fn every_command_runs_on_the_three_plane_vehicles() {
     let listed = ok(&["models"]);
     for name in ["rigid3d", "flexible3d"] {
-        assert!(listed.contains(&format!("{name}: ")), "{name}");
+        assert!(listed.contains(&format!("{name} ")), "{name}");
         // On their wheelsets the vehicles depend on the speed.
         let e = fails(&["modes", "--model", name], 2);
         assert!(e.contains("give --speed KMH"), "{e}");

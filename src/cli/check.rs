@@ -101,12 +101,12 @@ impl CheckArgs {
                     _ => format!("; {}", m.warnings.count()),
                 };
                 print(&format!(
-                    "{shown}: ok: vehicle `{}` with {} coordinates, {} inputs, {} outputs, {} parameters{warned}\n{}",
+                    "{shown}: ok: vehicle `{}` with {}, {}, {}, {}{warned}\n{}",
                     v.name,
-                    v.dofs.len(),
-                    v.inputs.len(),
-                    v.outputs.len(),
-                    v.params.len(),
+                    plural(v.dofs.len(), "coordinate"),
+                    plural(v.inputs.len(), "input"),
+                    plural(v.outputs.len(), "output"),
+                    plural(v.params.len(), "parameter"),
                     converted(v)
                 ))
             }
@@ -157,33 +157,79 @@ fn converted_json(v: &model_frontend::Vehicle) -> serde_json::Value {
 }
 
 /// `railvib models`.
-pub fn models() -> Result<(), CliError> {
-    let mut t = String::new();
-    for m in railvib::models::registry() {
-        let info = m.info();
-        let _ = writeln!(t, "{}: {}", info.name, info.doc);
-        let _ = writeln!(t, "  coordinates: {}", info.dofs.join(", "));
-        let _ = writeln!(t, "  inputs: {}", info.inputs.join(", "));
-        let _ = writeln!(t, "  outputs: {}", info.outputs.join(", "));
-        let _ = writeln!(t, "  parameters:");
-        for p in &info.params {
-            let kind = match (&p.definition, &p.written) {
-                (Some(d), _) => format!("derived = {d}"),
-                (None, Some((value, unit))) => format!("primary, written {value} {unit}"),
-                (None, None) => "primary".to_string(),
-            };
+/// `railvib models [NAME]`.
+#[derive(Debug, clap::Args)]
+pub struct ModelsArgs {
+    /// A compiled model to describe in full.
+    pub name: Option<String>,
+}
+
+/// Lists the compiled models, or describes the one called `name`.
+pub fn models(name: Option<&str>) -> Result<(), CliError> {
+    let registry = railvib::models::registry();
+    let Some(name) = name else {
+        // One line each; `railvib models NAME` gives the parameters.
+        let mut t = String::new();
+        for m in registry {
+            let info = m.info();
             let _ = writeln!(
                 t,
-                "    {:<8} {:>14} {:<10} {}  ({kind})",
-                p.name,
-                format_g(p.default),
-                p.unit,
-                p.doc
+                "{:<18} {} ({}, {}, {})",
+                info.name,
+                info.doc,
+                plural(info.dofs.len(), "coordinate"),
+                plural(info.outputs.len(), "output"),
+                plural(info.params.len(), "parameter")
             );
         }
-        t.push('\n');
+        t.push_str(
+            "
+`railvib models NAME` lists one's coordinates, inputs, outputs and parameters.
+",
+        );
+        return print(&t);
+    };
+    let Some(m) = registry.iter().find(|m| m.info().name == name) else {
+        let names: Vec<String> = registry.iter().map(|m| m.info().name.clone()).collect();
+        let hint = railvib::request::did_you_mean(name, &names)
+            .map_or(String::new(), |n| format!(" (did you mean `{n}`?)"));
+        return Err(CliError::usage(format!(
+            "unknown model `{name}`{hint}; the compiled models: {}",
+            names.join(", ")
+        )));
+    };
+    let info = m.info();
+    let mut t = String::new();
+    let _ = writeln!(t, "{}: {}", info.name, info.doc);
+    let _ = writeln!(t, "  coordinates: {}", info.dofs.join(", "));
+    let _ = writeln!(t, "  inputs: {}", info.inputs.join(", "));
+    let _ = writeln!(t, "  outputs: {}", info.outputs.join(", "));
+    let _ = writeln!(t, "  parameters:");
+    for p in &info.params {
+        let kind = match (&p.definition, &p.written) {
+            (Some(d), _) => format!("derived = {d}"),
+            (None, Some((value, unit))) => format!("primary, written {value} {unit}"),
+            (None, None) => "primary".to_string(),
+        };
+        let _ = writeln!(
+            t,
+            "    {:<8} {:>14} {:<10} {}  ({kind})",
+            p.name,
+            format_g(p.default),
+            p.unit,
+            p.doc
+        );
     }
     print(&t)
+}
+
+/// `n thing` or `n things`.
+pub fn plural(n: usize, thing: &str) -> String {
+    if n == 1 {
+        format!("1 {thing}")
+    } else {
+        format!("{n} {thing}s")
+    }
 }
 
 fn format_g(x: f64) -> String {

@@ -18,6 +18,7 @@ pub mod progress;
 pub mod psd;
 pub mod reproduce;
 pub mod rms;
+pub mod shell;
 pub mod simulate;
 pub mod spec;
 pub mod stability;
@@ -27,7 +28,7 @@ use clap::{Parser, Subcommand};
 
 pub use error::CliError;
 
-/// railvib: vertical ride dynamics of railway vehicles declared in a DSL.
+/// railvib: ride dynamics and running stability of railway vehicles declared in a DSL.
 #[derive(Debug, Parser)]
 #[command(name = "railvib", version, about, propagate_version = true)]
 pub struct Cli {
@@ -39,8 +40,8 @@ pub struct Cli {
 /// The commands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// List the compiled vehicles and their parameters.
-    Models,
+    /// List the compiled vehicles, or one's coordinates, inputs, outputs and parameters.
+    Models(check::ModelsArgs),
     /// Parse and check a vehicle file; print every diagnostic (exit 1 on errors).
     Check(check::CheckArgs),
     /// Print a vehicle file flattened: no `extends`, `assembly` or `use` left.
@@ -49,9 +50,9 @@ pub enum Command {
     Explain(explain::ExplainArgs),
     /// Print M, C, K, Ku, Cu and the output matrix O.
     Matrices(matrices::MatricesArgs),
-    /// Natural frequencies, damping ratios and dominant coordinates of the modes.
+    /// Natural frequencies, damping ratios and the coordinates of the modes (--shapes too).
     Modes(modes::ModesArgs),
-    /// RMS vertical acceleration (m/s^2) at every output.
+    /// RMS acceleration (m/s^2) at every output, its gradient, or a weighted RMS.
     Rms(rms::RmsArgs),
     /// CSV of the acceleration PSD at every output: one-sided, (m/s^2)^2/Hz, over Hz.
     Psd(psd::PsdArgs),
@@ -64,20 +65,26 @@ pub enum Command {
     /// Running stability on the wheelsets: the least damping ratio over speed, the critical
     /// speed and its sensitivities.
     Stability(stability::StabilityArgs),
-    /// The parameter values in a box that minimise an RMS at one output or the largest over them.
+    /// The parameter values in a box that minimise an RMS or N_MV, or maximise the critical
+    /// speed.
     Optimize(optimize::OptimizeArgs),
     /// Ride comfort at every output and along the carbody: RMS, weighted RMS, N_MV, Sperling Wz.
     Comfort(comfort::ComfortArgs),
     /// Time-domain simulation on a seeded random track: RMS summary and time histories (CSV).
     Simulate(simulate::SimulateArgs),
-    /// Regenerate the paper's Figures 2 to 10, two comfort figures (SVG and CSV) and report.md.
+    /// Regenerate the paper's Figures 2 to 10 and Figures 11 to 17 beyond it (SVG and CSV)
+    /// and report.md.
     Reproduce(reproduce::ReproduceArgs),
+    /// Print the completion script for a shell.
+    Completions(shell::CompletionsArgs),
+    /// Print the manual page (roff).
+    Man,
 }
 
 /// Runs a parsed command line.
 pub fn run(cli: Cli) -> Result<(), CliError> {
     match cli.command {
-        Command::Models => check::models(),
+        Command::Models(a) => check::models(a.name.as_deref()),
         Command::Check(a) => a.run(),
         Command::Expand(a) => a.run(),
         Command::Explain(a) => a.run(),
@@ -93,5 +100,7 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Comfort(a) => a.run(),
         Command::Simulate(a) => a.run(),
         Command::Reproduce(a) => a.run(),
+        Command::Completions(a) => a.run(),
+        Command::Man => shell::man(),
     }
 }

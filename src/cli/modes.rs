@@ -63,20 +63,20 @@ impl ModesArgs {
                 t
             }
             Format::Csv => {
-                let mut t = "frequency_hz,damped_hz,damping_ratio,dominant,label,multiplicity,\
-                             defective\n"
+                let mut t = "frequency_hz,damped_hz,damping_ratio,dominant,multiplicity,\
+                             defective,label\n"
                     .to_string();
                 for m in p.modes() {
                     let _ = writeln!(
                         t,
-                        "{},{},{},{},\"{}\",{},{}",
+                        "{},{},{},{},{},{},\"{}\"",
                         m.frequency_hz,
                         m.damped_hz,
                         m.damping_ratio,
                         dofs[m.dominant],
-                        label(m, dofs),
                         m.multiplicity,
-                        m.defective
+                        m.defective,
+                        label(m, dofs)
                     );
                 }
                 t

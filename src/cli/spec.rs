@@ -96,7 +96,15 @@ pub fn steps(text: &str) -> Result<Vec<f64>, CliError> {
             "`{text}`: {n} values; at most 100000"
         )));
     }
-    Ok((0..n).map(|i| a + s * i as f64).collect())
+    let values: Vec<f64> = (0..n).map(|i| a + s * i as f64).collect();
+    let last = values[n - 1];
+    if b - last > 1e-9 * s {
+        eprintln!(
+            "note: `{text}` ends at {}: the step {s} does not divide {b} − {a}",
+            (last * 1e9).round() / 1e9
+        );
+    }
+    Ok(values)
 }
 
 /// The largest track file read (bytes): far more than a table of

@@ -13,6 +13,6 @@ pub use choice::{Choice, ComfortWeighting, Method};
 pub use error::{Arg, Error};
 pub use model::{model, ModelRef};
 pub use values::{
-    comfort_points, frequencies, number, show, speed_kmh, stability_margin, track, track_length,
-    MAX_KMH, MIN_KMH,
+    comfort_points, did_you_mean, frequencies, number, show, speed_kmh, stability_margin, track,
+    track_length, MAX_KMH, MIN_KMH,
 };

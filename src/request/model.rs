@@ -37,8 +37,11 @@ pub fn model(spec: &str) -> Result<ModelRef, Error> {
             Err(e) => Err(e.into()),
         };
     }
+    let names = crate::models::names();
+    let hint = super::did_you_mean(spec, &names)
+        .map_or(String::new(), |n| format!(" (did you mean `{n}`?)"));
     Err(Error::usage(format!(
-        "unknown model `{spec}`: give a compiled model ({}) or the path of a vehicle file",
-        crate::models::names().join(", ")
+        "unknown model `{spec}`{hint}: give a compiled model ({}) or the path of a vehicle file",
+        names.join(", ")
     )))
 }

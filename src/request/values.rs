@@ -23,14 +23,19 @@ pub const MAX_KMH: f64 = model_runtime::error::MAX_SPEED * 3.6;
 
 /// A speed in km/h, which must be positive.
 pub fn speed_kmh(v: f64) -> Result<f64, Error> {
-    if (MIN_KMH..=MAX_KMH).contains(&v) {
-        Ok(v)
+    // The bounds as shown (0.036 and 1080 km/h) are allowed, whatever their rounding in m/s.
+    let (lo, hi) = ((MIN_KMH * 1e9).round() / 1e9, (MAX_KMH * 1e9).round() / 1e9);
+    if v >= lo && v <= hi {
+        Ok(v.clamp(MIN_KMH, MAX_KMH))
+    } else if v > 0.0 {
+        Err(Error::usage(format!(
+            "speed {} km/h: outside the railway speeds railvib analyses, {lo} to {hi} km/h",
+            show(v)
+        )))
     } else {
         Err(Error::usage(format!(
-            "speed {} km/h: the speed must be positive, from {} to {} km/h",
-            show(v),
-            (MIN_KMH * 1e9).round() / 1e9,
-            (MAX_KMH * 1e9).round() / 1e9
+            "speed {} km/h: the speed must be positive, from {lo} to {hi} km/h",
+            show(v)
         )))
     }
 }
@@ -91,12 +96,21 @@ fn vertical_track(text: &str) -> Result<Box<dyn TrackSpectrum>, Error> {
             "white-acceleration level A = {a}: must be positive (rad^3/m)"
         )));
     }
+    let names = model_runtime::track::preset_names();
+    let hint =
+        did_you_mean(text, &names).map_or(String::new(), |n| format!(" (did you mean `{n}`?)"));
     Err(Error::usage(format!(
-        "unknown track `{text}`: use {}, A=<roughness in m rad> (ORE B176 form) or \
+        "unknown track `{text}`{hint}: use {}, A=<roughness in m rad> (ORE B176 form) or \
          {}:A=<level in rad^3/m>",
-        model_runtime::track::preset_names().join(", "),
+        names.join(", "),
         WhiteAcceleration::NAME
     )))
+}
+
+/// The one of `candidates` close to `name` (a slip of the keyboard), if one is.
+pub fn did_you_mean<S: AsRef<str>>(name: &str, candidates: &[S]) -> Option<String> {
+    let close = model_frontend::suggest::closest(name, candidates.iter().map(AsRef::as_ref));
+    close.map(str::to_string)
 }
 
 /// The PSD's frequency grid `0, df, .., fmax` (Hz), checked.
