@@ -1,4 +1,4 @@
-"""railvib from Python: vertical ride dynamics of railway vehicles.
+"""railvib from Python: ride dynamics and running stability of railway vehicles.
 
 Load a compiled vehicle (``"rigid"``, ``"flexible"``, every name ``railvib.models()`` lists)
 or a vehicle file (``.rv``, loaded at run time), then analyse it: matrices, modes, RMS (exact
@@ -15,46 +15,62 @@ bit: both parse their arguments with the same parsers and call the same runtime.
 
 from __future__ import annotations
 
-import json
-import os
-from typing import Dict, List, Mapping, Optional, Sequence, Union
+import json as _json
+import numbers as _numbers
+import os as _os
+from typing import Dict as _Dict
+from typing import List as _List
+from typing import Mapping as _Mapping
+from typing import Optional as _Optional
+from typing import Sequence as _Sequence
+from typing import Union as _Union
 
-import numpy as np
+import numpy as _np
 
 from . import _native
 from ._native import AnalysisError, ModelError
 
-__all__ = ["load", "models", "Model", "ModelError", "AnalysisError", "DEFAULT_TRACK"]
+__all__ = ["load", "models", "Model", "ModelError", "AnalysisError", "DEFAULT_TRACK", "__version__"]
+
+#: The package's version, the command line's (``railvib --version``).
+__version__: str = _native.version()
 
 #: The track of every analysis unless one is given: ORE B176 high disturbance, A = 1.080e-6 m rad.
 DEFAULT_TRACK = "ore-b176-high"
 
-Set = Optional[Mapping[str, float]]
+_Set = _Optional[_Mapping[str, float]]
 
 
-def _set(values: Set) -> List[tuple]:
+def _set(values: _Set) -> _List[tuple]:
     """The overrides as (name, value) pairs, in the order given."""
     if values is None:
         return []
-    if not isinstance(values, Mapping):
+    if not isinstance(values, _Mapping):
         raise ValueError("set: a dict of parameter name to value (SI units)")
     return [(str(k), float(v)) for k, v in values.items()]
 
 
-def _columns(axis: str, values: Sequence[float], names: Sequence[str], rows) -> Dict[str, np.ndarray]:
+def _number(value, name: str) -> float:
+    """``value`` as a float; a string, a bool or another non-number is a ``TypeError``."""
+    if isinstance(value, bool) or not isinstance(value, _numbers.Real):
+        raise TypeError(f"{name}: a number, not {type(value).__name__} {value!r}")
+    return float(value)
+
+
+def _columns(axis: str, values: _Sequence[float], names: _Sequence[str], rows) -> _Dict[str, _np.ndarray]:
     """``{axis: values, name: row, ..}`` as 1-D float arrays."""
-    out = {axis: np.array(values, dtype=np.float64)}
+    out = {axis: _np.array(values, dtype=_np.float64)}
     for name, row in zip(names, rows):
-        out[name] = np.array(row, dtype=np.float64)
+        out[name] = _np.array(row, dtype=_np.float64)
     return out
 
 
-def models() -> List[str]:
+def models() -> _List[str]:
     """The names of the compiled vehicles (``railvib models``)."""
     return list(_native.models())
 
 
-def load(name_or_path: Union[str, "os.PathLike[str]"]) -> "Model":
+def load(name_or_path: _Union[str, "_os.PathLike[str]"]) -> "Model":
     """A vehicle: a compiled model by name, or the path of a vehicle file (``.rv``).
 
     A file with errors raises :class:`ModelError` (a ``ValueError``) whose message is the
@@ -63,7 +79,7 @@ def load(name_or_path: Union[str, "os.PathLike[str]"]) -> "Model":
     gives them; ``railvib explain CODE`` explains a code); an unknown name raises
     ``ValueError`` listing the compiled models.
     """
-    return Model(_native.load(os.fspath(name_or_path)))
+    return Model(_native.load(_os.fspath(name_or_path)))
 
 
 class Model:
@@ -89,46 +105,46 @@ class Model:
         return self._m.name
 
     @property
-    def dofs(self) -> List[str]:
+    def dofs(self) -> _List[str]:
         """The generalised coordinates, in matrix order."""
         return list(self._m.dofs)
 
     @property
-    def inputs(self) -> List[str]:
+    def inputs(self) -> _List[str]:
         """The columns of the input matrices, front first: each wheelset's vertical level
         (its name) and, where the vehicle sees them, its cross-level angle
         (``name/cross-level``) and alignment (``name/alignment``)."""
         return list(self._m.inputs)
 
     @property
-    def channels(self) -> List[str]:
+    def channels(self) -> _List[str]:
         """The track channel of each input column: ``vertical``, ``cross-level`` or
         ``alignment``."""
         return list(self._m.channels)
 
     @property
-    def outputs(self) -> List[str]:
+    def outputs(self) -> _List[str]:
         """The output points (acceleration in their direction, m/s^2)."""
         return list(self._m.outputs)
 
     @property
-    def directions(self) -> List[str]:
+    def directions(self) -> _List[str]:
         """The direction of each output: ``vertical``, ``lateral`` or ``longitudinal``."""
         return list(self._m.directions)
 
     @property
-    def warnings(self) -> List[dict]:
+    def warnings(self) -> _List[dict]:
         """A vehicle file's warnings (``W0001``: an unused parameter, ..), as dicts like those
         of ``railvib check --format json`` (``code``, ``message``, ``severity``, ``primary``,
         ``help``, ..); empty for a compiled model. Loading prints nothing."""
-        return json.loads(self._m.warnings_json)
+        return _json.loads(self._m.warnings_json)
 
     @property
-    def params(self) -> Dict[str, float]:
+    def params(self) -> _Dict[str, float]:
         """Every parameter, primary and derived, with its value at the defaults (SI units)."""
         return {name: value for name, value, _unit, _derived in self._m.params}
 
-    def matrices(self, set: Set = None) -> Dict[str, np.ndarray]:
+    def matrices(self, set: _Set = None) -> _Dict[str, _np.ndarray]:
         """The system matrices at ``set`` as 2-D float arrays.
 
         ``M``, ``C``, ``K`` (coordinates x coordinates), ``Ku``, ``Cu`` (and ``Mu`` where an
@@ -137,10 +153,10 @@ class Model:
         """
         out = {}
         for name, (rows, cols, values) in self._m.matrices(_set(set)):
-            out[name] = np.array(values, dtype=np.float64).reshape(rows, cols)
+            out[name] = _np.array(values, dtype=_np.float64).reshape(rows, cols)
         return out
 
-    def modes(self, set: Set = None) -> List[dict]:
+    def modes(self, set: _Set = None) -> _List[dict]:
         """The modes at ``set``, lowest first.
 
         Each a dict: ``frequency_hz`` (undamped), ``damped_hz``, ``damping_ratio``,
@@ -158,7 +174,7 @@ class Model:
                     "dominant": dominant,
                     "multiplicity": mult,
                     "defective": defective,
-                    "shape": np.array([complex(re, im) for re, im in shape], dtype=np.complex128),
+                    "shape": _np.array([complex(re, im) for re, im in shape], dtype=_np.complex128),
                 }
             )
         return out
@@ -166,12 +182,12 @@ class Model:
     def rms(
         self,
         speed_kmh: float,
-        set: Set = None,
+        set: _Set = None,
         track: str = DEFAULT_TRACK,
-        weighting: Optional[str] = None,
+        weighting: _Optional[str] = None,
         method: str = "auto",
         allow_unconverged: bool = False,
-    ) -> Dict[str, float]:
+    ) -> _Dict[str, float]:
         """RMS acceleration (m/s^2) in each output's direction at ``speed_kmh`` (km/h).
 
         ``track``: ``ore-b176-high`` (default), ``ore-b176-low``, ``fra-1`` .. ``fra-6``,
@@ -184,47 +200,53 @@ class Model:
         an ``AnalysisError`` naming it. Equal bit for bit to ``railvib rms --format json``.
         """
         values = self._m.rms(
-            float(speed_kmh), _set(set), track, weighting, method, bool(allow_unconverged)
+            _number(speed_kmh, "speed_kmh"), _set(set), track, weighting, method, bool(allow_unconverged)
         )
         return dict(zip(self.outputs, values))
 
     def psd(
         self,
         speed_kmh: float,
-        fmax: float = 30.0,
+        fmax: float = 20.0,
         df: float = 0.01,
-        set: Set = None,
+        set: _Set = None,
         track: str = DEFAULT_TRACK,
-    ) -> Dict[str, np.ndarray]:
-        """The acceleration PSD at every output at ``speed_kmh`` (km/h), one-sided per Hz ((m/s^2)^2/Hz).
+        weighting: _Optional[str] = None,
+    ) -> _Dict[str, _np.ndarray]:
+        """The acceleration PSD at every output at ``speed_kmh`` (km/h), one-sided per Hz ((m/s^2)^2/Hz);
+        with ``weighting`` (as ``rms``'s) that of the weighted acceleration.
 
         A dict of 1-D float arrays: ``frequency_hz`` (``0, df, .., fmax``) and each output,
         as ``railvib psd`` writes them; its integral over frequency is the variance.
         """
-        freqs, values = self._m.psd(float(speed_kmh), float(fmax), float(df), _set(set), track)
+        freqs, values = self._m.psd(_number(speed_kmh, "speed_kmh"), _number(fmax, "fmax"), _number(df, "df"), _set(set), track, weighting)
         return _columns("frequency_hz", freqs, self.outputs, values)
 
     def sweep(
         self,
-        speeds_kmh: Sequence[float],
-        set: Set = None,
+        speeds_kmh: _Sequence[float],
+        set: _Set = None,
         track: str = DEFAULT_TRACK,
         method: str = "auto",
-    ) -> Dict[str, np.ndarray]:
-        """RMS at every output over the speeds (km/h), on all cores.
+        weighting: _Optional[str] = None,
+    ) -> _Dict[str, _np.ndarray]:
+        """RMS at every output over the speeds (km/h), on all cores; with ``weighting`` (as
+        ``rms``'s) the weighted RMS.
 
         A dict of 1-D float arrays: ``speed_kmh`` and each output (m/s^2). The GIL is released
         while it runs, so other Python threads go on.
         """
-        speeds = [float(v) for v in np.asarray(speeds_kmh, dtype=np.float64).ravel()]
-        values = self._m.sweep(speeds, _set(set), track, method)
+        if isinstance(speeds_kmh, (str, bytes)):
+            raise TypeError(f"speeds_kmh: numbers, not str {speeds_kmh!r}")
+        speeds = [_number(v, "speeds_kmh") for v in _np.asarray(speeds_kmh, dtype=object).ravel()]
+        values = self._m.sweep(speeds, _set(set), track, method, weighting)
         return _columns("speed_kmh", speeds, self.outputs, values)
 
     def comfort(
         self,
         speed_kmh: float,
         weighting: str = "wb-en12299",
-        set: Set = None,
+        set: _Set = None,
         track: str = DEFAULT_TRACK,
         points: int = 53,
         percentile: str = "exact",
@@ -248,17 +270,17 @@ class Model:
         directions, by the bandwidth: ``"positions_m"``, ``"n_mv"``, ``"a_xp95"``, ..., ``"worst"``).
         """
         text = self._m.comfort(
-            float(speed_kmh), weighting, _set(set), track, int(points), str(percentile)
+            _number(speed_kmh, "speed_kmh"), weighting, _set(set), track, int(points), str(percentile)
         )
-        return json.loads(text)
+        return _json.loads(text)
 
     def comfort_map(
         self,
-        speeds_kmh: Sequence[float],
+        speeds_kmh: _Sequence[float],
         weighting: str = "wb-en12299",
-        set: Set = None,
+        set: _Set = None,
         track: str = DEFAULT_TRACK,
-        body: Optional[str] = None,
+        body: _Optional[str] = None,
         points: int = 53,
         percentile: str = "exact",
     ) -> dict:
@@ -273,13 +295,13 @@ class Model:
             [float(v) for v in speeds_kmh], weighting, _set(set), track,
             None if body is None else str(body), int(points), str(percentile),
         )
-        return json.loads(text)
+        return _json.loads(text)
 
     def comfort_complete(
         self,
         speed_kmh: float,
         weighting: str = "wb-en12299",
-        set: Set = None,
+        set: _Set = None,
         track: str = DEFAULT_TRACK,
         percentile: str = "exact",
         floor: str = "seat_floor",
@@ -297,19 +319,19 @@ class Model:
         points as ``comfort``'s ``"floor"`` names them (the defaults are ``seated3d.rv``'s).
         """
         text = self._m.comfort_complete(
-            float(speed_kmh), weighting, _set(set), track, str(percentile),
+            _number(speed_kmh, "speed_kmh"), weighting, _set(set), track, str(percentile),
             str(floor), str(seat_pan), str(seat_back),
         )
-        return json.loads(text)
+        return _json.loads(text)
 
     def simulate(
         self,
         speed_kmh: float,
         length_m: float,
-        seed: int = 0,
-        set: Set = None,
+        seed: int = 1,
+        set: _Set = None,
         track: str = DEFAULT_TRACK,
-    ) -> Dict[str, np.ndarray]:
+    ) -> _Dict[str, _np.ndarray]:
         """A time-domain run at ``speed_kmh`` (km/h) over ``length_m`` metres of a seeded random track.
 
         Newmark integration with dt = 1 ms, recorded after a 20 s run-in.
@@ -321,13 +343,13 @@ class Model:
         if isinstance(seed, bool) or int(seed) != seed or seed < 0:
             raise ValueError(f"seed {seed}: a non-negative integer")
         time, outputs, inputs = self._m.simulate(
-            float(speed_kmh), float(length_m), int(seed), _set(set), track
+            _number(speed_kmh, "speed_kmh"), _number(length_m, "length_m"), int(seed), _set(set), track
         )
         out = _columns("time_s", time, self.outputs, outputs)
         out.update(_columns("time_s", time, [f"track:{n}" for n in self.inputs], inputs))
         return out
 
-    def stability(self, speeds_kmh: Sequence[float], set: Set = None) -> List[dict]:
+    def stability(self, speeds_kmh: _Sequence[float], set: _Set = None) -> _List[dict]:
         """Running stability at each of ``speeds_kmh`` (km/h), as ``railvib stability``: a
         model on wheelsets (another raises ``ValueError``).
 
@@ -342,16 +364,16 @@ class Model:
                 "min_damping_ratio": zeta,
                 "frequency_hz": f,
                 "dominant": dominant,
-                "eigenvalues": np.array([complex(re, im) for re, im in eig], dtype=np.complex128),
+                "eigenvalues": _np.array([complex(re, im) for re, im in eig], dtype=_np.complex128),
             }
             for v, (zeta, f, dominant, eig) in zip(speeds_kmh, rows)
         ]
 
     def critical_speed(
         self,
-        speed_range_kmh: Sequence[float],
+        speed_range_kmh: _Sequence[float],
         threshold: float = 0.0,
-        set: Set = None,
+        set: _Set = None,
         gradient: bool = False,
     ) -> dict:
         """The lowest speed in ``speed_range_kmh`` = ``(A, B)`` km/h at which the least damping
@@ -385,17 +407,17 @@ class Model:
 
     def optimize(
         self,
-        params: Mapping[str, Sequence[float]],
-        output: Optional[str] = None,
-        speed_kmh: Union[float, Sequence[float], None] = None,
+        params: _Mapping[str, _Sequence[float]],
+        output: _Optional[str] = None,
+        speed_kmh: _Union[float, _Sequence[float], None] = None,
         aggregate: str = "max",
-        set: Set = None,
+        set: _Set = None,
         track: str = DEFAULT_TRACK,
-        weighting: Optional[str] = None,
+        weighting: _Optional[str] = None,
         objective: str = "rms",
-        constraint: Optional[str] = None,
+        constraint: _Optional[str] = None,
         threshold: float = 0.0,
-        along: Optional[str] = None,
+        along: _Optional[str] = None,
     ) -> dict:
         """The design parameters in a box that minimise an RMS or N_MV or maximise the critical
         speed, as ``railvib optimize --param NAME=A:B ..``.
@@ -414,11 +436,15 @@ class Model:
         critical speed as objective ``critical_speed_kmh`` (``None``: stable over the search)
         and ``margin_met``.
         """
-        if not isinstance(params, Mapping) or not params:
+        if not isinstance(params, _Mapping) or not params:
             raise ValueError("params: a dict of parameter name to (low, high)")
         bounds = [(str(n), float(lo), float(hi)) for n, (lo, hi) in params.items()]
+        if isinstance(speed_kmh, (str, bytes)):
+            raise TypeError(f"speed_kmh: a number or numbers, not str {speed_kmh!r}")
         speeds = [] if speed_kmh is None else (
-            [float(v) for v in speed_kmh] if isinstance(speed_kmh, Sequence) else [float(speed_kmh)]
+            [_number(v, "speed_kmh") for v in speed_kmh]
+            if isinstance(speed_kmh, _Sequence)
+            else [_number(speed_kmh, "speed_kmh")]
         )
         if objective == "critical_speed":
             if len(speeds) != 2:

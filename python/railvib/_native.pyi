@@ -41,10 +41,12 @@ class NativeModel:
         allow_unconverged: bool,
     ) -> List[float]: ...
     def psd(
-        self, speed_kmh: float, fmax: float, df: float, set: _Set, track_name: str
+        self, speed_kmh: float, fmax: float, df: float, set: _Set, track_name: str,
+        weighting: Optional[str],
     ) -> Tuple[List[float], List[List[float]]]: ...
     def sweep(
-        self, speeds_kmh: Sequence[float], set: _Set, track_name: str, method: str
+        self, speeds_kmh: Sequence[float], set: _Set, track_name: str, method: str,
+        weighting: Optional[str],
     ) -> List[List[float]]: ...
     def comfort(
         self, speed_kmh: float, weighting: str, set: _Set, track_name: str, points: int
@@ -77,3 +79,4 @@ class NativeModel:
 
 def load(name_or_path: str) -> NativeModel: ...
 def models() -> List[str]: ...
+def version() -> str: ...

@@ -269,7 +269,8 @@ impl NativeModel {
 
     /// The one-sided acceleration PSD per Hz of every output on `0, df, .., fmax` Hz, as
     /// `railvib psd` computes it: `(frequencies, [output][frequency])`.
-    #[pyo3(signature = (speed_kmh, fmax, df, set, track_name))]
+    #[pyo3(signature = (speed_kmh, fmax, df, set, track_name, weighting))]
+    #[allow(clippy::too_many_arguments)]
     fn psd(
         &self,
         py: Python<'_>,
@@ -278,20 +279,32 @@ impl NativeModel {
         df: f64,
         set: Set,
         track_name: &str,
+        weighting: Option<&str>,
     ) -> PyResult<(Vec<f64>, Vec<Vec<f64>>)> {
+        let weighting = weighting
+            .map(|w| choice::<ComfortWeighting>("weighting", w))
+            .transpose()?
+            .map(ComfortWeighting::weighting);
         let speed = speed(speed_kmh)?;
         let track = track(track_name)?;
         let freqs = request::frequencies(fmax, df).map_err(py_err)?;
         let p = self.prepared_at(&set, speed_kmh)?;
-        let q = py
+        let mut q = py
             .detach(|| p.psd(&track, kmh(speed), &freqs, Quantity::Acceleration))
             .map_err(analysis_err)?;
+        if let Some(w) = weighting {
+            for row in &mut q {
+                for (x, f) in row.iter_mut().zip(&freqs) {
+                    *x *= w.power(2.0 * std::f64::consts::PI * f);
+                }
+            }
+        }
         Ok((freqs, q))
     }
 
     /// RMS of every output at each speed (km/h) on all cores, as `railvib sweep` computes it:
     /// `[output][speed]`.
-    #[pyo3(signature = (speeds_kmh, set, track_name, method))]
+    #[pyo3(signature = (speeds_kmh, set, track_name, method, weighting))]
     fn sweep(
         &self,
         py: Python<'_>,
@@ -299,7 +312,12 @@ impl NativeModel {
         set: Set,
         track_name: &str,
         method: &str,
+        weighting: Option<&str>,
     ) -> PyResult<Vec<Vec<f64>>> {
+        let weighting = weighting
+            .map(|w| choice::<ComfortWeighting>("weighting", w))
+            .transpose()?
+            .map(ComfortWeighting::weighting);
         if speeds_kmh.is_empty() {
             return Err(usage("sweep needs at least one speed"));
         }
@@ -318,7 +336,10 @@ impl NativeModel {
                     &[axis],
                     None,
                     &track,
-                    &method.options(),
+                    &RmsOptions {
+                        weighting,
+                        ..method.options()
+                    },
                 )
             })
             .map_err(analysis_err)?;
@@ -698,6 +719,12 @@ fn load(name_or_path: &str) -> PyResult<NativeModel> {
         .map_err(py_err)
 }
 
+/// The package's version (the crate's, as `railvib --version` prints it).
+#[pyfunction]
+fn version() -> &'static str {
+    env!("CARGO_PKG_VERSION")
+}
+
 /// The names of the compiled models.
 #[pyfunction]
 fn models() -> Vec<&'static str> {
@@ -709,6 +736,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<NativeModel>()?;
     m.add_function(wrap_pyfunction!(load, m)?)?;
     m.add_function(wrap_pyfunction!(models, m)?)?;
+    m.add_function(wrap_pyfunction!(version, m)?)?;
     m.add("ModelError", m.py().get_type::<ModelError>())?;
     m.add("AnalysisError", m.py().get_type::<AnalysisError>())?;
     Ok(())

@@ -5,6 +5,8 @@ import importlib.resources
 import subprocess
 import sys
 
+import pytest
+
 import railvib
 
 
@@ -43,3 +45,34 @@ def test_the_figure_4_script(tmp_path, root):
         assert f"{rigid:8.4f}" in done.stdout
     else:
         assert out.stat().st_size > 10_000 and done.stdout.strip() == f"wrote {out}"
+
+
+
+def test_defaults_equal_the_command_line_s(cli, tmp_path):
+    # simulate's seed and psd's grid are the command line's defaults.
+    m = railvib.load("rigid")
+    out = tmp_path / "run.csv"
+    done = cli.run("simulate", "--model", "rigid", "--speed", "160", "--length", "50",
+                   "--sample-rate", "1000", "--out", str(out))
+    assert done.returncode == 0, done.stderr
+    lines = out.read_text().strip().splitlines()
+    centre = [float(line.split(",")[lines[0].split(",").index("centre_m_s2")]) for line in lines[1:]]
+    assert m.simulate(160.0, 50.0)["centre"].tolist() == centre
+    header, rows = cli.csv("psd", "--model", "rigid", "--speed", "160")
+    assert m.psd(160.0)["frequency_hz"].tolist() == [r[0] for r in rows]
+
+
+def test_the_namespace_is_the_api_and_arguments_are_typed():
+    assert railvib.__version__ == "0.1.0"
+    public = {n for n in dir(railvib) if not n.startswith("_")}
+    assert public == set(railvib.__all__) - {"__version__"} | {"annotations"}, public
+    m = railvib.load("rigid")
+    for bad in ("200", True, None):
+        with pytest.raises(TypeError, match="speed_kmh"):
+            m.rms(bad)
+    with pytest.raises(TypeError, match="speed_kmh"):
+        m.optimize({"zeta_c": (0.1, 0.4)}, output="centre", speed_kmh="200")
+    with pytest.raises(TypeError, match="speeds_kmh"):
+        m.sweep("100")
+    # Weighted PSD and sweep, as the command line's --weighting.
+    assert m.sweep([100.0], weighting="wb-en12299")["front"][0] == m.rms(100.0, weighting="wb-en12299")["front"]

@@ -97,8 +97,8 @@ def test_psd_equals_the_cli(flexible, cli):
     assert got["frequency_hz"].shape == (101,) and got["centre"].dtype == np.float64
     for k, name in enumerate(header):
         assert got[name].tolist() == table[:, k].tolist(), name
-    # The default grid: 0 to 30 Hz by 0.01 Hz.
-    assert flexible.psd(200.0)["frequency_hz"].shape == (3001,)
+    # The default grid, the command line's: 0 to 20 Hz by 0.01 Hz.
+    assert flexible.psd(200.0)["frequency_hz"].shape == (2001,)
 
 
 def test_sweep_equals_the_cli(flexible, cli):
