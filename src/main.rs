@@ -21,7 +21,13 @@ fn main() {
         }
     };
     railvib::output::install_interrupt_handler();
-    if let Err(e) = cli::run(cli) {
+    let result = cli::run(cli);
+    if result.is_ok() {
+        for note in cli::spec::take_notes() {
+            eprintln!("note: {note}");
+        }
+    }
+    if let Err(e) = result {
         use std::io::IsTerminal;
         match (&e, e.diagnostics()) {
             (cli::error::CliError::Reported, _) => {}

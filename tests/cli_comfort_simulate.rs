@@ -592,5 +592,5 @@ fn a_comfort_map_over_speed_is_the_comfort_at_each_speed() {
     let e = fails(&["comfort", "--model", "rigid3d", "--speed", "200:100:10"]);
     assert!(e.contains("start <= end"), "{e}");
     let e = fails(&["comfort", "--model", "rigid3d", "--speed", "100:2000:500"]);
-    assert!(e.contains("positive"), "{e}");
+    assert!(e.contains("outside the railway speeds"), "{e}");
 }

@@ -99,12 +99,30 @@ pub fn steps(text: &str) -> Result<Vec<f64>, CliError> {
     let values: Vec<f64> = (0..n).map(|i| a + s * i as f64).collect();
     let last = values[n - 1];
     if b - last > 1e-9 * s {
-        eprintln!(
-            "note: `{text}` ends at {}: the step {s} does not divide {b} − {a}",
+        note(format!(
+            "`{text}` ends at {}: the step {s} does not divide {b} − {a}",
             (last * 1e9).round() / 1e9
-        );
+        ));
     }
     Ok(values)
+}
+
+/// Notes on a command's arguments, said once it has run (an error says enough alone).
+static NOTES: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+
+/// Keeps a note for [`take_notes`].
+fn note(text: String) {
+    if let Ok(mut notes) = NOTES.lock() {
+        notes.push(text);
+    }
+}
+
+/// The notes kept while the command ran.
+pub fn take_notes() -> Vec<String> {
+    NOTES
+        .lock()
+        .map(|mut n| std::mem::take(&mut *n))
+        .unwrap_or_default()
 }
 
 /// The largest track file read (bytes): far more than a table of
