@@ -89,3 +89,36 @@ fn the_bandwidth_approximation_is_within_a_percent_of_the_exact_percentile() {
         }
     }
 }
+
+#[test]
+fn a_body_on_dampers_to_the_track_has_its_exact_percentile() {
+    // Dampers straight to the track: the acceleration falls as f^-2 above the modes, so the
+    // weighted PSD holds 1e-7 of its variance above 200 Hz; the band grows until it is covered.
+    let m =
+        railvib::model_runtime::Interpreted::from_file(std::path::Path::new("examples/first.rv"))
+            .unwrap();
+    let p = Prepared::new(&m, &[]).unwrap();
+    let track = OreB176::default();
+    let v = kmh(120.0);
+    let w = Weighting::WbEn12299;
+    let exact = comfort_exact(&p, &track, v, w).unwrap();
+    let fast = comfort(&p, &track, v, w).unwrap();
+    for (e, f) in exact.iter().zip(&fast) {
+        assert_eq!(e.percentile, Percentile::Exact);
+        assert!(
+            (e.a_p95 / f.a_p95 - 1.0).abs() < 0.03,
+            "{} vs {}",
+            e.a_p95,
+            f.a_p95
+        );
+    }
+    let g = railvib::model_runtime::percentile_gradient::p95_gradient(
+        &p,
+        &track,
+        v,
+        &[(0, w)],
+        &["zeta"],
+    )
+    .unwrap();
+    assert!((g[0].percentiles.p95 - exact[0].a_p95).abs() <= 1e-9 * exact[0].a_p95);
+}

@@ -16,6 +16,7 @@ use rustfft::FftPlanner;
 
 use crate::frequency::peaks::delay_span;
 use crate::frequency::response::{delays, Quantity, Response};
+use crate::frequency::rms::MAX_BAND_HZ;
 use crate::ground::error::AnalysisError;
 use crate::ground::mean_square::{window_eigenvalues, ChiSquareMix};
 use crate::spectra::track::Track;
@@ -54,7 +55,7 @@ pub fn window_percentiles(
 ) -> Result<Vec<WindowPercentiles>, AnalysisError> {
     let t = N_MV_AVERAGING_S;
     let q = period_multiple(p, v);
-    let psd = weighted_psd(p, track, v, weighting, 1.0 / (q as f64 * t), upper_hz)?;
+    let (_, psd) = covering_psd(p, track, v, weighting, variance, (upper_hz, q))?;
     (0..variance.len())
         .into_par_iter()
         .map(|o| {
@@ -66,6 +67,34 @@ pub fn window_percentiles(
             })
         })
         .collect()
+}
+
+/// The weighted PSD of every output on the grid of the period `q T` up to a top that covers
+/// its variance: from `upper_hz`, doubled (to [`MAX_BAND_HZ`] at most) while the PSD of an
+/// output falls short of its variance by more than the check of [`percentiles_from_psd`]
+/// allows (a response whose acceleration falls slowly above its modes, as a body on a
+/// damper straight to the track). The top reached and the PSD.
+pub(crate) fn covering_psd(
+    p: &Prepared,
+    track: &dyn Track,
+    v: f64,
+    weighting: Weighting,
+    variance: &[(f64, f64)],
+    (upper_hz, q): (f64, usize),
+) -> Result<(f64, Vec<Vec<f64>>), AnalysisError> {
+    let df = 1.0 / (q as f64 * N_MV_AVERAGING_S);
+    let mut upper = upper_hz;
+    loop {
+        let psd = weighted_psd(p, track, v, weighting, df, upper)?;
+        let short = psd.iter().zip(variance).any(|(g, (var, err))| {
+            let r0 = df * (0.5 * g[0] + g[1..].iter().sum::<f64>());
+            (r0 - var).abs() > 1e-8 * var + 2.0 * err
+        });
+        if !short || 2.0 * upper > MAX_BAND_HZ {
+            return Ok((upper, psd));
+        }
+        upper *= 2.0;
+    }
 }
 
 /// The covariance's period `P = q T` in windows `T`: long enough for the slowest decay among

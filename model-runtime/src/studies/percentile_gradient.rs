@@ -24,7 +24,7 @@ use crate::studies::analysis::Prepared;
 use crate::studies::comfort::{band_top, comfort};
 use crate::studies::mean_comfort::{standard_weighting, FloorPoint, DIRECTIONS};
 use crate::studies::percentile::{
-    covariance_lags, percentiles_from_psd, period_multiple, WindowPercentiles,
+    covariance_lags, covering_psd, percentiles_from_psd, period_multiple, WindowPercentiles,
 };
 use crate::studies::sensitivity::response_and_derivatives;
 
@@ -64,7 +64,14 @@ pub fn p95_gradient(
         ));
     }
     let (t, q) = (N_MV_AVERAGING_S, period_multiple(p, v));
-    let (g, dg) = weighted_spectra(p, track, v, outputs, 1.0 / (q as f64 * t), params)?;
+    // The band that covers every output's variance, as the percentiles themselves take it.
+    let mut top = band_top(p);
+    for (i, &(o, weighting)) in outputs.iter().enumerate() {
+        let one = p.select_outputs(&[o])?;
+        let (upper, _) = covering_psd(&one, track, v, weighting, &variance[i..=i], (top, q))?;
+        top = top.max(upper);
+    }
+    let (g, dg) = weighted_spectra(p, track, v, outputs, (1.0 / (q as f64 * t), top), params)?;
     outputs
         .par_iter()
         .enumerate()
@@ -113,7 +120,7 @@ fn derivatives_at(
         .collect()
 }
 
-/// `Gw(f_m)` of each of `outputs` at `f_m = m df` up to the band's top, and `dGw/dp` for each
+/// `Gw(f_m)` of each of `outputs` at `f_m = m df` up to `top` (Hz), and `dGw/dp` for each
 /// parameter: `([output][m], [output][parameter][m])`, every channel's part added.
 #[allow(clippy::type_complexity)]
 fn weighted_spectra(
@@ -121,13 +128,13 @@ fn weighted_spectra(
     track: &dyn Track,
     v: f64,
     outputs: &[(usize, Weighting)],
-    df: f64,
+    (df, top): (f64, f64),
     params: &[&str],
 ) -> Result<(Vec<Vec<f64>>, Vec<Vec<Vec<f64>>>), AnalysisError> {
     let rows: Vec<usize> = outputs.iter().map(|(o, _)| *o).collect();
     let derivatives = p.parameter_derivatives(params)?;
     let power = Quantity::Acceleration.w_power();
-    let count = (band_top(p) / df).ceil() as usize + 1;
+    let count = (top / df).ceil() as usize + 1;
     let (no, np) = (outputs.len(), params.len());
     let mut g = vec![vec![0.0; count]; no];
     let mut dg = vec![vec![vec![0.0; count]; np]; no];
