@@ -8,6 +8,18 @@ pub use model_runtime;
 #[doc = include_str!("../README.md")]
 struct ReadmeExamples;
 
+#[cfg(doctest)]
+#[doc = include_str!("../docs/language.md")]
+struct LanguageExamples;
+
+#[cfg(doctest)]
+#[doc = include_str!("../docs/analyses.md")]
+struct AnalysesExamples;
+
+#[cfg(doctest)]
+#[doc = include_str!("../docs/cli.md")]
+struct CliExamples;
+
 pub mod comfort3d_figures;
 pub mod comfort_complete;
 pub mod comfort_figures;
