@@ -244,7 +244,7 @@ fn fig07(s: &Study) -> Figure {
     let (panels, columns) = per_point_panels(
         &s.zeta_c,
         &s.by_zeta_c,
-        "secondary damping ratio ζc [-]",
+        "secondary damping ζc [-]",
         RMS_Y,
         &all,
     );
@@ -317,7 +317,7 @@ fn fig09(s: &Study) -> Figure {
     let (panels, columns) = per_point_panels(
         &s.zeta_b,
         &s.by_zeta_b,
-        "primary damping ratio ζb [-]",
+        "primary damping ζb [-]",
         RMS_Y,
         &all,
     );
@@ -351,7 +351,7 @@ fn fig10(s: &Study) -> Figure {
     let (panels, columns) = per_point_panels(
         &s.zeta_b,
         &rate,
-        "primary damping ratio ζb [-]",
+        "primary damping ζb [-]",
         "decrease from ζb = 0.1 [%]",
         &all,
     );

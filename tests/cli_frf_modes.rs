@@ -249,6 +249,34 @@ fn one_cli_says_the_same_things_the_same_way() {
         t.contains("1 coordinate, 1 input, 1 output, 3 parameters"),
         "{t}"
     );
+    // A file written says so, with its rows.
+    let dir = common::cli::temp_dir("wrote");
+    let file = dir.join("psd.csv");
+    let out = common::cli::railvib(&[
+        "psd",
+        "--model",
+        "rigid",
+        "--speed",
+        "100",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains(&format!("wrote 2001 rows to {}", file.display())),
+        "{err}"
+    );
+    // Another weighting than Wb gives 6 a_P95, not N_MV.
+    let t = ok(&[
+        "comfort",
+        "--model",
+        "rigid",
+        "--speed",
+        "100",
+        "--weighting",
+        "wd",
+    ]);
+    assert!(t.contains("6 a_P95") && !t.contains("N_MV,z"), "{t}");
     // Completions and the manual page come from the same definition.
     assert!(ok(&["completions", "bash"]).contains("railvib"));
     assert!(ok(&["man"]).contains(".TH railvib 1"));

@@ -118,10 +118,17 @@ impl ComfortArgs {
                     info.name,
                     p.describe_track(&track)
                 );
+                // N_MV,z is 6 a_P95 of the Wb-weighted acceleration; by another weighting the
+                // column is its 6 a_P95 only.
+                let wb = matches!(
+                    weighting,
+                    model_runtime::Weighting::WbEn12299 | model_runtime::Weighting::WbIso8041
+                );
+                let index = if wb { "N_MV,z" } else { "6 a_P95" };
                 let _ = writeln!(
                     t,
                     "{:<12} {:>12} {:>14} {:>8} {:>8}",
-                    "point", "RMS [m/s^2]", "weighted RMS", "N_MV", "Wz"
+                    "point", "RMS [m/s^2]", "weighted RMS", index, "Wz"
                 );
                 for (name, c) in info.outputs.iter().zip(at_outputs) {
                     let _ = writeln!(
@@ -133,7 +140,7 @@ impl ComfortArgs {
                 let _ = writeln!(
                     t,
                     "worst point of `{}`: {worst_x:+.3} m from its centre (positive to the front): \
-                     weighted RMS {:.5} m/s^2, N_MV {:.3}, Wz {:.3}",
+                     weighted RMS {:.5} m/s^2, {index} {:.3}, Wz {:.3}",
                     along.body, worst.weighted_rms, worst.n_mv, worst.wz
                 );
                 if let Some(c) = at_outputs.first() {
@@ -156,8 +163,8 @@ impl ComfortArgs {
                 };
                 let _ = writeln!(
                     t,
-                    "N_MV = 6 a_P95, a_P95 the 95th percentile of 5-s RMS values of the stationary \
-                     Gaussian weighted acceleration, {how}."
+                    "{index} = 6 a_P95, a_P95 the 95th percentile of 5-s RMS values of the \
+                     stationary Gaussian weighted acceleration, {how}."
                 );
                 if info.directions.iter().any(|d| *d != Direction::Vertical) {
                     floor_table(&mut t, &result.floor, floor_vertical_weighting(weighting));

@@ -17,7 +17,6 @@ use super::args::ModelArgs;
 use super::error::CliError;
 use super::loaded::Loaded;
 use super::spec;
-use railvib::output::emit;
 use railvib::request::frequencies;
 
 /// Frequency responses of every output: per input and, at a speed, to the whole track.
@@ -80,7 +79,7 @@ impl FrfArgs {
             FrfFormat::Csv => csv(info, &r),
             FrfFormat::Json => json(info, &r, speed),
         };
-        Ok(emit(self.out.as_deref(), &text)?)
+        super::loaded::write_out(self.out.as_deref(), &text)
     }
 }
 

@@ -110,3 +110,17 @@ impl Loaded {
 pub(crate) fn print(content: &str) -> Result<(), CliError> {
     Ok(emit(None, content)?)
 }
+
+/// Writes a command's result to `--out` (atomically) or standard output; written to a file,
+/// says so on standard error: `wrote N rows to FILE` for a table, `wrote FILE` otherwise.
+pub(crate) fn write_out(path: Option<&std::path::Path>, content: &str) -> Result<(), CliError> {
+    emit(path, content)?;
+    if let Some(p) = path {
+        let rows = content.lines().count().saturating_sub(1);
+        match content.trim_start().starts_with('{') {
+            true => eprintln!("wrote {}", p.display()),
+            false => eprintln!("wrote {rows} rows to {}", p.display()),
+        }
+    }
+    Ok(())
+}

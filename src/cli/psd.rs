@@ -10,7 +10,6 @@ use super::args::{ModelArgs, TrackArgs, WeightingArg};
 use super::error::CliError;
 use super::loaded::Loaded;
 use super::spec;
-use railvib::output::emit;
 use railvib::request::frequencies;
 
 /// CSV of the acceleration PSD at every output: one-sided, (m/s^2)^2/Hz, over Hz.
@@ -73,6 +72,6 @@ impl PsdArgs {
             }
             t.push('\n');
         }
-        Ok(emit(out, &t)?)
+        super::loaded::write_out(out, &t)
     }
 }

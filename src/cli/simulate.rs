@@ -13,7 +13,6 @@ use super::args::{Format, ModelArgs, TrackArgs};
 use super::error::CliError;
 use super::loaded::{print, Loaded};
 use super::spec;
-use railvib::output::emit;
 
 /// Time-domain simulation on a seeded random track: RMS summary and time histories (CSV).
 #[derive(Debug, Args)]
@@ -96,7 +95,7 @@ impl SimulateArgs {
                 }
                 t.push('\n');
             }
-            emit(Some(path.as_path()), &t)?;
+            super::loaded::write_out(Some(path.as_path()), &t)?;
         }
         let comfort = history_comfort(&sim.acceleration, sim.dt);
         let text = match r.format {

@@ -103,7 +103,7 @@ impl StabilityArgs {
         if let (Some(p), Some(svg)) = (&self.plot, &figure) {
             emit(Some(p), svg)?;
         }
-        Ok(emit(self.out.as_deref(), &text)?)
+        super::loaded::write_out(self.out.as_deref(), &text)
     }
 
     /// `--plot`: a directory is refused, and so are another image format and `--out`'s file.

@@ -15,7 +15,6 @@ use super::error::CliError;
 use super::loaded::Loaded;
 use super::rms::by_output;
 use super::spec;
-use railvib::output::emit;
 
 /// CSV of the RMS at every output over a speed range or a parameter range.
 #[derive(Debug, Args)]
@@ -152,6 +151,6 @@ impl SweepArgs {
                 t
             }
         };
-        Ok(emit(out, &t)?)
+        super::loaded::write_out(out, &t)
     }
 }

@@ -300,7 +300,7 @@ where
         chart
             .configure_series_labels()
             .position(if panel.legend_low {
-                SeriesLabelPosition::LowerRight
+                SeriesLabelPosition::LowerMiddle
             } else {
                 SeriesLabelPosition::UpperRight
             })

@@ -73,7 +73,7 @@ pub struct Panel {
     pub marks: Vec<(f64, String)>,
     /// Logarithmic y axis (five decades below the largest value).
     pub log_y: bool,
-    /// Legend in the lower right corner instead of the upper right.
+    /// Legend at the bottom, in the middle, instead of the upper right.
     pub legend_low: bool,
     /// The y axis's range in data units, instead of one fitted to the data ([`share_y`]).
     pub y_range: Option<(f64, f64)>,
@@ -103,7 +103,7 @@ impl Panel {
         }
     }
 
-    /// With the legend in the lower right corner.
+    /// With the legend at the bottom, in the middle.
     pub fn legend_low(mut self) -> Self {
         self.legend_low = true;
         self
