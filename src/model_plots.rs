@@ -5,7 +5,7 @@
 use model_frontend::ast::Direction;
 use model_runtime::mean_profile::mean_profile;
 use model_runtime::modes::Mode;
-use model_runtime::sweep::{sweep, Axis};
+use model_runtime::sweep::speed_sweep;
 use model_runtime::track::Track;
 use model_runtime::transmissibility::frequency_response;
 use model_runtime::{AnalysisError, Model, Prepared, Quantity, RmsOptions, Weighting};
@@ -126,21 +126,15 @@ pub fn rms_speed_figure(
     track: &dyn Track,
     opts: &RmsOptions,
 ) -> Result<Figure, AnalysisError> {
-    let points = sweep(
-        model,
-        base,
-        &[Axis::Speed(speeds.to_vec())],
-        None,
-        track,
-        opts,
-    )?;
+    let results = speed_sweep(model, base, speeds, track, opts)?;
     let info = model.info();
     let series = (0..info.outputs.len())
         .map(|o| Series {
             label: info.output_label(o),
-            points: points
+            points: speeds
                 .iter()
-                .map(|p| (p.speed * 3.6, p.result.rms[o]))
+                .zip(&results)
+                .map(|(v, r)| (v * 3.6, r.rms[o]))
                 .collect(),
             color: o + 1,
             style: Style::LineMarkers,

@@ -229,7 +229,7 @@ pub(crate) fn pieces(upper: f64, x: f64) -> Vec<f64> {
 }
 
 /// Fourth-order end-corrected trapezoid weights of `n >= 6` nodes a step `h` apart.
-pub(crate) fn weights(n: usize, h: f64) -> Vec<f64> {
+fn weights(n: usize, h: f64) -> Vec<f64> {
     const ENDS: [f64; 3] = [3.0 / 8.0, 7.0 / 6.0, 23.0 / 24.0];
     let mut w = vec![h; n];
     for (k, e) in ENDS.iter().enumerate() {
@@ -243,6 +243,17 @@ pub(crate) fn weights(n: usize, h: f64) -> Vec<f64> {
 /// nodes: `covariance[k] = R(k h)` for `k = 0..N` (`N` even, at least 6), spanning the
 /// window `T = (N - 1) h`; `None` if `N` is odd or too small, or a value is not finite.
 pub fn window_eigenvalues(covariance: &[f64], h: f64) -> Option<Vec<f64>> {
+    let (_, [plus, minus]) = half_blocks(covariance, h)?;
+    let (plus, minus) = (plus.symmetric_eigenvalues(), minus.symmetric_eigenvalues());
+    let mut values: Vec<f64> = plus.iter().chain(minus.iter()).copied().collect();
+    values.sort_by(|x, y| y.total_cmp(x));
+    Some(values)
+}
+
+/// The Nystrom matrix's scaling `s_i = sqrt(w_i / T)` and its centrosymmetric halves
+/// `A11 + A12 J` and `A11 - A12 J` (`A = [[A11, A12], [J A12 J, J A11 J]]`, whose eigenvalues
+/// are theirs), for the lags `covariance[k] = R(k h)`; `None` as [`window_eigenvalues`] says.
+pub(crate) fn half_blocks(covariance: &[f64], h: f64) -> Option<(Vec<f64>, [DMatrix<f64>; 2])> {
     let n = covariance.len();
     if n < 6 || n % 2 == 1 || !covariance.iter().all(|r| r.is_finite()) || h.is_nan() || h <= 0.0 {
         return None;
@@ -250,14 +261,10 @@ pub fn window_eigenvalues(covariance: &[f64], h: f64) -> Option<Vec<f64>> {
     let t = (n - 1) as f64 * h;
     let s: Vec<f64> = weights(n, h).iter().map(|w| (w / t).sqrt()).collect();
     let a = |i: usize, j: usize| s[i] * s[j] * covariance[i.abs_diff(j)];
-    // A = [[A11, A12], [J A12 J, J A11 J]]: eigenvalues of A11 + A12 J and A11 - A12 J.
     let m = n / 2;
-    let half = |sign: f64| {
-        DMatrix::from_fn(m, m, |i, j| a(i, j) + sign * a(i, n - 1 - j)).symmetric_eigenvalues()
-    };
-    let mut values: Vec<f64> = half(1.0).iter().chain(half(-1.0).iter()).copied().collect();
-    values.sort_by(|x, y| y.total_cmp(x));
-    Some(values)
+    let half = |sign: f64| DMatrix::from_fn(m, m, |i, j| a(i, j) + sign * a(i, n - 1 - j));
+    let blocks = [half(1.0), half(-1.0)];
+    Some((s, blocks))
 }
 
 #[cfg(test)]

@@ -9,9 +9,7 @@
 //! one integral per direction `dl`, not one per weight. The weights move with the covariance
 //! as symmetric eigenvalues do, `dl_k = v_k^T dA v_k` for the Nystrom matrix `A`.
 
-use nalgebra::DMatrix;
-
-use super::mean_square::{pieces, weights, ChiSquareMix, Phase};
+use super::mean_square::{half_blocks, pieces, ChiSquareMix, Phase};
 use crate::ground::quadrature::integrate;
 
 /// Absolute accuracy of a derivative of the distribution function, relative to
@@ -95,18 +93,13 @@ pub fn quantile_derivative(weights: &[f64], directions: &[f64], q: f64) -> Optio
 /// ([`eigenvalue_derivatives`]).
 pub fn window_eigenpairs(covariance: &[f64], h: f64) -> Option<(Vec<f64>, Vec<Vec<f64>>)> {
     let n = covariance.len();
-    if n < 6 || n % 2 == 1 || !covariance.iter().all(|r| r.is_finite()) || h.is_nan() || h <= 0.0 {
-        return None;
-    }
-    let t = (n - 1) as f64 * h;
-    let s: Vec<f64> = weights(n, h).iter().map(|w| (w / t).sqrt()).collect();
-    let a = |i: usize, j: usize| s[i] * s[j] * covariance[i.abs_diff(j)];
+    let (s, blocks) = half_blocks(covariance, h)?;
     // The centrosymmetric halves: `x` of `A11 +- A12 J` is `[x; +-J x] / sqrt 2` of `A`.
     let m = n / 2;
     let mut values = Vec::with_capacity(n);
     let mut vectors = Vec::with_capacity(n);
-    for sign in [1.0, -1.0] {
-        let e = DMatrix::from_fn(m, m, |i, j| a(i, j) + sign * a(i, n - 1 - j)).symmetric_eigen();
+    for (sign, block) in [1.0, -1.0].into_iter().zip(blocks) {
+        let e = block.symmetric_eigen();
         for (k, &l) in e.eigenvalues.iter().enumerate() {
             let x = e.eigenvectors.column(k);
             let u: Vec<f64> = (0..n)
