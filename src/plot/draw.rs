@@ -194,7 +194,7 @@ where
     let mut chart = ChartBuilder::on(&area)
         .margin(pt(3.0))
         .margin_top(pt(5.0))
-        .margin_right(pt(7.0))
+        .margin_right(pt(10.0))
         .x_label_area_size(pt(30.0))
         .y_label_area_size(pt(44.0))
         .build_cartesian_2d(x0..x1, y0..y1)
