@@ -305,8 +305,7 @@ fn fig08(s: &Study) -> Figure {
             "bending frequency fvb [Hz]",
             "optimal ζc [-]",
             series,
-        )
-        .legend_low()],
+        )],
         csv: csv("fvb_hz", &fvbs, &columns),
     }
 }

@@ -19,9 +19,8 @@ pub fn plotted(panel: &Panel, points: &[(f64, f64)]) -> Vec<(f64, f64)> {
         .collect()
 }
 
-/// The x and y ranges of `panel` in plotted coordinates, with room for a legend inside it
-/// when `legend_inside`.
-pub fn bounds(panel: &Panel, legend_inside: bool) -> ((f64, f64), (f64, f64)) {
+/// The x and y ranges of `panel` in plotted coordinates.
+pub fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
     let all: Vec<(f64, f64)> = panel
         .series
         .iter()
@@ -53,21 +52,16 @@ pub fn bounds(panel: &Panel, legend_inside: bool) -> ((f64, f64), (f64, f64)) {
         // Whole decades: the top's, and at most LOG_DECADES below it.
         let top = y1.ceil().max(y0.floor() + 1.0);
         let low = y0.floor().max(top - LOG_DECADES);
-        return (x, (low, top + if legend_inside { 1.0 } else { 0.0 }));
+        return (x, (low, top));
     }
-    // Start at zero for non-negative data; room above for a legend inside.
+    // Start at zero for non-negative data; a little room above the top.
     let y0 = if y0 >= 0.0 {
         0.0
     } else {
         y0 - 0.05 * (y1 - y0)
     };
     let span = (y1 - y0).max(1e-12 * y1.abs().max(1.0));
-    let room = match (legend_inside, panel.legend_low) {
-        (false, _) => 0.05,
-        (true, true) => 0.05,
-        (true, false) => 0.38,
-    };
-    (x, (y0, y1 + room * span))
+    (x, (y0, y1 + 0.05 * span))
 }
 
 /// The curve through `points` (plotted coordinates) within the rectangle `x` by `y`: pieces

@@ -1,6 +1,5 @@
-//! Drawing a figure: its title, one legend row for panels that share their curves, and each
-//! panel (bands, grid, decades, reference lines, clipped curves, a legend inside when the
-//! panels differ).
+//! Drawing a figure: its title, its legend in rows above the panels, and each panel (bands,
+//! grid, decades, reference lines, clipped curves).
 
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -24,7 +23,7 @@ fn err(e: impl std::fmt::Display) -> String {
     e.to_string()
 }
 
-/// The figure's legend for several panels: every labelled curve once, in order of first
+/// The figure's legend, above its panels: every labelled curve once, in order of first
 /// appearance (a curve that several panels draw is listed once).
 pub fn shared_legend(panels: &[Panel]) -> Option<Vec<Entry>> {
     let mut entries: Vec<Entry> = Vec::new();
@@ -34,7 +33,7 @@ pub fn shared_legend(panels: &[Panel]) -> Option<Vec<Entry>> {
             entries.push(entry);
         }
     }
-    (panels.len() > 1 && !entries.is_empty()).then_some(entries)
+    (!entries.is_empty()).then_some(entries)
 }
 
 /// The legend's rows for a figure `width` wide (canvas units): entries' indices per row.
@@ -171,16 +170,12 @@ pub fn legend_row<DB: DrawingBackend>(
     Ok(())
 }
 
-/// One panel; its legend inside it when `legend_inside`.
-pub fn panel<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    panel: &Panel,
-    legend_inside: bool,
-) -> Result<(), String>
+/// One panel (its curves' legend is the figure's).
+pub fn panel<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, panel: &Panel) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
-    let ((x0, x1), (y0, y1)) = bounds(panel, legend_inside);
+    let ((x0, x1), (y0, y1)) = bounds(panel);
     // The caption in its own rows (as many as its width needs), clear of the top tick label.
     let lines = wrap(
         &panel.title,
@@ -228,57 +223,22 @@ where
     mesh.draw().map_err(err)?;
     draw_bands(&mut chart, panel, true)?;
     draw_marks(&mut chart, panel, (y0, y1))?;
-    let mut labelled = false;
     for s in &panel.series {
         let color = PALETTE[s.color % PALETTE.len()];
         let line = color.stroke_width(pt(1.0));
         let pieces = clip(&plotted(panel, &s.points), (x0, x1), (y0, y1));
-        let label = (legend_inside && !s.label.is_empty()).then_some(s.label.as_str());
-        let kind = s.style;
-        let mut first = true;
-        let legend = move |(x, y): (i32, i32)| {
-            let e = EmptyElement::at((x, y));
-            let len = pt(14.0) as i32;
-            // Dashed: two dashes; solid: two halves of one line.
-            let (a, b) = match kind {
-                Style::Dashed => (len * 2 / 5, len * 3 / 5),
-                _ => (len / 2, len / 2),
-            };
-            let dot = if kind == Style::LineMarkers {
-                pt(1.8)
-            } else {
-                0
-            };
-            e + PathElement::new(vec![(0, 0), (a, 0)], line)
-                + PathElement::new(vec![(b, 0), (len, 0)], line)
-                + Circle::new((len / 2, 0), dot, color.filled())
-        };
-        let inside: Vec<(f64, f64)> = pieces.iter().flatten().copied().collect();
         match s.style {
-            Style::Line | Style::LineMarkers | Style::Dashed => {
-                for piece in pieces
-                    .iter()
-                    .chain(pieces.is_empty().then_some(&Vec::new()))
-                {
-                    let drawn = if s.style == Style::Dashed {
-                        let dashed = DashedLineSeries::new(piece.clone(), pt(4.0), pt(2.5), line);
-                        chart.draw_series(dashed).map_err(err)?
-                    } else {
-                        chart
-                            .draw_series(LineSeries::new(piece.clone(), line))
-                            .map_err(err)?
-                    };
-                    if let (Some(l), true) = (label, first) {
-                        drawn.label(l).legend(legend);
-                        labelled = true;
-                    }
-                    first = false;
+            Style::Line | Style::LineMarkers => {
+                for piece in &pieces {
+                    chart
+                        .draw_series(LineSeries::new(piece.clone(), line))
+                        .map_err(err)?;
                 }
-                if s.style == Style::LineMarkers {
-                    let dots = inside
-                        .iter()
-                        .map(|&p| Circle::new(p, pt(1.8), color.filled()));
-                    chart.draw_series(dots).map_err(err)?;
+            }
+            Style::Dashed => {
+                for piece in &pieces {
+                    let dashed = DashedLineSeries::new(piece.clone(), pt(4.0), pt(2.5), line);
+                    chart.draw_series(dashed).map_err(err)?;
                 }
             }
             Style::Markers => {
@@ -286,31 +246,14 @@ where
                     .into_iter()
                     .filter(|&(x, y)| x >= x0 && x <= x1 && y >= y0 && y <= y1)
                     .map(|p| Cross::new(p, pt(2.5), line));
-                let drawn = chart.draw_series(crosses).map_err(err)?;
-                if let Some(l) = label {
-                    drawn
-                        .label(l)
-                        .legend(move |(x, y)| Cross::new((x + pt(7.0) as i32, y), pt(2.5), line));
-                    labelled = true;
-                }
+                chart.draw_series(crosses).map_err(err)?;
             }
         }
-    }
-    if labelled {
-        chart
-            .configure_series_labels()
-            .position(if panel.legend_low {
-                SeriesLabelPosition::LowerMiddle
-            } else {
-                SeriesLabelPosition::UpperRight
-            })
-            .margin(pt(3.0))
-            .legend_area_size(pt(16.0))
-            .background_style(WHITE.mix(0.9))
-            .border_style(RGBColor(180, 180, 180).stroke_width(pt(0.4)))
-            .label_font(("sans-serif", font(TICK_PT)))
-            .draw()
-            .map_err(err)?;
+        if s.style == Style::LineMarkers {
+            let inside = pieces.iter().flatten();
+            let dots = inside.map(|&p| Circle::new(p, pt(1.8), color.filled()));
+            chart.draw_series(dots).map_err(err)?;
+        }
     }
     Ok(())
 }

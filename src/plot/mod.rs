@@ -73,8 +73,6 @@ pub struct Panel {
     pub marks: Vec<(f64, String)>,
     /// Logarithmic y axis (five decades below the largest value).
     pub log_y: bool,
-    /// Legend at the bottom, in the middle, instead of the upper right.
-    pub legend_low: bool,
     /// The y axis's range in data units, instead of one fitted to the data ([`share_y`]).
     pub y_range: Option<(f64, f64)>,
     /// Horizontal bands behind the curves: (low y, high y, label) in data units, tinted by
@@ -97,16 +95,9 @@ impl Panel {
             series,
             marks: Vec::new(),
             log_y: false,
-            legend_low: false,
             y_range: None,
             bands: Vec::new(),
         }
-    }
-
-    /// With the legend at the bottom, in the middle.
-    pub fn legend_low(mut self) -> Self {
-        self.legend_low = true;
-        self
     }
 
     /// With a logarithmic y axis.
@@ -137,10 +128,9 @@ impl Panel {
 /// Gives every panel the y range that fits them all (panels of the same kind of axis), so
 /// that panels which compare share one scale.
 pub fn share_y(panels: &mut [Panel]) {
-    let legend_inside = draw::shared_legend(panels).is_none();
     let (lo, hi) = panels
         .iter()
-        .map(|p| axes::bounds(p, legend_inside).1)
+        .map(|p| axes::bounds(p).1)
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), (y0, y1)| {
             (a.min(y0), b.max(y1))
         });
@@ -226,7 +216,7 @@ pub fn render(title: &str, panels: &[Panel], panel_size: (u32, u32)) -> Result<S
             None => body,
         };
         for (area, panel) in body.split_evenly((rows, columns)).iter().zip(panels) {
-            draw::panel(area, panel, shared.is_none())?;
+            draw::panel(area, panel)?;
         }
         root.present().map_err(|e| e.to_string())?;
     }
