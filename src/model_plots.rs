@@ -88,11 +88,7 @@ pub fn psd_figure(
 ) -> Result<Figure, AnalysisError> {
     let mut q = p.psd(track, v, freqs, Quantity::Acceleration)?;
     if let Some(w) = weighting {
-        for row in &mut q {
-            for (x, f) in row.iter_mut().zip(freqs) {
-                *x *= w.power(2.0 * std::f64::consts::PI * f);
-            }
-        }
+        w.weigh(freqs, &mut q);
     }
     let info = p.info();
     let panels: Vec<Panel> = (0..info.outputs.len())

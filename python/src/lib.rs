@@ -293,11 +293,7 @@ impl NativeModel {
             .detach(|| p.psd(&track, kmh(speed), &freqs, Quantity::Acceleration))
             .map_err(analysis_err)?;
         if let Some(w) = weighting {
-            for row in &mut q {
-                for (x, f) in row.iter_mut().zip(&freqs) {
-                    *x *= w.power(2.0 * std::f64::consts::PI * f);
-                }
-            }
+            w.weigh(&freqs, &mut q);
         }
         Ok((freqs, q))
     }

@@ -54,11 +54,7 @@ impl PsdArgs {
         let p = l.prepared()?;
         let mut q = p.psd(&track, kmh(speed), &freqs, Quantity::Acceleration)?;
         if let Some(w) = self.weighting.map(WeightingArg::weighting) {
-            for row in &mut q {
-                for (x, f) in row.iter_mut().zip(&freqs) {
-                    *x *= w.power(2.0 * std::f64::consts::PI * f);
-                }
-            }
+            w.weigh(&freqs, &mut q);
         }
         let info = l.get().info();
         let labels: Vec<String> = (0..info.outputs.len())

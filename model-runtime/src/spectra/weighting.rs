@@ -177,6 +177,16 @@ impl Weighting {
         self.magnitude(w / TWO_PI).powi(2)
     }
 
+    /// Weighs PSDs sampled on `freqs_hz` (`psd[output][frequency]`): each value times
+    /// `|W(f)|^2`, the PSD of the weighted quantity.
+    pub fn weigh(self, freqs_hz: &[f64], psd: &mut [Vec<f64>]) {
+        for row in psd {
+            for (x, f) in row.iter_mut().zip(freqs_hz) {
+                *x *= self.power(TWO_PI * f);
+            }
+        }
+    }
+
     /// The band a weighted RMS is taken over by convention (Hz): the whole axis for the
     /// filters (their own band limits roll off), 0.5-30 Hz for Sperling's.
     pub fn band_hz(self) -> Option<(f64, f64)> {

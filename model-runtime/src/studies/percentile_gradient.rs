@@ -54,21 +54,30 @@ pub fn p95_gradient(
     if !p.parts(track)?.iter().all(|(_, s)| s.rational(v).is_some()) {
         return Err(AnalysisError::PercentileGradientNeedsRationalTrack);
     }
-    // The variance each percentile's check needs, from the quadrature of `comfort`.
-    let mut variance = Vec::with_capacity(outputs.len());
-    for &(o, weighting) in outputs {
-        let c = comfort(&p.select_outputs(&[o])?, track, v, weighting)?[0];
-        variance.push((
-            c.weighted_rms.powi(2),
-            2.0 * c.weighted_rms * c.weighted_error,
-        ));
-    }
+    // Each weighting's outputs together: the variances each percentile's check needs (the
+    // quadrature of `comfort`) and the band that covers them, as the percentiles take it.
     let (t, q) = (N_MV_AVERAGING_S, period_multiple(p, v));
-    // The band that covers every output's variance, as the percentiles themselves take it.
+    let mut variance = vec![(0.0, 0.0); outputs.len()];
     let mut top = band_top(p);
-    for (i, &(o, weighting)) in outputs.iter().enumerate() {
-        let one = p.select_outputs(&[o])?;
-        let (upper, _) = covering_psd(&one, track, v, weighting, &variance[i..=i], (top, q))?;
+    let mut weightings: Vec<Weighting> = Vec::new();
+    for &(_, w) in outputs {
+        if !weightings.contains(&w) {
+            weightings.push(w);
+        }
+    }
+    for weighting in weightings {
+        let at: Vec<usize> = (0..outputs.len())
+            .filter(|&i| outputs[i].1 == weighting)
+            .collect();
+        let which: Vec<usize> = at.iter().map(|&i| outputs[i].0).collect();
+        let sub = p.select_outputs(&which)?;
+        let indices = comfort(&sub, track, v, weighting)?;
+        for (&i, c) in at.iter().zip(&indices) {
+            let (rms, err) = (c.weighted_rms, c.weighted_error);
+            variance[i] = (rms * rms, 2.0 * rms * err);
+        }
+        let of: Vec<(f64, f64)> = at.iter().map(|&i| variance[i]).collect();
+        let (upper, _) = covering_psd(&sub, track, v, weighting, &of, (top, q))?;
         top = top.max(upper);
     }
     let (g, dg) = weighted_spectra(p, track, v, outputs, (1.0 / (q as f64 * t), top), params)?;
