@@ -104,6 +104,14 @@ fn the_whole_track_s_response_squared_gives_the_psd() {
         let h = numbers(&frf["outputs"]["centre"][axle]["magnitude"]);
         assert!((h[0] - 0.25).abs() < 1e-12, "{axle}: {}", h[0]);
     }
+    // A grid whose responses would not fit in memory is refused before any is computed.
+    let e = fails(
+        &[
+            "frf", "--model", "rigid3d", "--speed", "100", "--fmax", "1000", "--df", "0.001",
+        ],
+        2,
+    );
+    assert!(e.contains("at most 20000000"), "{e}");
     let e = fails(&["frf", "--model", "rigid", "--format", "table"], 2);
     assert!(e.contains("possible values: csv, json"), "{e}");
 }

@@ -12,6 +12,9 @@ use crate::frequency::response::{delays, Quantity};
 use crate::ground::error::{check_speed, AnalysisError};
 use crate::studies::analysis::Prepared;
 
+/// The most complex values a frequency response keeps (320 MB).
+pub const MAX_VALUES: usize = 20_000_000;
+
 /// The frequency responses of every output.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FrequencyResponse {
@@ -36,6 +39,15 @@ pub fn frequency_response(
 ) -> Result<FrequencyResponse, AnalysisError> {
     let sys = p.system();
     let (_, ni, no) = sys.dims();
+    // Every response is kept: bounded so that no grid exhausts memory (16 bytes each).
+    let values = no.saturating_mul(ni + 3).saturating_mul(freqs_hz.len());
+    if values > MAX_VALUES {
+        return Err(AnalysisError::out_of_range(
+            "frequency responses (outputs x inputs x frequencies)",
+            values,
+            format!("at most {MAX_VALUES}: fewer frequencies (a larger df or a lower fmax)"),
+        ));
+    }
     let mut per_input = vec![vec![Vec::with_capacity(freqs_hz.len()); ni]; no];
     let mut y = vec![Complex64::new(0.0, 0.0); ni * no];
     for &f in freqs_hz {
