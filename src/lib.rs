@@ -1,6 +1,6 @@
 //! railvib: the reference vehicles of Dumitriu & Dihoru (2021), compiled from `models/`, a
 //! registry of compiled vehicles by name, the reference study, and the requests and JSON
-//! documents the command line (the binary's `src/cli/`) and the Python package share.
+//! documents the command line ([`cli`], feature `cli`) and the Python package share.
 
 pub use model_runtime;
 
@@ -20,6 +20,8 @@ struct AnalysesExamples;
 #[doc = include_str!("../docs/cli.md")]
 struct CliExamples;
 
+#[cfg(feature = "cli")]
+pub mod cli;
 pub mod comfort3d_figures;
 pub mod comfort_complete;
 pub mod comfort_figures;

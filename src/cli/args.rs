@@ -135,7 +135,7 @@ impl AnalysisArgs {
     }
 }
 
-/// How the RMS is computed: [`railvib::request::Method`] as a `--method` value.
+/// How the RMS is computed: [`crate::request::Method`] as a `--method` value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Method {
     /// Exact residues on rational tracks (ORE B176, white acceleration), else quadrature (the
@@ -150,7 +150,7 @@ pub enum Method {
 impl Method {
     /// The runtime's RMS options for this method.
     pub fn options(self) -> model_runtime::RmsOptions {
-        use railvib::request::Method as M;
+        use crate::request::Method as M;
         match self {
             Method::Auto => M::Auto,
             Method::Exact => M::Exact,
@@ -160,7 +160,7 @@ impl Method {
     }
 }
 
-/// Comfort weightings on the command line: [`railvib::request::ComfortWeighting`] as a
+/// Comfort weightings on the command line: [`crate::request::ComfortWeighting`] as a
 /// `--weighting` value.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum WeightingArg {
@@ -183,7 +183,7 @@ pub enum WeightingArg {
 impl WeightingArg {
     /// The runtime's weighting.
     pub fn weighting(self) -> model_runtime::Weighting {
-        use railvib::request::ComfortWeighting as W;
+        use crate::request::ComfortWeighting as W;
         match self {
             WeightingArg::WbEn12299 => W::WbEn12299,
             WeightingArg::WbIso8041 => W::WbIso8041,

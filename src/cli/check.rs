@@ -4,10 +4,10 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
+use crate::json::diagnostics as diagnostics_json;
+use crate::request;
 use clap::Args;
 use model_frontend::FsLoader;
-use railvib::json::diagnostics as diagnostics_json;
-use railvib::request;
 
 use super::args::{Format, LintArgs};
 use super::error::CliError;
@@ -166,7 +166,7 @@ pub struct ModelsArgs {
 
 /// Lists the compiled models, or describes the one called `name`.
 pub fn models(name: Option<&str>) -> Result<(), CliError> {
-    let registry = railvib::models::registry();
+    let registry = crate::models::registry();
     let Some(name) = name else {
         // One line each; `railvib models NAME` gives the parameters.
         let mut t = String::new();
@@ -191,7 +191,7 @@ pub fn models(name: Option<&str>) -> Result<(), CliError> {
     };
     let Some(m) = registry.iter().find(|m| m.info().name == name) else {
         let names: Vec<String> = registry.iter().map(|m| m.info().name.clone()).collect();
-        let hint = railvib::request::did_you_mean(name, &names)
+        let hint = crate::request::did_you_mean(name, &names)
             .map_or(String::new(), |n| format!(" (did you mean `{n}`?)"));
         return Err(CliError::usage(format!(
             "unknown model `{name}`{hint}; the compiled models: {}",

@@ -2,15 +2,15 @@
 
 use std::fmt::Write as _;
 
+use crate::comfort_complete::{complete, complete_json, DEFAULT_SEAT};
+use crate::comfort_map::{comfort_map, map_csv, map_json, MapRequest};
+use crate::json::{comfort_indices, comfort_json, floor_vertical_weighting};
+use crate::request;
 use clap::{Args, ValueEnum};
 use model_frontend::ast::Direction;
 use model_runtime::complete_comfort::{CompleteComfort, SeatPoints};
 use model_runtime::mean_comfort::{worst_by_body, MeanComfort};
 use model_runtime::{kmh, Prepared};
-use railvib::comfort_complete::{complete, complete_json, DEFAULT_SEAT};
-use railvib::comfort_map::{comfort_map, map_csv, map_json, MapRequest};
-use railvib::json::{comfort_indices, comfort_json, floor_vertical_weighting};
-use railvib::request;
 
 use super::args::{Format, ModelArgs, PercentileArg, TrackArgs, WeightingArg};
 use super::error::CliError;
@@ -66,7 +66,7 @@ impl ComfortArgs {
         if self.speed.contains(':') {
             return self.run_map(spec::steps(&self.speed)?);
         }
-        let speed = railvib::request::number(&self.speed, "speed")?;
+        let speed = crate::request::number(&self.speed, "speed")?;
         if self.method == ComfortMethod::Complete {
             return self.run_complete(speed);
         }

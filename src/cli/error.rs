@@ -1,8 +1,8 @@
 //! CLI errors, typed; the exit status follows the kind: 2 for a wrong request (a file that
 //! cannot be read among them), 1 for an invalid model file or a failed analysis.
 
+use crate::request::{self, Arg};
 use model_runtime::{AnalysisError, LoadError};
-use railvib::request::{self, Arg};
 
 /// An error that ends the command.
 #[derive(Debug, thiserror::Error)]
@@ -16,7 +16,7 @@ pub enum CliError {
     Request(#[from] request::Error),
     /// An output could not be written (exit 1); the error names it.
     #[error("{0}")]
-    Output(#[from] railvib::output::OutputError),
+    Output(#[from] crate::output::OutputError),
     /// The command could not complete (exit 1).
     #[error("{0}")]
     Failure(String),

@@ -17,7 +17,7 @@ use super::args::ModelArgs;
 use super::error::CliError;
 use super::loaded::Loaded;
 use super::spec;
-use railvib::request::frequencies;
+use crate::request::frequencies;
 
 /// Frequency responses of every output: per input and, at a speed, to the whole track.
 #[derive(Debug, Args)]

@@ -6,7 +6,7 @@ use model_runtime::{LinearSystem, Model, Prepared};
 use super::args::ModelArgs;
 use super::error::CliError;
 use super::spec::{self, ModelRef};
-use railvib::output::emit;
+use crate::output::emit;
 
 /// The model and its overrides, parsed; the model is built by what a command does with it,
 /// once.

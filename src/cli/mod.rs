@@ -1,10 +1,11 @@
-//! The `railvib` command line, a module of the binary: one module per subcommand, each with
-//! its arguments (clap) and `run()`; the shared argument groups in `args`. What Python shares
-//! with it is the library's ([`railvib::request`], [`railvib::json`]).
+//! The `railvib` command line (feature `cli`): one module per subcommand, each with its
+//! arguments (clap) and `run()`; the shared argument groups in `args`; [`main`] is the whole
+//! program, for the binary and for the Python package's `railvib` command.
 
 pub mod args;
 pub mod check;
 pub mod comfort;
+mod entry;
 pub mod error;
 pub mod explain;
 pub mod frf;
@@ -26,6 +27,7 @@ pub mod sweep;
 
 use clap::{Parser, Subcommand};
 
+pub use entry::main;
 pub use error::CliError;
 
 /// railvib: ride dynamics and running stability of railway vehicles declared in a DSL.

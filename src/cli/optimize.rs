@@ -208,7 +208,7 @@ impl OptimizeArgs {
             .constraint
             .as_deref()
             .map(|c| {
-                railvib::request::stability_margin(c)
+                crate::request::stability_margin(c)
                     .map(|v| StabilityMargin::at_least(kmh(v), self.threshold))
             })
             .transpose()?;

@@ -4,12 +4,10 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::model_plots::{comfort_figure, frf_figure, modes_figure, psd_figure, rms_speed_figure};
+use crate::request::frequencies;
 use clap::{Args, ValueEnum};
 use model_runtime::kmh;
-use railvib::model_plots::{
-    comfort_figure, frf_figure, modes_figure, psd_figure, rms_speed_figure,
-};
-use railvib::request::frequencies;
 
 use super::args::{ModelArgs, TrackArgs, WeightingArg};
 use super::error::CliError;
@@ -158,7 +156,7 @@ impl PlotArgs {
             PlotKind::Comfort => {
                 let speed = one_speed("comfort")?;
                 let l = Loaded::new(&self.model)?.at_speed(Some(speed))?;
-                let vertical = railvib::json::floor_vertical_weighting(
+                let vertical = crate::json::floor_vertical_weighting(
                     weighting.unwrap_or(model_runtime::Weighting::WbEn12299),
                 );
                 let body = self.along.as_deref();
@@ -170,14 +168,14 @@ impl PlotArgs {
         } else {
             (560, 480)
         };
-        let svg = railvib::plot::render(&figure.title, &figure.panels, size)
+        let svg = crate::plot::render(&figure.title, &figure.panels, size)
             .map_err(|e| CliError::failure(format!("the figure: {e}")))?;
         let bytes = match format {
             Image::Svg => svg.into_bytes(),
             Image::Png => super::png::rasterise(&svg)
                 .map_err(|e| CliError::failure(format!("the PNG: {e}")))?,
         };
-        railvib::output::write_file(&self.out, &bytes)?;
+        crate::output::write_file(&self.out, &bytes)?;
         eprintln!("wrote {}", self.out.display());
         Ok(())
     }

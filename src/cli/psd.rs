@@ -10,7 +10,7 @@ use super::args::{ModelArgs, TrackArgs, WeightingArg};
 use super::error::CliError;
 use super::loaded::Loaded;
 use super::spec;
-use railvib::request::frequencies;
+use crate::request::frequencies;
 
 /// CSV of the acceleration PSD at every output: one-sided, (m/s^2)^2/Hz, over Hz.
 #[derive(Debug, Args)]

@@ -8,8 +8,8 @@ use std::time::Instant;
 
 use super::progress::Progress;
 use super::CliError;
-use railvib::output::{write_set, OutputError};
-use railvib::study::{Study, STEPS};
+use crate::output::{write_set, OutputError};
+use crate::study::{Study, STEPS};
 
 /// Regenerate the paper's Figures 2 to 10, Figures 11 to 17 beyond it (SVG and CSV) and
 /// report.md.
@@ -37,15 +37,15 @@ fn write_all(out: &Path) -> Result<(), CliError> {
     let progress = Progress::on_terminal();
     let last = STEPS.len() - 1;
     let study = Study::compute(&mut |k| progress.show(k as f64 / last as f64, STEPS[k]))?;
-    let comfort = railvib::comfort_figures::ComfortStudy::compute()?;
-    let comfort3d = railvib::comfort3d_figures::Comfort3dStudy::compute()?;
-    let joint = railvib::joint_damping::JointDamping::compute()?;
-    let stability = railvib::stability_study::StabilityStudy::compute()?;
+    let comfort = crate::comfort_figures::ComfortStudy::compute()?;
+    let comfort3d = crate::comfort3d_figures::Comfort3dStudy::compute()?;
+    let joint = crate::joint_damping::JointDamping::compute()?;
+    let stability = crate::stability_study::StabilityStudy::compute()?;
     // Everything is rendered before the first file is written, so that an interruption
     // during the computation leaves the previous results as they were.
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
     let mut listed = Vec::new();
-    let mut figures = railvib::figures::figures(&study);
+    let mut figures = crate::figures::figures(&study);
     figures.extend(comfort.figures());
     figures.push(joint.figure());
     let mut rendered = figures
@@ -62,13 +62,13 @@ fn write_all(out: &Path) -> Result<(), CliError> {
         files.push((format!("{name}.csv"), csv.into_bytes()));
         listed.push((svg_name, title));
     }
-    let claims = railvib::report::claims(&study);
+    let claims = crate::report::claims(&study);
     let agree = claims
         .iter()
-        .filter(|c| c.status == railvib::report::Status::Agrees)
+        .filter(|c| c.status == crate::report::Status::Agrees)
         .count();
     let mut report =
-        railvib::report::markdown(&study, &claims, &listed, start.elapsed().as_secs_f64());
+        crate::report::markdown(&study, &claims, &listed, start.elapsed().as_secs_f64());
     report.push_str(&comfort.report_section());
     report.push_str(&joint.report_section());
     report.push_str(&stability.report_section());
@@ -89,13 +89,13 @@ fn write_all(out: &Path) -> Result<(), CliError> {
 }
 
 /// `(file stem, title, SVG, CSV)` of a figure of panels.
-fn render(fig: railvib::figures::Figure) -> Result<(String, String, String, String), CliError> {
+fn render(fig: crate::figures::Figure) -> Result<(String, String, String, String), CliError> {
     let size = if fig.panels.len() == 1 {
         (900, 560)
     } else {
         (560, 480)
     };
-    let svg = railvib::plot::render(&fig.title, &fig.panels, size)
+    let svg = crate::plot::render(&fig.title, &fig.panels, size)
         .map_err(|e| CliError::failure(format!("figure {}: {e}", fig.name)))?;
     Ok((fig.name.to_string(), fig.title, svg, fig.csv))
 }

@@ -49,7 +49,7 @@ impl SimulateArgs {
     pub fn run(&self) -> Result<(), CliError> {
         let r = self;
         let speed = spec::speed_kmh(r.speed)?;
-        railvib::request::track_length(r.length)?;
+        crate::request::track_length(r.length)?;
         if !(r.dt.is_finite() && r.dt > 0.0 && r.dt <= 0.01) {
             return Err(CliError::usage(format!(
                 "--dt {}: a time step in seconds, 0 < dt <= 0.01",

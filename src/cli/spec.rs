@@ -1,11 +1,11 @@
 //! Parsing of the CLI's value syntaxes (`NAME=VALUE`, `A:B:STEP`, `A:B`) and of
-//! `--track-file`; `--model`, `--track` and the numbers are the library's ([`railvib::request`]).
+//! `--track-file`; `--model`, `--track` and the numbers are the library's ([`crate::request`]).
 
 use std::path::Path;
 
+pub use crate::request::{model, number, speed_kmh, track, ModelRef};
 use model_runtime::track::TableSpectrum;
 use model_runtime::{Channel, Model, TrackChannels, TrackSpectrum};
-pub use railvib::request::{model, number, speed_kmh, track, ModelRef};
 
 use super::error::CliError;
 
@@ -209,7 +209,7 @@ mod tests {
 
     #[test]
     fn assignments_and_ranges() {
-        let rigid = railvib::models::find("rigid").unwrap();
+        let rigid = crate::models::find("rigid").unwrap();
         assert_eq!(
             assignment("mc=40000", rigid).unwrap(),
             ("mc".to_string(), 40000.0)

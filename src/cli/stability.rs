@@ -17,8 +17,8 @@ use super::args::{Format, ModelArgs};
 use super::error::CliError;
 use super::loaded::Loaded;
 use super::spec;
-use railvib::output::emit;
-use railvib::stability_figure::{render_svg, StabilityFigure};
+use crate::output::emit;
+use crate::stability_figure::{render_svg, StabilityFigure};
 
 /// Eigenvalues and the least damping ratio over a speed range, or the critical speed.
 #[derive(Debug, Args)]
