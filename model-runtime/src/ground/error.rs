@@ -31,6 +31,18 @@ pub enum AnalysisError {
         /// Why the track lacks it.
         reason: String,
     },
+    /// The model's inputs carry a track channel that a measured profile has no column for.
+    #[error("the model sees the track's {channel} (its input columns {columns}), but the profile `{profile}` has no column for it: add {column} (zeros for a perfect track)")]
+    MissingProfileChannel {
+        /// The channel.
+        channel: String,
+        /// The input columns that carry it.
+        columns: String,
+        /// The profile's file.
+        profile: String,
+        /// The column that would give it.
+        column: String,
+    },
     /// A model whose matrices depend on the speed, built at one speed, asked at another.
     #[error("the model's matrices depend on the running speed and were built at {built} m/s, not at {asked} m/s: build it at the speed of the analysis (`Prepared::at_speed`)")]
     SpeedMismatch {
@@ -260,6 +272,7 @@ impl AnalysisError {
             E::Param(_)
             | E::BadSpeed(_)
             | E::MissingChannel { .. }
+            | E::MissingProfileChannel { .. }
             | E::SpeedMismatch { .. }
             | E::GradientBySpeed
             | E::NoWheelsets { .. }

@@ -51,6 +51,17 @@ pub fn masked(sys: &DynSystem, columns: &[Channel], channel: Channel) -> DynSyst
     out
 }
 
+/// The labels of the input columns of `channel`, joined with commas.
+pub fn labels_of(labels: &[String], columns: &[Channel], channel: Channel) -> String {
+    labels
+        .iter()
+        .zip(columns)
+        .filter(|(_, &c)| c == channel)
+        .map(|(l, _)| l.as_str())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// The spectrum of `channel` on `track`, or the error naming the columns that need it.
 pub fn spectrum<'t, T: Track + ?Sized>(
     track: &'t T,
@@ -62,13 +73,7 @@ pub fn spectrum<'t, T: Track + ?Sized>(
         .require(channel)
         .map_err(|e| AnalysisError::MissingChannel {
             channel: channel.name().to_string(),
-            columns: labels
-                .iter()
-                .zip(columns)
-                .filter(|(_, &c)| c == channel)
-                .map(|(l, _)| l.as_str())
-                .collect::<Vec<_>>()
-                .join(", "),
+            columns: labels_of(labels, columns, channel),
             reason: e.to_string(),
         })
 }

@@ -4,7 +4,7 @@
 use num_complex::Complex64;
 
 use super::matrices::{eliminate, DynSystem, FixedSystem, System};
-use super::timedomain::{Simulation, SimulationOptions};
+use super::timedomain::{MeasuredProfile, Simulation, SimulationOptions};
 use crate::ground::error::AnalysisError;
 use crate::spectra::track::TrackSpectrum;
 
@@ -32,6 +32,52 @@ pub trait LinearSystem: Send + Sync {
         opts: &SimulationOptions,
     ) -> Result<Simulation, AnalysisError> {
         super::timedomain::simulate(&self.to_dyn(), track, v, length, opts)
+    }
+    /// A time-domain simulation on a measured profile ([`crate::timedomain::simulate_measured`]).
+    fn simulate_measured(&self, run: &MeasuredRun) -> Result<Simulation, AnalysisError> {
+        run.on(&self.to_dyn())
+    }
+}
+
+/// A run on a measured profile: what [`LinearSystem::simulate_measured`] needs beside the
+/// matrices.
+pub struct MeasuredRun<'a> {
+    /// The profile.
+    pub profile: &'a MeasuredProfile,
+    /// The channel of each input column.
+    pub channels: &'a [model_frontend::Channel],
+    /// The label of each input column.
+    pub labels: &'a [String],
+    /// Speed (m/s).
+    pub v: f64,
+    /// Length run (m); the whole profile when `None`.
+    pub length: Option<f64>,
+    /// Time step (s).
+    pub dt: f64,
+}
+
+impl MeasuredRun<'_> {
+    fn on<N: nalgebra::Dim, NI: nalgebra::Dim, NO: nalgebra::Dim>(
+        &self,
+        sys: &System<N, NI, NO>,
+    ) -> Result<Simulation, AnalysisError>
+    where
+        nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<N, N>
+            + nalgebra::allocator::Allocator<N, NI>
+            + nalgebra::allocator::Allocator<NO, N>
+            + nalgebra::allocator::Allocator<N>
+            + nalgebra::allocator::Allocator<NI>
+            + nalgebra::allocator::Allocator<NO>,
+    {
+        super::timedomain::simulate_measured(
+            sys,
+            self.profile,
+            self.channels,
+            self.labels,
+            self.v,
+            self.length,
+            self.dt,
+        )
     }
 }
 
@@ -96,6 +142,10 @@ impl<const N: usize, const NI: usize, const NO: usize> LinearSystem for FixedSys
         opts: &SimulationOptions,
     ) -> Result<Simulation, AnalysisError> {
         super::timedomain::simulate(self, track, v, length, opts)
+    }
+
+    fn simulate_measured(&self, run: &MeasuredRun) -> Result<Simulation, AnalysisError> {
+        run.on(self)
     }
 }
 
@@ -180,5 +230,9 @@ impl<const N: usize, const NI: usize, const NO: usize> LinearSystem for Compiled
         opts: &SimulationOptions,
     ) -> Result<Simulation, AnalysisError> {
         self.system.simulate(track, v, length, opts)
+    }
+
+    fn simulate_measured(&self, run: &MeasuredRun) -> Result<Simulation, AnalysisError> {
+        self.system.simulate_measured(run)
     }
 }

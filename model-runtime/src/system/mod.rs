@@ -14,5 +14,5 @@ pub mod state;
 pub mod tape;
 pub mod timedomain;
 
-pub use linear::{CompiledSystem, LinearSystem};
+pub use linear::{CompiledSystem, LinearSystem, MeasuredRun};
 pub use matrices::{DynSystem, FixedSystem, System};

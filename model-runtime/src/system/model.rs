@@ -285,4 +285,29 @@ pub trait Model: Send + Sync {
         }
         Ok(total.expect("a vehicle has a vertical column"))
     }
+
+    /// Builds and checks the matrices at `overrides`, then simulates at `v` (m/s) on a
+    /// measured profile ([`crate::timedomain::simulate_measured`]): every input column sees
+    /// its channel of the profile with its delay, in one run (a channel the profile lacks is
+    /// an error naming the columns).
+    fn simulate_measured(
+        &self,
+        overrides: &[(&str, f64)],
+        profile: &super::timedomain::MeasuredProfile,
+        v: f64,
+        length: Option<f64>,
+        dt: f64,
+    ) -> Result<super::timedomain::Simulation, crate::ground::error::AnalysisError> {
+        let sys = self.build(overrides)?;
+        let info = self.info();
+        super::check::check(&sys.to_dyn(), &info.dofs, &info.inputs, &info.outputs)?;
+        sys.simulate_measured(&super::linear::MeasuredRun {
+            profile,
+            channels: &info.channels,
+            labels: &info.inputs,
+            v,
+            length,
+            dt,
+        })
+    }
 }

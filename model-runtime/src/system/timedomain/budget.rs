@@ -14,8 +14,9 @@ pub const MAX_WORK: f64 = (1u64 << 31) as f64;
 
 /// The size of a simulation: what its memory and work follow from.
 pub struct Size<'a> {
-    /// The profile's length (m) and options.
-    pub profile: (f64, &'a ProfileOptions),
+    /// The length (m) and options of the profile generated (`None`: a measured profile,
+    /// already in memory).
+    pub profile: Option<(f64, &'a ProfileOptions)>,
     /// Time steps, run-in included.
     pub steps: f64,
     /// Steps recorded.
@@ -29,18 +30,24 @@ pub struct Size<'a> {
 impl Size<'_> {
     /// The memory it needs (bytes): the profile's generation and the recorded series.
     pub fn bytes(&self) -> f64 {
-        let (length, opts) = self.profile;
-        PROFILE_BYTES_PER_POINT as f64 * Profile::grid_points(length, opts)
+        PROFILE_BYTES_PER_POINT as f64 * self.grid_points()
             + 8.0 * self.series as f64 * self.recorded
+    }
+
+    /// The grid points of the profile generated.
+    fn grid_points(&self) -> f64 {
+        self.profile
+            .map_or(0.0, |(length, opts)| Profile::grid_points(length, opts))
     }
 
     /// Refuses a simulation beyond [`MAX_SIMULATION_BYTES`], [`MAX_STEPS`] or [`MAX_WORK`].
     pub fn check(&self) -> Result<(), AnalysisError> {
-        self.profile.1.validate()?;
+        if let Some((_, opts)) = self.profile {
+            opts.validate()?;
+        }
         let remedy = "a shorter track or a larger time step";
         let bytes = self.bytes();
         if bytes.is_nan() || bytes > MAX_SIMULATION_BYTES {
-            let (length, opts) = self.profile;
             return Err(AnalysisError::out_of_range(
                 "simulation memory (MiB)",
                 (bytes / (1u64 << 20) as f64).ceil(),
@@ -48,7 +55,7 @@ impl Size<'_> {
                     "at most {} MiB (a profile of {:.0} grid points, {PROFILE_BYTES_PER_POINT} \
                      bytes each, and {} series of {:.0} recorded steps, 8 bytes each): {remedy}",
                     MAX_SIMULATION_BYTES / (1u64 << 20) as f64,
-                    Profile::grid_points(length, opts),
+                    self.grid_points(),
                     self.series,
                     self.recorded
                 ),
@@ -86,7 +93,7 @@ mod tests {
         };
         // A length of `points - 2` grid steps needs exactly `points` (a power of two).
         Size {
-            profile: (points - 2.0, &OPTS),
+            profile: Some((points - 2.0, &OPTS)),
             steps,
             recorded,
             series,

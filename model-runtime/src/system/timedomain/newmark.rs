@@ -13,6 +13,9 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector, U1};
 
+use model_frontend::Channel;
+
+use super::measured::MeasuredProfile;
 use super::realisation::{Profile, ProfileOptions};
 use crate::ground::error::{check_speed, AnalysisError, SimulationFailure};
 use crate::spectra::track::TrackSpectrum;
@@ -89,6 +92,30 @@ fn check_options(opts: &SimulationOptions, length: f64) -> Result<(), AnalysisEr
     Ok(())
 }
 
+/// Refuses what no profile can drive: a track inertance, or growth (checked for a system
+/// that is not symmetric).
+fn check_system<N: Dim, NI: Dim, NO: Dim>(sys: &System<N, NI, NO>) -> Result<(), AnalysisError>
+where
+    DefaultAllocator: Allocator<N, N>
+        + Allocator<N, NI>
+        + Allocator<NO, N>
+        + Allocator<N>
+        + Allocator<NI>
+        + Allocator<NO>,
+{
+    refuse_track_inertance(sys.mu.as_slice())?;
+    if !sys.is_symmetric() {
+        super::stability::refuse_unstable(&sys.to_dyn())?;
+    }
+    Ok(())
+}
+
+/// Distances of the inputs behind the leading one (m).
+fn behind(positions: &[f64]) -> Vec<f64> {
+    let lead = positions.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    positions.iter().map(|x| lead - x).collect()
+}
+
 /// Simulates `sys` (generated fixed-size matrices, on the stack, or a file's dynamic ones) at
 /// speed `v` (m/s) over `length` metres of a realisation of `track`.
 pub fn simulate<N: Dim, NI: Dim, NO: Dim>(
@@ -106,42 +133,123 @@ where
         + Allocator<NI>
         + Allocator<NO>,
 {
-    refuse_track_inertance(sys.mu.as_slice())?;
-    if !sys.is_symmetric() {
-        super::stability::refuse_unstable(&sys.to_dyn())?;
-    }
+    check_system(sys)?;
     let v = check_speed(v)?;
     let h = opts.dt;
     check_options(opts, length)?;
-    let (n_dim, ni_dim) = sys.ku.shape_generic();
-    let no = sys.out.nrows();
-    let ni = ni_dim.value();
-    let positions = sys.input_positions.as_slice();
-    let lead = positions.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let behind: Vec<f64> = positions.iter().map(|x| lead - x).collect();
+    let behind = behind(sys.input_positions.as_slice());
     let span = behind.iter().copied().fold(0.0, f64::max);
-    let start = v * opts.transient_s;
-    let total = start + length;
-    let steps = (total / (v * h)).ceil() as usize;
-    let recorded = (length / (v * h)).floor() as usize;
+    let total = v * opts.transient_s + length;
+    let steps = (total / (v * h)).ceil();
+    let recorded = (length / (v * h)).floor();
     let profile_length = total + span + 1.0;
     super::budget::Size {
-        profile: (profile_length, &opts.profile),
-        steps: (total / (v * h)).ceil(),
-        recorded: (length / (v * h)).floor(),
-        series: ni + no,
-        dofs: n_dim.value(),
+        profile: Some((profile_length, &opts.profile)),
+        steps,
+        recorded,
+        series: sys.ku.ncols() + sys.out.nrows(),
+        dofs: sys.k.nrows(),
     }
     .check()?;
     // The profile starts `span` behind the leading axle, so every axle stays on it.
     let profile = Profile::generate(track, profile_length, &opts.profile)?;
+    integrate(sys, h, steps as usize, recorded as usize, |j, t| {
+        let (z, slope) = profile.at(span + v * t - behind[j]);
+        (z, v * slope)
+    })
+}
+
+/// Simulates `sys` at speed `v` (m/s) on a measured profile: input column `j` sees its
+/// channel `channels[j]` of `profile` (its label `labels[j]`, for messages). The vehicle
+/// stands on level track at the profile's first values, its leading axle at the first row;
+/// it then runs `length` metres (the whole profile when `None`), every step recorded: there
+/// is no run-in, since the start is an equilibrium.
+pub fn simulate_measured<N: Dim, NI: Dim, NO: Dim>(
+    sys: &System<N, NI, NO>,
+    profile: &MeasuredProfile,
+    channels: &[Channel],
+    labels: &[String],
+    v: f64,
+    length: Option<f64>,
+    dt: f64,
+) -> Result<Simulation, AnalysisError>
+where
+    DefaultAllocator: Allocator<N, N>
+        + Allocator<N, NI>
+        + Allocator<NO, N>
+        + Allocator<N>
+        + Allocator<NI>
+        + Allocator<NO>,
+{
+    check_system(sys)?;
+    let v = check_speed(v)?;
+    if let Some(c) = channels.iter().copied().find(|&c| !profile.has(c)) {
+        return Err(AnalysisError::MissingProfileChannel {
+            channel: c.name().to_string(),
+            columns: super::super::channels::labels_of(labels, channels, c),
+            profile: profile.name().to_string(),
+            column: MeasuredProfile::column_for(c).to_string(),
+        });
+    }
+    let (x0, x1) = profile.extent();
+    let length = length.unwrap_or(x1 - x0);
+    let opts = SimulationOptions {
+        dt,
+        transient_s: 0.0,
+        ..Default::default()
+    };
+    check_options(&opts, length)?;
+    if length > x1 - x0 {
+        return Err(AnalysisError::out_of_range(
+            "track length (m)",
+            length,
+            format!("at most the profile's {} m", x1 - x0),
+        ));
+    }
+    let steps = (length / (v * dt)).floor();
+    super::budget::Size {
+        profile: None,
+        steps,
+        recorded: steps,
+        series: sys.ku.ncols() + sys.out.nrows(),
+        dofs: sys.k.nrows(),
+    }
+    .check()?;
+    let behind = behind(sys.input_positions.as_slice());
+    integrate(sys, dt, steps as usize, steps as usize, |j, t| {
+        let (z, slope) = profile
+            .at(channels[j], x0 + v * t - behind[j])
+            .unwrap_or_default();
+        (z, v * slope)
+    })
+}
+
+/// The Newmark run: `steps` steps of `h`, the last `recorded` kept; `road(j, t)` is input
+/// column `j`'s value and rate at time `t`. Starts from the static position on the road at
+/// `t = 0`, at rest.
+fn integrate<N: Dim, NI: Dim, NO: Dim>(
+    sys: &System<N, NI, NO>,
+    h: f64,
+    steps: usize,
+    recorded: usize,
+    road: impl Fn(usize, f64) -> (f64, f64),
+) -> Result<Simulation, AnalysisError>
+where
+    DefaultAllocator: Allocator<N, N>
+        + Allocator<N, NI>
+        + Allocator<NO, N>
+        + Allocator<N>
+        + Allocator<NI>
+        + Allocator<NO>,
+{
+    let (n_dim, ni_dim) = sys.ku.shape_generic();
+    let no = sys.out.nrows();
+    let ni = ni_dim.value();
     let zeros_i = || OVector::<f64, NI>::zeros_generic(ni_dim, U1);
     let zeros_n = || OVector::<f64, N>::zeros_generic(n_dim, U1);
     let input = |t: f64, u: &mut OVector<f64, NI>, du: &mut OVector<f64, NI>| {
         for j in 0..ni {
-            let (z, slope) = profile.at(span + v * t - behind[j]);
-            u[j] = z;
-            du[j] = v * slope;
+            (u[j], du[j]) = road(j, t);
         }
     };
     let force = |u: &OVector<f64, NI>, du: &OVector<f64, NI>| -(&sys.ku * u + &sys.cu * du);
