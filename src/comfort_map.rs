@@ -114,12 +114,21 @@ pub fn map_json(
 
 /// The map's profile as CSV: one line per speed and position.
 pub fn map_csv(rows: &[MapRow]) -> String {
+    use crate::output::sig;
     use std::fmt::Write as _;
     let mut t = "speed_kmh,position_m,n_mv,a_xp95_m_s2,a_yp95_m_s2,a_zp95_m_s2\n".to_string();
     for row in rows {
         let f = &row.profile;
         for (x, (a, n)) in f.positions_m.iter().zip(f.a_p95.iter().zip(&f.n_mv)) {
-            let _ = writeln!(t, "{},{x},{n},{},{},{}", row.speed_kmh, a[0], a[1], a[2]);
+            let _ = writeln!(
+                t,
+                "{},{x},{},{},{},{}",
+                row.speed_kmh,
+                sig(*n),
+                sig(a[0]),
+                sig(a[1]),
+                sig(a[2])
+            );
         }
     }
     t

@@ -27,11 +27,14 @@ pub mod comfort_complete;
 pub mod comfort_figures;
 pub mod comfort_map;
 pub mod figures;
+pub mod frf;
 pub mod joint_damping;
 pub mod json;
 pub mod model_plots;
 pub mod output;
 pub mod plot;
+#[cfg(feature = "png")]
+pub mod png;
 pub mod report;
 pub mod request;
 pub mod stability_figure;

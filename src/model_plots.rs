@@ -319,3 +319,14 @@ pub fn comfort_figure(
 fn letter(k: usize) -> char {
     (b'a' + (k % 26) as u8) as char
 }
+
+/// The SVG document of `figure` as `railvib plot` and Python's `Model.plot` draw it: one
+/// panel 900 x 520, several 560 x 480 each.
+pub fn svg(figure: &Figure) -> Result<String, String> {
+    let size = if figure.panels.len() == 1 {
+        (900, 520)
+    } else {
+        (560, 480)
+    };
+    crate::plot::render(&figure.title, &figure.panels, size)
+}

@@ -321,17 +321,10 @@ fn primary_damping_claims(s: &Study, out: &mut Vec<Claim>) {
     });
 }
 
-/// `report.md`: the claims table, the known gaps, and the figures.
-pub fn markdown(s: &Study, claims: &[Claim], figures: &[(String, String)], seconds: f64) -> String {
+/// The claims as markdown: how many agree, then one table row per claim (`| id | claim |
+/// published | computed | status |`), as `report.md` and docs/reproduction.md show them.
+pub fn claims_table(claims: &[Claim]) -> String {
     let mut t = String::new();
-    let _ = writeln!(t, "# railvib reproduction of Dumitriu & Dihoru (2021)\n");
-    let _ = writeln!(
-        t,
-        "Models `models/rigid.rv` and `models/flexible.rv` (docs/model.md), ORE B176 vertical level with A = 1.080e-6 m rad, \
-         RMS by the exact residue method (`RmsMethod::Auto`; it agrees with the adaptive quadrature \
-         to better than 1e-8, see `tests/exact_rms.rs`): {} RMS evaluations in {seconds:.2} s.\n",
-        s.rms_evaluations
-    );
     let agree = claims.iter().filter(|c| c.status == Status::Agrees).count();
     let _ = writeln!(
         t,
@@ -353,10 +346,33 @@ pub fn markdown(s: &Study, claims: &[Claim], figures: &[(String, String)], secon
             c.status.text()
         );
     }
-    let _ = writeln!(t, "\n## Notes and known gaps\n");
+    t
+}
+
+/// The claims' notes as a markdown list, one item per claim with a note: its id, its status
+/// and the note.
+pub fn claims_notes(claims: &[Claim]) -> String {
+    let mut t = String::new();
     for c in claims.iter().filter(|c| !c.note.is_empty()) {
         let _ = writeln!(t, "- **{}** ({}): {}", c.id, c.status.text(), c.note);
     }
+    t
+}
+
+/// `report.md`: the claims table, the known gaps, and the figures.
+pub fn markdown(s: &Study, claims: &[Claim], figures: &[(String, String)], seconds: f64) -> String {
+    let mut t = String::new();
+    let _ = writeln!(t, "# railvib reproduction of Dumitriu & Dihoru (2021)\n");
+    let _ = writeln!(
+        t,
+        "Models `models/rigid.rv` and `models/flexible.rv` (docs/model.md), ORE B176 vertical level with A = 1.080e-6 m rad, \
+         RMS by the exact residue method (`RmsMethod::Auto`; it agrees with the adaptive quadrature \
+         to better than 1e-8, see `tests/exact_rms.rs`): {} RMS evaluations in {seconds:.2} s.\n",
+        s.rms_evaluations
+    );
+    t.push_str(&claims_table(claims));
+    let _ = writeln!(t, "\n## Notes and known gaps\n");
+    t.push_str(&claims_notes(claims));
     let _ = writeln!(t, "\n## Figures\n");
     // Each figure shown where the report is read, its data beside it.
     for (file, title) in figures {

@@ -103,6 +103,26 @@ impl StabilityStudy {
         }
     }
 
+    /// The scan over speed (Figure 14).
+    pub fn points(&self) -> &[StabilityPoint] {
+        &self.points
+    }
+
+    /// The critical speed's search at the defaults.
+    pub fn critical(&self) -> &Critical {
+        &self.critical
+    }
+
+    /// `(primary yaw stiffness [N m/rad], critical speed [km/h] or None when stable)`.
+    pub fn yaw(&self) -> &[(f64, Option<f64>)] {
+        &self.yaw
+    }
+
+    /// `(parameter, elasticity, dV_crit/dp in km/h per SI unit)`, largest first.
+    pub fn elasticities(&self) -> &[(String, f64, f64)] {
+        &self.elasticities
+    }
+
     /// `(file stem, title, SVG, CSV)` of Figures 14 and 15.
     pub fn figures(&self) -> Result<Vec<(String, String, String, String)>, String> {
         let locus = render_svg(&StabilityFigure {

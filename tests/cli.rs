@@ -192,6 +192,9 @@ fn rms_methods_agree() {
     assert!(e.contains("auto") && e.contains("quadrature"), "{e}");
 }
 
+/// The relative rounding of a computed value in CSV: 10 significant digits.
+const CSV_ROUNDING: f64 = 5e-10;
+
 #[test]
 fn psd_csv_is_one_sided_per_hz() {
     let dir = temp_dir("psd");
@@ -211,12 +214,15 @@ fn psd_csv_is_one_sided_per_hz() {
     ]);
     let text = std::fs::read_to_string(&path).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next(), Some("frequency_hz,centre,front,rear"));
+    assert_eq!(
+        lines.next(),
+        Some("frequency_hz,centre_m2_per_s4_hz,front_m2_per_s4_hz,rear_m2_per_s4_hz")
+    );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
         .collect();
     assert_eq!(rows.len(), 6001);
-    // Pointwise equal to the library, and its integral over Hz is the RMS squared (band 0-30 Hz).
+    // Pointwise the library's to CSV's 10 significant digits, and its integral over Hz is the RMS squared (band 0-30 Hz).
     let m = railvib::models::find("flexible").unwrap();
     let p = Prepared::new(m, &[]).unwrap();
     let lib = p
@@ -227,7 +233,7 @@ fn psd_csv_is_one_sided_per_hz() {
             Quantity::Acceleration,
         )
         .unwrap();
-    assert!((rows[1000][1] / lib[0][0] - 1.0).abs() < 1e-12);
+    assert!((rows[1000][1] / lib[0][0] - 1.0).abs() <= CSV_ROUNDING);
     let band = p
         .rms(
             &OreB176::default(),
@@ -256,7 +262,10 @@ fn psd_csv_is_one_sided_per_hz() {
 fn sweeps_over_speed_and_parameter() {
     let t = ok(&["sweep", "--model", "rigid", "--speed", "100:140:20"]);
     let lines: Vec<&str> = t.lines().collect();
-    assert_eq!(lines[0], "speed_kmh,centre,front,rear,method");
+    assert_eq!(
+        lines[0],
+        "speed_kmh,centre_m_s2,front_m_s2,rear_m_s2,method"
+    );
     assert_eq!(lines.len(), 4);
     let (values, method) = lines[2].rsplit_once(',').unwrap();
     assert_eq!(method, "exact");
@@ -264,7 +273,7 @@ fn sweeps_over_speed_and_parameter() {
     assert_eq!(row[0], 120.0);
     let lib = library_rms("rigid", &[], 120.0);
     for o in 0..3 {
-        assert!((row[o + 1] / lib[o] - 1.0).abs() < 1e-12);
+        assert!((row[o + 1] / lib[o] - 1.0).abs() <= CSV_ROUNDING);
     }
     let t = ok(&[
         "sweep",
@@ -276,14 +285,14 @@ fn sweeps_over_speed_and_parameter() {
         "200",
     ]);
     let lines: Vec<&str> = t.lines().collect();
-    assert_eq!(lines[0], "zeta_c,centre,front,rear,method");
+    assert_eq!(lines[0], "zeta_c,centre_m_s2,front_m_s2,rear_m_s2,method");
     assert_eq!(lines.len(), 4);
     let (values, method) = lines[3].rsplit_once(',').unwrap();
     assert_eq!(method, "exact");
     let row: Vec<f64> = values.split(',').map(|x| x.parse().unwrap()).collect();
     assert!((row[0] - 0.3).abs() < 1e-12);
     let lib = library_rms("flexible", &[("zeta_c", 0.3)], 200.0);
-    assert!((row[1] / lib[0] - 1.0).abs() < 1e-12);
+    assert!((row[1] / lib[0] - 1.0).abs() <= CSV_ROUNDING);
 }
 
 #[test]

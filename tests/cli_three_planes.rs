@@ -48,7 +48,10 @@ fn every_command_runs_on_the_three_plane_vehicles() {
     ]);
     assert!(psd.lines().count() == 7, "{psd}");
     assert!(
-        psd.starts_with("frequency_hz,centre,front,rear,centre_lat:lateral,"),
+        psd.starts_with(
+            "frequency_hz,centre_m2_per_s4_hz,front_m2_per_s4_hz,rear_m2_per_s4_hz,\
+             centre_lat:lateral_m2_per_s4_hz,"
+        ),
         "{psd}"
     );
     let sweep = ok(&["sweep", "--model", "rigid3d", "--speed", "100:140:20"]);

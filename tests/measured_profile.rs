@@ -155,3 +155,60 @@ fn a_channel_the_profile_lacks_and_a_length_beyond_it_are_refused() {
         (100.0 / 0.03f64).floor() as usize
     );
 }
+
+#[test]
+fn welch_on_a_profile_finds_its_spectrum_and_its_table_drives_the_vehicle_alike() {
+    use railvib::model_runtime::timedomain::BandLimited;
+    use railvib::model_runtime::track::TableSpectrum;
+    use railvib::model_runtime::{OreB176, Prepared, RmsMethod, RmsOptions, TrackSpectrum};
+    // 20 km of ORE B176 (high) on the 5 cm grid, wavelengths 1-200 m.
+    let opts = SimulationOptions::default().profile;
+    let ore = OreB176::default();
+    let realisation = Profile::generate(&ore, 20_000.0, &opts).unwrap();
+    let mut text = "distance [m], level [mm]\n".to_string();
+    for (i, z) in realisation.z.iter().enumerate().take(400_001) {
+        let _ = writeln!(text, "{:.3}, {:.12e}", i as f64 * opts.dx, z * 1e3);
+    }
+    let profile = MeasuredProfile::parse("ore.csv", &text).unwrap();
+    let est = profile.spectrum(Channel::Vertical, 204.8).unwrap();
+    assert_eq!((est.segment, est.segments), (4096, 194));
+    // Each octave's variance within 8 % of the spectrum's (about 97 independent segments
+    // and dozens of bins per octave: a few per cent of scatter).
+    let phi = |n: f64| 2.0 * ore.wavenumber_psd(2.0 * std::f64::consts::PI * n);
+    let dn = est.wavenumber[1] - est.wavenumber[0];
+    let mut lo = 1.0 / 128.0;
+    while lo < 0.5 {
+        let band = |n: &f64| *n >= lo && *n < 2.0 * lo;
+        let (mut measured, mut expected) = (0.0, 0.0);
+        for (n, p) in est.wavenumber.iter().zip(&est.psd).filter(|(n, _)| band(n)) {
+            measured += p * dn;
+            expected += phi(*n) * dn;
+        }
+        assert!(
+            (measured / expected - 1.0).abs() < 0.08,
+            "octave from {lo} 1/m: {measured} vs {expected}"
+        );
+        lo *= 2.0;
+    }
+    // The table reads back as a spectrum; the vehicle's RMS on it is the realised band's.
+    let table = TableSpectrum::parse("est", &est.table("ore.csv")).unwrap();
+    let quad = RmsOptions {
+        method: RmsMethod::Quadrature,
+        ..Default::default()
+    };
+    let band = BandLimited {
+        inner: &ore,
+        lambda_min: opts.lambda_min,
+        lambda_max: opts.lambda_max,
+    };
+    let rigid = Prepared::new(railvib::models::find("rigid").unwrap(), &[]).unwrap();
+    let on_table = rigid.rms(&table, kmh(160.0), &quad).unwrap().rms;
+    let on_band = rigid.rms(&band, kmh(160.0), &quad).unwrap().rms;
+    for (t, b) in on_table.iter().zip(&on_band) {
+        assert!((t / b - 1.0).abs() < 0.05, "{t} vs {b}");
+    }
+    // A segment longer than the profile, or shorter than 16 rows, is refused.
+    assert!(profile.spectrum(Channel::Vertical, 30_000.0).is_err());
+    assert!(profile.spectrum(Channel::Vertical, 0.5).is_err());
+    assert!(profile.spectrum(Channel::Alignment, 200.0).is_err());
+}

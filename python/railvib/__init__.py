@@ -13,7 +13,7 @@ bit: both parse their arguments with the same parsers and call the same runtime.
 0.1247
 """
 
-from __future__ import annotations
+from __future__ import annotations as _annotations
 
 import json as _json
 import numbers as _numbers
@@ -27,10 +27,20 @@ from typing import Union as _Union
 
 import numpy as _np
 
-from . import _native
+from . import _figure, _native
 from ._native import AnalysisError, ModelError
 
-__all__ = ["load", "models", "Model", "ModelError", "AnalysisError", "DEFAULT_TRACK", "__version__"]
+__all__ = [
+    "load",
+    "models",
+    "explain",
+    "profile_spectrum",
+    "Model",
+    "ModelError",
+    "AnalysisError",
+    "DEFAULT_TRACK",
+    "__version__",
+]
 
 #: The package's version, the command line's (``railvib --version``).
 __version__: str = _native.version()
@@ -40,6 +50,10 @@ DEFAULT_TRACK = "ore-b176-high"
 
 _Set = _Optional[_Mapping[str, float]]
 
+#: ``track_file``: a table's path (the vertical level), or ``{channel: path}`` with the
+#: channels ``vertical`` (required), ``cross-level`` and ``alignment``.
+_TrackFile = _Optional[_Union[str, "_os.PathLike[str]", _Mapping[str, _Union[str, "_os.PathLike[str]"]]]]
+
 
 def _set(values: _Set) -> _List[tuple]:
     """The overrides as (name, value) pairs, in the order given."""
@@ -48,6 +62,27 @@ def _set(values: _Set) -> _List[tuple]:
     if not isinstance(values, _Mapping):
         raise ValueError("set: a dict of parameter name to value (SI units)")
     return [(str(k), float(v)) for k, v in values.items()]
+
+
+def _track(track: str, track_file: _TrackFile) -> "_native.NativeTrack":
+    """The track: the spectrum named ``track``, or the tables of ``track_file`` (as
+    ``--track-file [CHANNEL=]FILE``: each file read and checked, the vertical level's
+    required), not both."""
+    if track_file is None:
+        return _native.track(str(track), None)
+    if track != DEFAULT_TRACK:
+        raise ValueError(f"track `{track}` and track_file: give one, a spectrum by name or tables")
+    if isinstance(track_file, _Mapping):
+        if not track_file:
+            raise ValueError("track_file: an empty dict; give {\"vertical\": FILE} at least")
+        files = [(str(c), _os.fspath(p)) for c, p in track_file.items()]
+    elif isinstance(track_file, (str, _os.PathLike)):
+        files = [(None, _os.fspath(track_file))]
+    else:
+        raise TypeError(
+            f"track_file: a path or a dict of channel to path, not {type(track_file).__name__}"
+        )
+    return _native.track(DEFAULT_TRACK, files)
 
 
 def _number(value, name: str) -> float:
@@ -70,6 +105,34 @@ def models() -> _List[str]:
     return list(_native.models())
 
 
+def explain(code: _Optional[str] = None) -> str:
+    """What an error or warning code of the vehicle DSL means, with an erroneous example and
+    its correction: the text ``railvib explain CODE`` prints (``"E0015"``, ``"W0001"``;
+    leading zeros, and an error's ``E``, may be left out). Without a code, every code with its
+    title, one a line. A code that is none raises ``ValueError`` with the command's message.
+    """
+    if code is not None and not isinstance(code, str):
+        raise TypeError(f"code: a str such as \"E0015\", not {type(code).__name__} {code!r}")
+    return _native.explain(code)
+
+
+def profile_spectrum(
+    path: _Union[str, "_os.PathLike[str]"], channel: str = "vertical", segment_m: float = 204.8
+) -> dict:
+    """Welch's estimate of one channel of the measured profile in ``path``, as ``railvib psd
+    --from-profile`` makes it: the profile resampled at its mean spacing, Hann segments of
+    about ``segment_m`` metres (a power of two of samples), half overlap.
+
+    A dict: ``wavenumber_per_m`` and ``psd`` (one-sided per cycle/m: m^2/(1/m), rad^2/(1/m)
+    for the ``cross-level``), 1-D float arrays, and ``table``, the text a ``track_file``
+    reads (the command's output).
+    """
+    if not isinstance(channel, str):
+        raise TypeError(f"channel: a str such as \"vertical\", not {type(channel).__name__}")
+    n, psd, table = _native.profile_spectrum(_os.fspath(path), channel, _number(segment_m, "segment_m"))
+    return {"wavenumber_per_m": _np.asarray(n, dtype=float), "psd": _np.asarray(psd, dtype=float), "table": table}
+
+
 def load(name_or_path: _Union[str, "_os.PathLike[str]"]) -> "Model":
     """A vehicle: a compiled model by name, or the path of a vehicle file (``.rv``).
 
@@ -89,6 +152,11 @@ class Model:
     the defaults; derived parameters follow. An unknown or derived name, or a speed outside
     the allowed range, raises ``ValueError`` with the command line's message (values named as
     this API's arguments); a model that cannot be analysed raises :class:`AnalysisError`.
+    Every analysis on a random track takes ``track`` (a spectrum by name) or, instead,
+    ``track_file``: tabulated spectra as ``--track-file [CHANNEL=]FILE`` reads them, a path
+    (the vertical level) or ``{"vertical": path, "cross-level": path, "alignment": path}``
+    (the vertical level required, the others where the vehicle sees them); a table clipped
+    to the wavelengths 0.1-1000 m is said by a ``UserWarning``.
     """
 
     __slots__ = ("_m",)
@@ -187,6 +255,7 @@ class Model:
         weighting: _Optional[str] = None,
         method: str = "auto",
         allow_unconverged: bool = False,
+        track_file: _TrackFile = None,
     ) -> _Dict[str, float]:
         """RMS acceleration (m/s^2) in each output's direction at ``speed_kmh`` (km/h).
 
@@ -200,7 +269,8 @@ class Model:
         an ``AnalysisError`` naming it. Equal bit for bit to ``railvib rms --format json``.
         """
         values = self._m.rms(
-            _number(speed_kmh, "speed_kmh"), _set(set), track, weighting, method, bool(allow_unconverged)
+            _number(speed_kmh, "speed_kmh"), _set(set), _track(track, track_file), weighting, method,
+            bool(allow_unconverged),
         )
         return dict(zip(self.outputs, values))
 
@@ -212,6 +282,7 @@ class Model:
         set: _Set = None,
         track: str = DEFAULT_TRACK,
         weighting: _Optional[str] = None,
+        track_file: _TrackFile = None,
     ) -> _Dict[str, _np.ndarray]:
         """The acceleration PSD at every output at ``speed_kmh`` (km/h), one-sided per Hz ((m/s^2)^2/Hz);
         with ``weighting`` (as ``rms``'s) that of the weighted acceleration.
@@ -219,8 +290,51 @@ class Model:
         A dict of 1-D float arrays: ``frequency_hz`` (``0, df, .., fmax``) and each output,
         as ``railvib psd`` writes them; its integral over frequency is the variance.
         """
-        freqs, values = self._m.psd(_number(speed_kmh, "speed_kmh"), _number(fmax, "fmax"), _number(df, "df"), _set(set), track, weighting)
+        freqs, values = self._m.psd(_number(speed_kmh, "speed_kmh"), _number(fmax, "fmax"), _number(df, "df"), _set(set),
+            _track(track, track_file), weighting,
+        )
         return _columns("frequency_hz", freqs, self.outputs, values)
+
+    def frf(
+        self,
+        speed_kmh: _Optional[float] = None,
+        fmax: float = 20.0,
+        df: float = 0.01,
+        set: _Set = None,
+        quantity: str = "displacement",
+    ) -> dict:
+        """The frequency responses of every output on ``0, df, .., fmax`` Hz, as ``railvib frf
+        --format json``: per input and, at ``speed_kmh`` (km/h), to the whole track of each
+        channel (every wheel's input delayed).
+
+        ``quantity``: ``"displacement"`` (the output's displacement per unit input, a
+        transmissibility: m/m, m/rad for the cross-level) or ``"acceleration"`` ((m/s^2) per
+        unit input). A dict: ``model``, ``speed_kmh`` (``None`` without one), ``quantity``,
+        ``frequency_hz`` (1-D float array) and ``outputs``: ``{OUTPUT: {OF: {"unit",
+        "magnitude", "phase_deg"}}}`` with ``OF`` each input (``m.inputs``) and, at a speed,
+        ``track`` (the vertical level) and ``track:cross-level``, ``track:alignment``; the
+        magnitudes and phases (degrees, -180 to 180) 1-D float arrays.
+        """
+        speed = None if speed_kmh is None else _number(speed_kmh, "speed_kmh")
+        if not isinstance(quantity, str):
+            raise TypeError(f"quantity: \"displacement\" or \"acceleration\", not {quantity!r}")
+        freqs, responses = self._m.frf(
+            speed, _number(fmax, "fmax"), _number(df, "df"), _set(set), quantity
+        )
+        outputs: _Dict[str, dict] = {}
+        for output, of, unit, magnitude, phase in responses:
+            outputs.setdefault(output, {})[of] = {
+                "unit": unit,
+                "magnitude": _np.array(magnitude, dtype=_np.float64),
+                "phase_deg": _np.array(phase, dtype=_np.float64),
+            }
+        return {
+            "model": self.name,
+            "speed_kmh": speed,
+            "quantity": quantity,
+            "frequency_hz": _np.array(freqs, dtype=_np.float64),
+            "outputs": outputs,
+        }
 
     def sweep(
         self,
@@ -229,6 +343,7 @@ class Model:
         track: str = DEFAULT_TRACK,
         method: str = "auto",
         weighting: _Optional[str] = None,
+        track_file: _TrackFile = None,
     ) -> _Dict[str, _np.ndarray]:
         """RMS at every output over the speeds (km/h), on all cores; with ``weighting`` (as
         ``rms``'s) the weighted RMS.
@@ -239,7 +354,7 @@ class Model:
         if isinstance(speeds_kmh, (str, bytes)):
             raise TypeError(f"speeds_kmh: numbers, not str {speeds_kmh!r}")
         speeds = [_number(v, "speeds_kmh") for v in _np.asarray(speeds_kmh, dtype=object).ravel()]
-        values = self._m.sweep(speeds, _set(set), track, method, weighting)
+        values = self._m.sweep(speeds, _set(set), _track(track, track_file), method, weighting)
         return _columns("speed_kmh", speeds, self.outputs, values)
 
     def comfort(
@@ -250,6 +365,7 @@ class Model:
         track: str = DEFAULT_TRACK,
         points: int = 53,
         percentile: str = "exact",
+        track_file: _TrackFile = None,
     ) -> dict:
         """Ride comfort at every output and along the carbody at ``speed_kmh`` (km/h), as ``railvib comfort --format json``.
 
@@ -270,7 +386,8 @@ class Model:
         directions, by the bandwidth: ``"positions_m"``, ``"n_mv"``, ``"a_xp95"``, ..., ``"worst"``).
         """
         text = self._m.comfort(
-            _number(speed_kmh, "speed_kmh"), weighting, _set(set), track, int(points), str(percentile)
+            _number(speed_kmh, "speed_kmh"), weighting, _set(set), _track(track, track_file), int(points),
+            str(percentile),
         )
         return _json.loads(text)
 
@@ -283,6 +400,7 @@ class Model:
         body: _Optional[str] = None,
         points: int = 53,
         percentile: str = "exact",
+        track_file: _TrackFile = None,
     ) -> dict:
         """A comfort map over ``speeds_kmh`` (km/h), as ``railvib comfort --speed A:B:STEP --format json``.
 
@@ -292,7 +410,7 @@ class Model:
         output's by default; the bandwidth's percentiles) at each speed.
         """
         text = self._m.comfort_map(
-            [float(v) for v in speeds_kmh], weighting, _set(set), track,
+            [float(v) for v in speeds_kmh], weighting, _set(set), _track(track, track_file),
             None if body is None else str(body), int(points), str(percentile),
         )
         return _json.loads(text)
@@ -307,6 +425,7 @@ class Model:
         floor: str = "seat_floor",
         seat_pan: str = "seat_pan",
         seat_back: str = "seat_back",
+        track_file: _TrackFile = None,
     ) -> dict:
         """EN 12299's complete method at ``speed_kmh`` (km/h), as ``railvib comfort --method complete --format json``.
 
@@ -319,32 +438,109 @@ class Model:
         points as ``comfort``'s ``"floor"`` names them (the defaults are ``seated3d.rv``'s).
         """
         text = self._m.comfort_complete(
-            _number(speed_kmh, "speed_kmh"), weighting, _set(set), track, str(percentile),
+            _number(speed_kmh, "speed_kmh"), weighting, _set(set), _track(track, track_file), str(percentile),
             str(floor), str(seat_pan), str(seat_back),
         )
         return _json.loads(text)
 
+    def plot(
+        self,
+        kind: str,
+        out: _Union[str, "_os.PathLike[str]", None] = None,
+        *,
+        speed_kmh: _Optional[float] = None,
+        speeds_kmh: _Optional[_Sequence[float]] = None,
+        fmax: float = 20.0,
+        df: float = 0.01,
+        set: _Set = None,
+        track: str = DEFAULT_TRACK,
+        track_file: _TrackFile = None,
+        weighting: _Optional[str] = None,
+        count: int = 6,
+        along: _Optional[str] = None,
+    ):
+        """The figure ``kind`` of ``railvib plot KIND``: ``"frf"`` (frequency responses;
+        ``speed_kmh`` adds the whole track's), ``"psd"`` (acceleration PSDs at ``speed_kmh``,
+        ``weighting``-weighted when given), ``"rms-speed"`` (RMS against ``speeds_kmh``),
+        ``"modes"`` (the ``count`` lowest mode shapes, at most 12) or ``"comfort"`` (EN 12299's
+        N_MV along ``along``, the first output's body by default, at ``speed_kmh``; ``weighting``
+        Wb's variant on z), on ``0, df, .., fmax`` Hz for frf and psd.
+
+        With ``out`` (``.svg``, or ``.png``: 16 cm at 300 dpi) the figure is written there,
+        atomically, the same file as ``railvib plot KIND --out`` writes, and ``None``
+        returned. Without it, a ``matplotlib.figure.Figure`` drawn from the same data (the
+        same panels, curves, labels, log axes and bands; matplotlib's look); ``ImportError``
+        when matplotlib is not installed (``pip install matplotlib``).
+        """
+        if not isinstance(kind, str):
+            raise TypeError(f"kind: frf, psd, rms-speed, modes or comfort, not {kind!r}")
+        speed = None if speed_kmh is None else _number(speed_kmh, "speed_kmh")
+        if isinstance(speeds_kmh, (str, bytes)):
+            raise TypeError(f"speeds_kmh: numbers, not str {speeds_kmh!r}")
+        speeds = None if speeds_kmh is None else [
+            _number(v, "speeds_kmh") for v in _np.asarray(speeds_kmh, dtype=object).ravel()
+        ]
+        if kind == "rms-speed" and speed is not None:
+            raise ValueError("plot rms-speed: give speeds_kmh, the speeds of its curves, not speed_kmh")
+        if kind != "rms-speed" and speeds is not None:
+            raise ValueError(f"plot {kind}: speeds_kmh goes with rms-speed; give speed_kmh, one speed")
+        if isinstance(count, bool) or not isinstance(count, _numbers.Integral) or count < 0:
+            raise ValueError(f"count {count!r}: a non-negative integer")
+        native_track = _track(track, track_file)
+        if out is None:
+            try:
+                from matplotlib.figure import Figure
+            except ImportError as e:
+                raise ImportError(
+                    "Model.plot without out draws with matplotlib, which is not installed: "
+                    "pip install matplotlib, or give out=\"figure.svg\""
+                ) from e
+        data = self._m.plot(
+            kind, None if out is None else _os.fspath(out), speed, speeds, _number(fmax, "fmax"),
+            _number(df, "df"), _set(set), native_track, weighting, int(count), along,
+        )
+        if out is not None:
+            return None
+        return _figure.matplotlib_figure(Figure, *data)
+
     def simulate(
         self,
         speed_kmh: float,
-        length_m: float,
+        length_m: _Optional[float] = None,
         seed: int = 1,
         set: _Set = None,
         track: str = DEFAULT_TRACK,
+        track_file: _TrackFile = None,
+        track_profile: _Optional[_Union[str, "_os.PathLike[str]"]] = None,
     ) -> _Dict[str, _np.ndarray]:
-        """A time-domain run at ``speed_kmh`` (km/h) over ``length_m`` metres of a seeded random track.
+        """A time-domain run at ``speed_kmh`` (km/h) over ``length_m`` metres of a seeded random
+        track, or of the measured profile in the file ``track_profile``.
 
-        Newmark integration with dt = 1 ms, recorded after a 20 s run-in.
+        Newmark integration with dt = 1 ms. On a random track the record starts after a 20 s
+        run-in; on a measured profile the vehicle starts on level track at its first row and
+        every step is recorded (all of the profile when ``length_m`` is None; the file's format
+        is ``railvib simulate --track-profile``'s).
 
         A dict of 1-D float arrays: ``time_s``, each output's acceleration (m/s^2) and
-        ``track:INPUT``, the track height under each input (m); the same histories as
-        ``railvib simulate --seed SEED --sample-rate 1000 --out``.
+        ``track:INPUT``, the track under each input column (m, rad for a cross-level); the same
+        histories as ``railvib simulate --seed SEED --sample-rate 1000 --out`` (or
+        ``--track-profile FILE``).
         """
         if isinstance(seed, bool) or int(seed) != seed or seed < 0:
             raise ValueError(f"seed {seed}: a non-negative integer")
-        time, outputs, inputs = self._m.simulate(
-            _number(speed_kmh, "speed_kmh"), _number(length_m, "length_m"), int(seed), _set(set), track
-        )
+        length = None if length_m is None else _number(length_m, "length_m")
+        if track_profile is not None:
+            if seed != 1 or track != DEFAULT_TRACK or track_file is not None:
+                raise ValueError("track_profile is the track: no seed, track or track_file beside it")
+            time, outputs, inputs = self._m.simulate_profile(
+                _number(speed_kmh, "speed_kmh"), _os.fspath(track_profile), length, _set(set)
+            )
+        else:
+            if length is None:
+                raise TypeError("simulate() needs length_m on a random track")
+            time, outputs, inputs = self._m.simulate(
+                _number(speed_kmh, "speed_kmh"), length, int(seed), _set(set), _track(track, track_file),
+            )
         out = _columns("time_s", time, self.outputs, outputs)
         out.update(_columns("time_s", time, [f"track:{n}" for n in self.inputs], inputs))
         return out
@@ -418,6 +614,7 @@ class Model:
         constraint: _Optional[str] = None,
         threshold: float = 0.0,
         along: _Optional[str] = None,
+        track_file: _TrackFile = None,
     ) -> dict:
         """The design parameters in a box that minimise an RMS or N_MV or maximise the critical
         speed, as ``railvib optimize --param NAME=A:B ..``.
@@ -457,7 +654,7 @@ class Model:
         else:
             raise ValueError(f"objective `{objective}`: `rms`, `n_mv` or `critical_speed`")
         optimum, value, evaluations, converged, vcrit, met = self._m.optimize(
-            bounds, output, speeds, aggregate, _set(set), track, weighting, constraint,
+            bounds, output, speeds, aggregate, _set(set), _track(track, track_file), weighting, constraint,
             float(threshold), search, objective == "n_mv", along,
         )
         out = {

@@ -135,3 +135,34 @@ def test_a_files_warnings_are_those_of_check(cli):
     (only,) = model.warnings
     assert (only["code"], only["severity"], only["primary"]["line"]) == ("W0001", "warning", 7)
     assert railvib.load("rigid").warnings == []
+
+
+@pytest.mark.parametrize(
+    "model, call, cli_args, python_terms",
+    [
+        # The runtime's advice names the argument to change: Python's, not the flag.
+        ("rigid3d", lambda m: m.rms(160.0, track="fra-4"), ["rms", "--speed", "160", "--track", "fra-4"],
+         'track="ore-b176-high"'),
+        (SDOF, lambda m: m.rms(100.0, set={"c": 1e-6}, method="quadrature"),
+         ["rms", "--speed", "100", "--set", "c=1e-6", "--method", "quadrature"], "allow_unconverged=True"),
+    ],
+)
+def test_the_runtime_s_advice_is_in_python_terms(cli, model, call, cli_args, python_terms):
+    with pytest.raises(ValueError) as e:
+        call(railvib.load(model))
+    message = str(e.value)
+    assert python_terms in message and "--" not in message, message
+    done = cli.run(cli_args[0], "--model", model, *cli_args[1:])
+    assert done.returncode != 0 and "--" in done.stderr.split("error: ", 1)[-1]
+    # The same reason up to the advice.
+    assert message.split("`")[0] in done.stderr, (message, done.stderr)
+
+
+def test_a_model_that_needs_a_speed_says_how_to_give_it_in_python_terms(root):
+    bogie = railvib.load(str(root / "examples/bogie.rv"))
+    with pytest.raises(ValueError) as e:
+        bogie.modes()
+    message = str(e.value)
+    assert 'set={"speed": 50}' in message and "--" not in message, message
+    # Given so, it answers.
+    assert bogie.modes(set={"speed": 50.0})[0]["frequency_hz"] > 0

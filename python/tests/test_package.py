@@ -5,6 +5,7 @@ import importlib.resources
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import railvib
@@ -57,15 +58,19 @@ def test_defaults_equal_the_command_line_s(cli, tmp_path):
     assert done.returncode == 0, done.stderr
     lines = out.read_text().strip().splitlines()
     centre = [float(line.split(",")[lines[0].split(",").index("centre_m_s2")]) for line in lines[1:]]
-    assert m.simulate(160.0, 50.0)["centre"].tolist() == centre
+    # CSV writes 10 significant digits.
+    assert np.allclose(m.simulate(160.0, 50.0)["centre"], centre, rtol=5e-10, atol=0.0)
     header, rows = cli.csv("psd", "--model", "rigid", "--speed", "160")
     assert m.psd(160.0)["frequency_hz"].tolist() == [r[0] for r in rows]
 
 
 def test_the_namespace_is_the_api_and_arguments_are_typed():
     assert railvib.__version__ == "0.1.0"
+    # Exactly the public names: nothing imported (not even `annotations`) leaks.
     public = {n for n in dir(railvib) if not n.startswith("_")}
-    assert public == set(railvib.__all__) - {"__version__"} | {"annotations"}, public
+    assert public == set(railvib.__all__) - {"__version__"}, public
+    assert len(railvib.__all__) == len(set(railvib.__all__))
+    assert all(hasattr(railvib, n) for n in railvib.__all__)
     m = railvib.load("rigid")
     for bad in ("200", True, None):
         with pytest.raises(TypeError, match="speed_kmh"):
@@ -76,3 +81,19 @@ def test_the_namespace_is_the_api_and_arguments_are_typed():
         m.sweep("100")
     # Weighted PSD and sweep, as the command line's --weighting.
     assert m.sweep([100.0], weighting="wb-en12299")["front"][0] == m.rms(100.0, weighting="wb-en12299")["front"]
+
+
+def test_the_stubs_list_every_native_function_and_method():
+    import ast
+
+    from railvib import _native
+
+    stub = ast.parse((importlib.resources.files("railvib") / "_native.pyi").read_text())
+    functions = {n.name for n in stub.body if isinstance(n, ast.FunctionDef)}
+    classes = {n.name: {m.name for m in n.body if isinstance(m, ast.FunctionDef)}
+               for n in stub.body if isinstance(n, ast.ClassDef)}
+    native = {n for n in dir(_native) if not n.startswith("_")}
+    assert functions | set(classes) == native, native ^ (functions | set(classes))
+    for name in ("NativeModel", "NativeTrack"):
+        methods = {n for n in dir(getattr(_native, name)) if not n.startswith("_")}
+        assert classes[name] == methods, (name, methods ^ classes[name])

@@ -92,11 +92,14 @@ def test_modes_equal_the_cli(flexible, cli):
 def test_psd_equals_the_cli(flexible, cli):
     got = flexible.psd(200.0, fmax=5.0, df=0.05)
     header, rows = cli.csv("psd", "--model", "flexible", "--speed", "200", "--fmax", "5", "--df", "0.05")
-    assert header == ["frequency_hz", "centre", "front", "rear"]
+    outputs = ["centre", "front", "rear"]
+    assert header == ["frequency_hz"] + [o + "_m2_per_s4_hz" for o in outputs]
     table = np.array(rows)
     assert got["frequency_hz"].shape == (101,) and got["centre"].dtype == np.float64
-    for k, name in enumerate(header):
-        assert got[name].tolist() == table[:, k].tolist(), name
+    assert got["frequency_hz"].tolist() == table[:, 0].tolist()
+    # CSV writes 10 significant digits.
+    for k, name in enumerate(outputs, start=1):
+        assert np.allclose(got[name], table[:, k], rtol=5e-10, atol=0.0), name
     # The default grid, the command line's: 0 to 20 Hz by 0.01 Hz.
     assert flexible.psd(200.0)["frequency_hz"].shape == (2001,)
 
@@ -137,10 +140,11 @@ def test_simulate_equals_the_cli(flexible, cli, tmp_path):
     steps = table.shape[0]
     assert got["time_s"].shape == (steps,) and got["time_s"].dtype == np.float64
     assert got["time_s"].tolist() == table[:, 0].tolist()
+    # CSV writes 10 significant digits.
     for name in flexible.outputs:
-        assert got[name].tolist() == table[:, header.index(f"{name}_m_s2")].tolist(), name
+        assert np.allclose(got[name], table[:, header.index(f"{name}_m_s2")], rtol=5e-10, atol=0.0), name
     for name in flexible.inputs:
-        assert got[f"track:{name}"].tolist() == table[:, header.index(f"{name}_m")].tolist()
+        assert np.allclose(got[f"track:{name}"], table[:, header.index(f"{name}_m")], rtol=5e-10, atol=0.0)
     # The seed is the track's: another gives another history, the same gives the same.
     again = flexible.simulate(160.0, 200.0, seed=3)
     other = flexible.simulate(160.0, 200.0, seed=4)

@@ -17,6 +17,7 @@ use super::error::CliError;
 use super::loaded::{print, Loaded};
 use super::progress::Progress;
 use super::spec;
+use crate::output::sig;
 
 /// Ride comfort at every output and along the carbody: RMS, weighted RMS, N_MV, Sperling Wz.
 #[derive(Debug, Args)]
@@ -106,8 +107,15 @@ impl ComfortArgs {
                 for ((x, c), (a, n)) in rows.zip(f.a_p95.iter().zip(&f.n_mv)) {
                     let _ = writeln!(
                         t,
-                        "{x},{},{},{},{},{},{},{},{n}",
-                        c.rms, c.weighted_rms, c.n_mv, c.wz, a[0], a[1], a[2]
+                        "{x},{},{},{},{},{},{},{},{}",
+                        sig(c.rms),
+                        sig(c.weighted_rms),
+                        sig(c.n_mv),
+                        sig(c.wz),
+                        sig(a[0]),
+                        sig(a[1]),
+                        sig(a[2]),
+                        sig(*n)
                     );
                 }
                 t
@@ -224,16 +232,16 @@ impl ComfortArgs {
                     "speed_kmh,n_va,n_vd,a_zp95_m_s2,a_ya95_m_s2,a_za95_m_s2,a_xd95_m_s2,\
                      a_xp50_m_s2,a_yp50_m_s2,a_zp50_m_s2,a_yp95_m_s2\n\
                      {speed},{},{},{},{},{},{},{},{},{},{}\n",
-                    c.n_va,
-                    c.n_vd,
-                    z.p95,
-                    ay.p95,
-                    az.p95,
-                    c.seat_back.p95,
-                    x.p50,
-                    y.p50,
-                    z.p50,
-                    y.p95
+                    sig(c.n_va),
+                    sig(c.n_vd),
+                    sig(z.p95),
+                    sig(ay.p95),
+                    sig(az.p95),
+                    sig(c.seat_back.p95),
+                    sig(x.p50),
+                    sig(y.p50),
+                    sig(z.p50),
+                    sig(y.p95)
                 )
             }
             Format::Table => complete_table(&p, speed, &track, seat, &c),

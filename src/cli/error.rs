@@ -11,7 +11,7 @@ pub enum CliError {
     #[error("{0}")]
     Usage(String),
     /// A request the library refused (exit 2) or could not answer (exit 1); values out of
-    /// range are named by their flags.
+    /// range and track tables are named by their flags.
     #[error("{}", message(.0))]
     Request(#[from] request::Error),
     /// An output could not be written (exit 1); the error names it.
@@ -27,7 +27,7 @@ pub enum CliError {
 }
 
 /// The library's message, values out of range named by their flags:
-/// `--fmax -1 --df 0.01: need ..`.
+/// `--fmax -1 --df 0.01: need ..`, track tables by `--track-file`.
 fn message(e: &request::Error) -> String {
     match e {
         request::Error::OutOfRange { values, need } => {
@@ -37,6 +37,7 @@ fn message(e: &request::Error) -> String {
                 .collect();
             format!("{}: {need}", given.join(" "))
         }
+        request::Error::TrackFile(e) => e.message("--track-file", "`FILE` or `vertical=FILE`"),
         e => e.to_string(),
     }
 }

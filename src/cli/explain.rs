@@ -1,10 +1,8 @@
 //! `railvib explain`: what an error or warning code of the DSL means, with an erroneous
-//! example and its correction (as `rustc --explain`), or the list of codes.
-
-use std::fmt::Write as _;
+//! example and its correction (as `rustc --explain`), or the list of codes; the text is the
+//! library's ([`crate::request::explain`]), which Python's `railvib.explain` returns too.
 
 use clap::Args;
-use model_frontend::{Code, Severity};
 
 use super::error::CliError;
 use super::loaded::print;
@@ -21,24 +19,6 @@ pub struct ExplainArgs {
 impl ExplainArgs {
     /// Runs the command.
     pub fn run(&self) -> Result<(), CliError> {
-        let Some(asked) = &self.code else {
-            let mut list = String::new();
-            for c in Code::ALL {
-                let _ = writeln!(list, "{c}  {}", c.title());
-            }
-            return print(&list);
-        };
-        let range = |s: Severity| {
-            let codes: Vec<Code> = Code::of(s).collect();
-            format!("{} to {}", codes[0], codes[codes.len() - 1])
-        };
-        let code = Code::parse(asked).ok_or_else(|| {
-            CliError::usage(format!(
-                "no code `{asked}`: codes are {} and {} (`railvib explain` lists them)",
-                range(Severity::Error),
-                range(Severity::Warning)
-            ))
-        })?;
-        print(code.explanation())
+        print(&crate::request::explain(self.code.as_deref())?)
     }
 }

@@ -1,6 +1,6 @@
 //! `railvib frf`: frequency response functions of every output, per input column and, at a
 //! running speed, to the whole track of each channel (the wheels' delays included):
-//! magnitude and phase, as CSV or JSON.
+//! magnitude and phase, as CSV or JSON (the responses named by the library's [`crate::frf`]).
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -8,15 +8,13 @@ use std::path::PathBuf;
 use clap::{Args, ValueEnum};
 use model_runtime::transmissibility::{frequency_response, FrequencyResponse};
 use model_runtime::{kmh, ModelInfo, Quantity};
-use nalgebra::Complex;
-
-type Complex64 = Complex<f64>;
-use serde_json::json;
 
 use super::args::ModelArgs;
 use super::error::CliError;
 use super::loaded::Loaded;
 use super::spec;
+use crate::frf::{frf_json, responses};
+use crate::output::sig;
 use crate::request::frequencies;
 
 /// Frequency responses of every output: per input and, at a speed, to the whole track.
@@ -83,51 +81,20 @@ impl FrfArgs {
     }
 }
 
-/// The unit of a response to an input in `unit` (`m` or `rad`).
-fn unit(quantity: Quantity, input: &str) -> String {
-    match quantity {
-        Quantity::Displacement => format!("m/{input}"),
-        Quantity::Acceleration => format!("m/s^2/{input}"),
-    }
-}
-
-/// Every response's name and series: `OUTPUT/INPUT` per input, `OUTPUT/track` (or
-/// `OUTPUT/track:CHANNEL` beside the vertical one) for the whole track.
-fn series<'r>(
-    info: &ModelInfo,
-    r: &'r FrequencyResponse,
-) -> Vec<(String, String, &'r [Complex64])> {
-    let mut out = Vec::new();
-    for o in 0..info.outputs.len() {
-        let name = info.output_label(o);
-        for (j, input) in info.inputs.iter().enumerate() {
-            let u = unit(r.quantity, info.channels[j].unit());
-            out.push((format!("{name}/{input}"), u, r.per_input[o][j].as_slice()));
-        }
-        for (c, total) in &r.total {
-            let track = match c {
-                model_frontend::Channel::Vertical => "track".to_string(),
-                c => format!("track:{}", c.name()),
-            };
-            let u = unit(r.quantity, c.unit());
-            out.push((format!("{name}/{track}"), u, total[o].as_slice()));
-        }
-    }
-    out
-}
-
 fn csv(info: &ModelInfo, r: &FrequencyResponse) -> String {
-    let all = series(info, r);
+    let all = responses(info, r);
     let mut t = "frequency_hz".to_string();
-    for (name, u, _) in &all {
+    for s in &all {
+        let (name, u) = (format!("{}/{}", s.output, s.of), &s.unit);
         let u = u.replace('/', "_per_").replace('^', "");
         let _ = write!(t, ",{name}:magnitude_{u},{name}:phase_deg");
     }
     t.push('\n');
     for (k, f) in r.freqs_hz.iter().enumerate() {
         let _ = write!(t, "{f}");
-        for (_, _, s) in &all {
-            let _ = write!(t, ",{:e},{}", s[k].norm(), s[k].arg().to_degrees());
+        for s in &all {
+            let z = s.values[k];
+            let _ = write!(t, ",{},{}", sig(z.norm()), sig(z.arg().to_degrees()));
         }
         t.push('\n');
     }
@@ -135,24 +102,7 @@ fn csv(info: &ModelInfo, r: &FrequencyResponse) -> String {
 }
 
 fn json(info: &ModelInfo, r: &FrequencyResponse, speed: Option<f64>) -> String {
-    let mut outputs = serde_json::Map::new();
-    for (name, u, s) in series(info, r) {
-        let (output, of) = name.split_once('/').unwrap_or((&name, ""));
-        let entry = outputs
-            .entry(output.to_string())
-            .or_insert_with(|| json!({}));
-        entry[of] = json!({
-            "unit": u,
-            "magnitude": s.iter().map(|z| z.norm()).collect::<Vec<_>>(),
-            "phase_deg": s.iter().map(|z| z.arg().to_degrees()).collect::<Vec<_>>(),
-        });
-    }
-    let quantity = match r.quantity {
-        Quantity::Displacement => "displacement",
-        Quantity::Acceleration => "acceleration",
-    };
-    let doc = json!({"model": info.name, "speed_kmh": speed, "quantity": quantity,
-        "frequency_hz": r.freqs_hz, "outputs": outputs});
+    let doc = frf_json(info, r, speed);
     format!(
         "{}\n",
         serde_json::to_string_pretty(&doc).unwrap_or_default()

@@ -116,7 +116,12 @@ pub(crate) fn print(content: &str) -> Result<(), CliError> {
 pub(crate) fn write_out(path: Option<&std::path::Path>, content: &str) -> Result<(), CliError> {
     emit(path, content)?;
     if let Some(p) = path {
-        let rows = content.lines().count().saturating_sub(1);
+        // The rows under the header, comments not counted.
+        let rows = content
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .count()
+            .saturating_sub(1);
         match content.trim_start().starts_with('{') {
             true => eprintln!("wrote {}", p.display()),
             false => eprintln!("wrote {rows} rows to {}", p.display()),

@@ -14,7 +14,6 @@ pub mod matrices;
 pub mod modes;
 pub mod optimize;
 pub mod plot;
-pub mod png;
 pub mod progress;
 pub mod psd;
 pub mod reproduce;
@@ -27,6 +26,7 @@ pub mod sweep;
 
 use clap::{Parser, Subcommand};
 
+pub use crate::png;
 pub use entry::main;
 pub use error::CliError;
 
@@ -56,7 +56,8 @@ pub enum Command {
     Modes(modes::ModesArgs),
     /// RMS acceleration (m/s^2) at every output, its gradient, or a weighted RMS.
     Rms(rms::RmsArgs),
-    /// CSV of the acceleration PSD at every output: one-sided, (m/s^2)^2/Hz, over Hz.
+    /// CSV of the acceleration PSD at every output: one-sided, (m/s^2)^2/Hz, over Hz; or a
+    /// measured profile's spectrum (--from-profile).
     Psd(psd::PsdArgs),
     /// Frequency responses of every output: per input and, at a speed, to the whole track.
     Frf(frf::FrfArgs),
@@ -72,7 +73,8 @@ pub enum Command {
     Optimize(optimize::OptimizeArgs),
     /// Ride comfort at every output and along the carbody: RMS, weighted RMS, N_MV, Sperling Wz.
     Comfort(comfort::ComfortArgs),
-    /// Time-domain simulation on a seeded random track: RMS summary and time histories (CSV).
+    /// Time-domain simulation on a seeded random track or a measured profile: RMS summary and
+    /// time histories (CSV).
     Simulate(simulate::SimulateArgs),
     /// Regenerate the paper's Figures 2 to 10 and Figures 11 to 17 beyond it (SVG and CSV)
     /// and report.md.
@@ -104,5 +106,16 @@ pub fn run(cli: Cli) -> Result<(), CliError> {
         Command::Reproduce(a) => a.run(),
         Command::Completions(a) => a.run(),
         Command::Man => shell::man(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    /// clap's own consistency checks of every argument (run in debug builds only when a
+    /// command is parsed: here for all of them).
+    #[test]
+    fn the_command_line_is_well_formed() {
+        use clap::CommandFactory;
+        super::Cli::command().debug_assert();
     }
 }

@@ -12,6 +12,7 @@ use serde_json::json;
 use super::args::{Format, ModelArgs};
 use super::error::CliError;
 use super::loaded::{print, Loaded};
+use crate::output::sig;
 
 /// Natural frequencies, damping ratios and the coordinates of the modes.
 #[derive(Debug, Args)]
@@ -57,7 +58,8 @@ impl ModesArgs {
                 for (i, m) in p.modes().iter().enumerate() {
                     for (d, z) in dofs.iter().zip(&m.shape) {
                         let (r, a) = polar(*z);
-                        let _ = writeln!(t, "{},{},{d},{r},{a}", i + 1, m.frequency_hz);
+                        let (f, r, a) = (sig(m.frequency_hz), sig(r), sig(a));
+                        let _ = writeln!(t, "{},{f},{d},{r},{a}", i + 1);
                     }
                 }
                 t
@@ -70,9 +72,9 @@ impl ModesArgs {
                     let _ = writeln!(
                         t,
                         "{},{},{},{},{},{},\"{}\"",
-                        m.frequency_hz,
-                        m.damped_hz,
-                        m.damping_ratio,
+                        sig(m.frequency_hz),
+                        sig(m.damped_hz),
+                        sig(m.damping_ratio),
                         dofs[m.dominant],
                         m.multiplicity,
                         m.defective,

@@ -20,6 +20,7 @@ use super::error::CliError;
 use super::loaded::{print, Loaded};
 use super::progress::Progress;
 use super::spec;
+use crate::output::sig;
 
 /// The parameter values in a box that minimise an RMS at one output or the largest over them.
 #[derive(Debug, Args)]
@@ -168,7 +169,7 @@ impl OptimizeArgs {
         )?;
         let text = match format {
             Format::Json => format!("{}\n", serde_json::to_string_pretty(&json!({"param": param, "optimum": o.value, "rms": o.rms})).unwrap_or_default()),
-            Format::Csv => format!("param,optimum,rms\n{param},{},{}\n", o.value, o.rms),
+            Format::Csv => format!("param,optimum,rms_m_s2\n{param},{},{}\n", sig(o.value), sig(o.rms)),
             Format::Table => format!(
                 "{param} = {:.6} minimises the RMS at `{output}` of `{}` at {speed} km/h: {:.6} m/s^2{}\n",
                 o.value,
@@ -300,7 +301,7 @@ impl OptimizeArgs {
             Format::Csv => {
                 let mut t = "param,optimum,at_bound\n".to_string();
                 for ((n, v), b) in o.optimum.iter().zip(&o.at_bound) {
-                    let _ = writeln!(t, "{n},{v},{b}");
+                    let _ = writeln!(t, "{n},{},{b}", sig(*v));
                 }
                 t
             }

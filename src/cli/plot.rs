@@ -163,12 +163,7 @@ impl PlotArgs {
                 comfort_figure(&l.prepared()?, body, (&track, &name), kmh(speed), vertical)?
             }
         };
-        let size = if figure.panels.len() == 1 {
-            (900, 520)
-        } else {
-            (560, 480)
-        };
-        let svg = crate::plot::render(&figure.title, &figure.panels, size)
+        let svg = crate::model_plots::svg(&figure)
             .map_err(|e| CliError::failure(format!("the figure: {e}")))?;
         let bytes = match format {
             Image::Svg => svg.into_bytes(),

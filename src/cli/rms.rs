@@ -12,6 +12,7 @@ use super::args::{AnalysisArgs, Format, WeightingArg};
 use super::error::CliError;
 use super::loaded::{print, Loaded};
 use super::spec;
+use crate::output::sig;
 
 /// RMS vertical acceleration (m/s^2) at every output.
 #[derive(Debug, Args)]
@@ -96,7 +97,13 @@ impl RmsArgs {
                 let mut t = "output,rms_m_s2,error_m_s2,method,direction\n".to_string();
                 for (o, name) in info.outputs.iter().enumerate() {
                     let d = info.directions[o].keyword();
-                    let _ = writeln!(t, "{name},{},{},{},{d}", r.rms[o], r.error[o], r.method);
+                    let _ = writeln!(
+                        t,
+                        "{name},{},{},{},{d}",
+                        sig(r.rms[o]),
+                        sig(r.error[o]),
+                        r.method
+                    );
                 }
                 t
             }

@@ -1,4 +1,4 @@
-//! `railvib simulate`: a time-domain run on a seeded track realisation.
+//! `railvib simulate`: a time-domain run on a seeded track realisation or a measured profile.
 
 use std::fmt::Write as _;
 use std::path::PathBuf;
@@ -13,8 +13,10 @@ use super::args::{Format, ModelArgs, TrackArgs};
 use super::error::CliError;
 use super::loaded::{print, Loaded};
 use super::spec;
+use crate::output::{sig, Sig};
 
-/// Time-domain simulation on a seeded random track: RMS summary and time histories (CSV).
+/// Time-domain simulation on a seeded random track or a measured profile: RMS summary and
+/// time histories (CSV).
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
     #[command(flatten)]
@@ -22,14 +24,25 @@ pub struct SimulateArgs {
     /// Speed in km/h.
     #[arg(long, allow_negative_numbers = true)]
     pub speed: f64,
-    /// Length of track recorded (m), after a 20 s run-in.
-    #[arg(long, allow_negative_numbers = true)]
-    pub length: f64,
+    /// Length of track recorded (m), after a 20 s run-in; on a measured profile, from its
+    /// first row (default: all of it), with no run-in.
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        required_unless_present = "track_profile"
+    )]
+    pub length: Option<f64>,
     /// Seed of the track realisation.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     #[command(flatten)]
     pub track: TrackArgs,
+    /// A measured profile instead of a random track: header `distance [m]`, then `level
+    /// [mm]` (or `left [mm]` and `right [mm]`, the rails), `cross-level [mrad]`, `alignment
+    /// [mm]` (m, cm, mm; rad, mrad); rows of numbers separated by commas or spaces. The
+    /// vehicle starts on level track at the first row.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["seed", "track", "track_file"])]
+    pub track_profile: Option<PathBuf>,
     /// Time step (s) of the Newmark integration.
     #[arg(long, default_value_t = 1e-3)]
     pub dt: f64,
@@ -49,7 +62,6 @@ impl SimulateArgs {
     pub fn run(&self) -> Result<(), CliError> {
         let r = self;
         let speed = spec::speed_kmh(r.speed)?;
-        crate::request::track_length(r.length)?;
         if !(r.dt.is_finite() && r.dt > 0.0 && r.dt <= 0.01) {
             return Err(CliError::usage(format!(
                 "--dt {}: a time step in seconds, 0 < dt <= 0.01",
@@ -65,17 +77,37 @@ impl SimulateArgs {
         }
         let loaded = Loaded::new(&r.model)?.at_speed(Some(speed))?;
         let (model, overrides) = (loaded.get(), loaded.overrides());
-        let track = r.track.spectrum()?;
-        let mut opts = SimulationOptions {
-            dt: r.dt,
-            ..Default::default()
-        };
-        opts.profile.seed = r.seed;
         let v = kmh(speed);
-        if r.out.is_some() {
-            check_csv_size(r, v, model.info())?;
-        }
-        let sim = model.simulate(&overrides, &track, v, r.length, &opts)?;
+        let (sim, length, track) = match &r.track_profile {
+            Some(path) => {
+                let profile = crate::request::measured_profile("--track-profile", path)?;
+                let (a, b) = profile.extent();
+                let length = r.length.unwrap_or(b - a);
+                crate::request::track_length(length)?;
+                if r.out.is_some() {
+                    check_csv_size(r, v, length, model.info())?;
+                }
+                let sim = model.simulate_measured(&overrides, &profile, v, Some(length), r.dt)?;
+                (sim, length, profile.describe())
+            }
+            None => {
+                let track = r.track.spectrum()?;
+                let length = r.length.unwrap_or_default();
+                crate::request::track_length(length)?;
+                let mut opts = SimulationOptions {
+                    dt: r.dt,
+                    ..Default::default()
+                };
+                opts.profile.seed = r.seed;
+                if r.out.is_some() {
+                    check_csv_size(r, v, length, model.info())?;
+                }
+                let sim = model.simulate(&overrides, &track, v, length, &opts)?;
+                let info = model.info();
+                let what = model_runtime::system::channels::describe(&track, &info.channels);
+                (sim, length, format!("{what} (seed {})", r.seed))
+            }
+        };
         let info = model.info();
         if let Some(path) = &r.out {
             let every = ((1.0 / r.sample_rate) / r.dt).round().max(1.0) as usize;
@@ -91,7 +123,7 @@ impl SimulateArgs {
             for k in (0..steps).step_by(every) {
                 let _ = write!(t, "{}", (k as f64 * sim.dt * 1e9).round() / 1e9);
                 for series in sim.inputs.iter().chain(&sim.acceleration) {
-                    let _ = write!(t, ",{:e}", series[k]);
+                    let _ = write!(t, ",{}", sig(series[k]));
                 }
                 t.push('\n');
             }
@@ -111,8 +143,9 @@ impl SimulateArgs {
                     wm.insert(o.clone(), json!(w));
                     nm.insert(o.clone(), json!(n));
                 }
-                let doc = json!({"model": info.name, "speed_kmh": speed, "rms": m, "seed": r.seed,
-                                 "length_m": r.length, "dt_s": r.dt, "track": model_runtime::system::channels::describe(&track, &info.channels),
+                let seed = r.track_profile.is_none().then_some(r.seed);
+                let doc = json!({"model": info.name, "speed_kmh": speed, "rms": m, "seed": seed,
+                                 "length_m": length, "dt_s": r.dt, "track": track,
                                  "weighted_rms": wm, "n_mv": nm});
                 format!(
                     "{}\n",
@@ -123,15 +156,14 @@ impl SimulateArgs {
                 let mut t = "output,rms_m_s2,weighted_rms_m_s2,n_mv\n".to_string();
                 for (o, c) in info.outputs.iter().zip(&comfort) {
                     let (v, w, n) = (c.rms, c.weighted_rms, c.n_mv);
-                    let n = n.map_or(String::new(), |n| n.to_string());
-                    let _ = writeln!(t, "{o},{v},{w},{n}");
+                    let _ = writeln!(t, "{o},{},{},{}", sig(v), sig(w), Sig(n));
                 }
                 t
             }
             Format::Table => {
                 let mut t = format!(
-                    "Simulated RMS acceleration of `{}` at {speed} km/h over {} m (seed {}, dt {} s) on {}\n",
-                    info.name, r.length, r.seed, r.dt, model_runtime::system::channels::describe(&track, &info.channels)
+                    "Simulated RMS acceleration of `{}` at {speed} km/h over {length} m (dt {} s) on {track}\n",
+                    info.name, r.dt
                 );
                 let _ = writeln!(
                     t,
@@ -161,10 +193,11 @@ pub const MAX_CSV_VALUES: f64 = (1u64 << 23) as f64;
 fn check_csv_size(
     r: &SimulateArgs,
     v: f64,
+    length: f64,
     info: &model_runtime::ModelInfo,
 ) -> Result<(), CliError> {
     let every = ((1.0 / r.sample_rate) / r.dt).round().max(1.0);
-    let rows = ((r.length / (v * r.dt)).floor() / every).ceil();
+    let rows = ((length / (v * r.dt)).floor() / every).ceil();
     let values = rows * (1 + info.inputs.len() + info.outputs.len()) as f64;
     if values > MAX_CSV_VALUES {
         return Err(CliError::usage(format!(

@@ -1,11 +1,12 @@
-//! Parsing of the CLI's value syntaxes (`NAME=VALUE`, `A:B:STEP`, `A:B`) and of
-//! `--track-file`; `--model`, `--track` and the numbers are the library's ([`crate::request`]).
+//! Parsing of the CLI's value syntaxes (`NAME=VALUE`, `A:B:STEP`, `A:B`, `[CHANNEL=]FILE`);
+//! `--model`, `--track`, the track tables and the numbers are the library's
+//! ([`crate::request`]).
 
 use std::path::Path;
 
+use crate::request;
 pub use crate::request::{model, number, speed_kmh, track, ModelRef};
-use model_runtime::track::TableSpectrum;
-use model_runtime::{Channel, Model, TrackChannels, TrackSpectrum};
+use model_runtime::{Channel, Model, TrackChannels};
 
 use super::error::CliError;
 
@@ -125,14 +126,12 @@ pub fn take_notes() -> Vec<String> {
         .unwrap_or_default()
 }
 
-/// The largest track file read (bytes): far more than a table of
-/// [`model_runtime::track::MAX_ROWS`] rows needs.
-const MAX_TRACK_FILE_BYTES: usize = 16 << 20;
-
 /// `--track-file [CHANNEL=]FILE`, each given once: a table per channel, the vertical level's
-/// required (the other channels' spectra are absent unless given).
+/// required (the other channels' spectra are absent unless given); the tables are read and
+/// checked by the library ([`crate::request::track_files`]), a table reaching beyond the band
+/// of wavelengths tables may cover clipped, with a note.
 pub fn track_files(args: &[String]) -> Result<TrackChannels, CliError> {
-    let mut tables: [Option<Box<dyn TrackSpectrum>>; 3] = [None, None, None];
+    let mut files = Vec::with_capacity(args.len());
     for arg in args {
         // A path may hold `=`: only a channel's name before it is a channel.
         let named = arg
@@ -147,51 +146,17 @@ pub fn track_files(args: &[String]) -> Result<TrackChannels, CliError> {
                 )));
             }
         }
-        let slot = &mut tables[channel.index()];
-        if slot.is_some() {
-            return Err(CliError::usage(format!(
-                "--track-file: the {channel} channel is given twice"
-            )));
-        }
-        let table = track_file(Path::new(path))?;
-        if table.is_angle() != (channel == Channel::CrossLevel) {
-            let (has, needs) = match table.is_angle() {
-                true => ("an angle's (rad^2)", "a length's (m^2, cm^2 or mm^2)"),
-                false => ("a length's", "an angle's (rad^2 or mrad^2)"),
-            };
-            return Err(CliError::usage(format!(
-                "--track-file `{arg}`: the table's PSD is {has}, the {channel} needs {needs}"
-            )));
-        }
-        *slot = Some(Box::new(table));
+        files.push(request::TrackFile {
+            channel,
+            path: Path::new(path),
+            given: arg,
+        });
     }
-    let [vertical, cross_level, alignment] = tables;
-    let vertical = vertical.ok_or_else(|| {
-        CliError::usage(
-            "--track-file: no table for the vertical level (`FILE` or `vertical=FILE`); the \
-             other channels come beside it",
-        )
-    })?;
-    Ok(TrackChannels::new(vertical, cross_level, alignment))
-}
-
-/// `--track-file`: a tabulated spectrum (see [`model_runtime::track::TableSpectrum`]); a
-/// table reaching beyond the band of wavelengths tables may cover is clipped, with a note.
-pub fn track_file(path: &Path) -> Result<TableSpectrum, CliError> {
-    let shown = path.display().to_string();
-    let text = model_frontend::read_text_at_most(path, MAX_TRACK_FILE_BYTES)
-        .map_err(|e| CliError::usage(format!("cannot read track file `{shown}`: {e}")))?;
-    let table = TableSpectrum::parse(&shown, &text)
-        .map_err(|e| CliError::usage(format!("track file `{shown}`: {e}")))?;
-    if let Some((short, long)) = table.clipped_from() {
-        eprintln!(
-            "note: track file `{shown}` covers wavelengths {short:.4e}-{long:.4e} m; only \
-             {}-{} m are used",
-            model_runtime::track::MIN_WAVELENGTH,
-            model_runtime::track::MAX_WAVELENGTH
-        );
+    let (track, notes) = request::track_files(&files)?;
+    for note in notes {
+        eprintln!("note: {note}");
     }
-    Ok(table)
+    Ok(track)
 }
 
 #[cfg(test)]

@@ -17,7 +17,7 @@ use super::args::{Format, ModelArgs};
 use super::error::CliError;
 use super::loaded::Loaded;
 use super::spec;
-use crate::output::emit;
+use crate::output::{emit, sig, Sig};
 use crate::stability_figure::{render_svg, StabilityFigure};
 
 /// Eigenvalues and the least damping ratio over a speed range, or the critical speed.
@@ -188,7 +188,9 @@ impl StabilityArgs {
                     let _ = writeln!(
                         t,
                         "{v},{},{},{}",
-                        l.damping_ratio, l.frequency_hz, l.dominant
+                        sig(l.damping_ratio),
+                        sig(l.frequency_hz),
+                        l.dominant
                     );
                 }
                 t
@@ -297,13 +299,9 @@ impl StabilityArgs {
                 let _ = writeln!(
                     t,
                     "{},{},{},{},{threshold}",
-                    v.map_or(String::new(), |v| v.to_string()),
-                    doc["frequency_hz"]
-                        .as_f64()
-                        .map_or(String::new(), |x| x.to_string()),
-                    doc["damping_ratio"]
-                        .as_f64()
-                        .map_or(String::new(), |x| x.to_string()),
+                    Sig(v),
+                    Sig(doc["frequency_hz"].as_f64()),
+                    Sig(doc["damping_ratio"].as_f64()),
                     doc["dominant"].as_str().unwrap_or("")
                 );
                 t

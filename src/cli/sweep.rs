@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use model_runtime::kmh;
-use model_runtime::sweep::{sweep as run_sweep, Axis};
+use model_runtime::sweep::{sweep_with_progress, Axis};
 use serde_json::json;
 
 use clap::ValueEnum;
@@ -15,6 +15,7 @@ use super::error::CliError;
 use super::loaded::Loaded;
 use super::rms::by_output;
 use super::spec;
+use crate::output::sig;
 
 /// CSV of the RMS at every output over a speed range or a parameter range.
 #[derive(Debug, Args)]
@@ -93,7 +94,8 @@ impl SweepArgs {
             }
         };
         let l = Loaded::checked(args)?;
-        let points = run_sweep(
+        let progress = super::progress::Progress::on_terminal();
+        let points = sweep_with_progress(
             l.get(),
             &l.overrides(),
             &[axis],
@@ -103,6 +105,7 @@ impl SweepArgs {
                 weighting: self.weighting.map(WeightingArg::weighting),
                 ..self.setup.options()
             },
+            &|f| progress.show(f, "sweep"),
         )?;
         let info = l.get().info();
         let x = |p: &model_runtime::sweep::SweepPoint| {
@@ -140,11 +143,11 @@ impl SweepArgs {
                 let labels: Vec<String> = (0..info.outputs.len())
                     .map(|o| info.output_label(o))
                     .collect();
-                let mut t = format!("{header},{},method\n", labels.join(","));
+                let mut t = format!("{header},{}_m_s2,method\n", labels.join("_m_s2,"));
                 for p in &points {
                     let _ = write!(t, "{}", x(p));
                     for r in &p.result.rms {
-                        let _ = write!(t, ",{r}");
+                        let _ = write!(t, ",{}", sig(*r));
                     }
                     let _ = writeln!(t, ",{}", p.result.method);
                 }

@@ -6,6 +6,7 @@
 //! what it wrote ([`install_interrupt_handler`]).
 
 mod interrupt;
+mod number;
 mod set;
 
 use std::fs::{File, OpenOptions};
@@ -15,6 +16,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 pub use interrupt::install_interrupt_handler;
+pub use number::{sig, Sig, SIGNIFICANT};
 pub use set::write_set;
 
 /// How long a FIFO with no reader is waited for before giving up.

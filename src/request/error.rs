@@ -18,6 +18,10 @@ pub enum Error {
         /// What the arguments must be.
         need: String,
     },
+    /// Track tables that do not make a track, worded for `track_file` (the command line words
+    /// them for `--track-file`).
+    #[error("{0}")]
+    TrackFile(super::TrackFileError),
     /// An analysis refused the request or could not be done.
     #[error("{0}")]
     Analysis(#[from] AnalysisError),
@@ -72,7 +76,10 @@ impl Error {
     /// cannot be read) rather than a model or analysis that failed.
     pub fn is_usage(&self) -> bool {
         match self {
-            Error::Usage(_) | Error::OutOfRange { .. } | Error::Load(LoadError::Io { .. }) => true,
+            Error::Usage(_)
+            | Error::OutOfRange { .. }
+            | Error::TrackFile(_)
+            | Error::Load(LoadError::Io { .. }) => true,
             Error::Analysis(e) => e.kind() == ErrorKind::Usage,
             Error::Load(LoadError::Invalid(_)) | Error::Invalid(_) => false,
         }

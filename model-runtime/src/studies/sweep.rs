@@ -49,6 +49,20 @@ pub fn sweep(
     track: &dyn Track,
     opts: &RmsOptions,
 ) -> Result<Vec<SweepPoint>, AnalysisError> {
+    sweep_with_progress(model, base, axes, speed, track, opts, &|_| {})
+}
+
+/// [`sweep`], calling `progress` with the fraction of points done (from the threads that
+/// compute them) as they finish.
+pub fn sweep_with_progress(
+    model: &dyn Model,
+    base: &[(&str, f64)],
+    axes: &[Axis],
+    speed: Option<f64>,
+    track: &dyn Track,
+    opts: &RmsOptions,
+    progress: &(dyn Fn(f64) + Sync),
+) -> Result<Vec<SweepPoint>, AnalysisError> {
     let speed_axes = axes.iter().filter(|a| matches!(a, Axis::Speed(_))).count();
     if speed_axes > 1 {
         return Err(AnalysisError::BadSweep(SweepProblem::TwoSpeedAxes));
@@ -116,6 +130,8 @@ pub fn sweep(
         }
         s
     };
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let count = all.len() as f64;
     all.par_iter()
         .map(|idx| {
             let combo: usize = positions
@@ -138,6 +154,8 @@ pub fn sweep(
             } else {
                 prepared[combo].rms(track, v, opts)?
             };
+            let finished = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            progress(finished as f64 / count);
             Ok(SweepPoint {
                 coords,
                 speed: v,

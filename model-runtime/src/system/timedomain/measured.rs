@@ -28,7 +28,7 @@ pub const RAIL_BASE: f64 = 1.5;
 /// The most rows a profile file may have: 4 million (1000 km at 25 cm).
 pub const MAX_PROFILE_ROWS: usize = 4_000_000;
 /// The largest profile file read (bytes): 256 MiB.
-pub const MAX_PROFILE_FILE_BYTES: u64 = 256 << 20;
+pub const MAX_PROFILE_FILE_BYTES: usize = 256 << 20;
 
 /// A measured profile: distance (m) and each channel it has (m, or rad for the cross-level).
 #[derive(Debug, Clone, PartialEq)]

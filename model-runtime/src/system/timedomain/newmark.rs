@@ -206,7 +206,8 @@ where
             format!("at most the profile's {} m", x1 - x0),
         ));
     }
-    let steps = (length / (v * dt)).floor();
+    // Whole steps, not one short where the length is a whole number of steps but for rounding.
+    let steps = (length / (v * dt) * (1.0 + 1e-12)).floor();
     super::budget::Size {
         profile: None,
         steps,

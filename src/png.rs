@@ -1,5 +1,5 @@
-//! A figure's SVG as PNG (resvg: pure Rust, the bundled DejaVu Sans as its sans-serif face):
-//! 16 cm at 300 dots per inch.
+//! A figure's SVG as PNG (feature `png`, which `cli` enables; resvg: pure Rust, the bundled
+//! DejaVu Sans as its sans-serif face): 16 cm at 300 dots per inch.
 
 /// PNG width (px): 16 cm at 300 dpi.
 pub const WIDTH_PX: u32 = 1890;
@@ -9,7 +9,7 @@ pub fn rasterise(svg: &str) -> Result<Vec<u8>, String> {
     use resvg::{tiny_skia, usvg};
     let mut options = usvg::Options::default();
     let db = options.fontdb_mut();
-    db.load_font_data(include_bytes!("../../assets/fonts/DejaVuSans.ttf").to_vec());
+    db.load_font_data(include_bytes!("../assets/fonts/DejaVuSans.ttf").to_vec());
     db.set_sans_serif_family("DejaVu Sans");
     let tree = usvg::Tree::from_str(svg, &options).map_err(|e| e.to_string())?;
     let size = tree.size();
