@@ -31,6 +31,7 @@ pub mod ir;
 pub mod layout;
 pub mod lexer;
 pub mod matrices;
+pub mod modal;
 pub mod parser;
 pub mod poly;
 pub mod read;

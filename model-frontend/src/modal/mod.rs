@@ -1,0 +1,64 @@
+//! A carbody's modes from finite elements or a modal test: nodes and their mode shapes, read
+//! from a Universal File ([`uff`]), for a modal body.
+//!
+//! The data are kept as the file gives them (its numbering, axes and units); a body maps
+//! them to the vehicle's.
+
+pub mod uff;
+
+/// A node: its label in the file and its position (the file's axes and length unit).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Node {
+    /// The file's node label.
+    pub label: i64,
+    /// Coordinates.
+    pub position: [f64; 3],
+}
+
+/// One normal mode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mode {
+    /// The file's mode number.
+    pub number: i64,
+    /// Natural frequency (Hz).
+    pub frequency_hz: f64,
+    /// Modal mass in the file's units; `None` when the file gives none (0): its shapes are
+    /// taken as mass-normalised.
+    pub modal_mass: Option<f64>,
+    /// Modal viscous damping ratio, as the file gives it (0 when none).
+    pub damping_ratio: f64,
+    /// The shape at each node, in [`Modes::nodes`] order: translations, then rotations when
+    /// the file has them.
+    pub shape: Vec<[f64; 6]>,
+}
+
+/// Nodes and modes read from a file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Modes {
+    /// The nodes.
+    pub nodes: Vec<Node>,
+    /// The modes, in the file's order.
+    pub modes: Vec<Mode>,
+    /// Whether the shapes carry rotations (six values a node).
+    pub rotations: bool,
+}
+
+/// Why a modal file could not be read: where and what.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ModalError {
+    /// Line, 1-based (0: the file as a whole).
+    pub line: usize,
+    /// What is wrong and what was expected.
+    pub message: String,
+}
+
+impl std::fmt::Display for ModalError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.line {
+            0 => write!(f, "{}", self.message),
+            l => write!(f, "line {l}: {}", self.message),
+        }
+    }
+}
+
+impl std::error::Error for ModalError {}
