@@ -10,9 +10,7 @@ use railvib::request;
 use crate::args::{overrides, speed, Set};
 use crate::errors::{analysis_err, py_err, usage};
 use crate::model::NativeModel;
-
-/// A history: `(time_s, [output][step] accelerations, [input][step] track values)`.
-type History = (Vec<f64>, Vec<Vec<f64>>, Vec<Vec<f64>>);
+use crate::ride::{history, History};
 
 #[pymethods]
 impl NativeModel {
@@ -40,11 +38,7 @@ impl NativeModel {
         let sim = py
             .detach(|| model.simulate_measured(&o, &profile, kmh(speed), Some(length), 1e-3))
             .map_err(analysis_err)?;
-        let steps = sim.acceleration.first().map_or(0, Vec::len);
-        let time = (0..steps)
-            .map(|k| (k as f64 * sim.dt * 1e9).round() / 1e9)
-            .collect();
-        Ok((time, sim.acceleration, sim.inputs))
+        Ok(history(sim))
     }
 }
 

@@ -2,7 +2,7 @@
 //! responses and the time-domain run, each as the matching command computes it.
 
 use model_runtime::sweep::{sweep as run_sweep, Axis};
-use model_runtime::timedomain::SimulationOptions;
+use model_runtime::timedomain::{Simulation, SimulationOptions};
 use model_runtime::transmissibility::frequency_response;
 use model_runtime::{kmh, Quantity, RmsOptions};
 use pyo3::prelude::*;
@@ -11,6 +11,18 @@ use railvib::request::{self, ComfortWeighting, Method};
 use crate::args::{overrides, speed, NativeTrack, Set};
 use crate::errors::{analysis_err, choice, py_err, usage};
 use crate::model::NativeModel;
+
+/// A time-domain run: `(time_s, [output][step] accelerations, [input][step] track values)`.
+pub type History = (Vec<f64>, Vec<Vec<f64>>, Vec<Vec<f64>>);
+
+/// A simulation's histories with their times (s, from the first recorded step).
+pub fn history(sim: Simulation) -> History {
+    let steps = sim.acceleration.first().map_or(0, Vec::len);
+    let time = (0..steps)
+        .map(|k| (k as f64 * sim.dt * 1e9).round() / 1e9)
+        .collect();
+    (time, sim.acceleration, sim.inputs)
+}
 
 /// The frequency responses: `(frequency_hz, [(output, of, unit, magnitude, phase_deg)])`.
 type Responses = (Vec<f64>, Vec<(String, String, String, Vec<f64>, Vec<f64>)>);
@@ -137,7 +149,7 @@ impl NativeModel {
         seed: u64,
         set: Set,
         track: &NativeTrack,
-    ) -> PyResult<(Vec<f64>, Vec<Vec<f64>>, Vec<Vec<f64>>)> {
+    ) -> PyResult<History> {
         let speed = speed(speed_kmh)?;
         request::track_length(length_m).map_err(py_err)?;
         let track = &track.inner;
@@ -151,11 +163,7 @@ impl NativeModel {
         let sim = py
             .detach(|| model.simulate(&o, track, kmh(speed), length_m, &opts))
             .map_err(analysis_err)?;
-        let steps = sim.acceleration.first().map_or(0, Vec::len);
-        let time = (0..steps)
-            .map(|k| (k as f64 * sim.dt * 1e9).round() / 1e9)
-            .collect();
-        Ok((time, sim.acceleration, sim.inputs))
+        Ok(history(sim))
     }
 
     /// The frequency responses of every output on `0, df, .., fmax` Hz, as `railvib frf`
