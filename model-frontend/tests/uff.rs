@@ -150,3 +150,65 @@ fn malformed_files_are_located_errors() {
         + &mode_55(3, 6.0, 0.0, &[1], |_| [1.0; 3]);
     assert!(located(&twice).1.contains("mode 3 is given twice"));
 }
+
+/// The table of the same nodes and modes as [`file`].
+fn table() -> String {
+    let mut t =
+        "# the same beam\nnode, x, y, z, mode, frequency_hz, modal_mass, zeta, ux, uy, uz\n"
+            .to_string();
+    for (mode, f, m) in [(7, 8.0, 0.0), (9, 21.5, 1250.0)] {
+        for n in 1..=4 {
+            let s = if mode == 7 {
+                [0.0, 0.0, (n as f64 - 2.5).powi(2) - 1.25]
+            } else {
+                [0.0, 0.1 * n as f64, -(n as f64)]
+            };
+            let _ = writeln!(
+                t,
+                "{n}, {}, 0, 1.2, {mode}, {f}, {m}, 0.02, {}, {}, {}",
+                0.5 * n as f64,
+                s[0],
+                s[1],
+                s[2]
+            );
+        }
+    }
+    t
+}
+
+#[test]
+fn a_table_reads_as_the_universal_file() {
+    let from_table = model_frontend::modal::table::parse(&table()).unwrap();
+    let from_uff = parse(&file()).unwrap();
+    assert_eq!(from_table.nodes, from_uff.nodes);
+    for (a, b) in from_table.modes.iter().zip(&from_uff.modes) {
+        assert_eq!(
+            (a.number, a.frequency_hz, a.modal_mass),
+            (b.number, b.frequency_hz, b.modal_mass)
+        );
+        for (x, y) in a.shape.iter().zip(&b.shape) {
+            for (p, q) in x.iter().zip(y) {
+                // The Universal File keeps 6 significant digits (E13.5).
+                assert!((p - q).abs() <= 1e-5 * q.abs().max(1e-12), "{p} vs {q}");
+            }
+        }
+    }
+    let bad = |t: &str| model_frontend::modal::table::parse(t).unwrap_err();
+    let good = table();
+    let e = bad(&good.replace("node, x,", "nodes, x,"));
+    assert!(e.line == 2 && e.message.contains("no column"), "{e}");
+    let e = bad(&good.replacen("1, 0.5, 0, 1.2, 7", "1, 0.5, 0, 1.3, 7", 1));
+    assert!(e.message.contains("another position"), "{e}");
+    let e = bad(&good.replacen(", 8, 0,", ", 8.5, 0,", 1));
+    assert!(e.message.contains("another frequency"), "{e}");
+    let e = bad(&good.replacen("0.02, 0, 0, 1", "0.02, 0, x, 1", 1));
+    assert!(
+        e.line == 3 && e.message.contains("not a finite number"),
+        "{e}"
+    );
+    let lines: Vec<&str> = good.lines().collect();
+    let e = bad(&(lines[..lines.len() - 1].join("\n") + "\n"));
+    assert!(e.message.contains("mode 9 has no row at node 4"), "{e}");
+    let e = bad(&(good.clone() + lines[2] + "\n"));
+    assert!(e.message.contains("given twice"), "{e}");
+}

@@ -1,9 +1,10 @@
 //! A carbody's modes from finite elements or a modal test: nodes and their mode shapes, read
-//! from a Universal File ([`uff`]), for a modal body.
+//! from a Universal File ([`uff`]) or a table ([`table`]), for a modal body.
 //!
 //! The data are kept as the file gives them (its numbering, axes and units); a body maps
 //! them to the vehicle's.
 
+pub mod table;
 pub mod uff;
 
 /// A node: its label in the file and its position (the file's axes and length unit).
