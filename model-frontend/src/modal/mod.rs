@@ -5,6 +5,7 @@
 //! them to the vehicle's.
 
 pub mod frame;
+pub mod pick;
 pub mod table;
 pub mod uff;
 
