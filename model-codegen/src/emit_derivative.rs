@@ -152,7 +152,7 @@ fn tapes(
     let orders = v
         .modes
         .iter()
-        .map(|m| Literal::u32_unsuffixed(m.shape.order));
+        .map(|m| Literal::u32_unsuffixed(m.shape.beam().map_or(0, |b| b.order)));
     quote! {
         /// The derivatives of the matrices and input positions at `params` with respect to the
         /// primary parameter `wrt`, from one tape per parameter; `None` for another name.

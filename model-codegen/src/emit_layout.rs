@@ -5,7 +5,7 @@
 use proc_macro2::TokenStream;
 use quote::quote;
 
-use model_frontend::ir::Vehicle;
+use model_frontend::ir::{ModeShape, Vehicle};
 
 use crate::tokens::{literal_signed, poly_tokens, usize_lit, ShapeNames};
 
@@ -34,26 +34,48 @@ pub(crate) fn layout_tokens(v: &Vehicle, shapes: &ShapeNames) -> TokenStream {
             let m = &v.modes[mi];
             let coordinate = usize_lit(m.coordinate);
             let length = poly_tokens(&m.length, shapes);
-            let sh = &m.shape;
-            let order = proc_macro2::Literal::u32_unsuffixed(sh.order);
             let direction = direction_tokens(m.direction);
-            let fields = [
-                sh.lambda,
-                sh.g,
-                sh.one_minus_g,
-                sh.one_plus_g,
-                sh.parity,
-                sh.mass_ratio,
-            ]
-            .map(literal_signed);
-            let [lambda, g, omg, opg, parity, mass_ratio] = fields;
+            let shape = match &m.shape {
+                ModeShape::Beam(sh) => {
+                    let order = proc_macro2::Literal::u32_unsuffixed(sh.order);
+                    let fields = [
+                        sh.lambda,
+                        sh.g,
+                        sh.one_minus_g,
+                        sh.one_plus_g,
+                        sh.parity,
+                        sh.mass_ratio,
+                    ]
+                    .map(literal_signed);
+                    let [lambda, g, omg, opg, parity, mass_ratio] = fields;
+                    quote! {
+                        ::model_runtime::ModeShape::Beam(::model_runtime::FreeFreeMode {
+                            order: #order, lambda: #lambda, g: #g, one_minus_g: #omg,
+                            one_plus_g: #opg, parity: #parity, mass_ratio: #mass_ratio,
+                        })
+                    }
+                }
+                ModeShape::File(f) => {
+                    let file = &f.file;
+                    let number = proc_macro2::Literal::i64_unsuffixed(f.number);
+                    let stations = f.line.iter().map(|(x, u)| {
+                        let x = literal_signed(*x);
+                        let u = u.map(literal_signed);
+                        quote! { (#x, [#(#u),*]) }
+                    });
+                    quote! {
+                        ::model_runtime::ModeShape::File(::model_runtime::FileMode {
+                            file: #file.into(),
+                            number: #number,
+                            line: vec![#(#stations),*],
+                        })
+                    }
+                }
+            };
             quote! {
                 ::model_runtime::ModeLayout {
                     coordinate: #coordinate,
-                    shape: ::model_runtime::FreeFreeMode {
-                        order: #order, lambda: #lambda, g: #g, one_minus_g: #omg,
-                        one_plus_g: #opg, parity: #parity, mass_ratio: #mass_ratio,
-                    },
+                    shape: #shape,
                     direction: #direction,
                     length: #length,
                 },

@@ -57,9 +57,23 @@ pub(crate) fn params_items(p: &Params) -> TokenStream {
     let set_arms = v.params.iter().map(|p| {
         let name = &p.name;
         match &p.value {
-            ParamValue::Primary(_) => {
+            ParamValue::Primary(x) => {
                 let id = ident(&p.name);
-                quote! { #name => &mut self.#id, }
+                match v.pinned.iter().find(|pin| pin.param == p.name) {
+                    // Its default placed a modal body's point (its nodes are picked).
+                    Some(pin) => {
+                        let point = &pin.point;
+                        let default = literal_signed(*x);
+                        quote! {
+                            #name if value != #default => return Err(::model_runtime::ParamError::Pinned {
+                                name: name.to_string(),
+                                point: #point.to_string(),
+                            }),
+                            #name => &mut self.#id,
+                        }
+                    }
+                    None => quote! { #name => &mut self.#id, },
+                }
             }
             ParamValue::Derived(e) => {
                 let from = e.params();

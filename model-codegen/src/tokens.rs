@@ -54,7 +54,10 @@ impl<'v> ShapeNames<'v> {
     pub(crate) fn functions(&self) -> Vec<TokenStream> {
         let mut out = Vec::new();
         for m in &self.vehicle.modes {
-            let sh = &m.shape;
+            // A file's modes enter the rows as numbers: no function.
+            let Some(sh) = m.shape.beam() else {
+                continue;
+            };
             let lambda = literal(sh.lambda);
             let g = literal_signed(sh.g);
             let omg = literal_signed(sh.one_minus_g);

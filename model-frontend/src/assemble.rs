@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use crate::ir::{DofKind, ParamValue, Vehicle};
+use crate::ir::{DofKind, ModeShape, ParamValue, Vehicle};
 use crate::matrices::{Axis, MatrixKind};
 use crate::poly::{Env, Poly};
 
@@ -241,17 +241,18 @@ pub fn symbolic_text(v: &Vehicle, s: &SymbolicSystem) -> String {
     }
     for mode in &v.modes {
         let body = &v.bodies[mode.body];
-        let sh = &mode.shape;
-        let _ = writeln!(
-            t,
-            "X_{}(xi) = sin u + sinh u - g (cos u + cosh u), u = {} (xi/L + 1/2), L = {}, g = {} (mode {} of free-free beam `{}`)",
-            mode.dof,
-            sh.lambda,
-            mode.length,
-            sh.g,
-            sh.order,
-            body.name
-        );
+        let _ = match &mode.shape {
+            ModeShape::Beam(sh) => writeln!(
+                t,
+                "X_{}(xi) = sin u + sinh u - g (cos u + cosh u), u = {} (xi/L + 1/2), L = {}, g = {} (mode {} of free-free beam `{}`)",
+                mode.dof, sh.lambda, mode.length, sh.g, sh.order, body.name
+            ),
+            ModeShape::File(f) => writeln!(
+                t,
+                "{}: mode {} of `{}` (modal body `{}`; its shapes at the points are numbers from the file's nodes)",
+                mode.dof, f.number, f.file, body.name
+            ),
+        };
     }
     for (name, mat) in s.named() {
         let symmetric = name.is_symmetric() && mat.is_symmetric();

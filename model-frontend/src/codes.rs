@@ -88,6 +88,8 @@ codes! {
     E0038 Dimension "quantities whose dimensions do not agree",
     E0039 UnknownUnit "a unit that does not parse, or one a `let` cannot have",
     E0040 UnknownCoordinate "a coupling names no coordinate",
+    E0041 ModalFile "a modal body's file that cannot be read, or modes it does not have",
+    E0042 ModalPoint "a point of a modal body that no node of its file serves",
     W0001 Unused "a parameter or `let` that nothing uses",
     W0002 InputUnreached "an input that no element reaches",
     W0003 Unmoved "a body that no chain of elements connects to an input",

@@ -40,6 +40,10 @@ pub struct Vehicle {
     /// at the defaults by the compiler and for every parameter set by [`crate::Values::check`]
     /// and the generated `ParamSet::check`.
     pub constraints: Vec<Constraint>,
+    /// How each point of a modal body takes its shape from the file's nodes.
+    pub modal_points: Vec<ModalPoint>,
+    /// The parameters that place points of modal bodies (they keep their defaults).
+    pub pinned: Vec<Pinned>,
 }
 
 /// A quantity that must be positive (or, with `allow_zero`, not negative).
@@ -201,9 +205,9 @@ pub struct BendingMode {
     pub coordinate: usize,
     /// Owning body (for an internal coordinate: its element's first body end).
     pub body: usize,
-    /// Eigenvalue data and eigenfunction.
-    pub shape: FreeFreeMode,
-    /// Vertical or lateral bending.
+    /// Its shape: a beam's eigenfunction or a file's mode.
+    pub shape: ModeShape,
+    /// Vertical or lateral bending (a beam's mode; a file's mode moves in every direction).
     pub direction: Direction,
     /// The beam's length.
     pub length: Poly,
@@ -213,6 +217,85 @@ pub struct BendingMode {
     pub modal_stiffness: String,
     /// Modal damping (N s/m).
     pub damping: Poly,
+}
+
+/// The shape of a mode.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModeShape {
+    /// A free-free beam's bending mode, in the mode's direction.
+    Beam(FreeFreeMode),
+    /// A mode read from a file of nodes and shapes; every point's shape is taken from the
+    /// file's nodes when the model is checked ([`Vehicle::modal_points`]).
+    File(FileMode),
+}
+
+impl ModeShape {
+    /// The beam's eigenfunction, for a beam's mode.
+    pub fn beam(&self) -> Option<&FreeFreeMode> {
+        match self {
+            ModeShape::Beam(b) => Some(b),
+            ModeShape::File(_) => None,
+        }
+    }
+}
+
+/// A mode of a modal body's file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FileMode {
+    /// The file, as named from the model's directory.
+    pub file: String,
+    /// The file's mode number.
+    pub number: i64,
+    /// The shape along the body's centre line, for the analyses along the body: stations
+    /// `xi` (m from the body's centre, increasing) and the translations (m) and rotations
+    /// (rad) there per unit modal coordinate, in the vehicle's axes; linear between stations.
+    pub line: Vec<(f64, [f64; 6])>,
+}
+
+impl FileMode {
+    /// The translations and rotations at `xi` on the centre line: linear between stations,
+    /// the end station's beyond them.
+    pub fn at(&self, xi: f64) -> [f64; 6] {
+        let Some(first) = self.line.first() else {
+            return [0.0; 6];
+        };
+        let k = self.line.partition_point(|(x, _)| *x <= xi);
+        if k == 0 {
+            return first.1;
+        }
+        if k == self.line.len() {
+            return self.line[k - 1].1;
+        }
+        let ((x0, u0), (x1, u1)) = (&self.line[k - 1], &self.line[k]);
+        let t = (xi - x0) / (x1 - x0);
+        std::array::from_fn(|c| u0[c] + t * (u1[c] - u0[c]))
+    }
+}
+
+/// How a point of a modal body takes its shape from the file's nodes (`railvib check` lists
+/// them).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModalPoint {
+    /// The body.
+    pub body: usize,
+    /// The element end or output, e.g. "`secondary`, first end".
+    pub point: String,
+    /// Its position in the body's frame (m: along, left, up).
+    pub position: [f64; 3],
+    /// The method and the nodes used, e.g. "nearest node 31 (1.300 m away)".
+    pub nodes: String,
+    /// Where its rotations come from: the file's, or the shape between neighbouring nodes.
+    pub rotations_from_file: bool,
+}
+
+/// A parameter that places a point of a modal body: the nodes were picked at its default,
+/// so it cannot change.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pinned {
+    /// The primary parameter.
+    pub param: String,
+    /// The point it places, as [`ModalPoint::point`], and its body.
+    pub point: String,
 }
 
 /// A track input.

@@ -5,8 +5,7 @@
 //! ([`Vehicle::layout`]).
 
 use crate::ast::Direction;
-use crate::beam::FreeFreeMode;
-use crate::ir::Vehicle;
+use crate::ir::{ModeShape, Vehicle};
 use crate::values::Values;
 
 /// The geometry of a vehicle at one parameter set.
@@ -65,8 +64,8 @@ pub struct BodyLayout {
 pub struct ModeLayout {
     /// Index of its modal coordinate.
     pub coordinate: usize,
-    /// Its eigenfunction.
-    pub shape: FreeFreeMode,
+    /// Its shape: a beam's eigenfunction, or a file's along the centre line.
+    pub shape: ModeShape,
     /// The direction it bends in.
     pub direction: Direction,
     /// The beam length it is normalised on (m).
@@ -123,31 +122,48 @@ impl Layout {
                 row[i] += value;
             }
         };
-        let bending = |d: Direction| b.modes.iter().filter(move |m| m.direction == d);
+        let bending = |d: Direction| {
+            b.modes.iter().filter_map(move |m| match &m.shape {
+                ModeShape::Beam(beam) if m.direction == d => Some((m, beam)),
+                _ => None,
+            })
+        };
         match direction {
             Direction::Vertical => {
                 add(b.bounce, 1.0);
                 add(b.pitch, xi);
-                for m in bending(Direction::Vertical) {
-                    add(Some(m.coordinate), m.shape.shape(xi, m.length));
+                for (m, beam) in bending(Direction::Vertical) {
+                    add(Some(m.coordinate), beam.shape(xi, m.length));
                 }
             }
             Direction::Lateral => {
                 add(b.lateral, 1.0);
                 add(b.yaw, xi);
                 add(b.roll, -height);
-                for m in bending(Direction::Lateral) {
-                    add(Some(m.coordinate), m.shape.shape(xi, m.length));
+                for (m, beam) in bending(Direction::Lateral) {
+                    add(Some(m.coordinate), beam.shape(xi, m.length));
                 }
             }
             Direction::Longitudinal => {
                 add(b.pitch, -height);
-                for m in bending(Direction::Vertical) {
+                for (m, beam) in bending(Direction::Vertical) {
                     add(
                         Some(m.coordinate),
-                        -height * m.shape.derivative(1, xi, m.length),
+                        -height * beam.derivative(1, xi, m.length),
                     );
                 }
+            }
+        }
+        // A file's mode at the height: u + r x (0, 0, h).
+        for m in &b.modes {
+            if let ModeShape::File(f) = &m.shape {
+                let u = f.at(xi);
+                let value = match direction {
+                    Direction::Vertical => u[2],
+                    Direction::Lateral => u[1] - height * u[3],
+                    Direction::Longitudinal => u[0] + height * u[4],
+                };
+                add(Some(m.coordinate), value);
             }
         }
         row
@@ -222,7 +238,7 @@ impl Vehicle {
                         let m = &self.modes[mi];
                         ModeLayout {
                             coordinate: m.coordinate,
-                            shape: m.shape,
+                            shape: m.shape.clone(),
                             direction: m.direction,
                             length: m.length.eval(values),
                         }

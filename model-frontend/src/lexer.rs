@@ -125,7 +125,7 @@ fn lex_from_zero(text: &str, errors: &mut Vec<Diagnostic>) -> Vec<Token> {
                     );
                 }
             }
-        } else if "=+-*/^(){}:,;'".contains(c) {
+        } else if "=+-*/^(){}:,;'<".contains(c) {
             i += 1;
             out.push(tok(Tok::Punct(c), start, i));
         } else {

@@ -134,7 +134,7 @@ pub fn check_with(
     loader: &mut dyn Loader,
 ) -> Result<CheckedModel, Diagnostics> {
     let (composed, errors) = composed(file_name, text, loader);
-    finish(composed, errors)
+    finish(composed, errors, loader)
 }
 
 /// The model flattened into plain declarations (`railvib expand`), as text that checks and
@@ -161,7 +161,7 @@ pub fn expand_checked(
             .join(", ")
     );
     let text = compose::print(&composed.file, &header);
-    finish(composed, errors).map(|m| (text, m))
+    finish(composed, errors, loader).map(|m| (text, m))
 }
 
 /// Composes a model, with the errors of composition (syntax, sizes, `extends`, instances).
@@ -173,9 +173,14 @@ fn composed(file_name: &str, text: &str, loader: &mut dyn Loader) -> (Composed, 
 
 /// Resolves a composed model. Names are resolved only when composition found no error, so
 /// that a declaration that failed to parse does not cascade into "unknown name" errors.
-fn finish(composed: Composed, mut errors: Vec<Diagnostic>) -> Result<CheckedModel, Diagnostics> {
+fn finish(
+    composed: Composed,
+    mut errors: Vec<Diagnostic>,
+    loader: &mut dyn Loader,
+) -> Result<CheckedModel, Diagnostics> {
     let vehicle = if errors.is_empty() {
-        resolve::resolve(&composed.sources, &composed.file, &mut errors)
+        let modal = modal::files::load(&composed.file, &composed.sources, loader);
+        resolve::resolve(&composed.sources, &composed.file, &modal, &mut errors)
     } else {
         None
     };

@@ -53,6 +53,13 @@ pub enum ValueError {
     },
     /// The model's expressions use the running speed ([`SPEED`]), and it was not given.
     SpeedRequired,
+    /// The parameter places a point of a modal body, whose nodes were picked at its default.
+    Pinned {
+        /// Its name.
+        name: String,
+        /// The point, e.g. "`secondary`'s first end on `carbody`".
+        point: String,
+    },
 }
 
 impl fmt::Display for ValueError {
@@ -99,6 +106,11 @@ impl fmt::Display for ValueError {
                         .join(", ")
                 )
             }
+            ValueError::Pinned { name, point } => write!(
+                f,
+                "parameter `{name}` places {point}, a modal body's point whose nodes were picked \
+                 at its default; change it in the model file"
+            ),
             ValueError::SpeedRequired => write!(
                 f,
                 "the model depends on the running speed: give it in m/s as the parameter `{SPEED}` \
@@ -164,6 +176,14 @@ impl<'v> Values<'v> {
                 name: name.to_string(),
                 value,
             });
+        }
+        if let Some(p) = self.vehicle.pinned.iter().find(|p| p.param == name) {
+            if value != self.values[i] {
+                return Err(ValueError::Pinned {
+                    name: name.to_string(),
+                    point: p.point.clone(),
+                });
+            }
         }
         self.values[i] = value;
         self.recompute();
@@ -271,6 +291,9 @@ impl Env for Values<'_> {
         let Some(m) = self.vehicle.mode(mode) else {
             return f64::NAN;
         };
-        m.shape.derivative(deriv, xi, m.length.eval(self))
+        match m.shape.beam() {
+            Some(beam) => beam.derivative(deriv, xi, m.length.eval(self)),
+            None => f64::NAN,
+        }
     }
 }

@@ -26,7 +26,7 @@ pub use interpreted::{Interpreted, LoadError};
 pub use model::{Model, ModelInfo, ParamSet, ParamSpec};
 pub use model_frontend::ast::Direction;
 pub use model_frontend::beam::FreeFreeMode;
-pub use model_frontend::ir::SPEED;
+pub use model_frontend::ir::{FileMode, ModeShape, SPEED};
 pub use model_frontend::layout::{
     self, BodyLayout, ElementLayout, Extent, Layout, ModeLayout, OutputLayout,
 };

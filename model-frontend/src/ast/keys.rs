@@ -76,6 +76,28 @@ keys! {
         LateralGravity = "lateral_gravity",
         /// `yaw_gravity = EXPR` (wheelsets).
         YawGravity = "yaw_gravity",
+        /// `file = "PATH"` (modal bodies).
+        File = "file",
+        /// `modes = N [as NAME], ..` or `modes = frequency < F Hz` (modal bodies).
+        Modes = "modes",
+        /// `zeta = EXPR, ..` (modal bodies).
+        Zeta = "zeta",
+        /// `frame { .. }` (modal bodies).
+        Frame = "frame",
+        /// `pick = nearest TOLERANCE | fit COUNT` (modal bodies).
+        Pick = "pick",
+    }
+}
+
+keys! {
+    /// A key of a modal body's `frame { .. }` ([`FrameDecl`]).
+    FrameKey {
+        /// `origin = (X, Y, Z)`.
+        Origin = "origin",
+        /// `axes = "x y z"`.
+        Axes = "axes",
+        /// `scale = NUMBER`.
+        Scale = "scale",
     }
 }
 

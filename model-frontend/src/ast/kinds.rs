@@ -9,11 +9,19 @@ pub enum BodyKind {
     Beam,
     /// A wheelset on the rails at one input: lateral and yaw, with creep forces.
     Wheelset,
+    /// Rigid motion and elastic modes read from a file of nodes and mode shapes (finite
+    /// elements or a modal test).
+    Modal,
 }
 
 impl BodyKind {
     /// Every kind, in the order diagnostics list them.
-    pub const ALL: [BodyKind; 3] = [BodyKind::Rigid, BodyKind::Beam, BodyKind::Wheelset];
+    pub const ALL: [BodyKind; 4] = [
+        BodyKind::Rigid,
+        BodyKind::Beam,
+        BodyKind::Wheelset,
+        BodyKind::Modal,
+    ];
 
     /// Its keyword.
     pub fn keyword(self) -> &'static str {
@@ -21,6 +29,7 @@ impl BodyKind {
             BodyKind::Rigid => "rigid",
             BodyKind::Beam => "beam",
             BodyKind::Wheelset => "wheelset",
+            BodyKind::Modal => "modal",
         }
     }
 
@@ -32,7 +41,7 @@ impl BodyKind {
     /// Whether it has bending modes (and needs one).
     pub fn bends(self) -> bool {
         match self {
-            BodyKind::Rigid | BodyKind::Wheelset => false,
+            BodyKind::Rigid | BodyKind::Wheelset | BodyKind::Modal => false,
             BodyKind::Beam => true,
         }
     }

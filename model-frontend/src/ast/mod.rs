@@ -328,6 +328,64 @@ pub struct BodyDecl {
     pub on: Option<Name>,
     /// The wheel-rail contact (wheelsets).
     pub contact: ContactDecl,
+    /// The file and its modes (modal bodies).
+    pub modal: ModalDecl,
+}
+
+/// The file of a modal body and what is taken from it: each key `Some` where written.
+#[derive(Debug, Clone, Default)]
+pub struct ModalDecl {
+    /// `file = "PATH"`, relative to the model file, and the path's span.
+    pub file: Option<Keyed<(String, Span)>>,
+    /// `modes = ..`.
+    pub modes: Option<Keyed<ModeSelection>>,
+    /// `zeta = EXPR, ..`: one damping ratio for every mode, or one per mode.
+    pub zeta: Option<Keyed<Vec<Expr>>>,
+    /// `frame { .. }`.
+    pub frame: Option<Keyed<FrameDecl>>,
+    /// `pick = ..`, and its span.
+    pub pick: Option<Keyed<(PickDecl, Span)>>,
+}
+
+/// Which of a file's modes a modal body takes.
+#[derive(Debug, Clone)]
+pub enum ModeSelection {
+    /// `modes = 7, 8 as Tc, ..`: by the file's numbers, each with its coordinate's name.
+    Listed(Vec<ModeChoice>),
+    /// `modes = frequency < 25 Hz`: every elastic mode below a frequency (Hz).
+    Below(f64, Span),
+}
+
+/// One mode by the file's number: `7` or `7 as NAME`.
+#[derive(Debug, Clone)]
+pub struct ModeChoice {
+    /// The file's mode number.
+    pub number: i64,
+    /// Its span.
+    pub span: Span,
+    /// `as NAME`: its coordinate's name.
+    pub name: Option<Name>,
+}
+
+/// `frame { origin = (X, Y, Z)  axes = "x y z"  scale = S }`: the file's axes and length unit
+/// mapped to the body's.
+#[derive(Debug, Clone, Default)]
+pub struct FrameDecl {
+    /// The file's point at the body's centre, in the file's axes and unit.
+    pub origin: Option<Keyed<[f64; 3]>>,
+    /// The file's axis along each of the body's (`"-x y -z"`), and the string's span.
+    pub axes: Option<Keyed<(String, Span)>>,
+    /// Metres per unit of the file's lengths.
+    pub scale: Option<Keyed<(f64, Span)>>,
+}
+
+/// How the points of a modal body take their shapes from the file's nodes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PickDecl {
+    /// `nearest TOLERANCE`: the nearest node, within the tolerance (m).
+    Nearest(f64),
+    /// `fit COUNT`: a linear fit over the nearest nodes.
+    Fit(usize),
 }
 
 /// The wheel-rail contact of a wheelset body: each key `Some` where written.

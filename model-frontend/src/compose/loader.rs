@@ -4,13 +4,25 @@
 use std::collections::HashMap;
 use std::path::{Component, Path, PathBuf};
 
-use crate::read::{read_text, ReadError};
+use crate::read::{read_text, read_text_at_most, ReadError};
 
 /// Reads the base files of a model.
 pub trait Loader {
     /// The text of the file shown as `name` (already joined with the including file's
     /// directory by [`joined`]), or why it cannot be read.
     fn load(&mut self, name: &str) -> Result<String, ReadError>;
+
+    /// The text of a data file a model names (a modal body's), at most `limit` bytes.
+    fn load_data(&mut self, name: &str, limit: usize) -> Result<String, ReadError> {
+        let text = self.load(name)?;
+        if text.len() > limit {
+            return Err(ReadError::TooLarge {
+                size: text.len() as u64,
+                limit,
+            });
+        }
+        Ok(text)
+    }
 }
 
 /// The name of the file `path` (as written in `extends`) names from the file shown as `from`:
@@ -59,6 +71,13 @@ impl Loader for FsLoader {
     fn load(&mut self, name: &str) -> Result<String, ReadError> {
         let path = self.root.join(name);
         let text = read_text(&path)?;
+        self.read.push(path);
+        Ok(text)
+    }
+
+    fn load_data(&mut self, name: &str, limit: usize) -> Result<String, ReadError> {
+        let path = self.root.join(name);
+        let text = read_text_at_most(&path, limit)?;
         self.read.push(path);
         Ok(text)
     }

@@ -149,6 +149,7 @@ fn walk_body<V: VisitMut + ?Sized>(v: &mut V, b: &mut BodyDecl) {
     for n in coordinates.into_iter().flatten() {
         declared(v, n);
     }
+    walk_modal(v, &mut b.modal);
     for m in &mut b.modes {
         declared(v, &mut m.dof);
         if let Some(d) = &mut m.direction {
@@ -168,6 +169,51 @@ fn walk_body<V: VisitMut + ?Sized>(v: &mut V, b: &mut BodyDecl) {
         {
             declared(v, n);
         }
+    }
+}
+
+fn walk_modal<V: VisitMut + ?Sized>(v: &mut V, m: &mut ModalDecl) {
+    if let Some(f) = &mut m.file {
+        v.span(&mut f.key);
+        v.span(&mut f.value.1);
+    }
+    if let Some(s) = &mut m.modes {
+        v.span(&mut s.key);
+        match &mut s.value {
+            ModeSelection::Listed(list) => {
+                for c in list {
+                    v.span(&mut c.span);
+                    if let Some(n) = &mut c.name {
+                        declared(v, n);
+                    }
+                }
+            }
+            ModeSelection::Below(_, span) => v.span(span),
+        }
+    }
+    if let Some(z) = &mut m.zeta {
+        v.span(&mut z.key);
+        for e in &mut z.value {
+            v.expr(e);
+        }
+    }
+    if let Some(f) = &mut m.frame {
+        v.span(&mut f.key);
+        if let Some(o) = &mut f.value.origin {
+            v.span(&mut o.key);
+        }
+        if let Some(a) = &mut f.value.axes {
+            v.span(&mut a.key);
+            v.span(&mut a.value.1);
+        }
+        if let Some(s) = &mut f.value.scale {
+            v.span(&mut s.key);
+            v.span(&mut s.value.1);
+        }
+    }
+    if let Some(p) = &mut m.pick {
+        v.span(&mut p.key);
+        v.span(&mut p.value.1);
     }
 }
 

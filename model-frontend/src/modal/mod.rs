@@ -4,6 +4,7 @@
 //! The data are kept as the file gives them (its numbering, axes and units); a body maps
 //! them to the vehicle's.
 
+pub mod files;
 pub mod frame;
 pub mod pick;
 pub mod table;

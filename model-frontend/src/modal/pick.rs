@@ -44,8 +44,12 @@ pub fn pick(nodes: &[Node], at: [f64; 3], how: Pick) -> Result<Picked, String> {
             .enumerate()
             .map(|(i, node)| (i, distance(node.position, at)))
             .collect();
+        // The n nearest in linear time, then in order (a file may have 100 000 nodes).
+        if n < d.len() {
+            d.select_nth_unstable_by(n, |a, b| a.1.total_cmp(&b.1));
+            d.truncate(n);
+        }
         d.sort_by(|a, b| a.1.total_cmp(&b.1));
-        d.truncate(n);
         d
     };
     let single = |i: usize, d: f64| Picked {

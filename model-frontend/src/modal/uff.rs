@@ -7,7 +7,7 @@
 //! system, colour, x, y, z`. Data set 2411: two lines a node, `label, export system,
 //! displacement system, colour`, then `x, y, z` (Fortran `D` exponents allowed). Data set
 //! 55: five ID lines; record 6, `model type, analysis type (2: normal modes), data
-//! characteristic, specific data type, data type (2: real), values per node (3 or 6)`;
+//! characteristic, specific data type, data type (2: real, 4: real in double precision), values per node (3 or 6)`;
 //! record 7, `2, 4, load case, mode number`; record 8, `frequency (Hz), modal mass, viscous
 //! damping ratio, hysteretic damping ratio`; then per node its label on one line and its
 //! values on the next. Fields are read as numbers separated by white space (the fixed
@@ -245,10 +245,10 @@ fn data_at_nodes(
             format!("analysis type {analysis}: a modal body reads normal modes (2)"),
         ));
     }
-    if data_type != 2.0 {
+    if data_type != 2.0 && data_type != 4.0 {
         return Err(err(
             n6,
-            format!("data type {data_type}: normal modes are real (2)"),
+            format!("data type {data_type}: normal modes are real (2, or 4 in double precision)"),
         ));
     }
     if per_node != 3.0 && per_node != 6.0 {

@@ -4,7 +4,7 @@ use super::*;
 
 impl Parser<'_> {
     /// Runs `f` for each key of a `{ .. }` block, recovering at the next key after an error.
-    fn block<K: Key>(
+    pub(super) fn block<K: Key>(
         &mut self,
         what: &str,
         mut f: impl FnMut(&mut Self, K, Span) -> PResult<()>,
@@ -76,7 +76,13 @@ impl Parser<'_> {
         Ok(())
     }
 
-    fn set_once<T>(&mut self, slot: &mut Option<Keyed<T>>, key: &str, span: Span, value: T) {
+    pub(super) fn set_once<T>(
+        &mut self,
+        slot: &mut Option<Keyed<T>>,
+        key: &str,
+        span: Span,
+        value: T,
+    ) {
         if slot.is_some() {
             self.errors.push(
                 Diagnostic::error(Code::PropertyTwice, span, format!("`{key}` given twice"))
@@ -123,6 +129,7 @@ impl Parser<'_> {
             modes: Vec::new(),
             on: None,
             contact: ContactDecl::default(),
+            modal: ModalDecl::default(),
         };
         self.block("body", |p, key: BodyKey, span| match key {
             BodyKey::Mass => p.keyed_expr(&mut b.mass, key, span),
@@ -169,6 +176,9 @@ impl Parser<'_> {
                     .map(|(_, slot)| slot)
                     .expect("every contact key has a slot");
                 p.keyed_expr(slot, key, span)
+            }
+            BodyKey::File | BodyKey::Modes | BodyKey::Zeta | BodyKey::Frame | BodyKey::Pick => {
+                p.modal_key(&mut b.modal, key, span)
             }
         })?;
         Ok(b)

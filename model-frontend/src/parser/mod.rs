@@ -59,6 +59,7 @@ type PResult<T> = Result<T, Failed>;
 mod assembly;
 mod blocks;
 mod expr;
+mod modal;
 mod slips;
 
 impl Parser<'_> {

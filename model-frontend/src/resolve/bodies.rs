@@ -26,6 +26,7 @@ impl Resolver<'_> {
         let roll_inertia = self.body_inertia(b, &b.roll_inertia, &b.roll, Axis::Roll);
         let yaw_inertia = self.body_inertia(b, &b.yaw_inertia, &b.yaw, Axis::Yaw);
         let length = self.body_length(b);
+        self.modal_keys_only_on_modal_bodies(b);
         let mut body = Body {
             name: name.clone(),
             kind: b.kind,
@@ -73,6 +74,39 @@ impl Resolver<'_> {
             );
         }
         body
+    }
+
+    /// A rigid body, beam or wheelset with a modal body's key: an error at the key.
+    fn modal_keys_only_on_modal_bodies(&mut self, b: &ast::BodyDecl) {
+        if b.kind == BodyKind::Modal {
+            return;
+        }
+        let m = &b.modal;
+        let keys = [
+            (BodyKey::File, m.file.as_ref().map(|k| k.key)),
+            (BodyKey::Modes, m.modes.as_ref().map(|k| k.key)),
+            (BodyKey::Zeta, m.zeta.as_ref().map(|k| k.key)),
+            (BodyKey::Frame, m.frame.as_ref().map(|k| k.key)),
+            (BodyKey::Pick, m.pick.as_ref().map(|k| k.key)),
+        ];
+        for (key, span) in keys {
+            if let Some(span) = span {
+                self.err(
+                    Code::ConflictingProperties,
+                    span,
+                    format!(
+                        "`{}` is a {} body: `{}` is a modal body's key",
+                        b.name.text,
+                        b.kind.keyword(),
+                        key.keyword()
+                    ),
+                    format!(
+                        "write `body {}: modal {{ .. }}` to read its modes from a file",
+                        b.name.text
+                    ),
+                );
+            }
+        }
     }
 
     /// The inertia about `axis` (`inertia` for pitch, `roll_inertia`, `yaw_inertia`):
@@ -136,14 +170,14 @@ impl Resolver<'_> {
                 l
             }
             // Optional for a rigid body: where it can be observed (points must lie on it).
-            (BodyKind::Rigid | BodyKind::Wheelset, Some(k)) => {
+            (BodyKind::Rigid | BodyKind::Wheelset | BodyKind::Modal, Some(k)) => {
                 let l = self.poly(&k.value);
                 if let Some(l) = &l {
                     self.positive(l, k.value.span, What::of("length", name), "m");
                 }
                 l
             }
-            (BodyKind::Rigid | BodyKind::Wheelset, None) => None,
+            (BodyKind::Rigid | BodyKind::Wheelset | BodyKind::Modal, None) => None,
         }
     }
 }

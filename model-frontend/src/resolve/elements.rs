@@ -422,14 +422,19 @@ impl Resolver<'_> {
                     if body.length.is_some() {
                         self.beam_points.push((*bi, local.clone(), at_spans[end]));
                     }
-                    let point = Point {
+                    let mut point = Point {
                         xi: &local,
                         side: placed.sides[end].as_ref(),
                         height: placed.heights[end].as_ref(),
+                        modal: &[],
                     };
+                    let which = if end == 0 { "first" } else { "second" };
+                    let what = format!("`{}`'s {which} end", e.name.text);
+                    let modal = self.modal_shapes(*bi, &point, at_spans[end], what);
+                    point.modal = &modal;
                     match e.kind.direction() {
                         Some(d) => add_displacement(&mut a, body, scene.modes, &point, d, sign),
-                        None => add_rotation(&mut a, body, scene.modes, &local, placed.about, sign),
+                        None => add_rotation(&mut a, body, scene.modes, &point, placed.about, sign),
                     }
                     if let Some(ii) = body.on {
                         rails(&mut b, ii, e.kind, &placed.about, &point, sign);

@@ -36,6 +36,8 @@ mod dims;
 mod elements;
 mod exprs;
 mod limits;
+mod modal;
+mod modal_points;
 mod modes;
 mod names;
 mod order;
@@ -50,11 +52,17 @@ use rows::{add_displacement, add_rotation, Point};
 pub fn resolve(
     sources: &SourceMap,
     file: &ast::File,
+    modal_files: &crate::modal::files::Files,
     errors: &mut Vec<Diagnostic>,
 ) -> Option<Vehicle> {
     let mut r = Resolver {
         sources,
         errors,
+        modal_files,
+        modal_bodies: HashMap::new(),
+        defaults: None,
+        modal_points: Vec::new(),
+        pinned: Vec::new(),
         param_names: HashMap::new(),
         refused_params: HashSet::new(),
         checks: Vec::new(),
@@ -108,6 +116,16 @@ impl std::fmt::Display for What {
 struct Resolver<'a> {
     sources: &'a SourceMap,
     errors: &'a mut Vec<Diagnostic>,
+    /// The modal files the model names, read and parsed.
+    modal_files: &'a crate::modal::files::Files,
+    /// The modal bodies by index, with what their points need of their files.
+    modal_bodies: HashMap<usize, modal::ModalBody>,
+    /// The parameters' defaults, once the bodies are resolved (when a body is modal).
+    defaults: Option<modal_points::Defaults>,
+    /// How each point of a modal body takes its shape.
+    modal_points: Vec<ModalPoint>,
+    /// The parameters that place points of modal bodies.
+    pinned: Vec<Pinned>,
     param_names: HashMap<String, Span>,
     /// Parameters whose names were refused (reserved): their uses are not errors again.
     refused_params: HashSet<String>,
@@ -194,6 +212,9 @@ impl Resolver<'_> {
             let body = self.body(bi, b, &mut dofs, &mut modes, &mut params);
             bodies.push(body);
         }
+        if !self.modal_bodies.is_empty() {
+            self.defaults = Some(modal_points::Defaults::of(&params));
+        }
         if !(self.within_coordinate_limit(&items, &dofs) && self.within_element_limit(&items)) {
             return None;
         }
@@ -255,6 +276,8 @@ impl Resolver<'_> {
                     allow_zero: c.allow_zero,
                 })
                 .collect(),
+            modal_points: std::mem::take(&mut self.modal_points),
+            pinned: std::mem::take(&mut self.pinned),
         };
         self.numeric_checks(&vehicle);
         (self.errors.len() == start_errors).then_some(vehicle)

@@ -15,6 +15,10 @@ impl Resolver<'_> {
         params: &mut Vec<Param>,
     ) {
         let name = &b.name.text;
+        if b.kind == BodyKind::Modal && b.modes.is_empty() {
+            self.modal_modes(bi, b, body, dofs, modes, params);
+            return;
+        }
         if !b.kind.bends() && !b.modes.is_empty() {
             let m = &b.modes[0];
             self.err(
@@ -133,7 +137,7 @@ impl Resolver<'_> {
             dof: m.dof.text.clone(),
             coordinate,
             body: target.body,
-            shape,
+            shape: ModeShape::Beam(shape),
             direction: m.direction.as_ref().map(|k| k.value.0).unwrap_or_default(),
             length: l,
             modal_mass: mm_name,

@@ -86,11 +86,15 @@ impl Resolver<'_> {
             }
             let side = o.side.as_ref().and_then(|x| self.poly(x));
             let height = o.height.as_ref().and_then(|x| self.poly(x));
-            let point = Point {
+            let mut point = Point {
                 xi: &local,
                 side: side.as_ref(),
                 height: height.as_ref(),
+                modal: &[],
             };
+            let what = format!("output `{}`", o.name.text);
+            let modal = self.modal_shapes(body, &point, o.at.span, what);
+            point.modal = &modal;
             let direction = o.direction.map(|(d, _)| d).unwrap_or_default();
             let mut row = vec![Poly::zero(); n];
             add_displacement(&mut row, &bodies[body], modes, &point, direction, 1.0);

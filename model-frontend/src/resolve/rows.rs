@@ -3,7 +3,8 @@
 //! left of its centre line and `h` above its reference line moves (small rotations)
 //! `u_z = z + xi th + s phi + sum X(xi) T` (vertical modes),
 //! `u_y = y + xi psi - h phi + sum X(xi) L` (lateral modes) and
-//! `u_x = -h (th + sum X'(xi) T) - s (psi + sum X'(xi) L)`.
+//! `u_x = -h (th + sum X'(xi) T) - s (psi + sum X'(xi) L)`; a modal body's modes add their
+//! translations at the point, and their rotations about the axes (pitch is `-r_y`).
 
 use super::*;
 
@@ -12,6 +13,20 @@ pub(super) struct Point<'p> {
     pub xi: &'p Poly,
     pub side: Option<&'p Poly>,
     pub height: Option<&'p Poly>,
+    /// A modal body's modes at the point: coordinate, translations (m) and rotations (rad).
+    pub modal: &'p [(usize, [f64; 6])],
+}
+
+/// Adds `factor` times component `k` of every modal shape at the point to `row`.
+fn add_modal(row: &mut [Poly], modal: &[(usize, [f64; 6])], k: usize, factor: &Poly) {
+    for &(dof, u) in modal {
+        row[dof] = row[dof].add(&factor.scale(u[k]));
+    }
+}
+
+/// Whether mode `m` is a beam's bending mode in `direction`.
+fn bends(m: &BendingMode, direction: Direction) -> bool {
+    m.shape.beam().is_some() && m.direction == direction
 }
 
 /// Adds the displacement of `body` at `p` in `direction`, times `sign`, to `row`.
@@ -28,6 +43,12 @@ pub(super) fn add_displacement(
             row[i] = row[i].add(term);
         }
     };
+    let k = match direction {
+        Direction::Longitudinal => 0,
+        Direction::Lateral => 1,
+        Direction::Vertical => 2,
+    };
+    add_modal(row, p.modal, k, &Poly::constant(sign));
     match direction {
         Direction::Vertical => {
             add_vertical(row, body, modes, p.xi, sign);
@@ -42,7 +63,7 @@ pub(super) fn add_displacement(
                 add(row, body.roll, &h.scale(-sign));
             }
             for &mi in &body.modes {
-                if modes[mi].direction == Direction::Lateral {
+                if bends(&modes[mi], Direction::Lateral) {
                     let dof = modes[mi].coordinate;
                     row[dof] = row[dof].add(&shape(&modes[mi], 0, p.xi).scale(sign));
                 }
@@ -64,11 +85,17 @@ pub(super) fn add_rotation(
     row: &mut [Poly],
     body: &Body,
     modes: &[BendingMode],
-    xi: &Poly,
+    p: &Point,
     axis: Axis,
     sign: f64,
 ) {
     let factor = Poly::constant(sign);
+    let xi = p.xi;
+    match axis {
+        Axis::Pitch => add_modal(row, p.modal, 4, &factor.scale(-1.0)),
+        Axis::Roll => add_modal(row, p.modal, 3, &factor),
+        Axis::Yaw => add_modal(row, p.modal, 5, &factor),
+    }
     match axis {
         Axis::Pitch => add_slope(row, body, modes, xi, &factor),
         Axis::Roll => {
@@ -86,7 +113,7 @@ fn add_yaw(row: &mut [Poly], body: &Body, modes: &[BendingMode], xi: &Poly, fact
         row[i] = row[i].add(factor);
     }
     for &mi in &body.modes {
-        if modes[mi].direction == Direction::Lateral {
+        if bends(&modes[mi], Direction::Lateral) {
             let dof = modes[mi].coordinate;
             row[dof] = row[dof].add(&shape(&modes[mi], 1, xi).mul(factor));
         }
@@ -102,7 +129,7 @@ fn add_vertical(row: &mut [Poly], body: &Body, modes: &[BendingMode], xi: &Poly,
         row[i] = row[i].add(&xi.scale(sign));
     }
     for &mi in &body.modes {
-        if modes[mi].direction == Direction::Vertical {
+        if bends(&modes[mi], Direction::Vertical) {
             let dof = modes[mi].coordinate;
             row[dof] = row[dof].add(&shape(&modes[mi], 0, xi).scale(sign));
         }
@@ -116,7 +143,7 @@ fn add_slope(row: &mut [Poly], body: &Body, modes: &[BendingMode], xi: &Poly, fa
         row[i] = row[i].add(factor);
     }
     for &mi in &body.modes {
-        if modes[mi].direction == Direction::Vertical {
+        if bends(&modes[mi], Direction::Vertical) {
             let dof = modes[mi].coordinate;
             row[dof] = row[dof].add(&shape(&modes[mi], 1, xi).mul(factor));
         }
@@ -126,7 +153,10 @@ fn add_slope(row: &mut [Poly], body: &Body, modes: &[BendingMode], xi: &Poly, fa
 /// `X` (deriv 0) or `X'` (deriv 1) of a mode at `xi`, with the argument's sign made canonical
 /// by the mode's parity, and folded to a number at the centre where it does not depend on L.
 fn shape(mode: &BendingMode, deriv: u8, xi: &Poly) -> Poly {
-    let parity = mode.shape.parity;
+    let Some(beam) = mode.shape.beam() else {
+        return Poly::zero();
+    };
+    let parity = beam.parity;
     let odd = if deriv == 0 {
         parity < 0.0
     } else {
@@ -136,7 +166,7 @@ fn shape(mode: &BendingMode, deriv: u8, xi: &Poly) -> Poly {
         return if odd {
             Poly::zero()
         } else if deriv == 0 {
-            Poly::constant(mode.shape.shape(0.0, 1.0))
+            Poly::constant(beam.shape(0.0, 1.0))
         } else {
             Poly::atom(Atom::Shape {
                 mode: mode.dof.clone(),

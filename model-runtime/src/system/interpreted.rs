@@ -134,7 +134,11 @@ impl Interpreted {
         values.check()?;
         let (v, s) = (&self.model.vehicle, &self.model.symbolic);
         let tape = self.tape.get_or_init(|| Tape::of(v, s));
-        let orders: Vec<u32> = v.modes.iter().map(|m| m.shape.order).collect();
+        let orders: Vec<u32> = v
+            .modes
+            .iter()
+            .map(|m| m.shape.beam().map_or(0, |b| b.order))
+            .collect();
         let sizes = (s.m.rows, s.ku.cols, s.out.rows);
         Ok(super::tape::evaluate(
             tape,

@@ -1,0 +1,57 @@
+//! The modal files a model names, read (through the model's [`Loader`], so that the macro
+//! tracks them) and parsed before its names are resolved.
+
+use std::collections::HashMap;
+
+use super::{table, uff, Modes};
+use crate::ast::{self, BodyKind, Item};
+use crate::compose::{joined, Loader};
+use crate::source::SourceMap;
+
+/// The largest modal file read (bytes): a Universal File of 100 000 nodes and 50 modes with
+/// rotations is about 500 MB.
+pub const MAX_MODAL_FILE_BYTES: usize = 1 << 30;
+
+/// Each modal file by name (as joined from the model's directory): its modes, or why it
+/// could not be read ("no such file", "line 12: expected ..").
+pub type Files = HashMap<String, Result<Modes, String>>;
+
+/// The name a modal body's `file = PATH` written at `at` names.
+pub fn name_of(sources: &SourceMap, at: usize, path: &str) -> String {
+    match sources.locate(at) {
+        Some(l) => joined(&l.file.name, path),
+        None => path.to_string(),
+    }
+}
+
+/// Reads and parses every modal body's file, each once.
+pub fn load(file: &ast::File, sources: &SourceMap, loader: &mut dyn Loader) -> Files {
+    let mut files = Files::new();
+    for item in &file.items {
+        let Item::Body(b) = item else { continue };
+        let Some(f) = b.modal.file.as_ref().filter(|_| b.kind == BodyKind::Modal) else {
+            continue;
+        };
+        let (path, span) = &f.value;
+        let name = name_of(sources, span.start, path);
+        if files.contains_key(&name) {
+            continue;
+        }
+        let read = loader
+            .load_data(&name, MAX_MODAL_FILE_BYTES)
+            .map_err(|e| e.to_string())
+            .and_then(|text| parse(&name, &text).map_err(|e| e.to_string()));
+        files.insert(name, read);
+    }
+    files
+}
+
+/// The modes of a file's text: a table when its name ends in `.csv`, a Universal File
+/// otherwise.
+pub fn parse(name: &str, text: &str) -> Result<Modes, super::ModalError> {
+    if name.to_ascii_lowercase().ends_with(".csv") {
+        table::parse(text)
+    } else {
+        uff::parse(text)
+    }
+}
