@@ -149,10 +149,10 @@ pub fn emit(model: &CheckedModel, opts: &EmitOptions) -> TokenStream {
             #derivative_fns
 
             /// Why `name` is no primary parameter: the parameter struct's own error for it
-            /// (unknown, or derived from the ones named).
+            /// (unknown, derived from the ones named, or pinned at its default).
             fn not_primary(name: &str) -> ::model_runtime::ParamError {
                 let mut probe = <#params_ty as ::core::default::Default>::default();
-                ::model_runtime::ParamSet::set(&mut probe, name, 1.0)
+                ::model_runtime::ParamSet::set(&mut probe, name, f64::MAX)
                     .err()
                     .unwrap_or_else(|| ::model_runtime::ParamError::Unknown {
                         name: name.into(),

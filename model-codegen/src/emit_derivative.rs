@@ -28,7 +28,11 @@ pub(crate) fn derivative_fns(
 ) -> TokenStream {
     let v = &model.vehicle;
     let (n, ni, no) = (usize_lit(sizes.0), usize_lit(sizes.1), usize_lit(sizes.2));
-    let names = primaries(v);
+    // A pinned parameter has no derivative: its points' nodes were picked at its default.
+    let names: Vec<String> = primaries(v)
+        .into_iter()
+        .filter(|p| v.pinned.iter().all(|pin| &pin.param != p))
+        .collect();
     let systems: Vec<SymbolicSystem> = names
         .iter()
         .map(|p| {

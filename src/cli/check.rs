@@ -86,7 +86,8 @@ impl CheckArgs {
             Ok(m) if json => {
                 let v = &m.vehicle;
                 let doc = serde_json::json!({"file": shown, "ok": true, "vehicle": v.name,
-                    "coordinates": v.dofs.len(), "converted": converted_json(v), "errors": [],
+                    "coordinates": v.dofs.len(), "converted": converted_json(v),
+                    "modal_points": modal_points_json(v), "errors": [],
                     "warnings": diagnostics_json(&m.warnings)});
                 print(&format!(
                     "{}\n",
@@ -101,13 +102,14 @@ impl CheckArgs {
                     _ => format!("; {}", m.warnings.count()),
                 };
                 print(&format!(
-                    "{shown}: ok: vehicle `{}` with {}, {}, {}, {}{warned}\n{}",
+                    "{shown}: ok: vehicle `{}` with {}, {}, {}, {}{warned}\n{}{}",
                     v.name,
                     plural(v.dofs.len(), "coordinate"),
                     plural(v.inputs.len(), "input"),
                     plural(v.outputs.len(), "output"),
                     plural(v.params.len(), "parameter"),
-                    converted(v)
+                    converted(v),
+                    modal_points(v)
                 ))
             }
             Err(d) if json => print_json(&shown, &d),
@@ -238,4 +240,73 @@ fn format_g(x: f64) -> String {
     } else {
         format!("{}", (x * 1e6).round() / 1e6)
     }
+}
+
+/// For each modal body, its file's modes and the node that serves each point; the
+/// parameters those points fix.
+fn modal_points(v: &model_frontend::Vehicle) -> String {
+    use model_frontend::ir::ModeShape;
+    let mut t = String::new();
+    for (bi, b) in v.bodies.iter().enumerate() {
+        let modes: Vec<String> = b
+            .modes
+            .iter()
+            .filter_map(|&mi| {
+                let m = &v.modes[mi];
+                let ModeShape::File(f) = &m.shape else {
+                    return None;
+                };
+                let hz =
+                    v.param(&format!("f_{}", m.dof))
+                        .map_or(String::new(), |p| match p.value {
+                            model_frontend::ir::ParamValue::Primary(x) => format!(", {x:.6} Hz"),
+                            _ => String::new(),
+                        });
+                Some(format!(
+                    "mode {} of `{}` as `{}`{hz}",
+                    f.number, f.file, m.dof
+                ))
+            })
+            .collect();
+        if modes.is_empty() {
+            continue;
+        }
+        let _ = writeln!(t, "modal body `{}`: {}", b.name, modes.join("; "));
+        for p in v.modal_points.iter().filter(|p| p.body == bi) {
+            let [x, y, z] = p.position;
+            let rotations = if p.rotations_from_file {
+                "the file's rotations"
+            } else {
+                "rotations from the shape between neighbouring nodes"
+            };
+            let _ = writeln!(
+                t,
+                "  {} at ({x:.3}, {y:.3}, {z:.3}) m: {}; {rotations}",
+                p.point, p.nodes
+            );
+        }
+    }
+    let mut pinned: Vec<&str> = v.pinned.iter().map(|p| p.param.as_str()).collect();
+    pinned.sort_unstable();
+    pinned.dedup();
+    if !pinned.is_empty() {
+        let _ = writeln!(
+            t,
+            "  kept at their defaults (they place these points): {}",
+            pinned.join(", ")
+        );
+    }
+    t
+}
+
+/// [`modal_points`] as JSON.
+fn modal_points_json(v: &model_frontend::Vehicle) -> serde_json::Value {
+    v.modal_points
+        .iter()
+        .map(|p| {
+            serde_json::json!({"body": v.bodies[p.body].name, "point": p.point,
+                "position_m": p.position, "nodes": p.nodes,
+                "rotations_from_file": p.rotations_from_file})
+        })
+        .collect()
 }

@@ -20,6 +20,8 @@ pub(super) struct ModalBody {
     pub pick: Pick,
     /// The body's name.
     pub name: String,
+    /// Whether the file's nodes lie on one line (a stick model).
+    pub on_a_line: bool,
 }
 
 /// The default tolerance of `pick = nearest` (m).
@@ -172,6 +174,7 @@ impl Resolver<'_> {
             None => Pick::Nearest(DEFAULT_TOLERANCE),
         };
         let modal = ModalBody {
+            on_a_line: super::modal_points::on_a_line(&mapped.nodes),
             modes: mapped,
             chosen: taken,
             pick,

@@ -14,8 +14,9 @@ use super::*;
 use crate::modal::pick::{pick, Pick, Picked};
 use crate::modal::Node;
 
-/// Nodes in the fit that gives a node's rotations when the file has none.
-const NEIGHBOURS: usize = 4;
+/// Nodes in the fit that gives a node's rotations when the file has none: the node and its
+/// two neighbours on a line of nodes (a central difference), seven on a surface or a solid.
+const NEIGHBOURS: [usize; 2] = [3, 7];
 /// Stations of a 3D mesh's centre line (the layout's).
 const STATIONS: usize = 101;
 
@@ -170,9 +171,10 @@ impl Resolver<'_> {
     /// Every chosen mode's shape along the body's centre line, for the layout.
     pub(super) fn centre_lines(&self, modal: &ModalBody, modes: &mut [BendingMode]) {
         let nodes = &modal.modes.nodes;
-        let stick = nodes
-            .iter()
-            .all(|n| n.position[1].abs() < 1e-9 && n.position[2].abs() < 1e-9);
+        let stick = modal.on_a_line
+            && nodes
+                .iter()
+                .all(|n| n.position[1].abs() < 1e-9 && n.position[2].abs() < 1e-9);
         let mut stations: Vec<(f64, Picked)> = if stick {
             let mut order: Vec<usize> = (0..nodes.len()).collect();
             order.sort_by(|&a, &b| nodes[a].position[0].total_cmp(&nodes[b].position[0]));
@@ -208,6 +210,36 @@ impl Resolver<'_> {
             }
         }
     }
+}
+
+/// Whether the nodes lie on one straight line (a stick model).
+pub(super) fn on_a_line(nodes: &[Node]) -> bool {
+    let Some(first) = nodes.first() else {
+        return true;
+    };
+    let Some(far) = nodes.iter().max_by(|a, b| {
+        distance(a.position, first.position).total_cmp(&distance(b.position, first.position))
+    }) else {
+        return true;
+    };
+    let d = [0, 1, 2].map(|k| far.position[k] - first.position[k]);
+    let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    if length == 0.0 {
+        return true;
+    }
+    nodes.iter().all(|n| {
+        let p = [0, 1, 2].map(|k| n.position[k] - first.position[k]);
+        let c = [
+            p[1] * d[2] - p[2] * d[1],
+            p[2] * d[0] - p[0] * d[2],
+            p[0] * d[1] - p[1] * d[0],
+        ];
+        (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt() <= 1e-9 * length * length
+    })
+}
+
+fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
 /// A node's own pick.
@@ -276,7 +308,8 @@ fn shape_of(modal: &ModalBody, mi: usize, picked: &Picked, at: [f64; 3]) -> [f64
         let fitted;
         let around = if picked.gradient.is_empty() {
             let centre = picked.weights[0].0;
-            fitted = pick(nodes, nodes[centre].position, Pick::Fit(NEIGHBOURS)).ok();
+            let k = NEIGHBOURS[usize::from(!modal.on_a_line)];
+            fitted = pick(nodes, nodes[centre].position, Pick::Fit(k)).ok();
             fitted.as_ref()
         } else {
             Some(picked)
