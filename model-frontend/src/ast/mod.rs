@@ -484,6 +484,8 @@ pub struct OutputDecl {
     pub side: Option<Expr>,
     /// `height EXPR`: elevation above the body's reference line (m).
     pub height: Option<Expr>,
+    /// `node N`: the node of a modal body's file that serves the point, and its span.
+    pub node: Option<(i64, Span)>,
     /// Doc.
     pub doc: Option<String>,
 }
@@ -499,6 +501,8 @@ pub struct End {
     pub height: Option<Expr>,
     /// `side EXPR`: lateral offset from the centre line (positive left).
     pub side: Option<Expr>,
+    /// `node N`: the node of a modal body's file that serves the end, and its span.
+    pub node: Option<(i64, Span)>,
 }
 
 /// An element block.

@@ -68,6 +68,9 @@ fn item_text(out: &mut String, item: &Item) {
                 .map_or(String::new(), |(d, _)| format!(" {}", d.keyword()));
             let mut place = format!("at {}", expr(&o.at));
             placement_text(&mut place, &o.side, &o.height);
+            if let Some((n, _)) = o.node {
+                let _ = write!(place, " node {n}");
+            }
             let _ = writeln!(
                 out,
                 "output {}{direction} on {} {place}{}",
@@ -161,6 +164,7 @@ fn body_text(out: &mut String, b: &BodyDecl) {
     for (key, slot) in b.contact.slots() {
         keyed(out, key, slot);
     }
+    modal_text(out, &b.modal);
     for m in &b.modes {
         let _ = write!(out, "\n    mode {} {{", m.dof.text);
         if let Some(d) = &m.direction {
@@ -188,6 +192,50 @@ fn body_text(out: &mut String, b: &BodyDecl) {
     }
 }
 
+/// A modal body's keys, where given (its file's path as written).
+fn modal_text(out: &mut String, m: &ModalDecl) {
+    if let Some(f) = &m.file {
+        let _ = write!(out, " file = {:?}", f.value.0);
+    }
+    if let Some(s) = &m.modes {
+        let list = match &s.value {
+            ModeSelection::Listed(list) => list
+                .iter()
+                .map(|c| match &c.name {
+                    Some(n) => format!("{} as {}", c.number, n.text),
+                    None => c.number.to_string(),
+                })
+                .collect::<Vec<_>>()
+                .join(", "),
+            ModeSelection::Below(hz, _) => format!("frequency < {hz} Hz"),
+        };
+        let _ = write!(out, " modes = {list}");
+    }
+    if let Some(z) = &m.zeta {
+        let values: Vec<String> = z.value.iter().map(expr).collect();
+        let _ = write!(out, " zeta = {}", values.join(", "));
+    }
+    if let Some(f) = &m.frame {
+        out.push_str(" frame {");
+        if let Some(o) = &f.value.origin {
+            let [x, y, z] = o.value;
+            let _ = write!(out, " origin = ({x:?}, {y:?}, {z:?})");
+        }
+        if let Some(a) = &f.value.axes {
+            let _ = write!(out, " axes = {:?}", a.value.0);
+        }
+        if let Some(s) = &f.value.scale {
+            let _ = write!(out, " scale = {:?}", s.value.0);
+        }
+        out.push_str(" }");
+    }
+    match m.pick.as_ref().map(|p| p.value.0) {
+        Some(PickDecl::Nearest(d)) => _ = write!(out, " pick = nearest {d:?}"),
+        Some(PickDecl::Fit(k)) => _ = write!(out, " pick = fit {k}"),
+        None => {}
+    }
+}
+
 fn element_text(out: &mut String, kw: &str, e: &ElementDecl) {
     let _ = write!(out, "{kw} {} {{", e.name.text);
     if let Some(between) = &e.between {
@@ -211,6 +259,9 @@ fn end_text(end: &End) -> String {
         let _ = write!(s, " at {}", expr(at));
     }
     placement_text(&mut s, &end.side, &end.height);
+    if let Some((n, _)) = end.node {
+        let _ = write!(s, " node {n}");
+    }
     s
 }
 

@@ -75,6 +75,9 @@ pub(crate) fn walk_item<V: VisitMut + ?Sized>(v: &mut V, item: &mut Item) {
             for x in [&mut o.side, &mut o.height].into_iter().flatten() {
                 v.expr(x);
             }
+            if let Some((_, span)) = &mut o.node {
+                v.span(span);
+            }
         }
         Item::Element(e) => walk_element(v, e),
         Item::Coupling(c) => {
@@ -230,6 +233,9 @@ fn walk_element<V: VisitMut + ?Sized>(v: &mut V, e: &mut ElementDecl) {
                 .flatten()
             {
                 v.expr(x);
+            }
+            if let Some((_, span)) = &mut end.node {
+                v.span(span);
             }
         }
     }

@@ -294,34 +294,61 @@ impl Parser<'_> {
             at: None,
             height: None,
             side: None,
+            node: None,
         };
         let owner = end.name.text.clone();
-        self.placement(&owner, Some(&mut end.at), &mut end.side, &mut end.height)?;
+        self.placement(
+            &owner,
+            Some(&mut end.at),
+            &mut end.side,
+            &mut end.height,
+            &mut end.node,
+        )?;
         Ok(end)
     }
 
-    /// A point's `at EXPR` (when `at` is given a slot), `side EXPR` and `height EXPR`, in any
-    /// order, each at most once. `at = EXPR` (with `=`) is an element's own key, not the
-    /// point's.
+    /// A point's `at EXPR` (when `at` is given a slot), `side EXPR`, `height EXPR` and
+    /// `node N` (or `node = N`), in any order, each at most once. `at = EXPR` (with `=`) is an
+    /// element's own key, not the point's.
     pub(super) fn placement(
         &mut self,
         owner: &str,
         mut at: Option<&mut Option<Expr>>,
         side: &mut Option<Expr>,
         height: &mut Option<Expr>,
+        node: &mut Option<(i64, Span)>,
     ) -> PResult<()> {
         let words: &[&str] = if at.is_some() {
-            &["at", "side", "height"]
+            &["at", "side", "height", "node"]
         } else {
-            &["side", "height"]
+            &["side", "height", "node"]
         };
         while let Some(key) = self
             .peek_ident()
             .filter(|k| words.contains(k))
-            .filter(|_| !self.next_is_punct('='))
+            .filter(|k| *k == "node" || !self.next_is_punct('='))
         {
             let key = key.to_string();
             let span = self.bump().span;
+            if key == "node" {
+                self.eat_punct('=');
+                let (label, at) = self.number("a node label of the body's file (`node 1234`)")?;
+                if label.fract() != 0.0 || label.abs() > 1e15 {
+                    return self.fail("a whole node label");
+                }
+                if node.is_some() {
+                    self.errors.push(
+                        Diagnostic::error(
+                            Code::PropertyTwice,
+                            span,
+                            format!("`node` given twice for `{owner}`"),
+                        )
+                        .with_help("give each point one `node` at most"),
+                    );
+                }
+                *node = Some((label as i64, span.to(at)));
+                continue;
+            }
             let value = self.expr()?;
             let slot = match key.as_str() {
                 "at" => at

@@ -306,9 +306,10 @@ impl Parser<'_> {
                 let body = self.name("a body name", "a body")?;
                 self.expect_keyword("at")?;
                 let at = self.expr()?;
-                let (mut side, mut height) = (None, None);
-                self.placement(&name.text, None, &mut side, &mut height)?;
+                let (mut side, mut height, mut node) = (None, None, None);
+                self.placement(&name.text, None, &mut side, &mut height, &mut node)?;
                 let last = [&height, &side].into_iter().flatten().map(|e| e.span);
+                let last = last.chain(node.map(|(_, s)| s));
                 self.after_value(last.fold(at.span, |a, b| if b.end > a.end { b } else { a }));
                 let doc = self.opt_str();
                 Item::Output(OutputDecl {
@@ -318,6 +319,7 @@ impl Parser<'_> {
                     at,
                     side,
                     height,
+                    node,
                     doc,
                 })
             }

@@ -154,7 +154,7 @@ impl Parser<'_> {
     }
 
     /// A number literal, with an optional sign, and its span.
-    fn number(&mut self, what: &str) -> PResult<(f64, Span)> {
+    pub(super) fn number(&mut self, what: &str) -> PResult<(f64, Span)> {
         let start = self.peek().span;
         let sign = if self.eat_punct('-') { -1.0 } else { 1.0 };
         match self.peek().tok {

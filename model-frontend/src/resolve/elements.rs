@@ -430,7 +430,8 @@ impl Resolver<'_> {
                     };
                     let which = if end == 0 { "first" } else { "second" };
                     let what = format!("`{}`'s {which} end", e.name.text);
-                    let modal = self.modal_shapes(*bi, &point, at_spans[end], what);
+                    let node = [ea, eb][end].node;
+                    let modal = self.modal_shapes(*bi, &point, at_spans[end], node, what);
                     point.modal = &modal;
                     match e.kind.direction() {
                         Some(d) => add_displacement(&mut a, body, scene.modes, &point, d, sign),
@@ -441,6 +442,14 @@ impl Resolver<'_> {
                     }
                 }
                 Some(Node::Input(ii)) => {
+                    if let Some((_, at)) = [ea, eb][end].node {
+                        self.err(
+                            Code::ConflictingProperties,
+                            at,
+                            format!("`{}`'s end on an input names a node", e.name.text),
+                            "`node N` picks a node of a modal body's file: remove it",
+                        );
+                    }
                     let mut add = |channel: Channel, p: Poly| {
                         let j = Channel::ALL.len() * ii + channel.index();
                         b[j] = b[j].add(&p.scale(sign));

@@ -96,9 +96,18 @@ impl Resolver<'_> {
         bi: usize,
         point: &Point,
         span: Span,
+        node: Option<(i64, Span)>,
         what: String,
     ) -> Vec<(usize, [f64; 6])> {
         let (Some(modal), Some(defaults)) = (self.modal_bodies.get(&bi), &self.defaults) else {
+            if let Some((_, at)) = node {
+                self.err(
+                    Code::ConflictingProperties,
+                    at,
+                    format!("{what} names a node, but its body is not modal"),
+                    "`node N` picks a node of a modal body's file: remove it",
+                );
+            }
             return Vec::new();
         };
         let zero = Poly::zero();
@@ -115,9 +124,10 @@ impl Resolver<'_> {
         pins.sort();
         pins.dedup();
         let body = modal.name.clone();
-        let (pick, rotations) = (modal.pick, modal.modes.rotations);
+        let pick = node.map_or(modal.pick, |(label, _)| Pick::Node(label));
+        let rotations = modal.modes.rotations;
         let shapes = if at.iter().all(|x| x.is_finite()) {
-            Some(shapes_at(modal, at))
+            Some(shapes_at(modal, pick, at))
         } else {
             None
         };
@@ -135,6 +145,7 @@ impl Resolver<'_> {
             }
             Some(Err(why)) => {
                 let help = match pick {
+                    Pick::Node(_) => "name a node of the file",
                     Pick::Nearest(_) => {
                         "widen the tolerance (`pick = nearest 0.5`), or interpolate (`pick = fit 4`)"
                     }
@@ -257,9 +268,9 @@ struct Shapes {
     nodes: String,
 }
 
-fn shapes_at(modal: &ModalBody, at: [f64; 3]) -> Result<Shapes, String> {
+fn shapes_at(modal: &ModalBody, how: Pick, at: [f64; 3]) -> Result<Shapes, String> {
     let nodes = &modal.modes.nodes;
-    let picked = pick(nodes, at, modal.pick)?;
+    let picked = pick(nodes, at, how)?;
     let labels = |p: &Picked| {
         p.weights
             .iter()
@@ -267,7 +278,7 @@ fn shapes_at(modal: &ModalBody, at: [f64; 3]) -> Result<Shapes, String> {
             .collect::<Vec<_>>()
             .join(", ")
     };
-    let words = match modal.pick {
+    let words = match how {
         Pick::Node(l) => format!("node {l} ({:.3} m away)", picked.distance),
         Pick::Nearest(_) => format!(
             "nearest node {} ({:.3} m away)",

@@ -93,7 +93,7 @@ impl Resolver<'_> {
                 modal: &[],
             };
             let what = format!("output `{}`", o.name.text);
-            let modal = self.modal_shapes(body, &point, o.at.span, what);
+            let modal = self.modal_shapes(body, &point, o.at.span, o.node, what);
             point.modal = &modal;
             let direction = o.direction.map(|(d, _)| d).unwrap_or_default();
             let mut row = vec![Poly::zero(); n];
