@@ -26,6 +26,7 @@ pub mod comfort3d_figures;
 pub mod comfort_complete;
 pub mod comfort_figures;
 pub mod comfort_map;
+pub mod fe_comparison;
 pub mod figures;
 pub mod frf;
 pub mod joint_damping;

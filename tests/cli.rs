@@ -385,7 +385,7 @@ fn reproduce_writes_figures_csvs_and_report() {
     assert_eq!(summary.lines().count(), 1, "{summary}");
     let files = std::fs::read_dir(&dir).unwrap().count();
     let expected_start = format!(
-        "wrote {files} files to {} (16 figures, report.md): ",
+        "wrote {files} files to {} (17 figures, report.md): ",
         dir.display()
     );
     assert!(summary.starts_with(&expected_start), "{summary}");

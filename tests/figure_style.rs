@@ -99,10 +99,10 @@ fn every_reproduced_figure_is_fit_for_a_journal() {
         );
         seen += 1;
     }
-    assert_eq!(seen, 16);
+    assert_eq!(seen, 17);
     // The report shows them where it is read.
     let report = std::fs::read_to_string(dir.join("report.md")).unwrap();
-    assert_eq!(report.matches("![Figure ").count(), 16, "{report}");
+    assert_eq!(report.matches("![Figure ").count(), 17, "{report}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

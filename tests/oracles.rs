@@ -30,8 +30,8 @@ fn same_layout(a: &Layout, b: &Layout, file: &str) {
         assert_eq!(x.modes.len(), y.modes.len(), "{file} {}", x.name);
         for (mx, my) in x.modes.iter().zip(&y.modes) {
             assert_eq!(
-                (mx.coordinate, mx.shape),
-                (my.coordinate, my.shape),
+                (mx.coordinate, &mx.shape),
+                (my.coordinate, &my.shape),
                 "{file}"
             );
             assert!(close(mx.length, my.length), "{file} {}", x.name);

@@ -108,7 +108,9 @@ pub fn read_file_at_most(path: &Path, limit: usize) -> Result<Vec<u8>, ReadError
     let file = open(path)?;
     // The file opened is the one checked (not one put in its place since).
     let size = regular(&file.metadata()?, limit)?;
-    let mut bytes = Vec::new();
+    // Sized once (a large modal file is read without copies); a file that grew since is
+    // still cut at the limit.
+    let mut bytes = Vec::with_capacity(usize::try_from(size).map_or(limit, |s| s.min(limit)) + 1);
     file.take(limit as u64 + 1).read_to_end(&mut bytes)?;
     if bytes.len() > limit {
         let size = size.max(bytes.len() as u64);

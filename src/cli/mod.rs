@@ -76,7 +76,7 @@ pub enum Command {
     /// Time-domain simulation on a seeded random track or a measured profile: RMS summary and
     /// time histories (CSV).
     Simulate(simulate::SimulateArgs),
-    /// Regenerate the paper's Figures 2 to 10 and Figures 11 to 17 beyond it (SVG and CSV)
+    /// Regenerate the paper's Figures 2 to 10 and Figures 11 to 18 beyond it (SVG and CSV)
     /// and report.md.
     Reproduce(reproduce::ReproduceArgs),
     /// Print the completion script for a shell.

@@ -1,5 +1,5 @@
-//! `railvib reproduce`: the study, its nine figures, the comfort, damping, stability and
-//! three-plane figures (SVG and CSV) and `report.md`.
+//! `railvib reproduce`: the study, its nine figures, the comfort, damping, stability,
+//! three-plane and finite-element carbody figures (SVG and CSV) and `report.md`.
 
 use std::path::{Path, PathBuf};
 
@@ -11,7 +11,7 @@ use super::CliError;
 use crate::output::{write_set, OutputError};
 use crate::study::{Study, STEPS};
 
-/// Regenerate the paper's Figures 2 to 10, Figures 11 to 17 beyond it (SVG and CSV) and
+/// Regenerate the paper's Figures 2 to 10, Figures 11 to 18 beyond it (SVG and CSV) and
 /// report.md.
 #[derive(Debug, Args)]
 pub struct ReproduceArgs {
@@ -41,6 +41,7 @@ fn write_all(out: &Path) -> Result<(), CliError> {
     let comfort3d = crate::comfort3d_figures::Comfort3dStudy::compute()?;
     let joint = crate::joint_damping::JointDamping::compute()?;
     let stability = crate::stability_study::StabilityStudy::compute()?;
+    let fe = crate::fe_comparison::FeComparison::compute()?;
     // Everything is rendered before the first file is written, so that an interruption
     // during the computation leaves the previous results as they were.
     let mut files: Vec<(String, Vec<u8>)> = Vec::new();
@@ -48,6 +49,7 @@ fn write_all(out: &Path) -> Result<(), CliError> {
     let mut figures = crate::figures::figures(&study);
     figures.extend(comfort.figures());
     figures.push(joint.figure());
+    figures.push(fe.figure());
     let mut rendered = figures
         .into_iter()
         .map(render)
@@ -73,6 +75,7 @@ fn write_all(out: &Path) -> Result<(), CliError> {
     report.push_str(&joint.report_section());
     report.push_str(&stability.report_section());
     report.push_str(&comfort3d.report_section());
+    report.push_str(&fe.report_section());
     files.push(("report.md".into(), report.into_bytes()));
     // All or none: a file that cannot be replaced leaves the previous set whole.
     write_set(out, &files)?;

@@ -24,9 +24,10 @@ pub fn name_of(sources: &SourceMap, at: usize, path: &str) -> String {
     }
 }
 
-/// Reads and parses every modal body's file, each once.
+/// Reads and parses every modal body's file, each once; of a Universal File, only the shapes
+/// of the modes some body chooses.
 pub fn load(file: &ast::File, sources: &SourceMap, loader: &mut dyn Loader) -> Files {
-    let mut files = Files::new();
+    let mut wanted: Vec<(String, Vec<&ast::ModeSelection>)> = Vec::new();
     for item in &file.items {
         let Item::Body(b) = item else { continue };
         let Some(f) = b.modal.file.as_ref().filter(|_| b.kind == BodyKind::Modal) else {
@@ -34,24 +35,41 @@ pub fn load(file: &ast::File, sources: &SourceMap, loader: &mut dyn Loader) -> F
         };
         let (path, span) = &f.value;
         let name = name_of(sources, span.start, path);
-        if files.contains_key(&name) {
-            continue;
+        let selection = b.modal.modes.as_ref().map(|m| &m.value);
+        match wanted.iter_mut().find(|(n, _)| *n == name) {
+            Some((_, s)) => s.extend(selection),
+            None => wanted.push((name, selection.into_iter().collect())),
         }
+    }
+    let mut files = Files::new();
+    for (name, selections) in wanted {
+        let keep = |number: i64, hz: f64| {
+            selections.iter().any(|s| match s {
+                ast::ModeSelection::Listed(list) => list.iter().any(|c| c.number == number),
+                ast::ModeSelection::Below(limit, _) => {
+                    hz < *limit && hz >= crate::resolve::RIGID_BELOW_HZ
+                }
+            })
+        };
         let read = loader
             .load_data(&name, MAX_MODAL_FILE_BYTES)
             .map_err(|e| e.to_string())
-            .and_then(|text| parse(&name, &text).map_err(|e| e.to_string()));
+            .and_then(|text| parse(&name, &text, &keep).map_err(|e| e.to_string()));
         files.insert(name, read);
     }
     files
 }
 
 /// The modes of a file's text: a table when its name ends in `.csv`, a Universal File
-/// otherwise.
-pub fn parse(name: &str, text: &str) -> Result<Modes, super::ModalError> {
+/// otherwise (the shapes of the modes `keep(number, Hz)` chooses).
+pub fn parse(
+    name: &str,
+    text: &str,
+    keep: &(dyn Fn(i64, f64) -> bool + Sync),
+) -> Result<Modes, super::ModalError> {
     if name.to_ascii_lowercase().ends_with(".csv") {
         table::parse(text)
     } else {
-        uff::parse(text)
+        uff::parse_chosen(text, keep)
     }
 }

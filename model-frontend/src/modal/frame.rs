@@ -88,6 +88,13 @@ impl Frame {
 
     /// `modes` in the vehicle's frame and SI units; every modal mass given (see the module).
     pub fn apply(&self, modes: &Modes) -> Modes {
+        let all: Vec<usize> = (0..modes.modes.len()).collect();
+        self.apply_to(modes, &all)
+    }
+
+    /// [`Frame::apply`] to the modes at `chosen` (indices in [`Modes::modes`]) only, in that
+    /// order.
+    pub fn apply_to(&self, modes: &Modes, chosen: &[usize]) -> Modes {
         let det = self.det();
         let nodes = modes
             .nodes
@@ -100,9 +107,9 @@ impl Frame {
                 }
             })
             .collect();
-        let mapped = modes
-            .modes
+        let mapped = chosen
             .iter()
+            .map(|&i| &modes.modes[i])
             .map(|m| Mode {
                 number: m.number,
                 frequency_hz: m.frequency_hz,
@@ -122,6 +129,7 @@ impl Frame {
         Modes {
             nodes,
             modes: mapped,
+            every: modes.every.clone(),
             rotations: modes.rotations,
         }
     }
@@ -144,6 +152,7 @@ mod tests {
                 damping_ratio: 0.0,
                 shape: vec![[1.0, 2.0, 3.0, 0.1, 0.2, 0.3]],
             }],
+            every: vec![(7, 8.0)],
             rotations: true,
         }
     }

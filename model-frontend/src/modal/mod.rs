@@ -4,6 +4,7 @@
 //! The data are kept as the file gives them (its numbering, axes and units); a body maps
 //! them to the vehicle's.
 
+mod fields;
 pub mod files;
 pub mod frame;
 pub mod pick;
@@ -41,8 +42,11 @@ pub struct Mode {
 pub struct Modes {
     /// The nodes.
     pub nodes: Vec<Node>,
-    /// The modes, in the file's order.
+    /// The modes read, in the file's order.
     pub modes: Vec<Mode>,
+    /// Every mode of the file (read or not): its number and frequency (Hz), in the file's
+    /// order.
+    pub every: Vec<(i64, f64)>,
     /// Whether the shapes carry rotations (six values a node).
     pub rotations: bool,
 }

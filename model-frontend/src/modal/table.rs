@@ -226,6 +226,7 @@ pub fn parse(text: &str) -> Result<Modes, ModalError> {
     }
     Ok(Modes {
         nodes,
+        every: out.iter().map(|m| (m.number, m.frequency_hz)).collect(),
         modes: out,
         rotations: rotations == 3,
     })

@@ -341,12 +341,13 @@ impl Resolver<'_> {
                         format!("`height` on input `{}`", end.name.text),
                         "a track input is a point of the track's centre line at rail level: remove this `height`",
                     );
-                } else if !e.kind.uses_heights() {
+                } else if !e.kind.uses_heights() && !self.is_modal(scene, &end.name.text) {
                     self.err(
                         Code::ConflictingProperties,
                         h.span,
                         format!("`height` on a {kind_name} element"),
-                        "elevations matter only for `lateral` and `longitudinal` elements: remove it",
+                        "elevations matter only for `lateral` and `longitudinal` elements (and for \
+                         the node a modal body's point takes): remove it",
                     );
                 }
             }

@@ -8,7 +8,7 @@ use crate::modal::{files, Modes};
 
 /// Below this frequency (Hz) a file's mode is a rigid-body mode: a free-free model's six
 /// come out at numerically zero frequency, and no carbody bends this slowly.
-pub(super) const RIGID_BELOW_HZ: f64 = 0.1;
+pub(crate) const RIGID_BELOW_HZ: f64 = 0.1;
 
 /// What the points of a modal body need of its file.
 pub(super) struct ModalBody {
@@ -68,12 +68,13 @@ impl Resolver<'_> {
         let Some(frame) = self.modal_frame(m) else {
             return;
         };
-        let mapped = frame.apply(read);
-        let chosen = self.chosen_modes(b, &mapped, &joined);
-        let zetas = self.modal_zetas(b, &mapped, &chosen, *path_span);
+        let chosen = self.chosen_modes(b, read, &joined);
+        let zetas = self.modal_zetas(b, read, &chosen, *path_span);
+        let indices: Vec<usize> = chosen.iter().map(|&(i, _)| i).collect();
+        let mapped = frame.apply_to(read, &indices);
         let mut taken = Vec::new();
         for (k, &(mi, as_name)) in chosen.iter().enumerate() {
-            let mode = &mapped.modes[mi];
+            let mode = &mapped.modes[k];
             let dof = as_name.map_or_else(
                 || format!("{name}_{}", mode.number),
                 |n: &Name| n.text.clone(),
@@ -166,7 +167,7 @@ impl Resolver<'_> {
                 modal_stiffness: km_name,
                 damping: damping.unwrap_or_default(),
             });
-            taken.push((mi, coordinate));
+            taken.push((k, coordinate));
         }
         let pick = match m.pick.as_ref().map(|k| k.value.0) {
             Some(ast::PickDecl::Nearest(d)) => Pick::Nearest(d),
@@ -213,28 +214,30 @@ impl Resolver<'_> {
         Some(frame)
     }
 
-    /// The chosen modes (index in the file, `as` name), by number or below a frequency.
+    /// The chosen modes (index in [`Modes::modes`], `as` name), by number or below a
+    /// frequency ([`Modes::every`]: the file's modes, read or not).
     fn chosen_modes<'b>(
         &mut self,
         b: &'b ast::BodyDecl,
         modes: &Modes,
         file: &str,
     ) -> Vec<(usize, Option<&'b Name>)> {
-        let elastic: Vec<usize> = (0..modes.modes.len())
-            .filter(|&i| modes.modes[i].frequency_hz >= RIGID_BELOW_HZ)
+        let elastic: Vec<(i64, f64)> = modes
+            .every
+            .iter()
+            .copied()
+            .filter(|&(_, hz)| hz >= RIGID_BELOW_HZ)
             .collect();
         let listing = || {
             let shown: Vec<String> = elastic
                 .iter()
                 .take(12)
-                .map(|&i| {
-                    let m = &modes.modes[i];
-                    format!("{} ({:.3} Hz)", m.number, m.frequency_hz)
-                })
+                .map(|(n, hz)| format!("{n} ({hz:.3} Hz)"))
                 .collect();
             let more = if elastic.len() > 12 { ", .." } else { "" };
             format!("the file's elastic modes: {}{more}", shown.join(", "))
         };
+        let read = |number: i64| modes.modes.iter().position(|m| m.number == number);
         let Some(selection) = &b.modal.modes else {
             self.err(
                 Code::MissingProperty,
@@ -251,7 +254,7 @@ impl Resolver<'_> {
             ast::ModeSelection::Listed(list) => {
                 let mut out: Vec<(usize, Option<&Name>)> = Vec::new();
                 for c in list {
-                    let Some(i) = modes.modes.iter().position(|m| m.number == c.number) else {
+                    let Some(&(_, hz)) = modes.every.iter().find(|(n, _)| *n == c.number) else {
                         self.err(
                             Code::ModalFile,
                             c.span,
@@ -260,13 +263,13 @@ impl Resolver<'_> {
                         );
                         continue;
                     };
-                    if !elastic.contains(&i) {
+                    if hz < RIGID_BELOW_HZ {
                         self.err(
                             Code::ModalFile,
                             c.span,
                             format!(
-                                "mode {} of `{file}` is a rigid-body mode ({:.2e} Hz)",
-                                c.number, modes.modes[i].frequency_hz
+                                "mode {} of `{file}` is a rigid-body mode ({hz:.2e} Hz)",
+                                c.number
                             ),
                             format!(
                                 "the body's own coordinates carry its rigid motion; {}",
@@ -275,6 +278,7 @@ impl Resolver<'_> {
                         );
                         continue;
                     }
+                    let Some(i) = read(c.number) else { continue };
                     if out.iter().any(|&(j, _)| j == i) {
                         self.err(
                             Code::ModalFile,
@@ -291,8 +295,9 @@ impl Resolver<'_> {
             ast::ModeSelection::Below(hz, span) => {
                 let out: Vec<_> = elastic
                     .iter()
-                    .filter(|&&i| modes.modes[i].frequency_hz < *hz)
-                    .map(|&i| (i, None))
+                    .filter(|&&(_, f)| f < *hz)
+                    .filter_map(|&(n, _)| read(n))
+                    .map(|i| (i, None))
                     .collect();
                 if out.is_empty() {
                     self.err(

@@ -12,7 +12,7 @@
 use super::modal::ModalBody;
 use super::*;
 use crate::modal::pick::{pick, Pick, Picked};
-use crate::modal::Node;
+use crate::modal::Node as FileNode;
 
 /// Nodes in the fit that gives a node's rotations when the file has none: the node and its
 /// two neighbours on a line of nodes (a central difference), seven on a surface or a solid.
@@ -88,6 +88,11 @@ impl crate::poly::Env for Defaults {
 }
 
 impl Resolver<'_> {
+    /// Whether `name` is a modal body (its points' heights pick nodes).
+    pub(super) fn is_modal(&self, scene: &super::elements::Scene, name: &str) -> bool {
+        matches!(scene.nodes.get(name), Some(Node::Body(i)) if self.modal_bodies.contains_key(i))
+    }
+
     /// Each chosen mode's shape at a point of body `bi` (its coordinate and the translations
     /// and rotations there); empty unless the body is modal. `what` names the point in
     /// messages and in [`Vehicle::modal_points`].
@@ -209,6 +214,10 @@ impl Resolver<'_> {
                 .collect()
         };
         stations.dedup_by(|a, b| a.0 == b.0);
+        let around: Vec<Option<Picked>> = stations
+            .iter()
+            .map(|(_, p)| rotation_fit(modal, p))
+            .collect();
         for &(mi, coordinate) in &modal.chosen {
             let Some(m) = modes.iter_mut().find(|m| m.coordinate == coordinate) else {
                 continue;
@@ -216,7 +225,8 @@ impl Resolver<'_> {
             if let ModeShape::File(f) = &mut m.shape {
                 f.line = stations
                     .iter()
-                    .map(|(x, p)| (*x, shape_of(modal, mi, p, [*x, 0.0, 0.0])))
+                    .zip(&around)
+                    .map(|((x, p), a)| (*x, shape_of(modal, mi, p, a.as_ref(), [*x, 0.0, 0.0])))
                     .collect();
             }
         }
@@ -224,7 +234,7 @@ impl Resolver<'_> {
 }
 
 /// Whether the nodes lie on one straight line (a stick model).
-pub(super) fn on_a_line(nodes: &[Node]) -> bool {
+pub(super) fn on_a_line(nodes: &[FileNode]) -> bool {
     let Some(first) = nodes.first() else {
         return true;
     };
@@ -290,10 +300,16 @@ fn shapes_at(modal: &ModalBody, how: Pick, at: [f64; 3]) -> Result<Shapes, Strin
             labels(&picked)
         ),
     };
+    let around = rotation_fit(modal, &picked);
     let values = modal
         .chosen
         .iter()
-        .map(|&(mi, coordinate)| (coordinate, shape_of(modal, mi, &picked, at)))
+        .map(|&(mi, coordinate)| {
+            (
+                coordinate,
+                shape_of(modal, mi, &picked, around.as_ref(), at),
+            )
+        })
         .collect();
     Ok(Shapes {
         values,
@@ -301,8 +317,34 @@ fn shapes_at(modal: &ModalBody, how: Pick, at: [f64; 3]) -> Result<Shapes, Strin
     })
 }
 
-/// Mode `mi`'s translations and rotations at `at`, from the picked nodes.
-fn shape_of(modal: &ModalBody, mi: usize, picked: &Picked, at: [f64; 3]) -> [f64; 6] {
+/// The fit whose gradient gives the rotations when the file has none: the pick's own fit, or
+/// one over the picked node and its neighbours.
+fn rotation_fit(modal: &ModalBody, picked: &Picked) -> Option<Picked> {
+    if modal.modes.rotations {
+        return None;
+    }
+    if !picked.gradient.is_empty() {
+        return Some(picked.clone());
+    }
+    let centre = picked.weights[0].0;
+    let k = NEIGHBOURS[usize::from(!modal.on_a_line)];
+    pick(
+        &modal.modes.nodes,
+        modal.modes.nodes[centre].position,
+        Pick::Fit(k),
+    )
+    .ok()
+}
+
+/// Mode `mi`'s translations and rotations at `at`, from the picked nodes (and, without the
+/// file's rotations, the gradient of the fit `around`).
+fn shape_of(
+    modal: &ModalBody,
+    mi: usize,
+    picked: &Picked,
+    around: Option<&Picked>,
+    at: [f64; 3],
+) -> [f64; 6] {
     let nodes = &modal.modes.nodes;
     let shape = &modal.modes.modes[mi].shape;
     let mut u = [0.0; 3];
@@ -316,15 +358,6 @@ fn shape_of(modal: &ModalBody, mi: usize, picked: &Picked, at: [f64; 3]) -> [f64
         }
     }
     if !modal.modes.rotations {
-        let fitted;
-        let around = if picked.gradient.is_empty() {
-            let centre = picked.weights[0].0;
-            let k = NEIGHBOURS[usize::from(!modal.on_a_line)];
-            fitted = pick(nodes, nodes[centre].position, Pick::Fit(k)).ok();
-            fitted.as_ref()
-        } else {
-            Some(picked)
-        };
         r = around.map_or([0.0; 3], |p| rotation_of_gradient(nodes, shape, p));
     }
     let d = [0, 1, 2].map(|k| at[k] - base[k]);
@@ -344,7 +377,7 @@ fn shape_of(modal: &ModalBody, mi: usize, picked: &Picked, at: [f64; 3]) -> [f64
 }
 
 /// The rotation of a shape's gradient over the fitted nodes (see the module).
-fn rotation_of_gradient(nodes: &[Node], shape: &[[f64; 6]], p: &Picked) -> [f64; 3] {
+fn rotation_of_gradient(nodes: &[FileNode], shape: &[[f64; 6]], p: &Picked) -> [f64; 3] {
     // g[a][b] = du_a / dx_b.
     let mut g = [[0.0; 3]; 3];
     for &(i, w) in &p.gradient {
