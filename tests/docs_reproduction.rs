@@ -584,3 +584,19 @@ fn figures_16_and_17_three_plane_comfort_are_the_program_s() {
     }
     p.done();
 }
+
+#[test]
+fn figure_18_fe_carbody_is_the_program_s() {
+    use railvib::fe_comparison::{FeComparison, SPEED_KMH};
+    let study = FeComparison::compute().unwrap();
+    let mut p = Paragraph::starting("`fig18_fe_carbody`");
+    p.names(&["`fig18_fe_carbody`"]);
+    p.says(format!("at {SPEED_KMH} km/h"));
+    let fvb = &study.fvb;
+    p.says(format!("fvb = {}-{} Hz", fvb[0], fvb[fvb.len() - 1]));
+    p.says("60 Hermite elements");
+    p.says("the analytic 8 Hz");
+    p.says(format!("is {:.9} Hz", study.file_hz));
+    p.says(format!("within {:.1e}", study.largest_gap()));
+    p.done();
+}

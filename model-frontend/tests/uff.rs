@@ -212,3 +212,55 @@ fn a_table_reads_as_the_universal_file() {
     let e = bad(&(good.clone() + lines[2] + "\n"));
     assert!(e.message.contains("given twice"), "{e}");
 }
+
+/// The table of [`table`] as JSON, one object a row.
+fn json_table() -> String {
+    let text = table();
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.trim().is_empty() && !l.starts_with('#'));
+    let names: Vec<String> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|s| s.trim().to_string())
+        .collect();
+    let rows: Vec<String> = lines
+        .map(|l| {
+            let cells = l.split(',').map(str::trim);
+            let pairs: Vec<String> = names
+                .iter()
+                .zip(cells)
+                .map(|(n, c)| format!("\"{n}\": {c}"))
+                .collect();
+            format!("  {{{}}}", pairs.join(", "))
+        })
+        .collect();
+    format!("[\n{}\n]\n", rows.join(",\n"))
+}
+
+#[test]
+fn a_json_table_reads_as_the_csv_one_and_its_mistakes_are_located() {
+    use model_frontend::modal::{json, table};
+    let csv = table::parse(&table()).unwrap();
+    assert_eq!(json::parse(&json_table()).unwrap(), csv);
+    let text = json_table();
+    // Line 3 is the second row: a key missing, a value not a number, a bad separator.
+    let lines: Vec<&str> = text.lines().collect();
+    for (broken, words) in [
+        (
+            lines[2].replacen("\"uz\"", "\"vz\"", 1),
+            "has no `uz`, as the first row has",
+        ),
+        (lines[2].replacen(": 0", ": x", 1), "expected a number"),
+        (lines[2].replacen(", \"x\"", "; \"x\"", 1), "`,` or `}`"),
+    ] {
+        let mut bad = lines.clone();
+        bad[2] = &broken;
+        let e = json::parse(&(bad.join("\n") + "\n")).unwrap_err();
+        assert_eq!(e.line, 3, "{e}");
+        assert!(e.to_string().contains(words), "{e}");
+    }
+    assert!(json::parse("[]").unwrap_err().to_string().contains("empty"));
+    assert!(json::parse("{}").is_err());
+}

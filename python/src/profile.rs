@@ -10,7 +10,7 @@ use railvib::request;
 use crate::args::{overrides, speed, Set};
 use crate::errors::{analysis_err, py_err, usage};
 use crate::model::NativeModel;
-use crate::ride::{history, History};
+use crate::ride::{history, run_overrides, History};
 
 #[pymethods]
 impl NativeModel {
@@ -31,10 +31,7 @@ impl NativeModel {
         let length = length_m.unwrap_or(b - a);
         request::track_length(length).map_err(py_err)?;
         let model = self.model();
-        let o = model
-            .info()
-            .with_speed(&overrides(&set), kmh(speed))
-            .map_err(analysis_err)?;
+        let o = run_overrides(model, &set, speed)?;
         let sim = py
             .detach(|| model.simulate_measured(&o, &profile, kmh(speed), Some(length), 1e-3))
             .map_err(analysis_err)?;

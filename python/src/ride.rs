@@ -24,6 +24,19 @@ pub fn history(sim: Simulation) -> History {
     (time, sim.acceleration, sim.inputs)
 }
 
+/// The overrides `set` of a run at `speed` (km/h, checked), with the speed in m/s where the
+/// model depends on it.
+pub fn run_overrides<'s>(
+    model: &dyn model_runtime::Model,
+    set: &'s Set,
+    speed: f64,
+) -> PyResult<Vec<(&'s str, f64)>> {
+    model
+        .info()
+        .with_speed(&overrides(set), kmh(speed))
+        .map_err(analysis_err)
+}
+
 /// The frequency responses: `(frequency_hz, [(output, of, unit, magnitude, phase_deg)])`.
 type Responses = (Vec<f64>, Vec<(String, String, String, Vec<f64>, Vec<f64>)>);
 
@@ -156,10 +169,7 @@ impl NativeModel {
         let mut opts = SimulationOptions::default();
         opts.profile.seed = seed;
         let model = self.model();
-        let o = model
-            .info()
-            .with_speed(&overrides(&set), kmh(speed))
-            .map_err(analysis_err)?;
+        let o = run_overrides(model, &set, speed)?;
         let sim = py
             .detach(|| model.simulate(&o, track, kmh(speed), length_m, &opts))
             .map_err(analysis_err)?;

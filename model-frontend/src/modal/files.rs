@@ -10,7 +10,7 @@ use crate::source::SourceMap;
 
 /// The largest modal file read (bytes): a Universal File of 100 000 nodes and 50 modes with
 /// rotations is about 500 MB.
-pub const MAX_MODAL_FILE_BYTES: usize = 1 << 30;
+pub const MAX_MODAL_FILE_BYTES: usize = 512 << 20;
 
 /// Each modal file by name (as joined from the model's directory): its modes, or why it
 /// could not be read ("no such file", "line 12: expected ..").
@@ -60,15 +60,19 @@ pub fn load(file: &ast::File, sources: &SourceMap, loader: &mut dyn Loader) -> F
     files
 }
 
-/// The modes of a file's text: a table when its name ends in `.csv`, a Universal File
-/// otherwise (the shapes of the modes `keep(number, Hz)` chooses).
+/// The modes of a file's text: a table when its name ends in `.csv` (`.json`: the same
+/// table as JSON), a Universal File otherwise (the shapes of the modes `keep(number, Hz)`
+/// chooses).
 pub fn parse(
     name: &str,
     text: &str,
     keep: &(dyn Fn(i64, f64) -> bool + Sync),
 ) -> Result<Modes, super::ModalError> {
-    if name.to_ascii_lowercase().ends_with(".csv") {
+    let lower = name.to_ascii_lowercase();
+    if lower.ends_with(".csv") {
         table::parse(text)
+    } else if lower.ends_with(".json") {
+        super::json::parse(text)
     } else {
         uff::parse_chosen(text, keep)
     }

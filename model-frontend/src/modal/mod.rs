@@ -1,5 +1,5 @@
 //! A carbody's modes from finite elements or a modal test: nodes and their mode shapes, read
-//! from a Universal File ([`uff`]) or a table ([`table`]), for a modal body.
+//! from a Universal File ([`uff`]) or a table ([`table`], or [`json`]), for a modal body.
 //!
 //! The data are kept as the file gives them (its numbering, axes and units); a body maps
 //! them to the vehicle's.
@@ -7,6 +7,7 @@
 mod fields;
 pub mod files;
 pub mod frame;
+pub mod json;
 pub mod pick;
 pub mod table;
 pub mod uff;

@@ -35,7 +35,7 @@ const REQUIRED: [&str; 10] = [
 const OPTIONAL: [&str; 4] = ["rx", "ry", "rz", "zeta"];
 
 /// The most rows a table may have.
-pub const MAX_ROWS: usize = 20_000_000;
+pub const MAX_ROWS: usize = 10_000_000;
 
 fn err(line: usize, message: impl Into<String>) -> ModalError {
     ModalError {
@@ -69,7 +69,16 @@ pub fn parse(text: &str) -> Result<Modes, ModalError> {
             ),
         ));
     };
-    let names = split(header);
+    from_rows(hline, &split(header), lines.map(|(l, t)| Ok((l, split(t)))))
+}
+
+/// The modes of a table whose header (on line `hline`) is `names` and whose rows are
+/// `(line, cells)`; a row that could not be read is its error.
+pub(super) fn from_rows(
+    hline: usize,
+    names: &[String],
+    rows: impl Iterator<Item = Result<(usize, Vec<String>), ModalError>>,
+) -> Result<Modes, ModalError> {
     let mut column: HashMap<&str, usize> = HashMap::new();
     for (i, n) in names.iter().enumerate() {
         let known = REQUIRED.iter().chain(&OPTIONAL).find(|k| **k == n.as_str());
@@ -102,16 +111,16 @@ pub fn parse(text: &str) -> Result<Modes, ModalError> {
     let mut node_index: HashMap<i64, (usize, usize)> = HashMap::new();
     let mut modes: Vec<PartialMode> = Vec::new();
     let mut mode_index: HashMap<i64, usize> = HashMap::new();
-    let mut rows = 0usize;
-    for (line, text) in lines {
-        rows += 1;
-        if rows > MAX_ROWS {
+    let mut count = 0usize;
+    for row in rows {
+        let (line, cells) = row?;
+        count += 1;
+        if count > MAX_ROWS {
             return Err(err(
                 line,
                 format!("the table has more than {MAX_ROWS} rows"),
             ));
         }
-        let cells = split(text);
         if cells.len() != names.len() {
             return Err(err(
                 line,

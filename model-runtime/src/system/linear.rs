@@ -62,12 +62,7 @@ impl MeasuredRun<'_> {
         sys: &System<N, NI, NO>,
     ) -> Result<Simulation, AnalysisError>
     where
-        nalgebra::DefaultAllocator: nalgebra::allocator::Allocator<N, N>
-            + nalgebra::allocator::Allocator<N, NI>
-            + nalgebra::allocator::Allocator<NO, N>
-            + nalgebra::allocator::Allocator<N>
-            + nalgebra::allocator::Allocator<NI>
-            + nalgebra::allocator::Allocator<NO>,
+        nalgebra::DefaultAllocator: super::timedomain::Simulated<N, NI, NO>,
     {
         super::timedomain::simulate_measured(
             sys,

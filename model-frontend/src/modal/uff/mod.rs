@@ -22,8 +22,9 @@ mod sets;
 
 use sets::{data_sets, integer, label, numbers};
 
-/// The most nodes or values a file may hold (a node's shape in one mode is one value).
-pub const MAX_VALUES: usize = 50_000_000;
+/// The most nodes and shapes a file may hold (a node's shape in one mode, 48 bytes read, is
+/// one): 100 000 nodes in 99 modes.
+pub const MAX_VALUES: usize = 10_000_000;
 
 fn err(line: usize, message: impl Into<String>) -> ModalError {
     ModalError {

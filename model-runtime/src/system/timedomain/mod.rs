@@ -18,6 +18,6 @@ pub use measured::{
     MeasuredProfile, ProfileError, MAX_PROFILE_FILE_BYTES, MAX_PROFILE_ROWS, RAIL_BASE,
 };
 pub use measured_spectrum::{ProfileSpectrum, MAX_SEGMENT_SAMPLES};
-pub use newmark::{simulate, simulate_measured, Simulation, SimulationOptions};
+pub use newmark::{simulate, simulate_measured, Simulated, Simulation, SimulationOptions};
 pub use realisation::{BandLimited, Profile, ProfileOptions, MAX_PROFILE_POINTS};
 pub use signal::{percentile_95, rms, running_rms, welch_psd};

@@ -13,6 +13,23 @@
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector, U1};
 
+/// The allocations the integration of a system of `N` coordinates, `NI` input columns and
+/// `NO` outputs makes: its matrices and its state, input and output vectors.
+pub trait Simulated<N: Dim, NI: Dim, NO: Dim>:
+    Allocator<N, N> + Allocator<N, NI> + Allocator<NO, N> + Allocator<N> + Allocator<NI> + Allocator<NO>
+{
+}
+
+impl<N: Dim, NI: Dim, NO: Dim, A> Simulated<N, NI, NO> for A where
+    A: Allocator<N, N>
+        + Allocator<N, NI>
+        + Allocator<NO, N>
+        + Allocator<N>
+        + Allocator<NI>
+        + Allocator<NO>
+{
+}
+
 use model_frontend::Channel;
 
 use super::measured::MeasuredProfile;
@@ -96,12 +113,7 @@ fn check_options(opts: &SimulationOptions, length: f64) -> Result<(), AnalysisEr
 /// that is not symmetric).
 fn check_system<N: Dim, NI: Dim, NO: Dim>(sys: &System<N, NI, NO>) -> Result<(), AnalysisError>
 where
-    DefaultAllocator: Allocator<N, N>
-        + Allocator<N, NI>
-        + Allocator<NO, N>
-        + Allocator<N>
-        + Allocator<NI>
-        + Allocator<NO>,
+    DefaultAllocator: Simulated<N, NI, NO>,
 {
     refuse_track_inertance(sys.mu.as_slice())?;
     if !sys.is_symmetric() {
@@ -126,12 +138,7 @@ pub fn simulate<N: Dim, NI: Dim, NO: Dim>(
     opts: &SimulationOptions,
 ) -> Result<Simulation, AnalysisError>
 where
-    DefaultAllocator: Allocator<N, N>
-        + Allocator<N, NI>
-        + Allocator<NO, N>
-        + Allocator<N>
-        + Allocator<NI>
-        + Allocator<NO>,
+    DefaultAllocator: Simulated<N, NI, NO>,
 {
     check_system(sys)?;
     let v = check_speed(v)?;
@@ -174,12 +181,7 @@ pub fn simulate_measured<N: Dim, NI: Dim, NO: Dim>(
     dt: f64,
 ) -> Result<Simulation, AnalysisError>
 where
-    DefaultAllocator: Allocator<N, N>
-        + Allocator<N, NI>
-        + Allocator<NO, N>
-        + Allocator<N>
-        + Allocator<NI>
-        + Allocator<NO>,
+    DefaultAllocator: Simulated<N, NI, NO>,
 {
     check_system(sys)?;
     let v = check_speed(v)?;
@@ -236,12 +238,7 @@ fn integrate<N: Dim, NI: Dim, NO: Dim>(
     road: impl Fn(usize, f64) -> (f64, f64),
 ) -> Result<Simulation, AnalysisError>
 where
-    DefaultAllocator: Allocator<N, N>
-        + Allocator<N, NI>
-        + Allocator<NO, N>
-        + Allocator<N>
-        + Allocator<NI>
-        + Allocator<NO>,
+    DefaultAllocator: Simulated<N, NI, NO>,
 {
     let (n_dim, ni_dim) = sys.ku.shape_generic();
     let no = sys.out.nrows();
