@@ -58,7 +58,7 @@ impl Resolver<'_> {
                     Code::ModalFile,
                     *path_span,
                     format!("cannot read modal file `{joined}`: {why}"),
-                    "a modal file is a Universal File (data sets 15 or 2411 and 55) or a CSV table \
+                    "a modal file is a Universal File (data sets 15 or 2411 and 55) or a table, CSV or JSON \
                      (`railvib explain E0041`)",
                 );
                 return;
