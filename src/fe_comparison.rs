@@ -13,7 +13,7 @@ use model_runtime::{kmh, AnalysisError, Model, OreB176, Prepared, RmsOptions};
 use rayon::prelude::*;
 
 use crate::figures::Figure;
-use crate::plot::{Panel, Series, Style};
+use crate::plot::{key, Panel, Series, Style};
 
 model_macro::vehicle!(FeCarbody = "examples/fe_carbody/carbody.rv");
 
@@ -120,25 +120,23 @@ impl FeComparison {
             color,
             style,
         };
+        // The colours name the points, the styles the two models (black keys); panel (b)'s
+        // curves take panel (a)'s colours.
         let mut rms = Vec::new();
         let mut gaps = Vec::new();
         for (p, name) in POINTS.iter().enumerate() {
-            rms.push(curve(
-                format!("{name}, analytic beam"),
-                p + 1,
-                Style::Line,
-                &|k| self.analytic[k][p],
-            ));
-            rms.push(curve(
-                format!("{name}, FE modes (UFF)"),
-                p + 1,
-                Style::Markers,
-                &|k| self.imported[k][p],
-            ));
-            gaps.push(curve(name.to_string(), p + 1, Style::LineMarkers, &|k| {
+            rms.push(curve(name.to_string(), p + 1, Style::Line, &|k| {
+                self.analytic[k][p]
+            }));
+            rms.push(curve(String::new(), p + 1, Style::Markers, &|k| {
+                self.imported[k][p]
+            }));
+            gaps.push(curve(String::new(), p + 1, Style::LineMarkers, &|k| {
                 (self.imported[k][p] / self.analytic[k][p] - 1.0).abs()
             }));
         }
+        rms.push(key("analytic beam", Style::Line));
+        rms.push(key("FE modes (UFF)", Style::Markers));
         Figure {
             name: "fig18_fe_carbody",
             title: format!(
