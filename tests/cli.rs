@@ -407,8 +407,8 @@ fn reproduce_writes_figures_csvs_and_report() {
             assert!(csv.lines().count() >= 5, "{p:?}");
         }
     }
-    assert_eq!(svgs, 16);
-    for n in 2..=17 {
+    assert_eq!(svgs, 17);
+    for n in 2..=18 {
         let prefix = format!("fig{n:02}_");
         assert!(
             std::fs::read_dir(&dir).unwrap().any(|e| e

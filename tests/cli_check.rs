@@ -151,7 +151,7 @@ fn explain_prints_each_code_and_refuses_unknown_ones() {
         let out = railvib(&["explain", bad]);
         assert_eq!(out.status.code(), Some(2), "{bad}");
         let e = String::from_utf8_lossy(&out.stderr);
-        assert!(e.contains("codes are E0001 to E0040"), "{e}");
+        assert!(e.contains("codes are E0001 to E0042"), "{e}");
     }
 }
 
