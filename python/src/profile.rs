@@ -7,7 +7,7 @@ use model_runtime::{kmh, Channel};
 use pyo3::prelude::*;
 use railvib::request;
 
-use crate::args::{overrides, speed, Set};
+use crate::args::{speed, Set};
 use crate::errors::{analysis_err, py_err, usage};
 use crate::model::NativeModel;
 use crate::ride::{history, run_overrides, History};

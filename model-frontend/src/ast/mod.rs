@@ -75,7 +75,7 @@ pub enum Item {
     /// `input NAME at EXPR`.
     Input(InputDecl),
     /// `output NAME on BODY at EXPR`.
-    Output(OutputDecl),
+    Output(Box<OutputDecl>),
     /// `vertical|longitudinal|rotational NAME { .. }` ([`ElementKind`]).
     Element(Box<ElementDecl>),
     /// `coupling NAME { K[q1, q2] = EXPR .. }`.

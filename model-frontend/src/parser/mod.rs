@@ -312,7 +312,7 @@ impl Parser<'_> {
                 let last = last.chain(node.map(|(_, s)| s));
                 self.after_value(last.fold(at.span, |a, b| if b.end > a.end { b } else { a }));
                 let doc = self.opt_str();
-                Item::Output(OutputDecl {
+                Item::Output(Box::new(OutputDecl {
                     name,
                     direction,
                     body,
@@ -321,7 +321,7 @@ impl Parser<'_> {
                     height,
                     node,
                     doc,
-                })
+                }))
             }
             Decl::Extends => match self.peek().tok.clone() {
                 Tok::Str(path) => {

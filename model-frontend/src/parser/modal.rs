@@ -142,7 +142,7 @@ impl Parser<'_> {
                 }
                 FrameKey::Scale => {
                     let (s, at) = p.number("metres per unit of the file (`0.001` for mm)")?;
-                    if !(s > 0.0) {
+                    if s.is_nan() || s <= 0.0 {
                         return p.fail_at(at, "a positive scale");
                     }
                     p.set_once(&mut f.scale, word, span, (s, at));

@@ -326,7 +326,7 @@ impl Resolver<'_> {
                 .iter()
                 .map(|&(i, _)| modes.modes[i].damping_ratio)
                 .collect();
-            if from_file.iter().any(|&z| !(z > 0.0)) || chosen.is_empty() {
+            if !from_file.iter().all(|&z| z > 0.0) || chosen.is_empty() {
                 if !chosen.is_empty() {
                     self.err(
                         Code::MissingProperty,

@@ -7,6 +7,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use super::sets::{integer, label, numbers, DataSet};
 use crate::modal::{ModalError, Mode, Node};
 
+/// A data set 55 read: its mode and whether it has six values a node.
+type Read = Result<(Mode, bool), ModalError>;
+
 /// Each data set 55 read, in order, on as many threads as the machine has, each taking the
 /// next set not yet taken (the chosen modes may lie anywhere in the file).
 pub(super) fn read_in_parallel(
@@ -14,7 +17,7 @@ pub(super) fn read_in_parallel(
     nodes: &[Node],
     index: &HashMap<i64, usize>,
     keep: &(dyn Fn(i64, f64) -> bool + Sync),
-) -> Vec<Result<(Mode, bool), ModalError>> {
+) -> Vec<Read> {
     let threads = std::thread::available_parallelism()
         .map_or(1, |n| n.get())
         .clamp(1, sets.len().max(1));
@@ -25,7 +28,7 @@ pub(super) fn read_in_parallel(
             .collect();
     }
     let next = AtomicUsize::new(0);
-    let mut read: Vec<(usize, Result<(Mode, bool), ModalError>)> = std::thread::scope(|scope| {
+    let mut read: Vec<(usize, Read)> = std::thread::scope(|scope| {
         let handles: Vec<_> = (0..threads)
             .map(|_| {
                 scope.spawn(|| {
@@ -56,7 +59,7 @@ fn data_at_nodes(
     nodes: &[Node],
     index: &HashMap<i64, usize>,
     keep: &(dyn Fn(i64, f64) -> bool + Sync),
-) -> Result<(Mode, bool), ModalError> {
+) -> Read {
     let mut lines = set.lines();
     let mut records = Vec::with_capacity(8);
     for _ in 0..8 {
