@@ -260,3 +260,25 @@ fn the_same_beam_agrees_from_6_to_12_hz() {
         assert!(gap < 1e-7, "{f} Hz: {gap:e}");
     }
 }
+
+#[test]
+fn an_expanded_model_reads_the_same_modal_file() {
+    // The modal body in a base file one directory down: `expand` names its file from the root.
+    let dir = std::env::temp_dir().join(format!("railvib_fe_expand_{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("sub")).unwrap();
+    let b = beam(60);
+    let unv = universal_file(&b, &modes(&b, 6), &FileFrame::VEHICLE, false);
+    std::fs::write(dir.join("sub/carbody.unv"), unv).unwrap();
+    std::fs::write(dir.join("sub/base.rv"), vehicle("carbody.unv", "")).unwrap();
+    let root = "vehicle root \"the FE carbody from a base\"\nextends \"sub/base.rv\"\n";
+    std::fs::write(dir.join("root.rv"), root).unwrap();
+    let name = dir.join("root.rv").display().to_string();
+    let mut loader = model_frontend::FsLoader::new("");
+    let flat = model_frontend::expand(&name, root, &mut loader).unwrap();
+    assert!(flat.contains("sub/carbody.unv"), "{flat}");
+    std::fs::write(dir.join("flat.rv"), &flat).unwrap();
+    let a = Interpreted::from_file(&dir.join("root.rv")).unwrap();
+    let e = Interpreted::from_file(&dir.join("flat.rv")).unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(largest_relative_gap(&rms(&e, &[]), &rms(&a, &[])) < 1e-12);
+}

@@ -160,7 +160,9 @@ pub fn expand_checked(
             .collect::<Vec<_>>()
             .join(", ")
     );
-    let text = compose::print(&composed.file, &header);
+    let mut flat = composed.file.clone();
+    modal::files::from_root(&mut flat, &composed.sources, file_name);
+    let text = compose::print(&flat, &header);
     finish(composed, errors, loader).map(|m| (text, m))
 }
 

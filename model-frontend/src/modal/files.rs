@@ -77,3 +77,65 @@ pub fn parse(
         uff::parse_chosen(text, keep)
     }
 }
+
+/// Rewrites every modal body's `file` of `file` (composed from `root` and its bases) to the
+/// path from `root`'s directory, so that the flattened text (`railvib expand`), standing for
+/// `root`, reads the same files.
+pub fn from_root(file: &mut ast::File, sources: &SourceMap, root: &str) {
+    let dir = std::path::Path::new(root)
+        .parent()
+        .unwrap_or(std::path::Path::new(""));
+    for item in &mut file.items {
+        let Item::Body(b) = item else { continue };
+        if let Some(f) = &mut b.modal.file {
+            let name = name_of(sources, f.value.1.start, &f.value.0);
+            f.value.0 = relative(dir, std::path::Path::new(&name));
+        }
+    }
+}
+
+/// The path of `to` from the directory `from` (both as named from the working directory).
+fn relative(from: &std::path::Path, to: &std::path::Path) -> String {
+    use std::path::Component;
+    if to.is_absolute() {
+        return to.to_string_lossy().into_owned();
+    }
+    let f: Vec<Component> = from.components().collect();
+    let t: Vec<Component> = to.components().collect();
+    let common = f.iter().zip(&t).take_while(|(a, b)| a == b).count();
+    if f[common..]
+        .iter()
+        .any(|c| !matches!(c, Component::Normal(_)))
+    {
+        // Up from the working directory: only an absolute path names the file from there.
+        return std::env::current_dir()
+            .map(|d| d.join(to))
+            .unwrap_or_else(|_| to.to_path_buf())
+            .to_string_lossy()
+            .into_owned();
+    }
+    let mut out = std::path::PathBuf::new();
+    for _ in common..f.len() {
+        out.push("..");
+    }
+    for c in &t[common..] {
+        out.push(c);
+    }
+    out.to_string_lossy().into_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::relative;
+    use std::path::Path;
+
+    #[test]
+    fn paths_from_the_root_file() {
+        let r = |from: &str, to: &str| relative(Path::new(from), Path::new(to));
+        assert_eq!(r("examples/fe", "examples/fe/car.unv"), "car.unv");
+        assert_eq!(r("examples/fe", "models/car.unv"), "../../models/car.unv");
+        assert_eq!(r("", "models/car.unv"), "models/car.unv");
+        assert_eq!(r("../x", "../x/car.unv"), "car.unv");
+        assert!(Path::new(&r("../x", "car.unv")).is_absolute());
+    }
+}
