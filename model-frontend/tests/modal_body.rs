@@ -205,3 +205,85 @@ fn every_mistake_is_a_located_error() {
         "{found:?}"
     );
 }
+
+/// A shell's nodes (a box section along x) whose one mode is a small rigid rotation `r`
+/// about the origin plus a stretch along x, `u = r x p + (0.01 x, 0, 0)`, as a table
+/// without rotations: a linear field, so the fit's gradient is exact.
+fn shell_table(r: [f64; 3]) -> String {
+    let mut t = "mode, frequency_hz, modal_mass, node, x, y, z, ux, uy, uz\n".to_string();
+    let mut label = 0;
+    for i in 0..21 {
+        let x = -5.0 + 0.5 * i as f64;
+        for (y, z) in [
+            (-1.0, 0.0),
+            (1.0, 0.0),
+            (-1.0, 2.0),
+            (1.0, 2.0),
+            (0.0, 0.0),
+            (0.0, 2.0),
+        ] {
+            label += 1;
+            let p = [x, y, z];
+            let u = [
+                r[1] * p[2] - r[2] * p[1] + 0.01 * x,
+                r[2] * p[0] - r[0] * p[2],
+                r[0] * p[1] - r[1] * p[0],
+            ];
+            t += &format!(
+                "4, 12.0, 100, {label}, {x}, {y}, {z}, {}, {}, {}\n",
+                u[0], u[1], u[2]
+            );
+        }
+    }
+    t
+}
+
+#[test]
+fn a_shell_without_rotations_takes_them_from_the_shape() {
+    let r = [0.003, -0.02, 0.01];
+    let table = shell_table(r);
+    let text = "vehicle v \"shell\"\n\
+        body car: modal { file = \"shell.csv\" modes = 4 as S zeta = 0.02 pick = fit 8 mass = 1000 \
+        inertia = 500 roll_inertia = 100 yaw_inertia = 500 length = 10 bounce z pitch th lateral y roll phi yaw psi }\n\
+        input w at 0\n\
+        vertical s { between car and w at = 0 stiffness = 1e5 }\n\
+        lateral l { between car height 1 and w at = 0 stiffness = 1e5 }\n\
+        rotational p { between car and w at = 1.25 about = pitch stiffness = 1e5 }\n\
+        rotational q { between car and w at = 1.25 about = yaw stiffness = 1e5 }\n\
+        rotational x { between car and w at = 1.25 about = roll stiffness = 1e5 }\n\
+        output low longitudinal on car at 1.25 height 0.5 side 0.3\n\
+        output up on car at 2.25 side -0.5 height 1.5\n";
+    let mut loader = MemoryLoader::new([("shell.csv", table.as_str())]);
+    let m = check_with("v.rv", text, &mut loader).unwrap_or_else(|d| panic!("{d}"));
+    let v = &m.vehicle;
+    let values = m.defaults();
+    let s = v.dofs.iter().position(|d| d.name == "S").unwrap();
+    // Rotational elements read the rotation about each axis: pitch is -r_y.
+    let about = |name: &str| v.elements.iter().find(|e| e.name == name).unwrap().a[s].eval(&values);
+    for (name, want) in [("p", -r[1]), ("q", r[2]), ("x", r[0])] {
+        assert!(
+            (about(name) - want).abs() < 1e-12,
+            "{name}: {} vs {want}",
+            about(name)
+        );
+    }
+    // Points off the nodes move as the field does there.
+    let row = |o: &str| v.outputs.iter().find(|x| x.name == o).unwrap().row[s].eval(&values);
+    let field = |p: [f64; 3]| {
+        [
+            r[1] * p[2] - r[2] * p[1] + 0.01 * p[0],
+            r[2] * p[0] - r[0] * p[2],
+            r[0] * p[1] - r[1] * p[0],
+        ]
+    };
+    assert!(
+        (row("low") - field([1.25, 0.3, 0.5])[0]).abs() < 1e-12,
+        "{}",
+        row("low")
+    );
+    assert!(
+        (row("up") - field([2.25, -0.5, 1.5])[2]).abs() < 1e-12,
+        "{}",
+        row("up")
+    );
+}
