@@ -46,9 +46,7 @@ pub fn load(file: &ast::File, sources: &SourceMap, loader: &mut dyn Loader) -> F
         let keep = |number: i64, hz: f64| {
             selections.iter().any(|s| match s {
                 ast::ModeSelection::Listed(list) => list.iter().any(|c| c.number == number),
-                ast::ModeSelection::Below(limit, _) => {
-                    hz < *limit && hz >= crate::resolve::RIGID_BELOW_HZ
-                }
+                ast::ModeSelection::Below(limit, _) => hz < *limit && hz >= super::RIGID_BELOW_HZ,
             })
         };
         let read = loader

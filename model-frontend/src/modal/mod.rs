@@ -12,6 +12,10 @@ pub mod pick;
 pub mod table;
 pub mod uff;
 
+/// Below this frequency (Hz) a file's mode is a rigid-body mode: a free-free model's six
+/// come out at numerically zero frequency, and no carbody bends this slowly.
+pub const RIGID_BELOW_HZ: f64 = 0.1;
+
 /// A node: its label in the file and its position (the file's axes and length unit).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Node {
@@ -50,6 +54,36 @@ pub struct Modes {
     pub every: Vec<(i64, f64)>,
     /// Whether the shapes carry rotations (six values a node).
     pub rotations: bool,
+}
+
+/// Whether the nodes lie on one straight line (a stick model).
+pub fn on_a_line(nodes: &[Node]) -> bool {
+    let Some(first) = nodes.first() else {
+        return true;
+    };
+    let Some(far) = nodes.iter().max_by(|a, b| {
+        distance(a.position, first.position).total_cmp(&distance(b.position, first.position))
+    }) else {
+        return true;
+    };
+    let d = [0, 1, 2].map(|k| far.position[k] - first.position[k]);
+    let length = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+    if length == 0.0 {
+        return true;
+    }
+    nodes.iter().all(|n| {
+        let p = [0, 1, 2].map(|k| n.position[k] - first.position[k]);
+        let c = [
+            p[1] * d[2] - p[2] * d[1],
+            p[2] * d[0] - p[0] * d[2],
+            p[0] * d[1] - p[1] * d[0],
+        ];
+        (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt() <= 1e-9 * length * length
+    })
+}
+
+fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
 }
 
 /// Why a modal file could not be read: where and what.

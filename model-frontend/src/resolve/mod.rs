@@ -46,7 +46,6 @@ mod rows;
 mod wheelsets;
 
 use exprs::list;
-pub(crate) use modal::RIGID_BELOW_HZ;
 use rows::{add_displacement, add_rotation, Point};
 
 /// Checks a parsed file; all problems found are appended to `errors`.

@@ -4,11 +4,7 @@
 use super::*;
 use crate::modal::frame::{parse_axes, Frame};
 use crate::modal::pick::Pick;
-use crate::modal::{files, Modes};
-
-/// Below this frequency (Hz) a file's mode is a rigid-body mode: a free-free model's six
-/// come out at numerically zero frequency, and no carbody bends this slowly.
-pub(crate) const RIGID_BELOW_HZ: f64 = 0.1;
+use crate::modal::{files, Modes, RIGID_BELOW_HZ};
 
 /// What the points of a modal body need of its file.
 pub(super) struct ModalBody {
@@ -175,7 +171,7 @@ impl Resolver<'_> {
             None => Pick::Nearest(DEFAULT_TOLERANCE),
         };
         let modal = ModalBody {
-            on_a_line: super::modal_points::on_a_line(&mapped.nodes),
+            on_a_line: crate::modal::on_a_line(&mapped.nodes),
             modes: mapped,
             chosen: taken,
             pick,
