@@ -30,9 +30,8 @@ fn model(name: &str) -> &'static dyn Model {
 
 /// The legend label of a model: its name, with the vertical bending frequency of a flexible one.
 fn label(name: &str) -> String {
-    let params = &model(name).info().params;
-    match params.iter().find(|p| p.name == "fvb") {
-        Some(p) => format!("{name}, vertical fvb = {} Hz", p.default),
+    match model(name).info().default_of("fvb") {
+        Some(f) => format!("{name}, vertical fvb = {f} Hz"),
         None => name.to_string(),
     }
 }

@@ -170,10 +170,8 @@ impl ComfortStudy {
         let ac = VARIANTS[0]
             .model()
             .info()
-            .params
-            .iter()
-            .find(|p| p.name == "ac")
-            .map_or(f64::NAN, |p| p.default);
+            .default_of("ac")
+            .unwrap_or(f64::NAN);
         let panel = Panel::new(
             format!("at {PROFILE_SPEED_KMH} km/h; the front is to the right"),
             "position along the carbody from its centre [m]",

@@ -42,13 +42,7 @@ impl FeComparison {
     pub fn compute() -> Result<Self, AnalysisError> {
         let analytic = crate::models::find("flexible").expect("paper models are compiled in");
         let imported: &dyn Model = &FeCarbody;
-        let default = |m: &dyn Model, name: &str| {
-            m.info()
-                .params
-                .iter()
-                .find(|p| p.name == name)
-                .map_or(f64::NAN, |p| p.default)
-        };
+        let default = |m: &dyn Model, name: &str| m.info().default_of(name).unwrap_or(f64::NAN);
         let file_hz = default(imported, "f_Tc");
         let cmc = default(imported, "cmc");
         let fvb: Vec<f64> = (0..=12).map(|k| 6.0 + 0.5 * f64::from(k)).collect();

@@ -107,14 +107,7 @@ fn compare(
         zeta_b: joint.optimum[1].1,
         rms: joint.objective,
     };
-    let defaults = model.info();
-    let default = |name: &str| {
-        defaults
-            .params
-            .iter()
-            .find(|p| p.name == name)
-            .map_or(f64::NAN, |p| p.default)
-    };
+    let default = |name: &str| model.info().default_of(name).unwrap_or(f64::NAN);
     let default_rms = both.objective(&[default("zeta_c"), default("zeta_b")])?;
     let evaluations = zc.evaluations + zb.evaluations + joint.evaluations + 2;
     Ok((

@@ -46,11 +46,7 @@ fn model() -> &'static dyn Model {
 }
 
 fn default(m: &dyn Model, name: &str) -> f64 {
-    m.info()
-        .params
-        .iter()
-        .find(|p| p.name == name)
-        .map_or(f64::NAN, |p| p.default)
+    m.info().default_of(name).unwrap_or(f64::NAN)
 }
 
 impl StabilityStudy {

@@ -31,7 +31,7 @@ pub(crate) fn derivative_fns(
     // A pinned parameter has no derivative: its points' nodes were picked at its default.
     let names: Vec<String> = primaries(v)
         .into_iter()
-        .filter(|p| v.pinned.iter().all(|pin| &pin.param != p))
+        .filter(|p| v.pinned(p).is_none())
         .collect();
     let systems: Vec<SymbolicSystem> = names
         .iter()

@@ -59,7 +59,7 @@ pub(crate) fn params_items(p: &Params) -> TokenStream {
         match &p.value {
             ParamValue::Primary(x) => {
                 let id = ident(&p.name);
-                match v.pinned.iter().find(|pin| pin.param == p.name) {
+                match v.pinned(&p.name) {
                     // Its default placed a modal body's point (its nodes are picked).
                     Some(pin) => {
                         let point = &pin.point;

@@ -23,7 +23,7 @@ pub struct WrtParam<'v> {
 impl<'v> WrtParam<'v> {
     /// With respect to `param`, which must be a primary parameter of `vehicle`.
     pub fn new(vehicle: &'v Vehicle, param: &'v str) -> Result<Self, ValueError> {
-        if let Some(p) = vehicle.pinned.iter().find(|p| p.param == param) {
+        if let Some(p) = vehicle.pinned(param) {
             return Err(ValueError::Pinned {
                 name: param.to_string(),
                 point: p.point.clone(),

@@ -456,6 +456,11 @@ impl Vehicle {
         self.params.iter().find(|p| p.name == name)
     }
 
+    /// Whether the parameter `name` places a point of a modal body: the first such point.
+    pub fn pinned(&self, name: &str) -> Option<&Pinned> {
+        self.pinned.iter().find(|p| p.param == name)
+    }
+
     /// The mode whose coordinate is called `dof`.
     pub fn mode(&self, dof: &str) -> Option<&BendingMode> {
         self.modes.iter().find(|m| m.dof == dof)

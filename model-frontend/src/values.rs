@@ -177,7 +177,7 @@ impl<'v> Values<'v> {
                 value,
             });
         }
-        if let Some(p) = self.vehicle.pinned.iter().find(|p| p.param == name) {
+        if let Some(p) = self.vehicle.pinned(name) {
             if value != self.values[i] {
                 return Err(ValueError::Pinned {
                     name: name.to_string(),
@@ -245,17 +245,7 @@ impl<'v> Values<'v> {
 
     /// The primary parameters that `names` are computed from (themselves when primary).
     pub fn primaries(&self, names: &[String]) -> Vec<String> {
-        let mut out = Vec::new();
-        let mut stack: Vec<String> = names.to_vec();
-        while let Some(n) = stack.pop() {
-            match self.vehicle.param(&n).map(|p| &p.value) {
-                Some(ParamValue::Derived(e)) => stack.extend(e.params()),
-                Some(ParamValue::Primary(_)) if !out.contains(&n) => out.push(n),
-                _ => {}
-            }
-        }
-        out.sort();
-        out
+        primaries_of(names, |n| self.vehicle.param(n).map(|p| &p.value))
     }
 
     fn recompute(&mut self) {
@@ -296,4 +286,29 @@ impl Env for Values<'_> {
             None => f64::NAN,
         }
     }
+}
+
+/// The primary parameters that `names` are computed from (themselves when primary), each
+/// parameter's value by `value` (names of no parameter are left out); sorted. Each name is
+/// expanded once, so that a cycle of definitions (refused by resolution, which may still be
+/// asking) ends.
+pub(crate) fn primaries_of<'p>(
+    names: &[String],
+    value: impl Fn(&str) -> Option<&'p ParamValue>,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut stack: Vec<String> = names.to_vec();
+    let mut seen = std::collections::HashSet::new();
+    while let Some(n) = stack.pop() {
+        if !seen.insert(n.clone()) {
+            continue;
+        }
+        match value(&n) {
+            Some(ParamValue::Derived(e)) => stack.extend(e.params()),
+            Some(ParamValue::Primary(_)) => out.push(n),
+            None => {}
+        }
+    }
+    out.sort();
+    out
 }

@@ -23,7 +23,7 @@ const STATIONS: usize = 101;
 /// The parameters' values at the defaults, before the vehicle is built.
 pub(super) struct Defaults {
     values: HashMap<String, f64>,
-    derived: HashMap<String, Poly>,
+    params: HashMap<String, ParamValue>,
 }
 
 impl Defaults {
@@ -32,20 +32,28 @@ impl Defaults {
     pub fn of(params: &[Param]) -> Defaults {
         let mut d = Defaults {
             values: HashMap::new(),
-            derived: HashMap::new(),
+            params: params
+                .iter()
+                .map(|p| (p.name.clone(), p.value.clone()))
+                .collect(),
         };
         for p in params {
-            match &p.value {
-                ParamValue::Primary(x) => _ = d.values.insert(p.name.clone(), *x),
-                ParamValue::Derived(e) => _ = d.derived.insert(p.name.clone(), e.clone()),
+            if let ParamValue::Primary(x) = p.value {
+                d.values.insert(p.name.clone(), x);
             }
         }
+        let derived: Vec<(&String, &Poly)> = params
+            .iter()
+            .filter_map(|p| match &p.value {
+                ParamValue::Derived(e) => Some((&p.name, e)),
+                ParamValue::Primary(_) => None,
+            })
+            .collect();
         // Each pass settles at least one more level of definitions.
-        for _ in 0..=d.derived.len() {
-            let next: Vec<(String, f64)> = d
-                .derived
+        for _ in 0..=derived.len() {
+            let next: Vec<(String, f64)> = derived
                 .iter()
-                .map(|(n, e)| (n.clone(), e.eval(&d)))
+                .map(|(n, e)| ((*n).clone(), e.eval(&d)))
                 .collect();
             let settled = next
                 .iter()
@@ -60,20 +68,7 @@ impl Defaults {
 
     /// The primary parameters `p` depends on.
     pub fn primaries(&self, p: &Poly) -> Vec<String> {
-        let mut out = Vec::new();
-        let mut stack = p.params();
-        let mut seen = HashSet::new();
-        while let Some(n) = stack.pop() {
-            if !seen.insert(n.clone()) {
-                continue;
-            }
-            match self.derived.get(&n) {
-                Some(e) => stack.extend(e.params()),
-                None => out.push(n),
-            }
-        }
-        out.sort();
-        out
+        crate::values::primaries_of(&p.params(), |n| self.params.get(n))
     }
 }
 
@@ -194,7 +189,6 @@ impl Resolver<'_> {
         let mut stations: Vec<(f64, Picked)> = if stick {
             let mut order: Vec<usize> = (0..nodes.len()).collect();
             order.sort_by(|&a, &b| nodes[a].position[0].total_cmp(&nodes[b].position[0]));
-            order.dedup_by(|a, b| nodes[*a].position[0] == nodes[*b].position[0]);
             order
                 .into_iter()
                 .map(|i| (nodes[i].position[0], single(i)))

@@ -60,6 +60,14 @@ pub struct ModelInfo {
 }
 
 impl ModelInfo {
+    /// The default of the parameter `name`, primary or derived; `None` for no such parameter.
+    pub fn default_of(&self, name: &str) -> Option<f64> {
+        self.params
+            .iter()
+            .find(|p| p.name == name)
+            .map(|p| p.default)
+    }
+
     /// Whether the model's expressions use the running speed: it is then the primary
     /// parameter [`model_frontend::ir::SPEED`] (m/s, default NaN), which every build must be
     /// given (else [`ParamError::SpeedRequired`]).
