@@ -246,7 +246,9 @@ fn format_g(x: f64) -> String {
 /// parameters those points fix.
 fn modal_points(v: &model_frontend::Vehicle) -> String {
     use model_frontend::ir::ModeShape;
+    use std::f64::consts::TAU;
     let mut t = String::new();
+    let values = model_frontend::Values::defaults(v);
     for (bi, b) in v.bodies.iter().enumerate() {
         let modes: Vec<String> = b
             .modes
@@ -256,14 +258,10 @@ fn modal_points(v: &model_frontend::Vehicle) -> String {
                 let ModeShape::File(f) = &m.shape else {
                     return None;
                 };
-                let hz =
-                    v.param(&format!("f_{}", m.dof))
-                        .map_or(String::new(), |p| match p.value {
-                            model_frontend::ir::ParamValue::Primary(x) => format!(", {x:.6} Hz"),
-                            _ => String::new(),
-                        });
+                let (k, mass) = (values.get(&m.modal_stiffness), values.get(&m.modal_mass));
+                let hz = k.zip(mass).map_or(0.0, |(k, mass)| (k / mass).sqrt()) / TAU;
                 Some(format!(
-                    "mode {} of `{}` as `{}`{hz}",
+                    "mode {} of `{}` as `{}`, {hz:.6} Hz",
                     f.number, f.file, m.dof
                 ))
             })

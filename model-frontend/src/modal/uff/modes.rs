@@ -104,14 +104,14 @@ fn data_at_nodes(
         return Err(a8.err(format!("modal mass {}: not negative", r[1])));
     }
     let six = per_node == 6.0;
+    let mut mode = Mode {
+        number,
+        frequency_hz: r[0],
+        modal_mass: (r[1] > 0.0).then_some(r[1]),
+        damping_ratio: r[2],
+        shape: Vec::new(),
+    };
     if !keep(number, r[0]) {
-        let mode = Mode {
-            number,
-            frequency_hz: r[0],
-            modal_mass: (r[1] > 0.0).then_some(r[1]),
-            damping_ratio: r[2],
-            shape: Vec::new(),
-        };
         return Ok((mode, six));
     }
     let mut shape = vec![[f64::NAN; 6]; nodes.len()];
@@ -143,12 +143,6 @@ fn data_at_nodes(
             nodes[i].label
         )));
     }
-    let mode = Mode {
-        number,
-        frequency_hz: r[0],
-        modal_mass: (r[1] > 0.0).then_some(r[1]),
-        damping_ratio: r[2],
-        shape,
-    };
+    mode.shape = shape;
     Ok((mode, six))
 }
